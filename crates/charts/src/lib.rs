@@ -1,0 +1,1 @@
+//! Aeropad charts (placeholder).

@@ -1,0 +1,28 @@
+//! Aeropad's model core: a grooved aerostatic pad fed through a diaphragm valve
+//! (Ghodsiyeh et al. 2019, specified in MODEL.md). Pure Rust, SI units inside, no
+//! web dependencies: the CLI, the web worker and the tests all share it.
+//!
+//! - [`params`]: parameters, validation, the key table (URL / CLI / UI keys and units)
+//! - [`query`]: the URL query codec
+//! - [`circuit`], [`flow`]: the algebraic relations of the circuit
+//! - [`steady`]: the load–gap characteristic by the P1 sweep; [`linear`]: eq 17–24
+//! - [`paper`]: the paper's slow time-stepping procedure (reference for tests, benches)
+//! - [`tune`]: settings for quasi-static infinite stiffness; [`presets`]: the figures
+
+#![warn(missing_docs)]
+
+pub mod circuit;
+pub mod error;
+pub mod flow;
+pub mod linear;
+pub mod paper;
+pub mod params;
+pub mod presets;
+pub mod query;
+pub mod steady;
+pub mod tune;
+
+pub use error::SolveError;
+pub use linear::{partials, Partials};
+pub use params::{ParamError, Params, KEYS};
+pub use steady::{point_at_load, solve_curve, solve_passive, CurveOptions, CurvePoint, SteadyCurve, Zone};

@@ -1,0 +1,275 @@
+//! The URL query codec: `?km=250000&xn=-25` ⇄ [`Params`], with the keys and display
+//! units of [`crate::params::KEYS`]. Parsing never fails as a whole: each bad entry
+//! becomes a [`ParamError`] naming its key, and that key keeps its default.
+
+use crate::params::{self, ParamError, Params, KEYS};
+
+/// Longest value text considered; longer values are rejected without being parsed.
+const MAX_VALUE_LEN: usize = 256;
+/// At most this many problems are reported (a hostile URL can hold thousands).
+pub const MAX_ERRORS: usize = 20;
+
+/// What a query string decoded to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Query {
+    /// Parameters: defaults, overridden by every valid entry.
+    pub params: Params,
+    /// Recognised non-parameter entries (e.g. `preset`, `load`), in order, decoded.
+    pub extras: Vec<(String, String)>,
+    /// One entry per problem, each naming its key (at most [`MAX_ERRORS`]).
+    pub errors: Vec<ParamError>,
+}
+
+/// Decode a query string (with or without the leading `?`).
+///
+/// `extra_keys` are non-parameter keys the caller understands; their decoded values
+/// are returned in [`Query::extras`]. Any other unknown key is an error.
+pub fn parse_query(query: &str, extra_keys: &[&str]) -> Query {
+    let query = query.strip_prefix('?').unwrap_or(query);
+    let mut params = Params::default();
+    let mut extras = Vec::new();
+    let mut errors = Vec::new();
+    let mut seen: Vec<&'static str> = Vec::new();
+    let mut repeated: Vec<&'static str> = Vec::new();
+    let push = |errors: &mut Vec<ParamError>, e: ParamError| {
+        if errors.len() < MAX_ERRORS {
+            errors.push(e);
+        }
+    };
+    for pair in query.split('&').filter(|s| !s.is_empty()) {
+        let (raw_key, raw_value) = pair.split_once('=').unwrap_or((pair, ""));
+        let key = percent_decode(raw_key);
+        if let Some(extra) = extra_keys.iter().find(|k| **k == key) {
+            if raw_value.len() <= 16 * MAX_VALUE_LEN {
+                extras.push(((*extra).to_string(), percent_decode(raw_value)));
+            }
+            continue;
+        }
+        let Some(k) = params::key(&key) else {
+            push(
+                &mut errors,
+                ParamError::UnknownKey {
+                    key: key.chars().take(40).collect(),
+                    known: params::known_keys(),
+                },
+            );
+            continue;
+        };
+        if seen.contains(&k.key) {
+            if !repeated.contains(&k.key) {
+                repeated.push(k.key);
+                push(&mut errors, ParamError::Repeated { key: k.key });
+            }
+            continue;
+        }
+        seen.push(k.key);
+        let value = if raw_value.len() > MAX_VALUE_LEN {
+            Err(ParamError::NotANumber {
+                key: k.key,
+                text: raw_value.chars().take(40).collect(),
+            })
+        } else {
+            k.parse(&percent_decode(raw_value))
+        };
+        if let Err(e) = value.and_then(|v| params.set_display(k, v)) {
+            push(&mut errors, e);
+        }
+    }
+    for key in repeated {
+        if let Some(k) = params::key(key) {
+            (k.set)(&mut params, (k.get)(&Params::default()));
+        }
+    }
+    // Cross-field rules: put the offending key back to its default until valid.
+    for _ in 0..KEYS.len() {
+        match params.validate() {
+            Ok(()) => break,
+            Err(e) => {
+                let reset = params::key(e.key()).map(|k| (k.set, (k.get)(&Params::default())));
+                push(&mut errors, e);
+                match reset {
+                    Some((set, default)) if params != Params::default() => set(&mut params, default),
+                    _ => {
+                        params = Params::default();
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    if params.validate().is_err() {
+        params = Params::default();
+    }
+    Query {
+        params,
+        extras,
+        errors,
+    }
+}
+
+/// Encode every non-default parameter (display units, table order), then `extras`.
+/// The result has no leading `?`; it is empty for the defaults.
+pub fn encode_query(params: &Params, extras: &[(&str, String)]) -> String {
+    let mut parts: Vec<String> = params
+        .non_defaults()
+        .into_iter()
+        .map(|(k, v)| format!("{}={}", k.key, format_number(v)))
+        .collect();
+    parts.extend(
+        extras
+            .iter()
+            .map(|(k, v)| format!("{}={}", percent_encode(k), percent_encode(v))),
+    );
+    parts.join("&")
+}
+
+/// Shortest text of `v` rounded to 12 significant digits (so 25.000000000000004 → "25").
+pub fn format_number(v: f64) -> String {
+    let rounded: f64 = format!("{v:.11e}").parse().unwrap_or(v);
+    let rounded = if rounded == 0.0 { 0.0 } else { rounded };
+    format!("{rounded}")
+}
+
+/// Decode `%XX` escapes and `+` (space). Invalid escapes are kept literally; invalid
+/// UTF-8 becomes U+FFFD. Never panics.
+pub fn percent_decode(s: &str) -> String {
+    let bytes = s.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'+' => out.push(b' '),
+            b'%' if i + 2 < bytes.len() => {
+                match (hex(bytes[i + 1]), hex(bytes[i + 2])) {
+                    (Some(a), Some(b)) => {
+                        out.push(a * 16 + b);
+                        i += 2;
+                    }
+                    _ => out.push(b'%'),
+                }
+            }
+            b => out.push(b),
+        }
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+fn hex(b: u8) -> Option<u8> {
+    (b as char).to_digit(16).map(|d| d as u8)
+}
+
+/// Percent-encode everything but unreserved characters (RFC 3986).
+pub fn percent_encode(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for b in s.bytes() {
+        if b.is_ascii_alphanumeric() || matches!(b, b'-' | b'_' | b'.' | b'~' | b',') {
+            out.push(b as char);
+        } else {
+            out.push_str(&format!("%{b:02X}"));
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_encode_to_nothing() {
+        assert_eq!(encode_query(&Params::default(), &[]), "");
+        let q = parse_query("", &[]);
+        assert_eq!(q.params, Params::default());
+        assert!(q.errors.is_empty());
+    }
+
+    #[test]
+    fn example_from_the_issue() {
+        let q = parse_query("?km=250000&xn=-25", &[]);
+        assert!(q.errors.is_empty(), "{:?}", q.errors);
+        assert_eq!(q.params.km, 250000.0);
+        assert!((q.params.xn + 25e-6).abs() < 1e-18);
+        assert_eq!(encode_query(&q.params, &[]), "km=250000&xn=-25");
+    }
+
+    #[test]
+    fn every_key_round_trips() {
+        for k in KEYS {
+            // A value inside the range that is not the default.
+            let v = if k.integer { 2.0 } else { k.slider.0 + 0.37 * (k.slider.1 - k.slider.0) };
+            let mut p = Params::default();
+            p.set_display(k, v).unwrap();
+            if p.validate().is_err() {
+                continue;
+            }
+            let s = encode_query(&p, &[]);
+            let q = parse_query(&s, &[]);
+            assert!(q.errors.is_empty(), "{}: {:?}", k.key, q.errors);
+            assert!(
+                params::same_display(k.display(&q.params), k.display(&p)),
+                "{}: {s}",
+                k.key
+            );
+        }
+    }
+
+    #[test]
+    fn each_kind_of_bad_input_is_named() {
+        let cases = [
+            ("km=abc", "km"),
+            ("km=1e400", "km"),
+            ("km=NaN", "km"),
+            ("km=0x10", "km"),
+            ("km=", "km"),
+            ("km=-1", "km"),
+            ("n=2.5", "n"),
+            ("zz=1", "zz"),
+            ("xn=1&xn=2", "xn"),
+            ("sup_a=61", "sup_a"),
+            ("xn=%3Cscript%3E", "xn"),
+            ("xn=%ZZ", "xn"),
+        ];
+        for (q, key) in cases {
+            let r = parse_query(q, &[]);
+            assert_eq!(r.errors.len(), 1, "{q}: {:?}", r.errors);
+            assert_eq!(r.errors[0].key(), key, "{q}");
+            assert_eq!(r.params, Params::default(), "{q}: default kept");
+        }
+    }
+
+    #[test]
+    fn good_entries_survive_bad_neighbours() {
+        let r = parse_query("km=abc&xn=-25&bogus=1", &[]);
+        assert_eq!(r.errors.len(), 2);
+        assert!((r.params.xn + 25e-6).abs() < 1e-18);
+        assert_eq!(r.params.km, Params::default().km);
+    }
+
+    #[test]
+    fn extras_are_passed_through() {
+        let r = parse_query("preset=fig7&load=120", &["preset", "load"]);
+        assert!(r.errors.is_empty());
+        assert_eq!(r.extras, vec![("preset".into(), "fig7".into()), ("load".into(), "120".into())]);
+        let s = encode_query(&Params::default(), &[("preset", "fig 7".into())]);
+        assert_eq!(s, "preset=fig%207");
+    }
+
+    #[test]
+    fn hostile_long_query_is_bounded() {
+        let long = "x".repeat(100_000);
+        let r = parse_query(&format!("km={long}&{long}=1&xn=%%%"), &[]);
+        assert!(r.errors.len() <= MAX_ERRORS);
+        assert_eq!(r.params, Params::default());
+        let many = "zz=1&".repeat(20_000);
+        assert_eq!(parse_query(&many, &[]).errors.len(), MAX_ERRORS);
+    }
+
+    #[test]
+    fn format_number_trims_float_noise() {
+        assert_eq!(format_number(-25e-6 / 1e-6), "-25");
+        assert_eq!(format_number(0.1 + 0.2), "0.3");
+        assert_eq!(format_number(-0.0), "0");
+        assert_eq!(format_number(250000.0), "250000");
+    }
+}

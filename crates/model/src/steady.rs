@@ -1,0 +1,549 @@
+//! Steady state by the P1 sweep of MODEL.md §4. For a fixed valve pressure P1 the
+//! nozzle flow G1 is known, and one gap carries it; sweeping P1 traces the whole
+//! load–gap characteristic, folds included. Adaptive in P1, with folds located exactly.
+
+use crate::circuit::Circuit;
+use crate::error::SolveError;
+use crate::flow::cd;
+use crate::linear::{partials_at_state, Partials};
+use crate::params::Params;
+use serde::{Deserialize, Serialize};
+
+/// Which part of the characteristic a point belongs to (MODEL.md §4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Zone {
+    /// A→B: membrane pinned at x_bp, the valve is a fixed resistance.
+    Bypass,
+    /// B→C: the membrane has left x_bp; the valve opens as the load grows.
+    Regulation,
+    /// C→D: past the air-consumption peak, towards small gaps.
+    Saturation,
+    /// The pad fed straight from Ps (no valve).
+    Passive,
+}
+
+impl Zone {
+    /// Lower-case name used in CSV and JSON.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Zone::Bypass => "bypass",
+            Zone::Regulation => "regulation",
+            Zone::Saturation => "saturation",
+            Zone::Passive => "passive",
+        }
+    }
+}
+
+/// One equilibrium on the characteristic. SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CurvePoint {
+    /// Valve chamber pressure \[Pa\] (= Ps for the passive pad).
+    pub p1: f64,
+    /// Orifice outlet pressure \[Pa\].
+    pub p2: f64,
+    /// Mean groove pressure \[Pa\].
+    pub p0: f64,
+    /// Gap \[m\].
+    pub h: f64,
+    /// Membrane–nozzle distance \[m\] (0 for the passive pad, which has no valve).
+    pub x: f64,
+    /// Load capacity \[N\].
+    pub load: f64,
+    /// Air consumption G1 = n G2 = G3 \[kg/s\].
+    pub flow: f64,
+    /// Air consumption \[Nl/min ANR\].
+    pub flow_nl_min: f64,
+    /// Static stiffness k = −dF/dh along the curve \[N/m\]; ±∞ exactly at a fold.
+    pub stiffness: f64,
+    /// Passive contribution −∂F/∂h \[N/m\].
+    pub k_passive: f64,
+    /// Valve contribution of eq 24 \[N/m\] (±∞ at a fold).
+    pub k_valve: f64,
+    /// Denominator D of eq 24 \[kg/(s Pa)\]; changes sign at a fold.
+    pub denominator: f64,
+    /// Zone.
+    pub zone: Zone,
+    /// True where D = 0: the gap turns back (infinite stiffness).
+    pub fold: bool,
+}
+
+/// A traced characteristic, ordered by P1 (load mostly rising, gap mostly falling).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SteadyCurve {
+    /// The points, ordered by P1.
+    pub points: Vec<CurvePoint>,
+    /// Index of point B (the membrane leaves x_bp), if the curve has one.
+    pub b: Option<usize>,
+    /// Index of point C (maximum air consumption after B), if the curve has one.
+    pub c: Option<usize>,
+    /// Indices of the folds (infinite stiffness), in order.
+    pub folds: Vec<usize>,
+}
+
+/// Resolution of a traced curve.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct CurveOptions {
+    /// Lower end of the gap window that must be resolved \[m\].
+    pub h_min: f64,
+    /// Upper end of the gap window \[m\].
+    pub h_max: f64,
+    /// Least number of points with h in the window.
+    pub min_points: usize,
+    /// Most points in all (refinement stops there).
+    pub max_points: usize,
+}
+
+impl Default for CurveOptions {
+    fn default() -> Self {
+        CurveOptions {
+            h_min: 0.5e-6,
+            h_max: 40e-6,
+            min_points: 400,
+            max_points: 3000,
+        }
+    }
+}
+
+/// P1 = Ps − (Ps − Pa) e^u: u → 0 is P1 → Pa (no load), u → −∞ is P1 → Ps (h → 0).
+/// Near Ps the gap goes as (Ps − P1)^(1/6), so u is the parameter that spreads points.
+const U_MIN: f64 = -30.0;
+const U_MAX: f64 = -1e-3;
+const H_CAP: f64 = 1e-3;
+const H_FLOOR: f64 = 1e-9;
+const INITIAL_NODES: usize = 48;
+
+/// Traces curves of one parameter set.
+#[derive(Debug, Clone, Copy)]
+pub struct Tracer {
+    /// The circuit.
+    pub c: Circuit,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    u: f64,
+    pt: CurvePoint,
+}
+
+impl Tracer {
+    /// Validate and build.
+    pub fn new(params: &Params) -> Result<Self, SolveError> {
+        Ok(Tracer {
+            c: Circuit::new(params)?,
+        })
+    }
+
+    /// P1 at sweep parameter u.
+    pub fn p1_of_u(&self, u: f64) -> f64 {
+        let p = &self.c.p;
+        p.ps - (p.ps - p.pa) * u.exp()
+    }
+
+    /// Sweep parameter of a valve pressure.
+    pub fn u_of_p1(&self, p1: f64) -> f64 {
+        let p = &self.c.p;
+        ((p.ps - p1) / (p.ps - p.pa)).ln()
+    }
+
+    /// The gap that carries total flow `g` \[kg/s\] from feed pressure `p1`: with G3 = g,
+    /// P0 and P2 follow explicitly from h, and with n G2 = g so does Cd, leaving one
+    /// increasing residual in ln h. Returns (h, P2, P0).
+    pub fn gap_for_flow(&self, p1: f64, g: f64, h_guess: f64) -> Result<(f64, f64, f64), SolveError> {
+        let c = &self.c;
+        let pa = c.p.pa;
+        if !(g > 0.0) || !(p1 > pa) {
+            return Err(SolveError::OutOfDomain {
+                what: "gap solve needs a positive flow and P1 > Pa",
+            });
+        }
+        let g2 = g / c.n;
+        let cd_o = cd(g2 / c.re_orifice);
+        let pressures = |h: f64| {
+            let p0 = (pa * pa + g / (c.c3 * h * h * h)).sqrt();
+            (p0, c.p2_of_p0(p0, h))
+        };
+        // r(ln h) = n G2(h)/g − 1, strictly increasing.
+        let resid = |lh: f64| {
+            let h = lh.exp();
+            let (_, p2) = pressures(h);
+            if p2 >= p1 {
+                return -1.0;
+            }
+            let phi = crate::flow::phi(p2 / p1, c.iso.bc);
+            c.iso.kc * cd_o * c.orifice_area(h) * p1 * phi / g2 - 1.0
+        };
+        // Bracket around the guess, widening geometrically.
+        let guess = if h_guess.is_finite() && h_guess > 0.0 { h_guess } else { 1e-5 };
+        let (mut lo, mut hi) = (guess.ln() - 0.05, guess.ln() + 0.05);
+        let (mut rlo, mut rhi) = (resid(lo), resid(hi));
+        let mut widen = 0.1;
+        while rlo > 0.0 {
+            hi = lo;
+            rhi = rlo;
+            lo -= widen;
+            widen *= 2.0;
+            if lo < H_FLOOR.ln() {
+                return Err(SolveError::OutOfDomain {
+                    what: "gap below 1 nm: flow too small for the film",
+                });
+            }
+            rlo = resid(lo);
+        }
+        widen = 0.1;
+        while rhi < 0.0 {
+            lo = hi;
+            rlo = rhi;
+            hi += widen;
+            widen *= 2.0;
+            if hi > H_CAP.ln() {
+                return Err(SolveError::OutOfDomain {
+                    what: "gap above 1 mm: load too small",
+                });
+            }
+            rhi = resid(hi);
+        }
+        let _ = (rlo, rhi);
+        let mut conv = roots::SimpleConvergency {
+            eps: 1e-14,
+            max_iter: 200,
+        };
+        let lh = roots::find_root_brent(lo, hi, resid, &mut conv)
+            .map_err(|_| SolveError::NoConvergence { what: "gap for the nozzle flow" })?;
+        let h = lh.exp();
+        let (p0, p2) = pressures(h);
+        Ok((h, p2.min(p1), p0))
+    }
+
+    /// The equilibrium at valve pressure `p1`. `regulating` overrides eq 2's test
+    /// (used at B itself, where x = x_bp but the right-hand side is the regulation zone).
+    pub fn point_at_p1(&self, p1: f64, h_guess: f64, regulating: Option<bool>) -> Result<CurvePoint, SolveError> {
+        let c = &self.c;
+        let (x, reg) = c.x_of_p1(p1);
+        let reg = regulating.unwrap_or(reg);
+        let g1 = c.g1(p1, x).g;
+        let (h, p2, p0) = self.gap_for_flow(p1, g1, h_guess)?;
+        let lin = partials_at_state(c, p1, p2, h, x, reg);
+        Ok(make_point(c, p1, p2, p0, h, x, g1, &lin, if reg { Zone::Regulation } else { Zone::Bypass }))
+    }
+
+    fn node(&self, u: f64, h_guess: f64, regulating: Option<bool>) -> Result<Node, SolveError> {
+        Ok(Node {
+            u,
+            pt: self.point_at_p1(self.p1_of_u(u), h_guess, regulating)?,
+        })
+    }
+
+    /// Trace the valve-fed characteristic.
+    pub fn curve(&self, opts: &CurveOptions) -> Result<SteadyCurve, SolveError> {
+        let p1_b = self.c.p1_bypass_end();
+        let u_b = if p1_b > self.c.p.pa && p1_b < self.c.p.ps {
+            Some(self.u_of_p1(p1_b)).filter(|u| (U_MIN..=U_MAX).contains(u))
+        } else {
+            None
+        };
+        // Initial grid, from low load (u ≈ 0) to high load (u = U_MIN); nodes whose gap
+        // is above H_CAP (almost no load) are simply not part of the curve.
+        let mut us: Vec<f64> = (0..INITIAL_NODES)
+            .map(|i| U_MAX + (U_MIN - U_MAX) * i as f64 / (INITIAL_NODES - 1) as f64)
+            .collect();
+        if let Some(ub) = u_b {
+            us.push(ub);
+        }
+        us.sort_by(|a, b| b.total_cmp(a));
+        us.dedup();
+        let mut nodes: Vec<Node> = Vec::with_capacity(opts.max_points + 16);
+        let mut guess = 1e-4;
+        for u in us {
+            let reg = (Some(u) == u_b).then_some(true);
+            match self.node(u, guess, reg) {
+                Ok(n) => {
+                    guess = n.pt.h;
+                    nodes.push(n);
+                }
+                Err(SolveError::OutOfDomain { .. }) if nodes.is_empty() => continue,
+                Err(e) => return Err(e),
+            }
+        }
+        self.trim(&mut nodes, opts);
+        self.refine(&mut nodes, opts)?;
+        self.insert_folds(&mut nodes)?;
+        self.trim(&mut nodes, opts);
+        let mut points: Vec<CurvePoint> = nodes.into_iter().map(|n| n.pt).collect();
+        let b = u_b.and_then(|_| points.iter().position(|p| p.p1 >= p1_b));
+        if b.is_none() && points.first().is_some_and(|p| p.zone == Zone::Bypass) && u_b.is_some() {
+            return Err(SolveError::Unresolved { what: "point B fell outside the traced range" });
+        }
+        let regulates_from = match b {
+            Some(i) => Some(i),
+            None if points.first().is_some_and(|p| p.zone == Zone::Regulation) => Some(0),
+            None => None,
+        };
+        let c = regulates_from.and_then(|start| {
+            (start..points.len()).max_by(|&i, &j| points[i].flow.total_cmp(&points[j].flow))
+        });
+        if let Some(ci) = c {
+            for p in &mut points[ci + 1..] {
+                p.zone = Zone::Saturation;
+            }
+        }
+        let folds = points.iter().enumerate().filter(|(_, p)| p.fold).map(|(i, _)| i).collect();
+        let curve = SteadyCurve { points, b, c, folds };
+        if curve.count_in_window(opts) < opts.min_points.min(opts.max_points / 2) {
+            return Err(SolveError::Unresolved {
+                what: "too few points in the gap window",
+            });
+        }
+        Ok(curve)
+    }
+
+    /// Keep the contiguous stretch that reaches just past the gap window at both ends.
+    fn trim(&self, nodes: &mut Vec<Node>, opts: &CurveOptions) {
+        let top = 1.5 * opts.h_max;
+        let bottom = 0.8 * opts.h_min;
+        // Low-load end: drop leading nodes while the next one is still above `top`.
+        let first = nodes.windows(2).take_while(|w| w[1].pt.h > top).count();
+        nodes.drain(..first);
+        // High-load end: drop trailing nodes while the previous one is already below `bottom`.
+        let keep = nodes.len() - nodes.windows(2).rev().take_while(|w| w[0].pt.h < bottom).count();
+        nodes.truncate(keep);
+    }
+
+    fn refine(&self, nodes: &mut Vec<Node>, opts: &CurveOptions) -> Result<(), SolveError> {
+        let in_window = |h: f64| h >= opts.h_min && h <= opts.h_max;
+        let mut spacing_factor = 1.25;
+        for _pass in 0..40 {
+            let mut f_scale: f64 = 1.0;
+            let mut g_scale: f64 = 1e-12;
+            for n in nodes.iter().filter(|n| in_window(n.pt.h)) {
+                f_scale = f_scale.max(n.pt.load);
+                g_scale = g_scale.max(n.pt.flow);
+            }
+            let h_scale = opts.h_max;
+            let coords: Vec<[f64; 3]> = nodes
+                .iter()
+                .map(|n| [n.pt.h / h_scale, n.pt.load / f_scale, n.pt.flow / g_scale])
+                .collect();
+            let seg_len = |i: usize| {
+                let (a, b) = (coords[i], coords[i + 1]);
+                ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+            };
+            let seg_in = |i: usize| in_window(nodes[i].pt.h) || in_window(nodes[i + 1].pt.h);
+            let nseg = nodes.len().saturating_sub(1);
+            let total: f64 = (0..nseg).filter(|&i| seg_in(i)).map(seg_len).sum();
+            let count = nodes.iter().filter(|n| in_window(n.pt.h)).count();
+            let delta = total / (spacing_factor * opts.min_points as f64);
+            let mut split = vec![false; nseg];
+            for (i, s) in split.iter_mut().enumerate() {
+                *s = seg_in(i) && seg_len(i) > delta;
+            }
+            // Corners: split both sides where the (h, F) direction turns by more than 6°.
+            for j in 1..nseg {
+                if !seg_in(j) {
+                    continue;
+                }
+                let d1 = [coords[j][0] - coords[j - 1][0], coords[j][1] - coords[j - 1][1]];
+                let d2 = [coords[j + 1][0] - coords[j][0], coords[j + 1][1] - coords[j][1]];
+                let (l1, l2) = (d1[0].hypot(d1[1]), d2[0].hypot(d2[1]));
+                if l1 * l2 == 0.0 || l1.min(l2) < delta / 32.0 {
+                    continue;
+                }
+                let cos = (d1[0] * d2[0] + d1[1] * d2[1]) / (l1 * l2);
+                if cos < 6f64.to_radians().cos() {
+                    split[j - 1] = true;
+                    split[j] = true;
+                }
+            }
+            // Never split below a resolvable step in u.
+            for (i, s) in split.iter_mut().enumerate() {
+                if (nodes[i].u - nodes[i + 1].u).abs() < 1e-9 {
+                    *s = false;
+                }
+            }
+            let wanted = split.iter().filter(|s| **s).count();
+            if wanted == 0 {
+                if count >= opts.min_points {
+                    return Ok(());
+                }
+                spacing_factor *= 1.3;
+                continue;
+            }
+            let budget = opts.max_points.saturating_sub(nodes.len());
+            if budget == 0 {
+                return Ok(());
+            }
+            if wanted > budget {
+                // Keep the longest segments.
+                let mut order: Vec<usize> = (0..nseg).filter(|&i| split[i]).collect();
+                order.sort_by(|&a, &b| seg_len(b).total_cmp(&seg_len(a)));
+                for &i in &order[budget..] {
+                    split[i] = false;
+                }
+            }
+            let mut next = Vec::with_capacity(nodes.len() + wanted.min(budget));
+            for i in 0..nodes.len() {
+                next.push(nodes[i]);
+                if i < nseg && split[i] {
+                    let (a, b) = (nodes[i], nodes[i + 1]);
+                    let u = 0.5 * (a.u + b.u);
+                    next.push(self.node(u, (a.pt.h * b.pt.h).sqrt(), None)?);
+                }
+            }
+            *nodes = next;
+        }
+        Ok(())
+    }
+
+    /// Locate each sign change of D inside the regulation zone and insert the fold there.
+    fn insert_folds(&self, nodes: &mut Vec<Node>) -> Result<(), SolveError> {
+        let mut out = Vec::with_capacity(nodes.len() + 4);
+        for i in 0..nodes.len() {
+            out.push(nodes[i]);
+            let Some(b) = nodes.get(i + 1) else { break };
+            let a = nodes[i];
+            let both_regulating = a.pt.zone == Zone::Regulation && b.pt.zone == Zone::Regulation;
+            if !both_regulating || a.pt.denominator.signum() == b.pt.denominator.signum() {
+                continue;
+            }
+            let guess = (a.pt.h * b.pt.h).sqrt();
+            let d_at = |u: f64| {
+                self.node(u, guess, Some(true))
+                    .map(|n| n.pt.denominator)
+                    .unwrap_or(f64::NAN)
+            };
+            let mut conv = roots::SimpleConvergency {
+                eps: 1e-13,
+                max_iter: 100,
+            };
+            let Ok(u) = roots::find_root_brent(a.u, b.u, d_at, &mut conv) else {
+                continue;
+            };
+            let mut n = self.node(u, guess, Some(true))?;
+            n.pt.stiffness = f64::INFINITY;
+            n.pt.k_valve = f64::INFINITY;
+            n.pt.fold = true;
+            out.push(n);
+        }
+        *nodes = out;
+        Ok(())
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn make_point(c: &Circuit, p1: f64, p2: f64, p0: f64, h: f64, x: f64, g: f64, lin: &Partials, zone: Zone) -> CurvePoint {
+    CurvePoint {
+        p1,
+        p2,
+        p0,
+        h,
+        x,
+        load: c.load(p0),
+        flow: g,
+        flow_nl_min: c.nl_min(g),
+        stiffness: lin.k,
+        k_passive: lin.k_passive,
+        k_valve: lin.k_valve,
+        denominator: lin.denominator,
+        zone,
+        fold: false,
+    }
+}
+
+impl SteadyCurve {
+    /// Number of points with h inside the options' window.
+    pub fn count_in_window(&self, opts: &CurveOptions) -> usize {
+        self.points
+            .iter()
+            .filter(|p| p.h >= opts.h_min && p.h <= opts.h_max)
+            .count()
+    }
+
+    /// Smallest and largest load on the curve \[N\].
+    pub fn load_span(&self) -> (f64, f64) {
+        self.points
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p.load), hi.max(p.load)))
+    }
+}
+
+/// Trace the valve-fed characteristic of `params`.
+pub fn solve_curve(params: &Params, opts: &CurveOptions) -> Result<SteadyCurve, SolveError> {
+    Tracer::new(params)?.curve(opts)
+}
+
+/// The passive pad (orifices fed straight from Ps), log-spaced in h over the window
+/// widened as the valve curve's trim (0.8 h_min … 1.5 h_max), `opts.min_points` points.
+pub fn solve_passive(params: &Params, opts: &CurveOptions) -> Result<SteadyCurve, SolveError> {
+    let c = Circuit::new(params)?;
+    let n = opts.min_points.max(2);
+    let (lo, hi) = ((0.8 * opts.h_min).ln(), (1.5 * opts.h_max).ln());
+    let mut points = Vec::with_capacity(n);
+    for i in 0..n {
+        // From large gap to small gap: the same direction as the valve curve (load rising).
+        let h = (hi + (lo - hi) * i as f64 / (n - 1) as f64).exp();
+        let s = c.pad_state(params.ps, h)?;
+        let lin = partials_at_state(&c, params.ps, s.p2, h, params.xbp, false);
+        let mut pt = make_point(&c, params.ps, s.p2, s.p0, h, 0.0, s.g, &lin, Zone::Passive);
+        // No valve: the stiffness is the pad's own.
+        pt.stiffness = lin.k_passive;
+        pt.k_valve = 0.0;
+        pt.denominator = 0.0;
+        points.push(pt);
+    }
+    Ok(SteadyCurve {
+        points,
+        b: None,
+        c: None,
+        folds: Vec::new(),
+    })
+}
+
+/// The equilibrium of the valve-fed pad at external load `load` \[N\]: the first
+/// (largest-gap) point of the curve that carries it, refined exactly in P1.
+pub fn point_at_load(params: &Params, load: f64) -> Result<CurvePoint, SolveError> {
+    let tracer = Tracer::new(params)?;
+    let curve = tracer.curve(&CurveOptions::default())?;
+    point_on_curve(&tracer, &curve, load)
+}
+
+/// As [`point_at_load`], on an already traced curve of the same parameters.
+pub fn point_on_curve(tracer: &Tracer, curve: &SteadyCurve, load: f64) -> Result<CurvePoint, SolveError> {
+    let (min_n, max_n) = curve.load_span();
+    let out_of_range = SolveError::LoadOutOfRange { load_n: load, min_n, max_n };
+    if !load.is_finite() {
+        return Err(out_of_range);
+    }
+    let pts = &curve.points;
+    let Some(i) = (0..pts.len().saturating_sub(1))
+        .find(|&i| (pts[i].load - load) * (pts[i + 1].load - load) <= 0.0)
+    else {
+        return Err(out_of_range);
+    };
+    let (a, b) = (pts[i], pts[i + 1]);
+    if a.load == load {
+        return Ok(a);
+    }
+    if b.load == load {
+        return Ok(b);
+    }
+    let (ua, ub) = (tracer.u_of_p1(a.p1), tracer.u_of_p1(b.p1));
+    let guess = (a.h * b.h).sqrt();
+    let reg = (a.zone != Zone::Bypass && b.zone != Zone::Bypass).then_some(true);
+    let f = |u: f64| {
+        tracer
+            .point_at_p1(tracer.p1_of_u(u), guess, reg)
+            .map(|p| p.load - load)
+            .unwrap_or(f64::NAN)
+    };
+    let mut conv = roots::SimpleConvergency {
+        eps: 1e-14,
+        max_iter: 200,
+    };
+    let u = roots::find_root_brent(ua, ub, f, &mut conv)
+        .map_err(|_| SolveError::NoConvergence { what: "point at load" })?;
+    let mut p = tracer.point_at_p1(tracer.p1_of_u(u), guess, reg)?;
+    // Zone from the curve's classification (C is known only along the whole curve).
+    p.zone = if b.zone == Zone::Saturation && a.zone == Zone::Saturation { Zone::Saturation } else { a.zone };
+    Ok(p)
+}

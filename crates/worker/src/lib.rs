@@ -1,0 +1,1 @@
+//! aeropad-worker (placeholder).
