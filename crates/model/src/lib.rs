@@ -15,6 +15,7 @@ pub mod circuit;
 pub mod error;
 pub mod flow;
 pub mod linear;
+pub mod ode;
 pub mod paper;
 pub mod params;
 pub mod presets;
