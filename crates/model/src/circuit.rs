@@ -55,7 +55,10 @@ impl Circuit {
             re_valve: PI * p.mu * p.dn,
             re_orifice: PI * p.mu * p.dp,
             c3: (p.sup_b / (p.pad_a - p.sup_a) + p.sup_a / (p.pad_b - p.sup_b)) / (6.0 * p.mu * rt),
-            fc: (p.sup_a * p.sup_b + p.pad_a * p.pad_b + (p.pad_a * p.sup_b + p.sup_a * p.pad_b) / 2.0) / 3.0,
+            fc: (p.sup_a * p.sup_b
+                + p.pad_a * p.pad_b
+                + (p.pad_a * p.sup_b + p.sup_a * p.pad_b) / 2.0)
+                / 3.0,
             vg: (p.sup_a + p.sup_b) * p.wg * p.hg,
             area: p.pad_a * p.pad_b,
             n: f64::from(p.n),
@@ -91,7 +94,8 @@ impl Circuit {
 
     /// Valve nozzle flow G1 from Ps into the chamber at P1, opening x \[kg/s\].
     pub fn g1(&self, p1: f64, x: f64) -> Flow {
-        self.iso.flow(self.p.ps, p1, PI * self.p.dn * x, self.re_valve)
+        self.iso
+            .flow(self.p.ps, p1, PI * self.p.dn * x, self.re_valve)
     }
 
     /// Effective area of one orifice, π d_p h + w_g h_g \[m²\] (eq 7).
@@ -154,12 +158,9 @@ impl Circuit {
         }
         // E(P2) = n G2 − G3 decreases strictly from E(Pa) > 0 to E(P1) < 0.
         let e = |p2: f64| self.n * self.g2(p1, p2, h).g - self.g3(self.p0_of_p2(p2, h), h);
-        let mut conv = roots::SimpleConvergency {
-            eps: 1e-15 * p1,
-            max_iter: 200,
-        };
-        let p2 = roots::find_root_brent(pa, p1, e, &mut conv)
-            .map_err(|_| SolveError::NoConvergence { what: "inner balance n·G2 = G3" })?;
+        let p2 = crate::roots::brent(e, pa, p1, 0.0).map_err(|_| SolveError::NoConvergence {
+            what: "inner balance n·G2 = G3",
+        })?;
         let p0 = self.p0_of_p2(p2, h);
         Ok(PadState {
             p1,

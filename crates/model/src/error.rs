@@ -39,7 +39,9 @@ pub enum SolveError {
         what: &'static str,
     },
     /// The paper's time-stepping procedure did not settle.
-    #[error("the paper's procedure did not settle at load {load_n:.3} N within {steps} Euler steps")]
+    #[error(
+        "the paper's procedure did not settle at load {load_n:.3} N within {steps} Euler steps"
+    )]
     NotSettled {
         /// External load being settled \[N\].
         load_n: f64,

@@ -122,15 +122,25 @@ mod tests {
         for r in [0.55, 0.7, 0.9, 0.99] {
             let h = 1e-7;
             let fd = (phi(r + h, 0.528) - phi(r - h, 0.528)) / (2.0 * h);
-            assert!((dphi_dr(r, 0.528) - fd).abs() < 1e-6 * fd.abs().max(1.0), "{r}");
+            assert!(
+                (dphi_dr(r, 0.528) - fd).abs() < 1e-6 * fd.abs().max(1.0),
+                "{r}"
+            );
         }
     }
 
     #[test]
     fn fixed_point_is_solved() {
-        let iso = Iso { kc: 1.036 * 0.685 / (287.0f64 * 293.0).sqrt(), bc: 0.528 };
+        let iso = Iso {
+            kc: 1.036 * 0.685 / (287.0f64 * 293.0).sqrt(),
+            bc: 0.528,
+        };
         let c = std::f64::consts::PI * 1.81e-5 * 0.5e-3;
-        for (pu, pd, area) in [(5.25e5, 4.5e5, 4.7e-8), (5.25e5, 1e5, 1e-9), (2e5, 1.99e5, 1e-7)] {
+        for (pu, pd, area) in [
+            (5.25e5, 4.5e5, 4.7e-8),
+            (5.25e5, 1e5, 1e-9),
+            (2e5, 1.99e5, 1e-7),
+        ] {
             let f = iso.flow(pu, pd, area, c);
             let cd_at = cd(f.g / c);
             assert!((f.g - f.psi * cd_at).abs() <= 1e-13 * f.g, "{pu} {pd}");
@@ -143,7 +153,10 @@ mod tests {
 
     #[test]
     fn no_flow_backwards() {
-        let iso = Iso { kc: 1e-3, bc: 0.528 };
+        let iso = Iso {
+            kc: 1e-3,
+            bc: 0.528,
+        };
         assert_eq!(iso.flow(1e5, 2e5, 1e-8, 1e-8).g, 0.0);
         assert_eq!(iso.flow(1e5, 1e5, 1e-8, 1e-8).g, 0.0);
     }

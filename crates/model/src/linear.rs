@@ -39,7 +39,14 @@ pub struct Partials {
 
 /// Partials at a state whose P2 already solves the inner balance n G2 = G3.
 /// `regulating` selects whether x follows P1 (drop the A_m/k_m term in by-pass).
-pub fn partials_at_state(c: &Circuit, p1: f64, p2: f64, h: f64, x: f64, regulating: bool) -> Partials {
+pub fn partials_at_state(
+    c: &Circuit,
+    p1: f64,
+    p2: f64,
+    h: f64,
+    x: f64,
+    regulating: bool,
+) -> Partials {
     let p = &c.p;
     let pa = p.pa;
     let kc = c.iso.kc;
@@ -101,7 +108,9 @@ pub fn partials(params: &Params, h: f64, p1: f64, x: f64) -> Result<Partials, So
         });
     }
     if !(x > 0.0 && x.is_finite()) {
-        return Err(SolveError::OutOfDomain { what: "x must be > 0" });
+        return Err(SolveError::OutOfDomain {
+            what: "x must be > 0",
+        });
     }
     let s = c.pad_state(p1, h)?;
     Ok(partials_at_state(&c, p1, s.p2, h, x, x > params.xbp))

@@ -2,9 +2,12 @@
 //! initial static solution at fixed gap, then force stepping. Slow on purpose: it is
 //! the reference the fast P1 sweep is checked and timed against.
 
+use crate::circuit::Circuit;
 use crate::error::SolveError;
+use crate::linear::partials_at_state;
+use crate::ode::{rates, State};
 use crate::params::Params;
-use crate::steady::SteadyCurve;
+use crate::steady::{classify_zones, make_point, CurvePoint, SteadyCurve, Zone};
 use serde::{Deserialize, Serialize};
 
 /// Settings of the paper's procedure.
@@ -41,8 +44,150 @@ impl Default for PaperOptions {
     }
 }
 
+/// What one run of the procedure cost.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct PaperStats {
+    /// Euler steps of the initial static solution.
+    pub initial_steps: u64,
+    /// Euler steps of all force steps.
+    pub stepping_steps: u64,
+    /// Settled points.
+    pub points: usize,
+}
+
 /// Trace the valve-fed characteristic by the paper's procedure.
 pub fn solve_curve_paper(params: &Params, opts: &PaperOptions) -> Result<SteadyCurve, SolveError> {
-    let _ = (params, opts);
-    Err(SolveError::Unresolved { what: "paper procedure not implemented yet" })
+    solve_curve_paper_with_stats(params, opts).map(|(c, _)| c)
+}
+
+/// Relative change of `new` against `old`, scaled by `new` (eq 14).
+fn rel_change(new: f64, old: f64) -> f64 {
+    if new == 0.0 {
+        f64::INFINITY
+    } else {
+        ((new - old) / new).abs()
+    }
+}
+
+/// As [`solve_curve_paper`], also returning the cost.
+pub fn solve_curve_paper_with_stats(
+    params: &Params,
+    opts: &PaperOptions,
+) -> Result<(SteadyCurve, PaperStats), SolveError> {
+    let c = Circuit::new(params)?;
+    let valid = opts.dt > 0.0
+        && opts.dt.is_finite()
+        && opts.h0 > 0.0
+        && opts.delta_f > 0.0
+        && opts.tol > 0.0;
+    if !valid {
+        return Err(SolveError::OutOfDomain {
+            what: "paper options need dt, h0, delta_f and tol > 0",
+        });
+    }
+    let dt = opts.dt;
+    let mut stats = PaperStats::default();
+
+    // Part 1 (fig 4a): gap held at h0, volumes filled from ambient until F and G1 settle.
+    let mut s = State {
+        p1: params.pa,
+        p0: params.pa,
+        h: opts.h0,
+        v: 0.0,
+    };
+    let mut prev = rates(&c, &s, 0.0);
+    loop {
+        s.p1 += dt * prev.dp1;
+        s.p0 += dt * prev.dp0;
+        stats.initial_steps += 1;
+        let r = rates(&c, &s, 0.0);
+        let settled =
+            rel_change(r.load, prev.load) < opts.tol && rel_change(r.g1, prev.g1) < opts.tol;
+        prev = r;
+        if settled {
+            break;
+        }
+        if stats.initial_steps >= opts.max_euler_per_point {
+            return Err(SolveError::NotSettled {
+                load_n: r.load,
+                steps: stats.initial_steps,
+            });
+        }
+    }
+    let f0 = prev.load;
+
+    // Part 2 (fig 4b): force stepping, F_ext,i = F0 + i ΔF (eq 15), full system (eq 11, 12, 16).
+    let mut points = vec![settled_point(&c, &s)];
+    for i in 1..=opts.max_steps {
+        let f_ext = f0 + i as f64 * opts.delta_f;
+        let mut prev = rates(&c, &s, f_ext);
+        let mut n = 0u64;
+        loop {
+            s.p1 += dt * prev.dp1;
+            s.p0 += dt * prev.dp0;
+            s.h += dt * prev.dh;
+            s.v += dt * prev.dv;
+            n += 1;
+            if s.h <= params.h_contact {
+                // Touchdown: the pad cannot carry this load; the curve ends here.
+                stats.stepping_steps += n;
+                return Ok(finish(params, points, stats));
+            }
+            let r = rates(&c, &s, f_ext);
+            let settled = rel_change(r.load, prev.load) < opts.tol
+                && rel_change(r.g1, prev.g1) < opts.tol
+                && ((r.load - f_ext) / f_ext).abs() < 1e-9;
+            prev = r;
+            if settled {
+                break;
+            }
+            if n >= opts.max_euler_per_point {
+                return Err(SolveError::NotSettled {
+                    load_n: f_ext,
+                    steps: n,
+                });
+            }
+        }
+        stats.stepping_steps += n;
+        points.push(settled_point(&c, &s));
+        if s.h < opts.h_min {
+            break;
+        }
+    }
+    Ok(finish(params, points, stats))
+}
+
+fn settled_point(c: &Circuit, s: &State) -> CurvePoint {
+    let r = rates(c, s, 0.0);
+    let (x, regulating) = c.x_of_p1(s.p1);
+    let lin = partials_at_state(c, s.p1, r.p2, s.h, x, regulating);
+    let zone = if regulating {
+        Zone::Regulation
+    } else {
+        Zone::Bypass
+    };
+    make_point(c, s.p1, r.p2, s.p0, s.h, x, r.g1, &lin, zone)
+}
+
+fn finish(
+    params: &Params,
+    mut points: Vec<CurvePoint>,
+    mut stats: PaperStats,
+) -> (SteadyCurve, PaperStats) {
+    let c = Circuit::from_valid(params);
+    let p1_b = c.p1_bypass_end();
+    let (b, cc) = classify_zones(
+        &mut points,
+        (p1_b > params.pa && p1_b < params.ps).then_some(p1_b),
+    );
+    stats.points = points.len();
+    (
+        SteadyCurve {
+            points,
+            b,
+            c: cc,
+            folds: Vec::new(),
+        },
+        stats,
+    )
 }

@@ -265,8 +265,7 @@ impl Key {
         let t = text.trim();
         let plain = !t.is_empty()
             && t.len() <= 64
-            && t
-                .chars()
+            && t.chars()
                 .all(|c| c.is_ascii_digit() || matches!(c, '+' | '-' | '.' | 'e' | 'E'));
         let not_a_number = || ParamError::NotANumber {
             key: self.key,
@@ -337,8 +336,8 @@ pub const KEYS: &[Key] = &[
         integer: true,
         group: Group::Advanced,
         get: |p| f64::from(p.n),
-        // Only called with values that passed `Key::check` (whole, 1..=16).
-        set: |p, v| p.n = v.round().clamp(1.0, 16.0) as u32,
+        // Out-of-range counts saturate into u32 and are then refused by `validate`.
+        set: |p, v| p.n = v.round().clamp(0.0, f64::from(u32::MAX)) as u32,
     },
     key!("wg", "w_g", "groove width", "mm", 1e-3, 0.01, 2.0, slider 0.05, 1.0, step 0.01, Advanced, wg),
     key!("hg", "h_g", "groove depth", "mm", 1e-3, 0.001, 1.0, slider 0.01, 0.3, step 0.005, Advanced, hg),
@@ -437,7 +436,11 @@ mod tests {
         for k in KEYS {
             let d = k.default_display();
             assert!(k.min <= d && d <= k.max, "{} default {d} outside", k.key);
-            assert!(k.min <= k.slider.0 && k.slider.1 <= k.max, "{} slider", k.key);
+            assert!(
+                k.min <= k.slider.0 && k.slider.1 <= k.max,
+                "{} slider",
+                k.key
+            );
         }
     }
 

@@ -36,7 +36,11 @@ pub fn preset(name: &str) -> Option<Preset> {
     let base = Params::default();
     match name {
         "fig7" => {
-            let with = |xn_um: f64| Params { km: 1.8e5, xn: xn_um * 1e-6, ..base };
+            let with = |xn_um: f64| Params {
+                km: 1.8e5,
+                xn: xn_um * 1e-6,
+                ..base
+            };
             Some(Preset {
                 name: "fig7",
                 description: "k_m 1.8e5 N/m, x_n 0 / −10 / −20 / −30 µm: regulation appears as x_n goes negative; negative stiffness at −20 and −30 µm",
@@ -49,7 +53,11 @@ pub fn preset(name: &str) -> Option<Preset> {
             })
         }
         "fig10" => {
-            let with = |km: f64| Params { km, xn: -25e-6, ..base };
+            let with = |km: f64| Params {
+                km,
+                xn: -25e-6,
+                ..base
+            };
             Some(Preset {
                 name: "fig10",
                 description: "x_n −25 µm, k_m 1.5e5 / 2.5e5 / 3e5 N/m: tuning k_m removes the S-bend, quasi-static infinite stiffness near 3e5 N/m",
@@ -62,7 +70,11 @@ pub fn preset(name: &str) -> Option<Preset> {
             })
         }
         "fig11" => {
-            let p = Params { km: 1.15e5, xn: -17.5e-6, ..base };
+            let p = Params {
+                km: 1.15e5,
+                xn: -17.5e-6,
+                ..base
+            };
             Some(Preset {
                 name: "fig11",
                 description: "k_m 1.15e5 N/m, x_n −17.5 µm: wide regulation zone with negative stiffness, yet a stable response to a −20 N step",

@@ -88,7 +88,9 @@ pub fn parse_query(query: &str, extra_keys: &[&str]) -> Query {
                 let reset = params::key(e.key()).map(|k| (k.set, (k.get)(&Params::default())));
                 push(&mut errors, e);
                 match reset {
-                    Some((set, default)) if params != Params::default() => set(&mut params, default),
+                    Some((set, default)) if params != Params::default() => {
+                        set(&mut params, default)
+                    }
                     _ => {
                         params = Params::default();
                         break;
@@ -139,15 +141,13 @@ pub fn percent_decode(s: &str) -> String {
     while i < bytes.len() {
         match bytes[i] {
             b'+' => out.push(b' '),
-            b'%' if i + 2 < bytes.len() => {
-                match (hex(bytes[i + 1]), hex(bytes[i + 2])) {
-                    (Some(a), Some(b)) => {
-                        out.push(a * 16 + b);
-                        i += 2;
-                    }
-                    _ => out.push(b'%'),
+            b'%' if i + 2 < bytes.len() => match (hex(bytes[i + 1]), hex(bytes[i + 2])) {
+                (Some(a), Some(b)) => {
+                    out.push(a * 16 + b);
+                    i += 2;
                 }
-            }
+                _ => out.push(b'%'),
+            },
             b => out.push(b),
         }
         i += 1;
@@ -197,7 +197,11 @@ mod tests {
     fn every_key_round_trips() {
         for k in KEYS {
             // A value inside the range that is not the default.
-            let v = if k.integer { 2.0 } else { k.slider.0 + 0.37 * (k.slider.1 - k.slider.0) };
+            let v = if k.integer {
+                2.0
+            } else {
+                k.slider.0 + 0.37 * (k.slider.1 - k.slider.0)
+            };
             let mut p = Params::default();
             p.set_display(k, v).unwrap();
             if p.validate().is_err() {
@@ -250,7 +254,13 @@ mod tests {
     fn extras_are_passed_through() {
         let r = parse_query("preset=fig7&load=120", &["preset", "load"]);
         assert!(r.errors.is_empty());
-        assert_eq!(r.extras, vec![("preset".into(), "fig7".into()), ("load".into(), "120".into())]);
+        assert_eq!(
+            r.extras,
+            vec![
+                ("preset".into(), "fig7".into()),
+                ("load".into(), "120".into())
+            ]
+        );
         let s = encode_query(&Params::default(), &[("preset", "fig 7".into())]);
         assert_eq!(s, "preset=fig%207");
     }

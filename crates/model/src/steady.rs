@@ -7,6 +7,7 @@ use crate::error::SolveError;
 use crate::flow::cd;
 use crate::linear::{partials_at_state, Partials};
 use crate::params::Params;
+use crate::roots::{brent, brent_with};
 use serde::{Deserialize, Serialize};
 
 /// Which part of the characteristic a point belongs to (MODEL.md §4).
@@ -150,7 +151,12 @@ impl Tracer {
     /// The gap that carries total flow `g` \[kg/s\] from feed pressure `p1`: with G3 = g,
     /// P0 and P2 follow explicitly from h, and with n G2 = g so does Cd, leaving one
     /// increasing residual in ln h. Returns (h, P2, P0).
-    pub fn gap_for_flow(&self, p1: f64, g: f64, h_guess: f64) -> Result<(f64, f64, f64), SolveError> {
+    pub fn gap_for_flow(
+        &self,
+        p1: f64,
+        g: f64,
+        h_guess: f64,
+    ) -> Result<(f64, f64, f64), SolveError> {
         let c = &self.c;
         let pa = c.p.pa;
         if !(g > 0.0) || !(p1 > pa) {
@@ -164,9 +170,8 @@ impl Tracer {
             let p0 = (pa * pa + g / (c.c3 * h * h * h)).sqrt();
             (p0, c.p2_of_p0(p0, h))
         };
-        // r(ln h) = n G2(h)/g − 1, strictly increasing.
-        let resid = |lh: f64| {
-            let h = lh.exp();
+        // r(h) = n G2(h)/g − 1, strictly increasing.
+        let resid = |h: f64| {
             let (_, p2) = pressures(h);
             if p2 >= p1 {
                 return -1.0;
@@ -175,9 +180,13 @@ impl Tracer {
             c.iso.kc * cd_o * c.orifice_area(h) * p1 * phi / g2 - 1.0
         };
         // Bracket around the guess, widening geometrically.
-        let guess = if h_guess.is_finite() && h_guess > 0.0 { h_guess } else { 1e-5 };
+        let guess = if h_guess.is_finite() && h_guess > 0.0 {
+            h_guess
+        } else {
+            1e-5
+        };
         let (mut lo, mut hi) = (guess.ln() - 0.05, guess.ln() + 0.05);
-        let (mut rlo, mut rhi) = (resid(lo), resid(hi));
+        let (mut rlo, mut rhi) = (resid(lo.exp()), resid(hi.exp()));
         let mut widen = 0.1;
         while rlo > 0.0 {
             hi = lo;
@@ -189,7 +198,7 @@ impl Tracer {
                     what: "gap below 1 nm: flow too small for the film",
                 });
             }
-            rlo = resid(lo);
+            rlo = resid(lo.exp());
         }
         widen = 0.1;
         while rhi < 0.0 {
@@ -202,30 +211,45 @@ impl Tracer {
                     what: "gap above 1 mm: load too small",
                 });
             }
-            rhi = resid(hi);
+            rhi = resid(hi.exp());
         }
-        let _ = (rlo, rhi);
-        let mut conv = roots::SimpleConvergency {
-            eps: 1e-14,
-            max_iter: 200,
-        };
-        let lh = roots::find_root_brent(lo, hi, resid, &mut conv)
-            .map_err(|_| SolveError::NoConvergence { what: "gap for the nozzle flow" })?;
-        let h = lh.exp();
+        // Brent directly in h (not ln h): at sub-µm gaps the orifice runs at P2/P1 → 1,
+        // where a 1e-15 change of ln h already moves n·G2 by 1e-9; an absolute tolerance
+        // of a few ulps of h keeps the mass balance at the limit f64 allows.
+        let h = brent_with(&mut { resid }, lo.exp(), rlo, hi.exp(), rhi, 0.0).map_err(|_| {
+            SolveError::NoConvergence {
+                what: "gap for the nozzle flow",
+            }
+        })?;
         let (p0, p2) = pressures(h);
         Ok((h, p2.min(p1), p0))
     }
 
     /// The equilibrium at valve pressure `p1`. `regulating` overrides eq 2's test
     /// (used at B itself, where x = x_bp but the right-hand side is the regulation zone).
-    pub fn point_at_p1(&self, p1: f64, h_guess: f64, regulating: Option<bool>) -> Result<CurvePoint, SolveError> {
+    pub fn point_at_p1(
+        &self,
+        p1: f64,
+        h_guess: f64,
+        regulating: Option<bool>,
+    ) -> Result<CurvePoint, SolveError> {
         let c = &self.c;
         let (x, reg) = c.x_of_p1(p1);
         let reg = regulating.unwrap_or(reg);
         let g1 = c.g1(p1, x).g;
         let (h, p2, p0) = self.gap_for_flow(p1, g1, h_guess)?;
         let lin = partials_at_state(c, p1, p2, h, x, reg);
-        Ok(make_point(c, p1, p2, p0, h, x, g1, &lin, if reg { Zone::Regulation } else { Zone::Bypass }))
+        Ok(make_point(
+            c,
+            p1,
+            p2,
+            p0,
+            h,
+            x,
+            g1,
+            &lin,
+            if reg { Zone::Regulation } else { Zone::Bypass },
+        ))
     }
 
     fn node(&self, u: f64, h_guess: f64, regulating: Option<bool>) -> Result<Node, SolveError> {
@@ -271,25 +295,27 @@ impl Tracer {
         self.insert_folds(&mut nodes)?;
         self.trim(&mut nodes, opts);
         let mut points: Vec<CurvePoint> = nodes.into_iter().map(|n| n.pt).collect();
-        let b = u_b.and_then(|_| points.iter().position(|p| p.p1 >= p1_b));
-        if b.is_none() && points.first().is_some_and(|p| p.zone == Zone::Bypass) && u_b.is_some() {
-            return Err(SolveError::Unresolved { what: "point B fell outside the traced range" });
+        if u_b.is_some()
+            && points.first().is_some_and(|p| p.zone == Zone::Bypass)
+            && points.last().is_some_and(|p| p.p1 < p1_b)
+        {
+            return Err(SolveError::Unresolved {
+                what: "point B fell outside the traced range",
+            });
         }
-        let regulates_from = match b {
-            Some(i) => Some(i),
-            None if points.first().is_some_and(|p| p.zone == Zone::Regulation) => Some(0),
-            None => None,
+        let (b, c) = classify_zones(&mut points, u_b.map(|_| p1_b));
+        let folds = points
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.fold)
+            .map(|(i, _)| i)
+            .collect();
+        let curve = SteadyCurve {
+            points,
+            b,
+            c,
+            folds,
         };
-        let c = regulates_from.and_then(|start| {
-            (start..points.len()).max_by(|&i, &j| points[i].flow.total_cmp(&points[j].flow))
-        });
-        if let Some(ci) = c {
-            for p in &mut points[ci + 1..] {
-                p.zone = Zone::Saturation;
-            }
-        }
-        let folds = points.iter().enumerate().filter(|(_, p)| p.fold).map(|(i, _)| i).collect();
-        let curve = SteadyCurve { points, b, c, folds };
         if curve.count_in_window(opts) < opts.min_points.min(opts.max_points / 2) {
             return Err(SolveError::Unresolved {
                 what: "too few points in the gap window",
@@ -306,7 +332,12 @@ impl Tracer {
         let first = nodes.windows(2).take_while(|w| w[1].pt.h > top).count();
         nodes.drain(..first);
         // High-load end: drop trailing nodes while the previous one is already below `bottom`.
-        let keep = nodes.len() - nodes.windows(2).rev().take_while(|w| w[0].pt.h < bottom).count();
+        let keep = nodes.len()
+            - nodes
+                .windows(2)
+                .rev()
+                .take_while(|w| w[0].pt.h < bottom)
+                .count();
         nodes.truncate(keep);
     }
 
@@ -343,8 +374,14 @@ impl Tracer {
                 if !seg_in(j) {
                     continue;
                 }
-                let d1 = [coords[j][0] - coords[j - 1][0], coords[j][1] - coords[j - 1][1]];
-                let d2 = [coords[j + 1][0] - coords[j][0], coords[j + 1][1] - coords[j][1]];
+                let d1 = [
+                    coords[j][0] - coords[j - 1][0],
+                    coords[j][1] - coords[j - 1][1],
+                ];
+                let d2 = [
+                    coords[j + 1][0] - coords[j][0],
+                    coords[j + 1][1] - coords[j][1],
+                ];
                 let (l1, l2) = (d1[0].hypot(d1[1]), d2[0].hypot(d2[1]));
                 if l1 * l2 == 0.0 || l1.min(l2) < delta / 32.0 {
                     continue;
@@ -412,11 +449,7 @@ impl Tracer {
                     .map(|n| n.pt.denominator)
                     .unwrap_or(f64::NAN)
             };
-            let mut conv = roots::SimpleConvergency {
-                eps: 1e-13,
-                max_iter: 100,
-            };
-            let Ok(u) = roots::find_root_brent(a.u, b.u, d_at, &mut conv) else {
+            let Ok(u) = brent(d_at, a.u, b.u, 1e-13) else {
                 continue;
             };
             let mut n = self.node(u, guess, Some(true))?;
@@ -425,13 +458,60 @@ impl Tracer {
             n.pt.fold = true;
             out.push(n);
         }
+        // A fold found exactly on a node replaces that node.
+        out.dedup_by(|later, earlier| {
+            let same = later.pt.p1 == earlier.pt.p1;
+            if same && later.pt.fold {
+                *earlier = *later;
+            }
+            same
+        });
         *nodes = out;
         Ok(())
     }
 }
 
+/// Set the zones of points ordered by P1 and return the indices of B and C.
+/// `p1_b` is the valve pressure at which the membrane leaves x_bp (None: it never
+/// does within (Pa, Ps)). Points must carry Bypass/Regulation from eq 2 already.
+pub(crate) fn classify_zones(
+    points: &mut [CurvePoint],
+    p1_b: Option<f64>,
+) -> (Option<usize>, Option<usize>) {
+    let b = p1_b.and_then(|pb| points.iter().position(|p| p.p1 >= pb));
+    let regulates_from = match b {
+        Some(i) => Some(i),
+        None if points.first().is_some_and(|p| p.zone == Zone::Regulation) => Some(0),
+        None => None,
+    };
+    let c = regulates_from.and_then(|start| {
+        (start..points.len()).max_by(|&i, &j| points[i].flow.total_cmp(&points[j].flow))
+    });
+    if let Some(start) = regulates_from {
+        for p in &mut points[start..] {
+            p.zone = Zone::Regulation;
+        }
+    }
+    if let Some(ci) = c {
+        for p in &mut points[ci + 1..] {
+            p.zone = Zone::Saturation;
+        }
+    }
+    (b, c)
+}
+
 #[allow(clippy::too_many_arguments)]
-fn make_point(c: &Circuit, p1: f64, p2: f64, p0: f64, h: f64, x: f64, g: f64, lin: &Partials, zone: Zone) -> CurvePoint {
+pub(crate) fn make_point(
+    c: &Circuit,
+    p1: f64,
+    p2: f64,
+    p0: f64,
+    h: f64,
+    x: f64,
+    g: f64,
+    lin: &Partials,
+    zone: Zone,
+) -> CurvePoint {
     CurvePoint {
         p1,
         p2,
@@ -463,7 +543,9 @@ impl SteadyCurve {
     pub fn load_span(&self) -> (f64, f64) {
         self.points
             .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p.load), hi.max(p.load)))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p.load), hi.max(p.load))
+            })
     }
 }
 
@@ -508,9 +590,17 @@ pub fn point_at_load(params: &Params, load: f64) -> Result<CurvePoint, SolveErro
 }
 
 /// As [`point_at_load`], on an already traced curve of the same parameters.
-pub fn point_on_curve(tracer: &Tracer, curve: &SteadyCurve, load: f64) -> Result<CurvePoint, SolveError> {
+pub fn point_on_curve(
+    tracer: &Tracer,
+    curve: &SteadyCurve,
+    load: f64,
+) -> Result<CurvePoint, SolveError> {
     let (min_n, max_n) = curve.load_span();
-    let out_of_range = SolveError::LoadOutOfRange { load_n: load, min_n, max_n };
+    let out_of_range = SolveError::LoadOutOfRange {
+        load_n: load,
+        min_n,
+        max_n,
+    };
     if !load.is_finite() {
         return Err(out_of_range);
     }
@@ -536,14 +626,15 @@ pub fn point_on_curve(tracer: &Tracer, curve: &SteadyCurve, load: f64) -> Result
             .map(|p| p.load - load)
             .unwrap_or(f64::NAN)
     };
-    let mut conv = roots::SimpleConvergency {
-        eps: 1e-14,
-        max_iter: 200,
-    };
-    let u = roots::find_root_brent(ua, ub, f, &mut conv)
-        .map_err(|_| SolveError::NoConvergence { what: "point at load" })?;
+    let u = brent(f, ua, ub, 1e-14).map_err(|_| SolveError::NoConvergence {
+        what: "point at load",
+    })?;
     let mut p = tracer.point_at_p1(tracer.p1_of_u(u), guess, reg)?;
     // Zone from the curve's classification (C is known only along the whole curve).
-    p.zone = if b.zone == Zone::Saturation && a.zone == Zone::Saturation { Zone::Saturation } else { a.zone };
+    p.zone = if b.zone == Zone::Saturation && a.zone == Zone::Saturation {
+        Zone::Saturation
+    } else {
+        a.zone
+    };
     Ok(p)
 }

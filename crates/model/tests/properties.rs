@@ -1,0 +1,193 @@
+//! Property tests over random valid parameters: no NaN or infinity except flagged fold
+//! stiffness, load rising with P1, mass balance, and validation rejecting what it should.
+
+use aeropad_model::circuit::Circuit;
+use aeropad_model::params::{ParamError, KEYS};
+use aeropad_model::*;
+use proptest::prelude::*;
+
+/// Valve and pad settings around the paper's prototype (the neighbourhood a designer
+/// tunes in). Along a curve dF/dP1 = k·D/(∂G/∂h), so the load rises with P1 exactly
+/// where k and D share their sign; a valve far softer or a supply far lower than the
+/// paper's can reach k·D < 0 (see `a_very_soft_valve_can_reverse_the_load`).
+fn designs() -> impl Strategy<Value = Params> {
+    (
+        1.1e5f64..6e5,
+        -35e-6f64..5e-6,
+        8e-6f64..16e-6,
+        0.4e6f64..0.7e6,
+        0.4e-3f64..0.6e-3,
+        5e-3f64..7e-3,
+        0.8e-3f64..1.2e-3,
+        0.5e-7f64..3e-7,
+        3u32..6,
+    )
+        .prop_map(|(km, xn, xbp, ps, dn, dm, dp, v1, n)| Params {
+            km,
+            xn,
+            xbp,
+            ps,
+            dn,
+            dm,
+            dp,
+            v1,
+            n,
+            ..Params::default()
+        })
+}
+
+/// A broad box of valid valve and pad settings (sizes log-uniform).
+fn wide() -> impl Strategy<Value = Params> {
+    (
+        (3e4f64.ln()..2e6f64.ln()).prop_map(f64::exp),
+        -80e-6f64..40e-6,
+        2e-6f64..40e-6,
+        0.2e6f64..1.2e6,
+        (0.15e-3f64.ln()..1.5e-3f64.ln()).prop_map(f64::exp),
+        (2e-3f64.ln()..15e-3f64.ln()).prop_map(f64::exp),
+        (0.3e-3f64.ln()..2e-3f64.ln()).prop_map(f64::exp),
+        (1e-8f64.ln()..1e-5f64.ln()).prop_map(f64::exp),
+        1u32..12,
+    )
+        .prop_map(|(km, xn, xbp, ps, dn, dm, dp, v1, n)| Params {
+            km,
+            xn,
+            xbp,
+            ps,
+            dn,
+            dm,
+            dp,
+            v1,
+            n,
+            ..Params::default()
+        })
+}
+
+fn check_point(c: &Circuit, pt: &CurvePoint) -> Result<(), TestCaseError> {
+    let finite = [
+        pt.p1,
+        pt.p2,
+        pt.p0,
+        pt.h,
+        pt.x,
+        pt.load,
+        pt.flow,
+        pt.flow_nl_min,
+        pt.k_passive,
+        pt.denominator,
+    ];
+    prop_assert!(finite.iter().all(|v| v.is_finite()), "{:?}", pt);
+    prop_assert!(
+        pt.stiffness.is_finite() || pt.fold,
+        "unflagged infinite stiffness {:?}",
+        pt
+    );
+    prop_assert!(!pt.stiffness.is_nan());
+    let g1 = c.g1(pt.p1, pt.x).g;
+    let f2 = c.g2(pt.p1, pt.p2, pt.h);
+    let cond = (f2.dphi / f2.phi * pt.p2 / pt.p1).abs() * f64::EPSILON;
+    prop_assert!(
+        ((c.n * f2.g - g1) / g1).abs() < 1e-9 + 4.0 * cond,
+        "{:?}",
+        pt
+    );
+    prop_assert!(((c.g3(pt.p0, pt.h) - g1) / g1).abs() < 1e-9);
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    #[test]
+    fn curves_are_finite_balanced_and_load_rises_with_p1(p in designs()) {
+        let curve = solve_curve(&p, &CurveOptions::default()).unwrap();
+        let c = Circuit::new(&p).unwrap();
+        for pt in &curve.points {
+            check_point(&c, pt)?;
+        }
+        for w in curve.points.windows(2) {
+            prop_assert!(w[1].p1 > w[0].p1);
+            prop_assert!(w[1].load > w[0].load, "load must rise with P1: {:?}", w);
+        }
+    }
+
+    #[test]
+    fn wide_designs_are_finite_balanced_and_consistent(p in wide()) {
+        let curve = match solve_curve(&p, &CurveOptions::default()) {
+            Ok(c) => c,
+            // A corner of the space may be unsolvable: it must say so with a typed error.
+            Err(e) => { prop_assert!(!matches!(e, SolveError::Param(_)), "{}", e); return Ok(()); }
+        };
+        let c = Circuit::new(&p).unwrap();
+        for pt in &curve.points {
+            check_point(&c, pt)?;
+        }
+        // dF/dP1 = k·D/(∂G/∂h): where both neighbours agree on the sign of k·D, the
+        // load moves that way (the identity behind "load rises with P1").
+        for w in curve.points.windows(2) {
+            let s0 = (w[0].stiffness * w[0].denominator).signum();
+            let s1 = (w[1].stiffness * w[1].denominator).signum();
+            if w[0].zone == w[1].zone && !w[0].fold && !w[1].fold && s0 == s1 {
+                prop_assert_eq!((w[1].load - w[0].load).signum(), s0, "{:?}", w);
+            }
+        }
+    }
+
+    #[test]
+    fn validation_rejects_out_of_range_values_naming_the_key(i in 0..KEYS.len(), below in any::<bool>(), frac in 0.001f64..10.0) {
+        let k = &KEYS[i];
+        let span = (k.max - k.min).abs().max(1.0);
+        let v = if below { k.min - frac * span } else { k.max + frac * span };
+        let mut p = Params::default();
+        (k.set)(&mut p, v * k.scale);
+        let err = p.validate().unwrap_err();
+        prop_assert_eq!(err.key(), k.key);
+        let out_of_range = matches!(err, ParamError::OutOfRange { .. } | ParamError::NotInteger { .. });
+        prop_assert!(out_of_range, "{}", err);
+        // And the curve solver refuses it with the same typed error.
+        let solve_err = solve_curve(&p, &CurveOptions::default()).unwrap_err();
+        let same_key = matches!(solve_err, SolveError::Param(ref e) if e.key() == k.key);
+        prop_assert!(same_key, "{}", solve_err);
+    }
+
+    #[test]
+    fn text_that_is_not_a_number_is_rejected_naming_the_key(i in 0..KEYS.len(), text in "[a-zA-Z%<>&\"' ]{1,12}|0x[0-9a-f]{1,4}|[0-9]+e[0-9]{3,4}") {
+        let k = &KEYS[i];
+        let mut p = Params::default();
+        match p.set_text(k.key, &text) {
+            Ok(()) => prop_assert!(p.validate().is_ok()),
+            Err(e) => prop_assert_eq!(e.key(), k.key),
+        }
+        prop_assert_eq!(p, Params::default());
+    }
+}
+
+/// Regression found by the property test above with a wider range: a very soft valve
+/// (k_m = 5e4 N/m, d_m = 8.5 mm) makes D so negative that the stiffness passes through
+/// zero and back to positive while the load *falls* with P1 (dF/dP1 < 0): a branch that
+/// is statically unstable under a dead load. The model reports it faithfully; the
+/// property "load rises with P1" is a property of sane designs, not of the equations.
+#[test]
+fn a_very_soft_valve_can_reverse_the_load() {
+    let p = Params {
+        ps: 0.3e6,
+        dn: 0.3e-3,
+        dm: 8.484e-3,
+        km: 5e4,
+        xn: -21.9e-6,
+        xbp: 4e-6,
+        v1: 2e-8,
+        n: 2,
+        dp: 0.6e-3,
+        ..Params::default()
+    };
+    let c = solve_curve(&p, &CurveOptions::default()).unwrap();
+    let falls = c
+        .points
+        .windows(2)
+        .any(|w| w[1].load < w[0].load && w[0].denominator < 0.0 && w[0].stiffness > 0.0);
+    assert!(
+        falls,
+        "expected a stretch with D < 0, k > 0 and the load falling with P1"
+    );
+}
