@@ -34,7 +34,7 @@ impl Default for PaperOptions {
     fn default() -> Self {
         PaperOptions {
             dt: 1e-7,
-            h0: 40e-6,
+            h0: 20e-6,
             delta_f: 10.0,
             max_steps: 200,
             h_min: 0.5e-6,
@@ -136,7 +136,7 @@ pub fn solve_curve_paper_with_stats(
             let r = rates(&c, &s, f_ext);
             let settled = rel_change(r.load, prev.load) < opts.tol
                 && rel_change(r.g1, prev.g1) < opts.tol
-                && ((r.load - f_ext) / f_ext).abs() < 1e-9;
+                && ((r.load - f_ext) / f_ext).abs() < 1e-8;
             prev = r;
             if settled {
                 break;

@@ -193,7 +193,7 @@ pub struct Key {
     pub label: &'static str,
     /// Display unit, e.g. `µm`.
     pub unit: &'static str,
-    /// SI value = display value × scale.
+    /// SI value = display value × scale (see [`Key::to_si`] for the exact conversion).
     pub scale: f64,
     /// Allowed range in display units, inclusive (enforced by [`Params::validate`]).
     pub min: f64,
@@ -227,7 +227,26 @@ impl std::fmt::Debug for Key {
 impl Key {
     /// The key's value in display units.
     pub fn display(&self, p: &Params) -> f64 {
-        (self.get)(p) / self.scale
+        self.from_si((self.get)(p))
+    }
+
+    /// Display value → SI. Sub-unit scales divide by their exact reciprocal (1e6, not
+    /// × 1e-6, which is inexact), so `--xn -30` is bit-identical to the literal `-30e-6`.
+    pub fn to_si(&self, display: f64) -> f64 {
+        if self.scale < 1.0 {
+            display / (1.0 / self.scale).round()
+        } else {
+            display * self.scale
+        }
+    }
+
+    /// SI → display value.
+    pub fn from_si(&self, si: f64) -> f64 {
+        if self.scale < 1.0 {
+            si * (1.0 / self.scale).round()
+        } else {
+            si / self.scale
+        }
     }
 
     /// The default value in display units.
@@ -402,7 +421,7 @@ impl Params {
     /// Set a key from a display-unit value, checking that key's own rules.
     pub fn set_display(&mut self, k: &Key, value: f64) -> Result<(), ParamError> {
         k.check(value)?;
-        (k.set)(self, value * k.scale);
+        (k.set)(self, k.to_si(value));
         Ok(())
     }
 

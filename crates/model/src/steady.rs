@@ -343,7 +343,7 @@ impl Tracer {
 
     fn refine(&self, nodes: &mut Vec<Node>, opts: &CurveOptions) -> Result<(), SolveError> {
         let in_window = |h: f64| h >= opts.h_min && h <= opts.h_max;
-        let mut spacing_factor = 1.25;
+        let mut spacing_factor = 1.0;
         for _pass in 0..40 {
             let mut f_scale: f64 = 1.0;
             let mut g_scale: f64 = 1e-12;

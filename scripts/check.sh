@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The one check script: what CI runs (.ci/run) and what the README's test command is.
+# Installs what is missing (scripts/setup.sh --browser, idempotent), then:
+# fmt, clippy -D warnings (native and wasm32), native tests, the wasm build of the
+# model, wasm-bindgen tests of the worker in headless Chromium, the Trunk release
+# build, and the Playwright end-to-end tests against dist/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh --browser
+export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
+export CHROMEDRIVER=/usr/bin/chromedriver
+
+step() { printf '\n=== %s\n' "$*"; }
+
+step "cargo fmt --check"
+cargo fmt --all --check
+
+step "clippy (native, all targets)"
+cargo clippy --workspace --all-targets -- -D warnings
+
+step "clippy (wasm32)"
+cargo clippy --workspace --target wasm32-unknown-unknown -- -D warnings
+
+step "native tests"
+cargo test --workspace
+
+step "model builds for wasm32"
+cargo build -p aeropad-model --target wasm32-unknown-unknown
+
+if [ -d crates/worker/tests ]; then
+  step "worker protocol tests (wasm-bindgen-test, headless Chromium)"
+  cargo test -p aeropad-worker --target wasm32-unknown-unknown
+fi
+
+step "trunk build --release"
+trunk build --release
+
+if [ -f playwright.config.ts ] || [ -f playwright.config.js ] || [ -f playwright.config.mjs ]; then
+  step "end-to-end tests (Playwright, Debian Chromium)"
+  npx playwright test
+fi
+step "all checks passed"
