@@ -120,6 +120,11 @@ pub fn solve_curve_paper_with_stats(
     let mut points = vec![settled_point(&c, &s)];
     for i in 1..=opts.max_steps {
         let f_ext = f0 + i as f64 * opts.delta_f;
+        // No equilibrium carries more than eq 13 at P0 = Ps (P0 ≤ P2 ≤ P1 ≤ Ps in steady
+        // state). Beyond it the pad only sinks, slowly, on its squeeze film.
+        if f_ext >= c.load(params.ps) {
+            break;
+        }
         let mut prev = rates(&c, &s, f_ext);
         let mut n = 0u64;
         loop {
