@@ -1,0 +1,73 @@
+//! `aeropad curve`: the steady load–gap characteristic as CSV (valve-fed by the fast
+//! P1 sweep or the paper's procedure, or the passive pad), optionally for every member
+//! of a preset's family.
+
+use crate::args::ParamFlags;
+use crate::error::CliError;
+use crate::output::{write_curve_csv, write_family_csv};
+use aeropad_model::paper::{solve_curve_paper, PaperOptions};
+use aeropad_model::{solve_curve, solve_passive, CurveOptions, Params, SteadyCurve};
+use clap::{Args, ValueEnum};
+use std::io::Write;
+
+/// Which solver traces the valve-fed characteristic.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Method {
+    /// The adaptive P1 sweep (milliseconds).
+    Fast,
+    /// The paper's explicit-Euler force stepping (slow reference, seconds).
+    Paper,
+}
+
+/// Flags of `aeropad curve`.
+#[derive(Debug, Clone, Args)]
+pub struct CurveArgs {
+    /// Print the passive pad (orifices fed straight from Ps, no valve) instead.
+    #[arg(long)]
+    pub passive: bool,
+    /// Solver of the valve-fed characteristic.
+    #[arg(long, value_enum, default_value_t = Method::Fast)]
+    pub method: Method,
+    /// Print every curve of the preset's family, with a leading `member` column
+    /// (explicit parameter flags apply to every member).
+    #[arg(long, requires = "preset")]
+    pub family: bool,
+    /// Model parameters.
+    #[command(flatten)]
+    pub params: ParamFlags,
+}
+
+impl CurveArgs {
+    /// Trace the curve(s) and write the CSV.
+    pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
+        if self.passive && self.method == Method::Paper {
+            return Err(CliError::Input {
+                flag: "--method",
+                rule: "the paper's procedure traces the valve-fed pad only; drop --passive or use --method fast"
+                    .into(),
+            });
+        }
+        if self.family {
+            let curves = self
+                .params
+                .resolve_family()?
+                .into_iter()
+                .map(|(label, p)| Ok((label, self.trace(&p)?)))
+                .collect::<Result<Vec<_>, CliError>>()?;
+            write_family_csv(out, &curves)
+        } else {
+            let curve = self.trace(&self.params.resolve()?)?;
+            write_curve_csv(out, &curve)
+        }
+    }
+
+    /// The curve of one parameter set by the selected method.
+    pub fn trace(&self, params: &Params) -> Result<SteadyCurve, CliError> {
+        let curve = match (self.passive, self.method) {
+            (true, _) => solve_passive(params, &CurveOptions::default())?,
+            (false, Method::Fast) => solve_curve(params, &CurveOptions::default())?,
+            (false, Method::Paper) => solve_curve_paper(params, &PaperOptions::default())?,
+        };
+        Ok(curve)
+    }
+}

@@ -1,0 +1,8 @@
+//! One module per subcommand. Each has a clap `Args` struct (flattening
+//! [`crate::args::ParamFlags`] for the model parameters) with a `run` method that
+//! computes everything first and writes only when all of it succeeded.
+
+pub mod curve;
+pub mod partials;
+pub mod point;
+pub mod tune;
