@@ -115,7 +115,7 @@ impl Circuit {
 
     /// L(h) = 1 − 0.14^(5/h\[µm\]) (eq 10).
     pub fn l_of_h(&self, h: f64) -> f64 {
-        1.0 - (LN_L / h).exp()
+        -(LN_L / h).exp_m1()
     }
 
     /// dL/dh \[1/m\] (negative).

@@ -15,25 +15,27 @@ pub fn cd_prime(re: f64) -> f64 {
 /// The ISO 6358 flow function φ(r) of the pressure ratio r = Pd/Pu:
 /// 1 when choked (r ≤ b_c), √(1 − ((r − b_c)/(1 − b_c))²) below 1, 0 at r ≥ 1.
 pub fn phi(r: f64, bc: f64) -> f64 {
-    if r <= bc {
-        1.0
-    } else if r >= 1.0 {
-        0.0
-    } else {
-        let s = (r - bc) / (1.0 - bc);
-        (1.0 - s * s).max(0.0).sqrt()
-    }
+    phi_of_drop(1.0 - r, bc).0
 }
 
 /// dφ/dr (0 when choked; −∞ as r → 1, reported as −∞ at r ≥ 1).
 pub fn dphi_dr(r: f64, bc: f64) -> f64 {
-    if r <= bc {
-        0.0
-    } else if r >= 1.0 {
-        f64::NEG_INFINITY
+    phi_of_drop(1.0 - r, bc).1
+}
+
+/// φ and dφ/dr from the relative pressure drop d = (Pu − Pd)/Pu = 1 − r.
+///
+/// Written in d because near r = 1 (sub-µm gaps, open orifices) 1 − r is the
+/// information: with δ = d/(1 − b_c), 1 − s² = δ(2 − δ) has no cancellation.
+pub fn phi_of_drop(d: f64, bc: f64) -> (f64, f64) {
+    let delta = d / (1.0 - bc);
+    if delta >= 1.0 {
+        (1.0, 0.0)
+    } else if delta <= 0.0 {
+        (0.0, f64::NEG_INFINITY)
     } else {
-        let s = (r - bc) / (1.0 - bc);
-        -s / ((1.0 - bc) * (1.0 - s * s).sqrt())
+        let phi = (delta * (2.0 - delta)).sqrt();
+        (phi, -(1.0 - delta) / ((1.0 - bc) * phi))
     }
 }
 
@@ -65,9 +67,9 @@ impl Iso {
     /// Flow through area `area` \[m²\] from `pu` to `pd` \[Pa\]; `re_den` = π µ d \[kg/(m s)·m\]
     /// so that Re = G / re_den. Solves G = Ψ Cd(G/re_den) by Newton to a relative 1e-13.
     pub fn flow(&self, pu: f64, pd: f64, area: f64, re_den: f64) -> Flow {
-        let r = if pu > 0.0 { pd / pu } else { 1.0 };
-        let phi = phi(r, self.bc);
-        let dphi = dphi_dr(r, self.bc);
+        // Pu − Pd is exact when the two are close (Sterbenz), so no ratio is formed.
+        let drop = if pu > 0.0 { (pu - pd) / pu } else { 0.0 };
+        let (phi, dphi) = phi_of_drop(drop, self.bc);
         let psi = self.kc * area * pu * phi;
         if psi <= 0.0 {
             return Flow {

@@ -166,17 +166,22 @@ impl Tracer {
         }
         let g2 = g / c.n;
         let cd_o = cd(g2 / c.re_orifice);
-        let pressures = |h: f64| {
-            let p0 = (pa * pa + g / (c.c3 * h * h * h)).sqrt();
-            (p0, c.p2_of_p0(p0, h))
+        // Gauge pressures (above Pa) throughout: at large gaps P1 − P2 is a few mPa on
+        // top of ~1e5 Pa, and only gauge arithmetic keeps it to full precision.
+        let p1g = p1 - pa;
+        let gauge = |h: f64| {
+            // P0² − Pa² = g / (c3 h³)  ⇒  P0 − Pa = that / (P0 + Pa), without cancellation.
+            let x = g / (c.c3 * h * h * h);
+            let p0g = x / ((pa * pa + x).sqrt() + pa);
+            (p0g, p0g / c.l_of_h(h))
         };
         // r(h) = n G2(h)/g − 1, strictly increasing.
         let resid = |h: f64| {
-            let (_, p2) = pressures(h);
-            if p2 >= p1 {
+            let (_, p2g) = gauge(h);
+            if p2g >= p1g {
                 return -1.0;
             }
-            let phi = crate::flow::phi(p2 / p1, c.iso.bc);
+            let (phi, _) = crate::flow::phi_of_drop((p1g - p2g) / p1, c.iso.bc);
             c.iso.kc * cd_o * c.orifice_area(h) * p1 * phi / g2 - 1.0
         };
         // Bracket around the guess, widening geometrically.
@@ -221,8 +226,15 @@ impl Tracer {
                 what: "gap for the nozzle flow",
             }
         })?;
-        let (p0, p2) = pressures(h);
-        Ok((h, p2.min(p1), p0))
+        let (p0g, p2g) = gauge(h);
+        let p2 = pa + p2g;
+        // A drop of a few ulps cannot be reported: the stored P2 would not reproduce n·G2.
+        if p1 - p2 < 1e-12 * p1 {
+            return Err(SolveError::OutOfDomain {
+                what: "orifice pressure drop below double precision (P2 rounds to P1)",
+            });
+        }
+        Ok((h, p2, pa + p0g))
     }
 
     /// The equilibrium at valve pressure `p1`. `regulating` overrides eq 2's test
@@ -239,6 +251,14 @@ impl Tracer {
         let g1 = c.g1(p1, x).g;
         let (h, p2, p0) = self.gap_for_flow(p1, g1, h_guess)?;
         let lin = partials_at_state(c, p1, p2, h, x, reg);
+        if [lin.k, lin.denominator, lin.k_passive]
+            .iter()
+            .any(|v| v.is_nan())
+        {
+            return Err(SolveError::OutOfDomain {
+                what: "linearisation not resolvable in double precision",
+            });
+        }
         Ok(make_point(
             c,
             p1,
@@ -286,7 +306,10 @@ impl Tracer {
                     guess = n.pt.h;
                     nodes.push(n);
                 }
+                // Almost no load (gap above 1 mm): not yet part of the curve.
                 Err(SolveError::OutOfDomain { .. }) if nodes.is_empty() => continue,
+                // Past the resolution of f64 towards P1 → Ps: the curve ends here.
+                Err(SolveError::OutOfDomain { .. }) => break,
                 Err(e) => return Err(e),
             }
         }
@@ -424,7 +447,12 @@ impl Tracer {
                 if i < nseg && split[i] {
                     let (a, b) = (nodes[i], nodes[i + 1]);
                     let u = 0.5 * (a.u + b.u);
-                    next.push(self.node(u, (a.pt.h * b.pt.h).sqrt(), None)?);
+                    match self.node(u, (a.pt.h * b.pt.h).sqrt(), None) {
+                        Ok(n) => next.push(n),
+                        // Unresolvable in f64 (only at the extreme ends): leave the gap.
+                        Err(SolveError::OutOfDomain { .. }) => {}
+                        Err(e) => return Err(e),
+                    }
                 }
             }
             *nodes = next;
