@@ -44,6 +44,8 @@ pub enum Command {
     Partials(cmd::partials::PartialsArgs),
     /// k_m for a given x_n (--xn), or x_n for a given k_m (--km), at which the S-bend just vanishes
     Tune(cmd::tune::TuneArgs),
+    /// The parameter table: keys, units, defaults and allowed ranges (Markdown)
+    Keys(cmd::keys::KeysArgs),
 }
 
 impl Command {
@@ -54,6 +56,7 @@ impl Command {
             Command::Point(a) => a.run(out),
             Command::Partials(a) => a.run(out),
             Command::Tune(a) => a.run(out),
+            Command::Keys(a) => a.run(out),
         }
     }
 }

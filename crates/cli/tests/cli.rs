@@ -547,3 +547,22 @@ fn help_and_version_exit_0() {
     assert!(ok(&["--help"]).contains("curve"));
     assert!(ok(&["--version"]).contains("aeropad"));
 }
+
+/// `aeropad keys` prints the one parameter table: a row per key with unit and range.
+#[test]
+fn keys_prints_every_key_with_unit_default_and_range() {
+    let text = ok(&["keys"]);
+    for k in KEYS {
+        let row = text
+            .lines()
+            .find(|l| l.starts_with(&format!("| `{}` |", k.key)))
+            .unwrap_or_else(|| panic!("no row for {}", k.key));
+        assert!(row.contains(&format!(
+            "| {} … {} |",
+            aeropad_model::query::format_number(k.min),
+            aeropad_model::query::format_number(k.max)
+        )));
+        assert!(row.contains(&aeropad_model::query::format_number(k.default_display())));
+    }
+    assert_eq!(text.lines().count(), KEYS.len() + 2);
+}

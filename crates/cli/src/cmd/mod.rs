@@ -3,6 +3,7 @@
 //! computes everything first and writes only when all of it succeeded.
 
 pub mod curve;
+pub mod keys;
 pub mod partials;
 pub mod point;
 pub mod tune;
