@@ -47,7 +47,7 @@ pub fn preset(name: &str) -> Option<Preset> {
                 params: with(-30.0),
                 family: [0.0, -10.0, -20.0, -30.0]
                     .iter()
-                    .map(|&x| Member { label: format!("x_n = {x} µm"), params: with(x) })
+                    .map(|&x| Member { label: format!("x_n = {x} µm").replace('-', "−"), params: with(x) })
                     .collect(),
                 step_n: None,
             })
