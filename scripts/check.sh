@@ -27,16 +27,7 @@ cargo test --workspace
 step "model builds for wasm32"
 cargo build -p aeropad-model --target wasm32-unknown-unknown
 
-if [ -d crates/worker/tests ]; then
-  step "worker protocol tests (wasm-bindgen-test, headless Chromium)"
-  cargo test -p aeropad-worker --target wasm32-unknown-unknown
-fi
+step "browser tests: trunk build (when stale), worker wasm tests, Playwright e2e"
+bash scripts/e2e.sh
 
-step "trunk build --release"
-trunk build --release
-
-if [ -f playwright.config.ts ] || [ -f playwright.config.js ] || [ -f playwright.config.mjs ]; then
-  step "end-to-end tests (Playwright, Debian Chromium)"
-  npx playwright test
-fi
 step "all checks passed"

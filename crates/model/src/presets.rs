@@ -38,7 +38,7 @@ pub fn preset(name: &str) -> Option<Preset> {
         "fig7" => {
             let with = |xn_um: f64| Params {
                 km: 1.8e5,
-                xn: xn_um * 1e-6,
+                xn: xn_um / 1e6,
                 ..base
             };
             Some(Preset {

@@ -1,1 +1,17 @@
-//! aeropad-web (placeholder).
+//! Aeropad's page (main thread, compiled to wasm by Trunk): parameter controls generated
+//! from the model's key table, the shareable URL state, the link to the model worker and
+//! the four canvas charts (aeropad-charts on plotters-canvas).
+//!
+//! Pure logic lives in modules that are tested natively ([`state`], [`schedule`],
+//! [`csv`], [`pick`], [`fmt`]); the DOM side is [`app`], [`ui`] and [`dom`].
+
+#![warn(missing_docs)]
+
+pub mod app;
+pub mod csv;
+pub mod dom;
+pub mod fmt;
+pub mod pick;
+pub mod schedule;
+pub mod state;
+pub mod ui;

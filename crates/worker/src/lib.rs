@@ -1,1 +1,17 @@
-//! aeropad-worker (placeholder).
+//! Aeropad's model worker. [`protocol`] is the one message type each way between the
+//! page and the worker (plain serde types, shared with the page crate); [`compute`]
+//! answers a request with the model; [`js`] moves messages across the JS boundary.
+//!
+//! The worker binary (`src/main.rs`) only wires `onmessage` to [`js::handle_js`].
+
+#![warn(missing_docs)]
+
+pub mod compute;
+pub mod js;
+pub mod protocol;
+
+pub use compute::handle;
+pub use protocol::{
+    Curves, ErrorKind, FamilyMember, FromWorker, MemberCurve, SolveRequest, Timings, ToWorker,
+    WorkerError,
+};

@@ -1,0 +1,312 @@
+//! The page's elements: the static skeleton of index.html looked up by id, and one
+//! labelled slider + number field + reset button per row of
+//! [`aeropad_model::params::KEYS`], generated from the table (label, unit, range, step).
+
+use crate::dom::{append_text, by_id, create, JsResult};
+use crate::state::unit_suffix;
+use aeropad_charts::ChartKind;
+use aeropad_model::params::{Group, Key, Params, KEYS};
+use aeropad_model::query::format_number;
+use web_sys::{
+    Document, Element, HtmlButtonElement, HtmlCanvasElement, HtmlElement, HtmlInputElement,
+};
+
+/// The four charts, in page order, with their canvas ids and file names.
+pub const CHARTS: [(ChartKind, &str, &str); 4] = [
+    (ChartKind::Load, "chart-load", "load"),
+    (ChartKind::Flow, "chart-flow", "flow"),
+    (ChartKind::Membrane, "chart-membrane", "membrane"),
+    (ChartKind::Stiffness, "chart-stiffness", "stiffness"),
+];
+
+/// The controls of one key.
+#[derive(Debug, Clone)]
+pub struct Control {
+    /// Its table row.
+    pub key: &'static Key,
+    /// Range slider, id = the key (`#km`).
+    pub range: HtmlInputElement,
+    /// Number field, id `<key>-num`.
+    pub number: HtmlInputElement,
+    /// Reset button, id `<key>-reset`.
+    pub reset: HtmlButtonElement,
+    /// Field error message, id `<key>-err` (hidden when empty).
+    pub error: HtmlElement,
+}
+
+/// The readout panel's value cells.
+#[derive(Debug, Clone)]
+pub struct Readout {
+    /// Series label.
+    pub series: Element,
+    /// Gap h \[µm\].
+    pub h: Element,
+    /// Load F \[N\].
+    pub load: Element,
+    /// Stiffness k \[N/µm\].
+    pub k: Element,
+    /// Air consumption Q \[Nl/min\].
+    pub q: Element,
+    /// Valve pressure P1 \[MPa\].
+    pub p1: Element,
+    /// Membrane–nozzle distance x \[µm\].
+    pub x: Element,
+    /// Zone.
+    pub zone: Element,
+}
+
+/// Every element the page drives.
+#[derive(Debug, Clone)]
+pub struct Ui {
+    /// The document.
+    pub doc: Document,
+    /// `<body>` (carries `data-render-seq`).
+    pub body: HtmlElement,
+    /// The charts' section (`aria-busy` while computing).
+    pub charts: HtmlElement,
+    /// The chart canvases, in [`CHARTS`] order.
+    pub canvases: Vec<HtmlCanvasElement>,
+    /// The PNG buttons, in [`CHARTS`] order.
+    pub png_buttons: Vec<HtmlButtonElement>,
+    /// One control per key, in [`KEYS`] order.
+    pub controls: Vec<Control>,
+    /// Preset buttons (`data-preset` = name).
+    pub presets: Vec<(&'static str, HtmlButtonElement)>,
+    /// Description of the active preset.
+    pub preset_desc: HtmlElement,
+    /// Where link problems are listed (each a `role="alert"` paragraph).
+    pub link_alerts: HtmlElement,
+    /// The worker's error (`role="alert"`), hidden when there is none.
+    pub worker_alert: HtmlElement,
+    /// Status line: computing time and point count.
+    pub status: HtmlElement,
+    /// Readout cells.
+    pub readout: Readout,
+    /// "Reset all".
+    pub reset_all: HtmlButtonElement,
+    /// "Copy link".
+    pub copy_link: HtmlButtonElement,
+    /// Read-only field showing the link (the clipboard fallback).
+    pub share_url: HtmlInputElement,
+    /// The box around it.
+    pub share_box: HtmlElement,
+    /// What happened to the copy.
+    pub share_msg: HtmlElement,
+    /// "Download CSV".
+    pub export_csv: HtmlButtonElement,
+}
+
+impl Ui {
+    /// Look up the skeleton and generate the parameter controls.
+    pub fn build(doc: &Document) -> JsResult<Ui> {
+        let body = doc
+            .body()
+            .ok_or_else(|| wasm_bindgen::JsValue::from_str("no <body>"))?;
+        let main_box: Element = by_id(doc, "main-controls")?;
+        let adv_box: Element = by_id(doc, "advanced-controls")?;
+        let mut controls = Vec::with_capacity(KEYS.len());
+        for key in KEYS {
+            let parent = match key.group {
+                Group::Main => &main_box,
+                Group::Advanced => &adv_box,
+            };
+            controls.push(build_control(doc, parent, key)?);
+        }
+        let mut presets = Vec::new();
+        for name in aeropad_model::presets::NAMES {
+            presets.push((*name, by_id(doc, &format!("preset-{name}"))?));
+        }
+        let mut canvases = Vec::new();
+        let mut png_buttons = Vec::new();
+        for (_, id, file) in CHARTS {
+            canvases.push(by_id(doc, id)?);
+            png_buttons.push(by_id(doc, &format!("png-{file}"))?);
+        }
+        Ok(Ui {
+            doc: doc.clone(),
+            body,
+            charts: by_id(doc, "charts")?,
+            canvases,
+            png_buttons,
+            controls,
+            presets,
+            preset_desc: by_id(doc, "preset-desc")?,
+            link_alerts: by_id(doc, "link-alerts")?,
+            worker_alert: by_id(doc, "worker-alert")?,
+            status: by_id(doc, "status")?,
+            readout: Readout {
+                series: by_id(doc, "ro-series")?,
+                h: by_id(doc, "ro-h")?,
+                load: by_id(doc, "ro-load")?,
+                k: by_id(doc, "ro-k")?,
+                q: by_id(doc, "ro-q")?,
+                p1: by_id(doc, "ro-p1")?,
+                x: by_id(doc, "ro-x")?,
+                zone: by_id(doc, "ro-zone")?,
+            },
+            reset_all: by_id(doc, "reset-all")?,
+            copy_link: by_id(doc, "copy-link")?,
+            share_url: by_id(doc, "share-url")?,
+            share_box: by_id(doc, "share")?,
+            share_msg: by_id(doc, "share-msg")?,
+            export_csv: by_id(doc, "export-csv")?,
+        })
+    }
+}
+
+/// Append the symbol (`k_m` → k<sub>m</sub>) as text nodes and a `<sub>`.
+fn append_symbol(doc: &Document, parent: &Element, symbol: &str) -> JsResult<()> {
+    let sym: Element = create(doc, "span", "sym")?;
+    match symbol.split_once('_') {
+        Some((base, sub)) => {
+            append_text(doc, &sym, base)?;
+            let s: Element = create(doc, "sub", "")?;
+            append_text(doc, &s, sub)?;
+            sym.append_child(&s)?;
+        }
+        None => append_text(doc, &sym, symbol)?,
+    }
+    parent.append_child(&sym)?;
+    Ok(())
+}
+
+/// Plain-text symbol for accessible names (`k_m` → `k m`).
+fn spoken_symbol(symbol: &str) -> String {
+    symbol.replace('_', " ")
+}
+
+fn build_control(doc: &Document, parent: &Element, key: &'static Key) -> JsResult<Control> {
+    let id = key.key;
+    let row: Element = create(doc, "div", "param")?;
+    row.set_attribute("data-key", id)?;
+
+    let label: Element = create(doc, "label", "param-label")?;
+    label.set_attribute("for", id)?;
+    label.set_id(&format!("{id}-label"));
+    append_symbol(doc, &label, key.symbol)?;
+    append_text(doc, &label, &format!(" {}", key.label))?;
+    if !key.unit.is_empty() {
+        let unit: Element = create(doc, "span", "unit")?;
+        append_text(doc, &unit, &format!(" [{}]", key.unit))?;
+        label.append_child(&unit)?;
+    }
+    row.append_child(&label)?;
+
+    let inputs: Element = create(doc, "div", "param-inputs")?;
+    let range: HtmlInputElement = create(doc, "input", "param-range")?;
+    range.set_type("range");
+    range.set_id(id);
+    range.set_min(&format_number(key.slider.0));
+    range.set_max(&format_number(key.slider.1));
+    range.set_step(&format_number(key.step));
+    range.set_attribute("aria-describedby", &format!("{id}-err"))?;
+    inputs.append_child(&range)?;
+
+    let number: HtmlInputElement = create(doc, "input", "param-number")?;
+    number.set_type("number");
+    number.set_id(&format!("{id}-num"));
+    number.set_min(&format_number(key.min));
+    number.set_max(&format_number(key.max));
+    number.set_step(if key.integer { "1" } else { "any" });
+    number.set_attribute("inputmode", if key.integer { "numeric" } else { "decimal" })?;
+    number.set_attribute(
+        "aria-label",
+        &format!(
+            "{} {}{}, exact value",
+            spoken_symbol(key.symbol),
+            key.label,
+            unit_suffix(key.unit)
+        ),
+    )?;
+    number.set_attribute("aria-describedby", &format!("{id}-err {id}-range"))?;
+    inputs.append_child(&number)?;
+
+    let reset: HtmlButtonElement = create(doc, "button", "param-reset")?;
+    reset.set_type("button");
+    reset.set_id(&format!("{id}-reset"));
+    let default_text = format!(
+        "{}{}",
+        format_number(key.default_display()),
+        unit_suffix(key.unit)
+    );
+    reset.set_attribute(
+        "aria-label",
+        &format!(
+            "Reset {} to its default, {default_text}",
+            spoken_symbol(key.symbol)
+        ),
+    )?;
+    reset.set_title(&format!("Reset to {default_text}"));
+    append_text(doc, &reset, "↺")?;
+    inputs.append_child(&reset)?;
+    row.append_child(&inputs)?;
+
+    let range_hint: Element = create(doc, "span", "visually-hidden")?;
+    range_hint.set_id(&format!("{id}-range"));
+    append_text(
+        doc,
+        &range_hint,
+        &format!(
+            "allowed {} to {}{}",
+            format_number(key.min),
+            format_number(key.max),
+            unit_suffix(key.unit)
+        ),
+    )?;
+    row.append_child(&range_hint)?;
+
+    let error: HtmlElement = create(doc, "p", "field-error")?;
+    error.set_id(&format!("{id}-err"));
+    error.set_attribute("aria-live", "polite")?;
+    error.set_hidden(true);
+    row.append_child(&error)?;
+
+    parent.append_child(&row)?;
+    Ok(Control {
+        key,
+        range,
+        number,
+        reset,
+        error,
+    })
+}
+
+impl Control {
+    /// Show `params`' value of this key in both fields (the slider's range is widened to
+    /// hold a value outside its usual span; `keep_number` leaves the field being typed in alone).
+    pub fn show(&self, params: &Params, keep_number: bool) {
+        let v = self.key.display(params);
+        let (lo, hi) = self.key.slider;
+        self.range.set_min(&format_number(lo.min(v)));
+        self.range.set_max(&format_number(hi.max(v)));
+        let text = format_number(v);
+        self.range.set_value(&text);
+        let valuetext = format!("{text}{}", unit_suffix(self.key.unit));
+        // Only fails for a detached element; the text is then simply not announced.
+        let _ = self.range.set_attribute("aria-valuetext", &valuetext);
+        if !keep_number {
+            self.number.set_value(&text);
+        }
+        // Dimmed, not disabled: a disabled button would drop the keyboard focus just used to press it.
+        let at_default = format_number(self.key.default_display()) == text;
+        let _ = self
+            .reset
+            .set_attribute("data-at-default", if at_default { "true" } else { "false" });
+    }
+
+    /// Show or clear this field's error.
+    pub fn set_error(&self, message: Option<&str>) {
+        match message {
+            Some(m) => {
+                self.error.set_text_content(Some(m));
+                self.error.set_hidden(false);
+                let _ = self.number.set_attribute("aria-invalid", "true");
+            }
+            None => {
+                self.error.set_text_content(None);
+                self.error.set_hidden(true);
+                let _ = self.number.remove_attribute("aria-invalid");
+            }
+        }
+    }
+}

@@ -1,0 +1,40 @@
+//! Moving protocol messages across the JS boundary with serde-wasm-bindgen (structured
+//! JS objects, so ±∞ stiffness at folds survives, unlike JSON). Used by the worker
+//! binary, by the page (through the same functions) and by the wasm-bindgen tests.
+
+use crate::compute::handle;
+use crate::protocol::{FromWorker, ToWorker, WorkerError};
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use wasm_bindgen::JsValue;
+
+/// Convert a message to a JS value (plain objects, numbers as JS numbers).
+pub fn to_js<T: Serialize>(msg: &T) -> Result<JsValue, serde_wasm_bindgen::Error> {
+    msg.serialize(&serde_wasm_bindgen::Serializer::new())
+}
+
+/// Read a message from a JS value.
+pub fn from_js<T: DeserializeOwned>(value: JsValue) -> Result<T, serde_wasm_bindgen::Error> {
+    serde_wasm_bindgen::from_value(value)
+}
+
+/// The worker's whole job for one incoming message: decode it, answer it, encode the
+/// answer. An undecodable message is answered with [`FromWorker::Failed`] (`id: None`).
+pub fn handle_js(value: JsValue, clock: &dyn Fn() -> f64) -> JsValue {
+    let answer = match from_js::<ToWorker>(value) {
+        Ok(msg) => handle(&msg, clock),
+        Err(e) => FromWorker::Failed {
+            id: None,
+            error: WorkerError::protocol(format!("undecodable request: {e}")),
+        },
+    };
+    to_js(&answer).unwrap_or_else(|e| {
+        // Every protocol type serialises; reaching this is a bug worth a readable message.
+        let fallback = FromWorker::Failed {
+            id: None,
+            error: WorkerError::protocol(format!("could not encode the answer: {e}")),
+        };
+        to_js(&fallback)
+            .unwrap_or_else(|_| JsValue::from_str("aeropad-worker: could not encode the answer"))
+    })
+}

@@ -1,0 +1,244 @@
+//! The worker protocol: exactly one message type each way, [`ToWorker`] (page → worker)
+//! and [`FromWorker`] (worker → page). Plain serde types without wasm dependencies, so
+//! the page, the worker and native tests share this one definition.
+//!
+//! Conversation: the worker posts [`FromWorker::Ready`] once its wasm has started; the
+//! page sends nothing before that. Each [`ToWorker::Solve`] carries an `id` (strictly
+//! increasing on the page) and is answered by exactly one [`FromWorker::Done`] or
+//! [`FromWorker::Failed`] with the same `id`. All physical values are SI (see
+//! [`aeropad_model::steady::CurvePoint`]); stiffness may be ±∞ at folds, which
+//! serde-wasm-bindgen carries as JS `Infinity` (no JSON on this path).
+
+use aeropad_model::params::{ParamError, Params, KEYS};
+use aeropad_model::query::format_number;
+use aeropad_model::steady::{CurveOptions, SteadyCurve};
+use aeropad_model::SolveError;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
+/// worker that speaks another one (a stale cached worker after a deploy).
+pub const PROTOCOL_VERSION: u32 = 1;
+
+/// Most family members one request may carry (a preset family, later pinned configurations).
+pub const MAX_FAMILY: usize = 12;
+
+/// Most points one curve may be asked to have (bounds the work of one request).
+pub const MAX_POINTS: usize = 20_000;
+
+/// A message from the page to the worker.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum ToWorker {
+    /// Trace the characteristic of a configuration, its family and the passive pad.
+    Solve(SolveRequest),
+}
+
+/// What to compute for one redraw.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SolveRequest {
+    /// Request id, strictly increasing per page; echoed in the answer.
+    pub id: u64,
+    /// The primary configuration (what the controls show), SI.
+    pub params: Params,
+    /// Further labelled configurations drawn with it (a preset's family), in legend
+    /// order. A member whose parameters equal `params` is not solved twice.
+    pub family: Vec<FamilyMember>,
+    /// Also trace the passive pad (orifices fed straight from Ps) of `params`.
+    pub passive: bool,
+    /// Resolution and gap window of every curve.
+    pub options: CurveOptions,
+}
+
+/// One labelled configuration of a family.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FamilyMember {
+    /// Legend label, e.g. `x_n = -30 µm`.
+    pub label: String,
+    /// Its parameters, SI.
+    pub params: Params,
+}
+
+/// A message from the worker to the page.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+// `Done` is large, but it is built once per answer and moved straight into a JsValue.
+#[allow(clippy::large_enum_variant)]
+pub enum FromWorker {
+    /// The worker's wasm has started and it listens; sent once, first.
+    Ready {
+        /// [`PROTOCOL_VERSION`] of the worker.
+        protocol: u32,
+    },
+    /// The curves of request `id`.
+    Done {
+        /// The request's id.
+        id: u64,
+        /// The traced curves.
+        curves: Curves,
+    },
+    /// Request `id` could not be answered (`None`: the message itself could not be decoded).
+    Failed {
+        /// The request's id, if it could be read.
+        id: Option<u64>,
+        /// What went wrong, naming the parameter when one is at fault.
+        error: WorkerError,
+    },
+}
+
+/// Everything traced for one request.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Curves {
+    /// The characteristic of the primary configuration.
+    pub primary: SteadyCurve,
+    /// One curve per requested family member, in request order.
+    pub family: Vec<MemberCurve>,
+    /// The passive pad of the primary configuration, if requested.
+    pub passive: Option<SteadyCurve>,
+    /// Where the worker's time went.
+    pub timings: Timings,
+}
+
+impl Curves {
+    /// Number of points traced for this answer (primary, distinct family members, passive).
+    pub fn point_count(&self) -> usize {
+        self.primary.points.len()
+            + self
+                .family
+                .iter()
+                .filter(|m| !m.primary)
+                .map(|m| m.curve.points.len())
+                .sum::<usize>()
+            + self.passive.as_ref().map_or(0, |c| c.points.len())
+    }
+}
+
+/// The curve of one family member.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MemberCurve {
+    /// The member's label.
+    pub label: String,
+    /// True when the member's parameters are the primary configuration (its curve is a copy of it).
+    pub primary: bool,
+    /// Its characteristic.
+    pub curve: SteadyCurve,
+}
+
+/// Computing time inside the worker \[ms\] (wall clock, `performance.now()`).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Timings {
+    /// The whole request, from decoding to the answer being built.
+    pub total_ms: f64,
+    /// The primary curve.
+    pub primary_ms: f64,
+    /// All family members together.
+    pub family_ms: f64,
+    /// The passive curve.
+    pub passive_ms: f64,
+}
+
+/// What kind of failure a [`WorkerError`] is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ErrorKind {
+    /// A parameter is invalid ([`WorkerError::key`] names it).
+    Param,
+    /// The model could not solve this configuration.
+    Solve,
+    /// The message could not be decoded or asks for too much.
+    Protocol,
+}
+
+/// A typed failure that crosses the worker boundary: kind, offending key, message.
+#[derive(Debug, Clone, PartialEq, Error, Serialize, Deserialize)]
+#[error("{message}")]
+pub struct WorkerError {
+    /// Kind of failure.
+    pub kind: ErrorKind,
+    /// The parameter key at fault (`km`, `xn`, …) for [`ErrorKind::Param`].
+    pub key: Option<String>,
+    /// Label of the family member the failure is about (`None`: the primary configuration).
+    pub member: Option<String>,
+    /// One line for the user, naming the key when there is one.
+    pub message: String,
+}
+
+impl WorkerError {
+    /// A protocol failure (undecodable or oversized request).
+    pub fn protocol(message: impl Into<String>) -> Self {
+        WorkerError {
+            kind: ErrorKind::Protocol,
+            key: None,
+            member: None,
+            message: message.into(),
+        }
+    }
+
+    /// A model failure of the primary configuration (`member` = `None`) or of a family member.
+    pub fn from_solve(err: &SolveError, member: Option<&str>) -> Self {
+        let (kind, key) = match err {
+            SolveError::Param(p) => (ErrorKind::Param, Some(p.key().to_string())),
+            _ => (ErrorKind::Solve, None),
+        };
+        let message = match member {
+            Some(m) => format!("{m}: {err}"),
+            None => err.to_string(),
+        };
+        WorkerError {
+            kind,
+            key,
+            member: member.map(str::to_string),
+            message,
+        }
+    }
+
+    /// A parameter failure.
+    pub fn from_param(err: &ParamError, member: Option<&str>) -> Self {
+        Self::from_solve(&SolveError::Param(err.clone()), member)
+    }
+}
+
+impl SolveRequest {
+    /// A request for `params` alone, with the passive pad and default resolution.
+    pub fn new(id: u64, params: Params) -> Self {
+        SolveRequest {
+            id,
+            params,
+            family: Vec::new(),
+            passive: true,
+            options: CurveOptions::default(),
+        }
+    }
+
+    /// Reject requests that ask for too much or for an empty gap window.
+    pub fn check_bounds(&self) -> Result<(), WorkerError> {
+        let o = &self.options;
+        if !(o.h_min > 0.0 && o.h_max > o.h_min && o.h_max.is_finite()) {
+            return Err(WorkerError::protocol(format!(
+                "gap window {} … {} m is empty or not positive",
+                o.h_min, o.h_max
+            )));
+        }
+        if o.min_points < 2 || o.min_points > o.max_points || o.max_points > MAX_POINTS {
+            return Err(WorkerError::protocol(format!(
+                "point counts min {} / max {} must satisfy 2 ≤ min ≤ max ≤ {MAX_POINTS}",
+                o.min_points, o.max_points
+            )));
+        }
+        if self.family.len() > MAX_FAMILY {
+            return Err(WorkerError::protocol(format!(
+                "{} family members requested, at most {MAX_FAMILY}",
+                self.family.len()
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// Whether two configurations are the same as far as the key table can tell: every key
+/// equal in display units to 12 significant digits (what a link carries). Bit-exact
+/// comparison would call `-30 µm` parsed from a link and `-30e-6` typed in code different.
+pub fn same_configuration(a: &Params, b: &Params) -> bool {
+    a == b
+        || KEYS
+            .iter()
+            .all(|k| format_number(k.display(a)) == format_number(k.display(b)))
+}

@@ -1,0 +1,207 @@
+//! The worker protocol in a real browser worker (wasm-bindgen-test in headless
+//! chromium): every message survives a serde-wasm-bindgen round trip, a Solve request
+//! is answered with curves, and a bad parameter with a Failed naming the key.
+//!
+//! Run: `CHROMEDRIVER=/usr/bin/chromedriver cargo test --target wasm32-unknown-unknown -p aeropad-worker`.
+#![cfg(target_arch = "wasm32")]
+
+use aeropad_model::params::Params;
+use aeropad_model::presets::preset;
+use aeropad_model::steady::{CurveOptions, CurvePoint, SteadyCurve, Zone};
+use aeropad_worker::js::{from_js, handle_js, to_js};
+use aeropad_worker::protocol::{
+    Curves, ErrorKind, FamilyMember, FromWorker, MemberCurve, SolveRequest, Timings, ToWorker,
+    WorkerError, PROTOCOL_VERSION,
+};
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_dedicated_worker);
+
+fn clock() -> f64 {
+    js_sys::Date::now()
+}
+
+fn round_trip<T>(msg: &T) -> T
+where
+    T: serde::Serialize + serde::de::DeserializeOwned,
+{
+    from_js(to_js(msg).expect("serialises")).expect("deserialises")
+}
+
+fn point(stiffness: f64, fold: bool) -> CurvePoint {
+    CurvePoint {
+        p1: 3.1e5,
+        p2: 2.9e5,
+        p0: 2.2e5,
+        h: 11.5e-6,
+        x: -3.25e-6,
+        load: 212.5,
+        flow: 1.25e-5,
+        flow_nl_min: 0.62,
+        stiffness,
+        k_passive: 2.0e7,
+        k_valve: if fold { stiffness } else { -4.5e6 },
+        denominator: if fold { 0.0 } else { -1.5e-11 },
+        zone: Zone::Regulation,
+        fold,
+    }
+}
+
+#[wasm_bindgen_test]
+fn every_message_round_trips() {
+    let params = Params {
+        km: 2.5e5,
+        xn: -25e-6,
+        ..Params::default()
+    };
+    let solve = ToWorker::Solve(SolveRequest {
+        id: 9_007_199_254_740_991, // 2^53 − 1: the largest id a JS number holds exactly
+        params,
+        family: vec![FamilyMember {
+            label: "x_n = -30 µm, \"quoted\"".into(),
+            params: Params::default(),
+        }],
+        passive: false,
+        options: CurveOptions {
+            h_min: 1e-6,
+            h_max: 30e-6,
+            min_points: 50,
+            max_points: 500,
+        },
+    });
+    assert_eq!(round_trip(&solve), solve);
+
+    let ready = FromWorker::Ready {
+        protocol: PROTOCOL_VERSION,
+    };
+    assert_eq!(round_trip(&ready), ready);
+
+    // ±∞ stiffness at folds must survive (JSON could not carry it).
+    let curve = SteadyCurve {
+        points: vec![
+            point(-3.0e6, false),
+            point(f64::INFINITY, true),
+            point(f64::NEG_INFINITY, true),
+        ],
+        b: Some(0),
+        c: None,
+        folds: vec![1, 2],
+    };
+    let done = FromWorker::Done {
+        id: 42,
+        curves: Curves {
+            primary: curve.clone(),
+            family: vec![MemberCurve {
+                label: "fig".into(),
+                primary: true,
+                curve: curve.clone(),
+            }],
+            passive: None,
+            timings: Timings {
+                total_ms: 3.5,
+                primary_ms: 2.0,
+                family_ms: 0.25,
+                passive_ms: 1.25,
+            },
+        },
+    };
+    let back = round_trip(&done);
+    assert_eq!(back, done);
+    let FromWorker::Done { curves, .. } = back else {
+        unreachable!()
+    };
+    assert_eq!(curves.primary.points[1].stiffness, f64::INFINITY);
+    assert_eq!(curves.primary.points[2].stiffness, f64::NEG_INFINITY);
+
+    for id in [Some(5), None] {
+        let failed = FromWorker::Failed {
+            id,
+            error: WorkerError {
+                kind: ErrorKind::Param,
+                key: Some("km".into()),
+                member: Some("m".into()),
+                message: "`km` = -1 N/m is outside the allowed range".into(),
+            },
+        };
+        assert_eq!(round_trip(&failed), failed);
+    }
+}
+
+#[wasm_bindgen_test]
+fn solve_request_yields_done_with_curves() {
+    let req = ToWorker::Solve(SolveRequest::new(11, Params::default()));
+    let answer: FromWorker = from_js(handle_js(to_js(&req).unwrap(), &clock)).expect("an answer");
+    let FromWorker::Done { id, curves } = answer else {
+        panic!("expected Done, got {answer:?}")
+    };
+    assert_eq!(id, 11);
+    assert!(
+        curves.primary.points.len() >= 400,
+        "{} points",
+        curves.primary.points.len()
+    );
+    assert!(curves.primary.b.is_some(), "default curve has a point B");
+    assert!(curves
+        .primary
+        .points
+        .iter()
+        .all(|p| p.h > 0.0 && p.load.is_finite()));
+    assert_eq!(curves.passive.as_ref().map(|c| c.points.len()), Some(400));
+    assert!(curves.timings.total_ms >= 0.0);
+}
+
+#[wasm_bindgen_test]
+fn family_preset_yields_every_member() {
+    let p = preset("fig10").expect("fig10");
+    let mut req = SolveRequest::new(12, p.params);
+    req.family = p
+        .family
+        .iter()
+        .map(|m| FamilyMember {
+            label: m.label.clone(),
+            params: m.params,
+        })
+        .collect();
+    let answer: FromWorker =
+        from_js(handle_js(to_js(&ToWorker::Solve(req)).unwrap(), &clock)).unwrap();
+    let FromWorker::Done { curves, .. } = answer else {
+        panic!("expected Done, got {answer:?}")
+    };
+    assert_eq!(curves.family.len(), 3);
+    assert_eq!(curves.family.iter().filter(|m| m.primary).count(), 1);
+}
+
+#[wasm_bindgen_test]
+fn bad_parameter_yields_failed_naming_the_key() {
+    // 1 m: far outside ±200 µm.
+    let params = Params {
+        xn: 1.0,
+        ..Params::default()
+    };
+    let req = ToWorker::Solve(SolveRequest::new(13, params));
+    let answer: FromWorker = from_js(handle_js(to_js(&req).unwrap(), &clock)).unwrap();
+    let FromWorker::Failed { id, error } = answer else {
+        panic!("expected Failed, got {answer:?}")
+    };
+    assert_eq!(id, Some(13));
+    assert_eq!(error.kind, ErrorKind::Param);
+    assert_eq!(error.key.as_deref(), Some("xn"));
+    assert!(error.message.contains("xn"), "{}", error.message);
+}
+
+#[wasm_bindgen_test]
+fn garbage_message_yields_failed_without_id() {
+    for garbage in [
+        JsValue::from_str("hello"),
+        JsValue::NULL,
+        js_sys::Object::new().into(),
+    ] {
+        let answer: FromWorker = from_js(handle_js(garbage, &clock)).unwrap();
+        let FromWorker::Failed { id, error } = answer else {
+            panic!("expected Failed, got {answer:?}")
+        };
+        assert_eq!(id, None);
+        assert_eq!(error.kind, ErrorKind::Protocol);
+    }
+}

@@ -1,0 +1,66 @@
+#!/usr/bin/env node
+// Screenshots of the built page (not a test): desktop 1280 px and phone 390 px (DPR 3),
+// light and dark, default and the fig7 family with a picked point. Taken after the
+// page signals a completed redraw (data-render-seq), never before the worker answered.
+//   node tests/e2e/screenshots.mjs [OUTDIR=screenshots] [--port 8182]
+import { chromium } from '@playwright/test';
+import { spawn } from 'node:child_process';
+import { mkdirSync, existsSync } from 'node:fs';
+import { join, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
+const dist = join(root, 'dist');
+const out = process.argv[2] && !process.argv[2].startsWith('--') ? process.argv[2] : 'screenshots';
+const pi = process.argv.indexOf('--port');
+const port = pi > 0 ? Number(process.argv[pi + 1]) : 8182;
+if (!existsSync(join(dist, 'index.html'))) {
+  console.error('screenshots: build dist/ first (trunk build --release)');
+  process.exit(2);
+}
+mkdirSync(out, { recursive: true });
+
+const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', dist], { stdio: 'ignore' });
+const base = `http://127.0.0.1:${port}/`;
+for (let i = 0; i < 100; i++) {
+  try { if ((await fetch(base)).ok) break; } catch { /* starting */ }
+  await new Promise((r) => setTimeout(r, 100));
+}
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  args: ['--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+    '--disable-component-update', '--disable-sync'],
+});
+
+const drawn = (page, after = 0) =>
+  page.waitForFunction((n) => Number(document.body.dataset.renderSeq) > n, after);
+const seq = (page) => page.evaluate(() => Number(document.body.dataset.renderSeq));
+
+const shots = [
+  { name: 'desktop', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '' },
+  { name: 'desktop-fig7', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?xn=-30&preset=fig7', pick: true },
+  { name: 'desktop-dark-fig11', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'dark', path: '?km=115000&xn=-17.5&preset=fig11', pick: true },
+  { name: 'phone', viewport: { width: 390, height: 844 }, dpr: 3, scheme: 'light', path: '', full: true },
+];
+try {
+  for (const s of shots) {
+    const ctx = await browser.newContext({ viewport: s.viewport, deviceScaleFactor: s.dpr, colorScheme: s.scheme });
+    const page = await ctx.newPage();
+    page.on('console', (m) => { if (m.type() === 'error') console.error(`${s.name}: console error: ${m.text()}`); });
+    await page.goto(base + s.path);
+    await drawn(page);
+    if (s.pick) {
+      const box = await page.locator('#chart-load').boundingBox();
+      const n = await seq(page);
+      await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.45);
+      await drawn(page, n);
+    }
+    const file = join(out, `${s.name}.png`);
+    await page.screenshot({ path: file, fullPage: !!s.full });
+    console.log(file);
+    await ctx.close();
+  }
+} finally {
+  await browser.close();
+  server.kill();
+}
