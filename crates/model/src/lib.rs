@@ -20,10 +20,13 @@ pub mod paper;
 pub mod params;
 pub mod presets;
 pub mod query;
+pub mod roots;
 pub mod steady;
 pub mod tune;
 
 pub use error::SolveError;
 pub use linear::{partials, Partials};
 pub use params::{ParamError, Params, KEYS};
-pub use steady::{point_at_load, solve_curve, solve_passive, CurveOptions, CurvePoint, SteadyCurve, Zone};
+pub use steady::{
+    point_at_load, solve_curve, solve_passive, CurveOptions, CurvePoint, SteadyCurve, Zone,
+};
