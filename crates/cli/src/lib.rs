@@ -1,6 +1,7 @@
 //! The `aeropad` command line: subcommands over the Aeropad model (curve CSV, point and
-//! partials JSON, tuning), with the model parameters as `--KEY VALUE` flags generated
-//! from the model's key table. Every bad input exits with code 2 and one stderr line.
+//! partials JSON, tuning; dynamics: step CSV, stability JSON, dynstiff CSV), with the
+//! model parameters as `--KEY VALUE` flags generated from the model's key table. Every
+//! bad input exits with code 2 and one stderr line.
 //!
 //! To add a subcommand: a module in [`cmd`] with an `Args` struct (flatten
 //! [`args::ParamFlags`]) and a `run(&self, &mut dyn Write)`, one [`Command`] variant,
@@ -46,6 +47,12 @@ pub enum Command {
     Tune(cmd::tune::TuneArgs),
     /// The parameter table: keys, units, defaults and allowed ranges (Markdown)
     Keys(cmd::keys::KeysArgs),
+    /// Response to a step of the external load (adaptive integration), as CSV over time
+    Step(cmd::step::StepArgs),
+    /// Linear stability and critical moving mass of the equilibrium at one load, as JSON
+    Stability(cmd::stability::StabilityArgs),
+    /// Dynamic stiffness K(jω) = −ΔF/Δh at one load, as CSV over frequency
+    Dynstiff(cmd::dynstiff::DynstiffArgs),
 }
 
 impl Command {
@@ -57,6 +64,9 @@ impl Command {
             Command::Partials(a) => a.run(out),
             Command::Tune(a) => a.run(out),
             Command::Keys(a) => a.run(out),
+            Command::Step(a) => a.run(out),
+            Command::Stability(a) => a.run(out),
+            Command::Dynstiff(a) => a.run(out),
         }
     }
 }

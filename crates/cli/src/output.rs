@@ -26,6 +26,7 @@ pub const CSV_HEADER: &[&str] = &[
     "denominator",
     "fold",
     "mark",
+    "stable",
 ];
 
 /// One equilibrium in display units (Pa, µm, N, kg/s, Nl/min, N/µm).
@@ -141,8 +142,12 @@ pub fn csv_field(text: &str) -> String {
     }
 }
 
-/// The rows of a curve (records and their B/C mark), checked before anything is written.
-fn rows(curve: &SteadyCurve) -> Result<Vec<(PointRecord, &'static str)>, CliError> {
+/// The rows of a curve (records, their B/C mark and their `stable` field: `true`/`false`
+/// from `stable[i]`, empty where the slice has no flag), checked before anything is written.
+fn rows(
+    curve: &SteadyCurve,
+    stable: &[bool],
+) -> Result<Vec<(PointRecord, &'static str, &'static str)>, CliError> {
     curve
         .points
         .iter()
@@ -154,37 +159,48 @@ fn rows(curve: &SteadyCurve) -> Result<Vec<(PointRecord, &'static str)>, CliErro
                 (false, true) => "C",
                 (false, false) => "",
             };
-            Ok((PointRecord::from_point(p)?, mark))
+            let st = match stable.get(i) {
+                Some(true) => "true",
+                Some(false) => "false",
+                None => "",
+            };
+            Ok((PointRecord::from_point(p)?, mark, st))
         })
         .collect()
 }
 
 /// Write `curve` as CSV: the [`CSV_HEADER`] line, then one row per point in the
-/// curve's order (by P1). `mark` is `B`/`C` at the points B and C, else empty.
-/// Nothing is written if any point holds a NaN.
-pub fn write_curve_csv(w: &mut dyn Write, curve: &SteadyCurve) -> Result<(), CliError> {
-    let rows = rows(curve)?;
+/// curve's order (by P1). `mark` is `B`/`C` at the points B and C, else empty;
+/// `stable` is the dynamic-stability flag of each point (`stable[i]`, see
+/// `aeropad_model::dynamics::stability_along`). Nothing is written if any point holds a NaN.
+pub fn write_curve_csv(
+    w: &mut dyn Write,
+    curve: &SteadyCurve,
+    stable: &[bool],
+) -> Result<(), CliError> {
+    let rows = rows(curve, stable)?;
     writeln!(w, "{}", CSV_HEADER.join(","))?;
-    for (r, mark) in &rows {
-        writeln!(w, "{},{}", r.csv_fields().join(","), mark)?;
+    for (r, mark, st) in &rows {
+        writeln!(w, "{},{},{}", r.csv_fields().join(","), mark, st)?;
     }
     Ok(())
 }
 
-/// Write several labelled curves as one CSV with a leading `member` column (the label),
-/// curve after curve. Nothing is written if any point holds a NaN.
+/// Write several labelled curves (label, curve, stable flags) as one CSV with a leading
+/// `member` column (the label), curve after curve. Nothing is written if any point holds
+/// a NaN.
 pub fn write_family_csv(
     w: &mut dyn Write,
-    curves: &[(String, SteadyCurve)],
+    curves: &[(String, SteadyCurve, Vec<bool>)],
 ) -> Result<(), CliError> {
     let all = curves
         .iter()
-        .map(|(label, c)| Ok((csv_field(label), rows(c)?)))
+        .map(|(label, c, stable)| Ok((csv_field(label), rows(c, stable)?)))
         .collect::<Result<Vec<_>, CliError>>()?;
     writeln!(w, "member,{}", CSV_HEADER.join(","))?;
     for (label, rows) in &all {
-        for (r, mark) in rows {
-            writeln!(w, "{label},{},{}", r.csv_fields().join(","), mark)?;
+        for (r, mark, st) in rows {
+            writeln!(w, "{label},{},{},{}", r.csv_fields().join(","), mark, st)?;
         }
     }
     Ok(())
@@ -263,7 +279,8 @@ mod tests {
         let r = PointRecord::from_point(&point()).unwrap();
         let j = serde_json::to_value(&r).unwrap();
         let keys: Vec<&str> = j.as_object().unwrap().keys().map(String::as_str).collect();
-        for name in &CSV_HEADER[..CSV_HEADER.len() - 1] {
+        // All columns but `mark` and `stable` (curve-only).
+        for name in &CSV_HEADER[..CSV_HEADER.len() - 2] {
             assert!(keys.contains(name), "{name}");
         }
         assert_eq!(j["h_um"], 12e-6 * 1e6);
@@ -288,7 +305,7 @@ mod tests {
             folds: vec![],
         };
         let mut out = Vec::new();
-        assert!(write_curve_csv(&mut out, &curve).is_err());
+        assert!(write_curve_csv(&mut out, &curve, &[true, true]).is_err());
         assert!(out.is_empty());
     }
 
@@ -301,13 +318,17 @@ mod tests {
             folds: vec![],
         };
         let mut out = Vec::new();
-        write_family_csv(&mut out, &[("k_m = 1e5, x_n = 0".into(), curve)]).unwrap();
+        write_family_csv(
+            &mut out,
+            &[("k_m = 1e5, x_n = 0".into(), curve, vec![true, false])],
+        )
+        .unwrap();
         let text = String::from_utf8(out).unwrap();
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines.len(), 3);
         assert!(lines[0].starts_with("member,p1_pa,"));
         assert!(lines[1].starts_with("\"k_m = 1e5, x_n = 0\",450000,"));
-        assert!(lines[1].ends_with(",false,B"));
-        assert!(lines[2].ends_with(",false,C"));
+        assert!(lines[1].ends_with(",false,B,true"));
+        assert!(lines[2].ends_with(",false,C,false"));
     }
 }

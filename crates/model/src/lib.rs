@@ -12,6 +12,7 @@
 #![warn(missing_docs)]
 
 pub mod circuit;
+pub mod dynamics;
 pub mod error;
 pub mod flow;
 pub mod linear;
@@ -24,6 +25,7 @@ pub mod roots;
 pub mod steady;
 pub mod tune;
 
+pub use dynamics::DynamicsError;
 pub use error::SolveError;
 pub use linear::{partials, Partials};
 pub use params::{ParamError, Params, KEYS};

@@ -1,10 +1,12 @@
 //! `aeropad curve`: the steady load–gap characteristic as CSV (valve-fed by the fast
 //! P1 sweep or the paper's procedure, or the passive pad), optionally for every member
-//! of a preset's family.
+//! of a preset's family. Its last column, `stable`, is each point's linear dynamic
+//! stability at the moving mass `--mass`.
 
 use crate::args::ParamFlags;
 use crate::error::CliError;
 use crate::output::{write_curve_csv, write_family_csv};
+use aeropad_model::dynamics::stability_along;
 use aeropad_model::paper::{solve_curve_paper, PaperOptions};
 use aeropad_model::{solve_curve, solve_passive, CurveOptions, Params, SteadyCurve};
 use clap::{Args, ValueEnum};
@@ -52,12 +54,17 @@ impl CurveArgs {
                 .params
                 .resolve_family()?
                 .into_iter()
-                .map(|(label, p)| Ok((label, self.trace(&p)?)))
+                .map(|(label, p)| {
+                    let curve = self.trace(&p)?;
+                    let stable = stable_flags(&p, &curve)?;
+                    Ok((label, curve, stable))
+                })
                 .collect::<Result<Vec<_>, CliError>>()?;
             write_family_csv(out, &curves)
         } else {
-            let curve = self.trace(&self.params.resolve()?)?;
-            write_curve_csv(out, &curve)
+            let params = self.params.resolve()?;
+            let curve = self.trace(&params)?;
+            write_curve_csv(out, &curve, &stable_flags(&params, &curve)?)
         }
     }
 
@@ -70,4 +77,9 @@ impl CurveArgs {
         };
         Ok(curve)
     }
+}
+
+/// The dynamic-stability flag of every point at the parameters' moving mass.
+fn stable_flags(params: &Params, curve: &SteadyCurve) -> Result<Vec<bool>, CliError> {
+    stability_along(params, curve).map_err(crate::cmd::step::cli_error)
 }

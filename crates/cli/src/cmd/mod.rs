@@ -3,7 +3,10 @@
 //! computes everything first and writes only when all of it succeeded.
 
 pub mod curve;
+pub mod dynstiff;
 pub mod keys;
 pub mod partials;
 pub mod point;
+pub mod stability;
+pub mod step;
 pub mod tune;

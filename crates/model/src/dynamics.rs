@@ -1,0 +1,85 @@
+//! Dynamics of the valve-fed pad (MODEL.md §6) on the four-state system of
+//! [`crate::ode`]: step-force transients with touchdown, linear stability and the
+//! critical moving mass, a stable flag along the steady curve, and the dynamic stiffness.
+//!
+//! - [`transient`]: [`step_response`], [`simulate`] (adaptive: Rosenbrock 4(3) or
+//!   Dormand–Prince 5(4)), [`simulate_euler`] (the paper's fixed-step baseline)
+//! - [`stability`]: [`stability_at`], [`critical_mass`], [`stability_along`]
+//! - [`stiffness`]: [`dynamic_stiffness`], [`film_stiffness`]
+//! - [`mod@jacobian`], [`eigen`], [`integrator`]: the numerical building blocks
+
+pub mod eigen;
+pub mod integrator;
+pub mod jacobian;
+pub mod stability;
+pub mod stiffness;
+pub mod transient;
+
+pub use eigen::Complex;
+pub use integrator::Stats;
+pub use jacobian::{jacobian, jacobian_numeric, passive_jacobian, Jacobian};
+pub use stability::{
+    critical_mass, eigenvalues_at, stability_along, stability_at, stability_at_load, CriticalMass,
+    MassScan, Stability,
+};
+pub use stiffness::{
+    dynamic_stiffness, dynamic_stiffness_at, film_stiffness, DynStiffConfig, DynStiffPoint,
+    DynamicStiffness,
+};
+pub use transient::{
+    simulate, simulate_euler, step_response, Method, Outcome, Sample, Transient, TransientConfig,
+};
+
+use crate::error::SolveError;
+use thiserror::Error;
+
+/// Why a dynamics computation could not produce a result. (Touchdown is not an error:
+/// it is [`Outcome::Touchdown`].)
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum DynamicsError {
+    /// Bad parameters, or no equilibrium carries the requested load.
+    #[error(transparent)]
+    Solve(#[from] SolveError),
+    /// A setting of the run is invalid.
+    #[error("`{field}` {rule}")]
+    Config {
+        /// The setting (or argument) at fault.
+        field: &'static str,
+        /// The rule it broke.
+        rule: &'static str,
+    },
+    /// The adaptive step size fell to rounding level.
+    #[error("transient: the step size underflowed at t = {t} s")]
+    StepUnderflow {
+        /// Time reached \[s\].
+        t: f64,
+    },
+    /// The step budget ran out.
+    #[error("transient: more than {max_steps} steps needed (stopped at t = {t} s)")]
+    TooManySteps {
+        /// The budget.
+        max_steps: usize,
+        /// Time reached \[s\].
+        t: f64,
+    },
+    /// A fixed-step run left the model's domain (non-finite or non-positive pressures).
+    #[error("transient: the fixed-step run diverged at t = {t} s (step too large)")]
+    Diverged {
+        /// Time reached \[s\].
+        t: f64,
+    },
+    /// The eigenvalue iteration did not converge (or the Jacobian is not finite).
+    #[error("stability: the eigenvalue iteration did not converge")]
+    Eigen,
+}
+
+impl DynamicsError {
+    /// The parameter key or setting this error is about, if any.
+    pub fn field(&self) -> Option<&str> {
+        match self {
+            DynamicsError::Solve(SolveError::Param(e)) => Some(e.key()),
+            DynamicsError::Config { field, .. } => Some(field),
+            _ => None,
+        }
+    }
+}
