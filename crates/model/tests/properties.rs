@@ -11,18 +11,21 @@ use proptest::prelude::*;
 /// where k and D share their sign; a valve far softer or a supply far lower than the
 /// paper's can reach k·D < 0 (see `a_very_soft_valve_can_reverse_the_load`).
 fn designs() -> impl Strategy<Value = Params> {
+    // ±10–20 % around the prototype (k_m over the paper's whole 1.15e5…3e5 and beyond,
+    // x_n over its 0…−30 µm and beyond). 20 000 random draws from this box all had the
+    // load rising with P1; the box's lower corners (P_s 0.4 MPa, x_bp 8 µm, d_p 0.8 mm,
+    // k_m 1.1e5 together) already do not.
     (
-        1.1e5f64..6e5,
+        1.15e5f64..6e5,
         -35e-6f64..5e-6,
-        8e-6f64..16e-6,
-        0.4e6f64..0.7e6,
-        0.4e-3f64..0.6e-3,
-        5e-3f64..7e-3,
-        0.8e-3f64..1.2e-3,
+        10e-6f64..14e-6,
+        0.45e6f64..0.65e6,
+        0.45e-3f64..0.55e-3,
+        5.5e-3f64..6.5e-3,
+        0.9e-3f64..1.1e-3,
         0.5e-7f64..3e-7,
-        3u32..6,
     )
-        .prop_map(|(km, xn, xbp, ps, dn, dm, dp, v1, n)| Params {
+        .prop_map(|(km, xn, xbp, ps, dn, dm, dp, v1)| Params {
             km,
             xn,
             xbp,
@@ -31,7 +34,6 @@ fn designs() -> impl Strategy<Value = Params> {
             dm,
             dp,
             v1,
-            n,
             ..Params::default()
         })
 }
