@@ -98,7 +98,7 @@ fn check_point(c: &Circuit, pt: &CurvePoint) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 64, failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn curves_are_finite_balanced_and_load_rises_with_p1(p in designs()) {
