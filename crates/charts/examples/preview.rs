@@ -1,11 +1,22 @@
 //! Writes SVG previews of every chart: the default curve, the preset families, a
-//! phone-sized rendering at scale 2 and the dark theme.
+//! phone-sized rendering at scale 2 and the dark theme; then the teaching drawings on
+//! `fig11` at 120 N with a −20 N step: operating point and unstable stretches on the
+//! steady charts, the four step charts (whole run, mid-animation, touchdown, no
+//! equilibrium), the dynamic stiffness and the schematic (desktop, phone, dark).
 //!
 //! `cargo run -p aeropad-charts --features svg --example preview -- [OUT_DIR]`
-//! (default `target/chart-previews`). Convert with e.g. `rsvg-convert -o x.png x.svg`.
+//! (default `target/chart-previews`). With `rsvg-convert` installed, every SVG is also
+//! converted to PNG.
 
-use aeropad_charts::{render_svg, ChartKind, Scene, Series};
-use aeropad_model::{presets, solve_curve, solve_passive, CurveOptions, Params};
+use aeropad_charts::{
+    render_dynamic_stiffness_svg, render_schematic_svg, render_step_svg, render_svg, ChartKind,
+    DynStiffScene, Prediction, Scene, SchematicScene, Series, StabilityMarks, StepKind, StepScene,
+};
+use aeropad_model::dynamics::{
+    dynamic_stiffness, stability_along, stability_at, step_response, DynStiffConfig, MassScan,
+    TransientConfig,
+};
+use aeropad_model::{point_at_load, presets, solve_curve, solve_passive, CurveOptions, Params};
 use std::error::Error;
 use std::path::PathBuf;
 
@@ -95,6 +106,225 @@ fn main() -> Result<(), Box<dyn Error>> {
             }
         }
     }
+    teaching(&out)?;
+    png_previews(&out);
     println!("previews in {}", out.display());
+    Ok(())
+}
+
+/// Converts every SVG in `out` to PNG with `rsvg-convert` when it is installed.
+fn png_previews(out: &std::path::Path) {
+    let Ok(entries) = std::fs::read_dir(out) else {
+        return;
+    };
+    let mut n = 0;
+    for e in entries.flatten() {
+        let svg = e.path();
+        if svg.extension().is_some_and(|x| x == "svg") {
+            let png = svg.with_extension("png");
+            let ok = std::process::Command::new("rsvg-convert")
+                .arg("-o")
+                .arg(&png)
+                .arg(&svg)
+                .status()
+                .is_ok_and(|s| s.success());
+            if !ok {
+                println!("rsvg-convert unavailable or failed: SVG previews only");
+                return;
+            }
+            n += 1;
+        }
+    }
+    println!("{n} PNG previews");
+}
+
+/// The issue-5 drawings on fig11: operating point 120 N, step −20 N.
+fn teaching(out: &std::path::Path) -> Result<(), Box<dyn Error>> {
+    let preset = presets::preset("fig11").ok_or("no fig11")?;
+    let p = preset.params;
+    let opts = CurveOptions::default();
+    let curve = solve_curve(&p, &opts)?;
+    let (load, step) = (120.0, preset.step_n.unwrap_or(-20.0));
+    let cfg = TransientConfig {
+        duration: 0.06,
+        ..TransientConfig::default()
+    };
+    let (start, run) = step_response(&p, load, step, &cfg)?;
+    let unstable_now = !stability_at(&p, &start, &MassScan::default())?.stable;
+
+    // Steady charts with the operating point and the stability at two masses.
+    for mass in [0.5, 2.0] {
+        let pm = Params { mass, ..p };
+        let flags = stability_along(&pm, &curve)?;
+        let scene = Scene {
+            series: vec![Series {
+                label: preset.family[0].label.clone(),
+                color: 0,
+                curve: curve.clone(),
+                primary: true,
+            }],
+            passive: Some(solve_passive(&p, &opts)?),
+            operating: Some(start),
+            stability: Some(StabilityMarks {
+                mass_kg: mass,
+                series: vec![Some(flags)],
+                passive: None,
+            }),
+            ..Scene::default()
+        };
+        for kind in ChartKind::ALL {
+            let name = format!("teach-steady-m{mass}-{}.svg", kind.name());
+            std::fs::write(out.join(name), render_svg(kind, &scene, 640, 420)?)?;
+        }
+    }
+
+    // Step charts.
+    let prediction = match point_at_load(&p, load + step) {
+        Ok(q) => Prediction::Steady(q),
+        Err(_) => Prediction::NoEquilibrium,
+    };
+    let whole = StepScene {
+        prediction,
+        unstable: unstable_now,
+        h_contact_m: Some(p.h_contact),
+        ..StepScene::new(&run)
+    };
+    let mid = StepScene {
+        t_now_s: Some(0.012),
+        ..whole.clone()
+    };
+    let phone = StepScene {
+        scale: 2.0,
+        ..mid.clone()
+    };
+    let dark = StepScene {
+        dark: true,
+        ..mid.clone()
+    };
+    for kind in StepKind::ALL {
+        let k = kind.name();
+        let write = |name: String, sc: &StepScene, w: u32, h: u32| -> Result<(), Box<dyn Error>> {
+            std::fs::write(out.join(name), render_step_svg(kind, sc, w, h)?.0)?;
+            Ok(())
+        };
+        write(format!("step-{k}-whole.svg"), &whole, 640, 360)?;
+        write(format!("step-{k}-mid.svg"), &mid, 640, 360)?;
+        write(format!("step-{k}-phone.svg"), &phone, 780, 600)?;
+        write(format!("step-{k}-dark.svg"), &dark, 640, 360)?;
+    }
+    // A heavy moving mass: unstable, touchdown.
+    let heavy = Params { mass: 50.0, ..p };
+    let (hstart, hrun) = step_response(&heavy, load, step, &cfg)?;
+    let h_unstable = !stability_at(&heavy, &hstart, &MassScan::default())?.stable;
+    let td = StepScene {
+        prediction,
+        unstable: h_unstable,
+        h_contact_m: Some(p.h_contact),
+        ..StepScene::new(&hrun)
+    };
+    std::fs::write(
+        out.join("step-gap-touchdown.svg"),
+        render_step_svg(StepKind::Gap, &td, 640, 360)?.0,
+    )?;
+    std::fs::write(
+        out.join("step-p1-touchdown.svg"),
+        render_step_svg(StepKind::P1, &td, 640, 360)?.0,
+    )?;
+    // A step no equilibrium carries.
+    let big = 1200.0;
+    let (_, brun) = step_response(&p, load, big, &cfg)?;
+    let none = StepScene {
+        prediction: match point_at_load(&p, load + big) {
+            Ok(q) => Prediction::Steady(q),
+            Err(_) => Prediction::NoEquilibrium,
+        },
+        h_contact_m: Some(p.h_contact),
+        ..StepScene::new(&brun)
+    };
+    std::fs::write(
+        out.join("step-gap-noeq.svg"),
+        render_step_svg(StepKind::Gap, &none, 640, 360)?.0,
+    )?;
+
+    // Dynamic stiffness.
+    let ds = dynamic_stiffness(&p, &start, &DynStiffConfig::default())?;
+    let dsc = DynStiffScene::new(&ds);
+    std::fs::write(
+        out.join("dynstiff.svg"),
+        render_dynamic_stiffness_svg(&dsc, 640, 520)?.0,
+    )?;
+    std::fs::write(
+        out.join("dynstiff-phone.svg"),
+        render_dynamic_stiffness_svg(
+            &DynStiffScene {
+                scale: 2.0,
+                ..dsc.clone()
+            },
+            780,
+            900,
+        )?
+        .0,
+    )?;
+    std::fs::write(
+        out.join("dynstiff-dark.svg"),
+        render_dynamic_stiffness_svg(
+            &DynStiffScene {
+                dark: true,
+                ..dsc.clone()
+            },
+            640,
+            520,
+        )?
+        .0,
+    )?;
+
+    // Schematic: the operating point, and a transient sample mid-step.
+    let steady = SchematicScene::from_point(&p, &start)?;
+    let flow_ref = Some(start.flow * 1.6);
+    let at = |t: f64| {
+        run.samples
+            .iter()
+            .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
+            .copied()
+    };
+    let sample = at(0.002).ok_or("no sample")?;
+    let moving = SchematicScene {
+        flow_ref,
+        ..SchematicScene::from_sample(&p, &sample)?
+    };
+    let shots: [(&str, SchematicScene, u32, u32); 5] = [
+        ("schematic.svg", steady, 760, 460),
+        ("schematic-sample.svg", moving, 760, 460),
+        (
+            "schematic-phone.svg",
+            SchematicScene {
+                scale: 2.0,
+                ..steady
+            },
+            780,
+            920,
+        ),
+        (
+            "schematic-dark.svg",
+            SchematicScene {
+                dark: true,
+                ..steady
+            },
+            760,
+            460,
+        ),
+        (
+            "schematic-touchdown.svg",
+            SchematicScene {
+                flow_ref,
+                ..SchematicScene::from_sample(&heavy, hrun.samples.last().ok_or("empty")?)?
+            },
+            760,
+            460,
+        ),
+    ];
+    for (name, sc, w, h) in shots {
+        std::fs::write(out.join(name), render_schematic_svg(&sc, w, h)?.0)?;
+    }
     Ok(())
 }

@@ -198,7 +198,7 @@ fn clamp_px(v: f64) -> f64 {
 
 /// Step of about `span / target`, rounded to the nearest (geometrically) of 1, 2, 2.5,
 /// 5 or 10 × 10ⁿ.
-fn nice_step(span: f64, target: usize) -> f64 {
+pub(crate) fn nice_step(span: f64, target: usize) -> f64 {
     let raw = span / target.max(1) as f64;
     let mag = 10f64.powf(raw.log10().floor());
     let norm = raw / mag;
@@ -222,8 +222,13 @@ pub(crate) fn linear_ticks(lo: f64, hi: f64, target: usize) -> Vec<(f64, String)
     if !(span.is_finite() && span > 0.0) {
         return Vec::new();
     }
-    let step = nice_step(span, target);
-    if !(step.is_finite() && step > 0.0) {
+    ticks_with_step(lo, hi, nice_step(span, target))
+}
+
+/// Ticks of a linear axis at the multiples of `step` inside `[lo, hi]` (empty if the
+/// step is not positive and finite, or would give more than 200 ticks).
+pub(crate) fn ticks_with_step(lo: f64, hi: f64, step: f64) -> Vec<(f64, String)> {
+    if !(step.is_finite() && step > 0.0 && lo.is_finite() && hi.is_finite()) {
         return Vec::new();
     }
     let first = (lo / step - 1e-9).ceil();
@@ -252,7 +257,12 @@ pub(crate) fn log_ticks(lo: f64, hi: f64, target: usize) -> Vec<(f64, String)> {
         return Vec::new();
     }
     let decades = (d1 - d0).max(1) as usize;
-    let mantissas: &[f64] = if decades * 3 <= target {
+    // 1, 2, 5 in every decade when that many ticks fall inside the range and fit.
+    let inside_125 = (d0..=d1)
+        .flat_map(|d| [1.0, 2.0, 5.0].map(|m| m * 10f64.powi(d)))
+        .filter(|v| *v >= lo * (1.0 - 1e-9) && *v <= hi * (1.0 + 1e-9))
+        .count();
+    let mantissas: &[f64] = if decades * 3 <= target || inside_125 <= target + 1 {
         &[1.0, 2.0, 5.0]
     } else {
         &[1.0]
@@ -327,7 +337,7 @@ fn trim_exponent(s: &str) -> String {
 }
 
 fn format_log_tick(v: f64) -> String {
-    if (1e-3..1e5).contains(&v) {
+    if (1e-3..1e6).contains(&v) {
         let s = format!("{v:.3}");
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     } else {

@@ -7,7 +7,7 @@
 //! the backend (on wasm that would append a span to the DOM per label): widths are
 //! estimated from the character count, conservatively, and text is placed by anchors.
 
-use crate::axis::{AxisRange, Layout, PixelRect};
+use crate::axis::{ticks_with_step, AxisRange, AxisScale, Layout, PixelRect};
 use crate::theme::Theme;
 use crate::ChartError;
 use plotters::coord::Shift;
@@ -21,7 +21,8 @@ use plotters::style::{
 };
 
 /// Font stack used for all text (the canvas and SVG both accept a CSS family list).
-const FONT: &str = "system-ui, -apple-system, Segoe UI, Roboto, Helvetica, Arial, sans-serif";
+pub(crate) const FONT: &str =
+    "system-ui, -apple-system, Segoe UI, Roboto, Helvetica, Arial, sans-serif";
 
 /// One axis of a figure: its range and label.
 #[derive(Debug, Clone, PartialEq)]
@@ -32,6 +33,21 @@ pub struct Axis {
     pub label: String,
     /// Shorter label used when the full one does not fit (e.g. on a phone).
     pub short_label: Option<String>,
+    /// Fixed tick step of a linear axis (doubled until the ticks fit, e.g. 45° for a
+    /// phase); `None` picks a "nice" step. Ignored on log axes.
+    pub step: Option<f64>,
+}
+
+impl Axis {
+    /// An axis over `range` with `label`, an optional short label and automatic ticks.
+    pub fn new(range: AxisRange, label: impl Into<String>, short_label: Option<&str>) -> Axis {
+        Axis {
+            range,
+            label: label.into(),
+            short_label: short_label.map(str::to_string),
+            step: None,
+        }
+    }
 }
 
 /// How a line is stroked.
@@ -118,6 +134,8 @@ pub enum Shape {
     TriangleUp,
     /// Triangle pointing down.
     TriangleDown,
+    /// A ring with a crosshair through it (no fill): the operating point.
+    Target,
 }
 
 /// A symbol at one data point.
@@ -205,6 +223,43 @@ pub struct Figure {
     pub markers: Vec<Marker>,
     /// Legend entries (the legend is laid out in rows under the plot).
     pub legend: Vec<LegendEntry>,
+    /// Text annotations inside the plot (outcomes, warnings), drawn last.
+    pub notes: Vec<Note>,
+    /// Smallest left margin \[CSS px\] (0 = automatic): stacked panels pass the larger
+    /// of their automatic margins so that their x axes line up.
+    pub min_left: f64,
+}
+
+impl Figure {
+    /// An empty figure with these axes (add bands, lines, markers, legend, notes).
+    pub fn new(x: Axis, y: Axis) -> Figure {
+        Figure {
+            title: None,
+            x,
+            y,
+            bands: Vec::new(),
+            ref_lines: Vec::new(),
+            lines: Vec::new(),
+            markers: Vec::new(),
+            legend: Vec::new(),
+            notes: Vec::new(),
+            min_left: 0.0,
+        }
+    }
+}
+
+/// A boxed text annotation inside the plot area, e.g. "touchdown at t = 3.2 ms". It is
+/// placed where it hides the least data: beside `near` if given, else in a free corner.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Note {
+    /// Text (one line).
+    pub text: String,
+    /// Shorter text used when the full one does not fit the plot width.
+    pub short_text: Option<String>,
+    /// Text and frame colour.
+    pub color: RGBColor,
+    /// Data position (display units) the note belongs to, if any.
+    pub near: Option<(f64, f64)>,
 }
 
 /// Sizes of the rendering: `scale` multiplies every length (CSS px → backend px), so a
@@ -247,13 +302,13 @@ const SWATCH_W: f64 = 22.0;
 /// generous estimate for sans-serif text (mixed text measures ≈ 0.5 em, digits 0.55).
 const CHAR_EM: f64 = 0.55;
 
-fn text_width(text: &str, font_px: f64) -> f64 {
+pub(crate) fn text_width(text: &str, font_px: f64) -> f64 {
     text.chars().count() as f64 * font_px * CHAR_EM
 }
 
 type DrawResult<T> = Result<T, ChartError>;
 
-fn backend_err<E: std::error::Error + Send + Sync>(
+pub(crate) fn backend_err<E: std::error::Error + Send + Sync>(
     e: plotters::drawing::DrawingAreaErrorKind<E>,
 ) -> ChartError {
     ChartError::Backend(e.to_string())
@@ -262,23 +317,48 @@ fn backend_err<E: std::error::Error + Send + Sync>(
 /// Smallest plot area accepted \[CSS px\].
 const MIN_PLOT: (f64, f64) = (60.0, 40.0);
 
-/// Draw `fig` on `root` and return where the plot area ended up.
-///
-/// Fails with [`ChartError::AreaTooSmall`] if the area cannot hold a plot at this
-/// scale, or [`ChartError::Backend`] if the backend fails; nothing panics on odd data
-/// (non-finite points break lines, out-of-range ones are clipped).
-pub fn draw_figure<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    fig: &Figure,
-    style: &Style,
-) -> DrawResult<Layout> {
+/// Where everything of a figure goes on an area of w × h backend px.
+struct Plan {
+    pad: f64,
+    narrow: bool,
+    legend_rows: Vec<Vec<usize>>,
+    x_axis_h: f64,
+    plot_w: f64,
+    plot_h: f64,
+    y_ticks: Vec<(f64, String)>,
+    x_ticks: Vec<(f64, String)>,
+    layout: Layout,
+}
+
+/// Ticks of `axis` for about `target` ticks (its fixed step, doubled until they fit).
+fn axis_ticks(axis: &Axis, target: usize) -> Vec<(f64, String)> {
+    match (axis.step, axis.range.scale) {
+        (Some(step), AxisScale::Linear) if step > 0.0 && step.is_finite() => {
+            let (lo, hi) = (axis.range.min, axis.range.max);
+            let mut st = step;
+            for _ in 0..60 {
+                if (hi - lo) / st <= target.max(1) as f64 + 1.0 {
+                    break;
+                }
+                st *= 2.0;
+            }
+            let t = ticks_with_step(lo, hi, st);
+            if t.len() >= 2 {
+                t
+            } else {
+                axis.range.ticks(target)
+            }
+        }
+        _ => axis.range.ticks(target),
+    }
+}
+
+fn plan(fig: &Figure, style: &Style, w: u32, h: u32) -> DrawResult<Plan> {
     let s = style.scale;
     if !(s.is_finite() && s > 0.0 && s <= 16.0) {
         return Err(ChartError::BadScale(s));
     }
-    let (w, h) = root.dim_in_pixel();
     let (wf, hf) = (w as f64, h as f64);
-    let pen = Pen { root, style };
 
     // --- Vertical budget: title, plot, x ticks, x label, legend.
     let pad = PAD * s;
@@ -289,18 +369,29 @@ pub fn draw_figure<DB: DrawingBackend>(
     let narrow = wf / s < NARROW;
     let legend_rows = legend_rows(&fig.legend, (wf - 2.0 * pad).max(1.0), s, narrow);
     let legend_h = legend_rows.len() as f64 * FONT_LEGEND * s * LEGEND_ROW;
-    let x_axis_h = TICK_LEN * s + 3.0 * s + FONT_TICK * s * 1.25 + FONT_AXIS * s * 1.5;
+    let x_label_h = if fig.x.label.is_empty() {
+        0.0
+    } else {
+        FONT_AXIS * s * 1.5
+    };
+    let x_axis_h = TICK_LEN * s + 3.0 * s + FONT_TICK * s * 1.25 + x_label_h;
     let bottom_h = x_axis_h + legend_h + pad * if legend_rows.is_empty() { 1.0 } else { 0.6 };
     let plot_h = hf - top - bottom_h;
 
     // --- Y ticks (they decide the left margin).
     let y_target = ((plot_h / (38.0 * s)).floor() as usize).clamp(2, 10);
-    let y_ticks = fig.y.range.ticks(y_target);
+    let y_ticks = axis_ticks(&fig.y, y_target);
     let y_label_w = y_ticks
         .iter()
         .map(|t| text_width(&t.1, FONT_TICK * s))
         .fold(0.0, f64::max);
-    let left = pad + FONT_AXIS * s * 1.4 + y_label_w + TICK_LEN * s + 4.0 * s;
+    let left = (pad + FONT_AXIS * s * 1.4 + y_label_w + TICK_LEN * s + 4.0 * s).max(
+        if fig.min_left.is_finite() {
+            fig.min_left * s
+        } else {
+            0.0
+        },
+    );
 
     // --- X ticks: as many as fit without overlapping labels.
     let x_last_half = |ticks: &[(f64, String)]| {
@@ -309,10 +400,10 @@ pub fn draw_figure<DB: DrawingBackend>(
             .map(|t| text_width(&t.1, FONT_TICK * s) / 2.0)
             .unwrap_or(0.0)
     };
-    let mut right_margin = pad * 1.5;
-    let mut plot_w = wf - left - right_margin;
+    let mut right_margin;
+    let mut plot_w = wf - left - pad * 1.5;
     let mut x_target = ((plot_w / (62.0 * s)).floor() as usize).clamp(2, 12);
-    let mut x_ticks = fig.x.range.ticks(x_target);
+    let mut x_ticks = axis_ticks(&fig.x, x_target);
     loop {
         right_margin = (pad * 1.5).max(x_last_half(&x_ticks) + pad * 0.5);
         plot_w = wf - left - right_margin;
@@ -325,7 +416,7 @@ pub fn draw_figure<DB: DrawingBackend>(
             break;
         }
         x_target -= 1;
-        x_ticks = fig.x.range.ticks(x_target);
+        x_ticks = axis_ticks(&fig.x, x_target);
     }
 
     if !(plot_w >= MIN_PLOT.0 * s && plot_h >= MIN_PLOT.1 * s) {
@@ -341,11 +432,67 @@ pub fn draw_figure<DB: DrawingBackend>(
         right: (left + plot_w).round() as i32,
         bottom: (top + plot_h).round() as i32,
     };
-    let layout = Layout {
-        plot,
-        x: fig.x.range,
-        y: fig.y.range,
-    };
+    Ok(Plan {
+        pad,
+        narrow,
+        legend_rows,
+        x_axis_h,
+        plot_w,
+        plot_h,
+        y_ticks,
+        x_ticks,
+        layout: Layout {
+            plot,
+            x: fig.x.range,
+            y: fig.y.range,
+        },
+    })
+}
+
+/// The plot area `fig` would get on an area of `w` × `h` backend px, without drawing
+/// (e.g. to line up stacked panels, or to split an area between them).
+pub fn plan_layout(fig: &Figure, style: &Style, w: u32, h: u32) -> DrawResult<Layout> {
+    plan(fig, style, w, h).map(|p| p.layout)
+}
+
+/// Draw `fig` on `root` and return where the plot area ended up.
+///
+/// Fails with [`ChartError::AreaTooSmall`] if the area cannot hold a plot at this
+/// scale, or [`ChartError::Backend`] if the backend fails; nothing panics on odd data
+/// (non-finite points break lines, out-of-range ones are clipped).
+pub fn draw_figure<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    fig: &Figure,
+    style: &Style,
+) -> DrawResult<Layout> {
+    let layout = paint_figure(root, fig, style)?;
+    root.present().map_err(backend_err)?;
+    Ok(layout)
+}
+
+/// [`draw_figure`] without presenting the result: for one of several panels drawn on
+/// parts of one area (the caller presents the whole area once at the end).
+pub fn paint_figure<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    fig: &Figure,
+    style: &Style,
+) -> DrawResult<Layout> {
+    let (w, h) = root.dim_in_pixel();
+    let Plan {
+        pad,
+        narrow,
+        legend_rows,
+        x_axis_h,
+        plot_w,
+        plot_h,
+        y_ticks,
+        x_ticks,
+        layout,
+    } = plan(fig, style, w, h)?;
+    let s = style.scale;
+    let wf = w as f64;
+    let pen = Pen { root, style };
+    let plot = layout.plot;
     let theme = &style.theme;
     let (l, t, r, b) = (
         plot.left as f64,
@@ -547,19 +694,21 @@ pub fn draw_figure<DB: DrawingBackend>(
     }
 
     // --- Axis labels.
-    let x_label = fit_label(&fig.x, plot_w, FONT_AXIS * s);
-    pen.text(
-        x_label,
-        (
-            (l + r) / 2.0,
-            b + TICK_LEN * s + 2.0 * s + FONT_TICK * s * 1.25 + 2.0 * s,
-        ),
-        FONT_AXIS * s,
-        FontStyle::Normal,
-        text_c,
-        Pos::new(HPos::Center, VPos::Top),
-        false,
-    )?;
+    if !fig.x.label.is_empty() {
+        let x_label = fit_label(&fig.x, plot_w, FONT_AXIS * s);
+        pen.text(
+            x_label,
+            (
+                (l + r) / 2.0,
+                b + TICK_LEN * s + 2.0 * s + FONT_TICK * s * 1.25 + 2.0 * s,
+            ),
+            FONT_AXIS * s,
+            FontStyle::Normal,
+            text_c,
+            Pos::new(HPos::Center, VPos::Top),
+            false,
+        )?;
+    }
     let y_label = fit_label(&fig.y, plot_h, FONT_AXIS * s);
     pen.text(
         y_label,
@@ -632,10 +781,95 @@ pub fn draw_figure<DB: DrawingBackend>(
         }
     }
 
+    // --- Notes: boxed, where they hide the least data and reference lines, not over
+    // each other.
+    if !fig.notes.is_empty() {
+        let mut taken = occupied.clone();
+        for rl in &fig.ref_lines {
+            if rl.vertical && fig.x.range.contains(rl.at) {
+                let (px, _) = layout.to_px_f(rl.at, fig.y.range.min);
+                taken.mark_polyline(&[(px, t), (px, b)], 0.0);
+            } else if !rl.vertical && fig.y.range.contains(rl.at) {
+                let (_, py) = layout.to_px_f(fig.x.range.min, rl.at);
+                taken.mark_polyline(&[(l, py), (r, py)], 0.0);
+            }
+        }
+        let font = FONT_NOTE * s * 1.1;
+        let (inset, pad_x) = (4.0 * s, 4.0 * s);
+        for note in &fig.notes {
+            let room = r - l - 2.0 * inset;
+            let text = match &note.short_text {
+                Some(short) if text_width(&note.text, font) + 2.0 * pad_x > room => short,
+                _ => &note.text,
+            };
+            let (bw, bh) = (text_width(text, font) + 2.0 * pad_x, font * 1.6);
+            // Beside its data point when it has one (even over some data: a value far
+            // from its dot is worse), else in the freest corner.
+            let mut near: Vec<(f64, f64)> = Vec::new();
+            if let Some((nx, ny)) = note.near {
+                let (px, py) = layout.to_px_f(nx, ny);
+                if px.is_finite() && py.is_finite() {
+                    let (px, py) = (px.clamp(l, r), py.clamp(t, b));
+                    let off = 6.0 * s;
+                    near.extend([
+                        (px + off, py - bh - off),
+                        (px + off, py + off),
+                        (px - bw - off, py - bh - off),
+                        (px - bw - off, py + off),
+                        (px + off + 2.0 * s, py - bh / 2.0),
+                        (px - bw - off - 2.0 * s, py - bh / 2.0),
+                        (px - bw / 2.0, py - bh - off),
+                        (px - bw / 2.0, py + off),
+                    ]);
+                }
+            }
+            let corners = [
+                (r - inset - bw, t + inset),
+                (l + inset, t + inset),
+                ((l + r - bw) / 2.0, t + inset),
+                (r - inset - bw, b - inset - bh),
+                (l + inset, b - inset - bh),
+                ((l + r - bw) / 2.0, b - inset - bh),
+            ];
+            let beside = (!near.is_empty())
+                .then(|| taken.best(&near, bw, bh))
+                .filter(|&(x, y)| taken.cost(x, y, bw, bh) < OUT_OF_AREA);
+            let (bx, by) = beside.unwrap_or_else(|| taken.best(&corners, bw, bh));
+            taken.mark_box((bx, by, bx + bw, by + bh));
+            pen.rect((bx, by), (bx + bw, by + bh), theme.background.mix(0.9))?;
+            let frame = ShapeStyle {
+                color: note.color.mix(0.7),
+                filled: false,
+                stroke_width: px_width(1.0, s),
+            };
+            pen.polyline(
+                &[
+                    (bx, by),
+                    (bx + bw, by),
+                    (bx + bw, by + bh),
+                    (bx, by + bh),
+                    (bx, by),
+                ],
+                frame,
+                Dash::Solid,
+            )?;
+            pen.text(
+                text,
+                (bx + pad_x, by + bh / 2.0),
+                font,
+                FontStyle::Bold,
+                note.color.to_rgba(),
+                Pos::new(HPos::Left, VPos::Center),
+                false,
+            )?;
+        }
+    }
+
     // --- Title.
     if let Some((long, short)) = &fig.title {
-        let room = wf - 2.0 * pad;
-        let title = if text_width(long, FONT_TITLE * s) <= room {
+        // The title starts at the plot's left edge; bold text runs ~8 % wider.
+        let room = wf - l.min(wf / 2.0) - pad;
+        let title = if text_width(long, FONT_TITLE * s) * 1.08 <= room {
             long
         } else {
             short
@@ -676,8 +910,6 @@ pub fn draw_figure<DB: DrawingBackend>(
         }
         y += FONT_LEGEND * s * LEGEND_ROW;
     }
-
-    root.present().map_err(backend_err)?;
     Ok(layout)
 }
 
@@ -732,7 +964,7 @@ fn fit_label(axis: &Axis, room: f64, font: f64) -> &str {
     }
 }
 
-fn px_width(css: f64, s: f64) -> u32 {
+pub(crate) fn px_width(css: f64, s: f64) -> u32 {
     (css * s).round().max(1.0) as u32
 }
 
@@ -869,8 +1101,12 @@ fn clip_segment(
     ))
 }
 
+/// Cost of a label box that leaves the plot area.
+const OUT_OF_AREA: usize = 10_000;
+
 /// Coarse grid of the pixels covered by data (lines, markers), to place labels where
 /// they hide the least. Boxes leaving the bounds count as fully covered.
+#[derive(Clone)]
 struct Occupancy {
     cell: f64,
     cols: usize,
@@ -954,7 +1190,7 @@ impl Occupancy {
                 n += self.bits[r * self.cols + c] as usize;
             }
         }
-        n + if out_of_area { 10_000 } else { 0 }
+        n + if out_of_area { OUT_OF_AREA } else { 0 }
     }
 
     /// The candidate top-left corner whose box covers the least data (first on ties).
@@ -1082,6 +1318,33 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
         };
         let ic = ipt(c);
         match shape {
+            Shape::Target => {
+                let color = stroke.or(fill).unwrap_or(self.style.theme.marker);
+                let ring = r.round().max(2.0) as u32;
+                let ticks = [
+                    ((r * 0.45, 0.0), (r * 1.65, 0.0)),
+                    ((-r * 0.45, 0.0), (-r * 1.65, 0.0)),
+                    ((0.0, r * 0.45), (0.0, r * 1.65)),
+                    ((0.0, -r * 0.45), (0.0, -r * 1.65)),
+                ];
+                // A halo of the background colour under ring and ticks, then the symbol.
+                for (col, width) in [(halo, 4.5), (color, 2.0)] {
+                    let st = ShapeStyle {
+                        color: col.to_rgba(),
+                        filled: false,
+                        stroke_width: px_width(width, s),
+                    };
+                    self.root
+                        .draw(&Circle::new(ic, ring, st))
+                        .map_err(backend_err)?;
+                    for (a, b) in ticks {
+                        self.segment((c.0 + a.0, c.1 + a.1), (c.0 + b.0, c.1 + b.1), st)?;
+                    }
+                }
+                self.root
+                    .draw(&Circle::new(ic, px_width(1.6, s), color.filled()))
+                    .map_err(backend_err)
+            }
             Shape::Circle => {
                 // A ring of the background colour keeps markers readable on lines.
                 let ring = (r + 1.5 * s).round() as u32;
@@ -1116,7 +1379,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
                         Shape::TriangleDown => {
                             vec![(0.0, r * 1.2), (r * 1.1, -r * 0.8), (-r * 1.1, -r * 0.8)]
                         }
-                        Shape::Circle => Vec::new(),
+                        Shape::Circle | Shape::Target => Vec::new(),
                     };
                     pts.into_iter()
                         .map(|(dx, dy)| ipt((c.0 + dx, c.1 + dy)))
@@ -1191,10 +1454,11 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
                         }
                     })
                 };
+                let size = if shape == Shape::Target { 5.0 } else { 4.0 };
                 self.marker(
                     ((x0 + x1) / 2.0, y),
                     shape,
-                    4.0 * s,
+                    size * s,
                     fade(fill),
                     fade(stroke),
                     theme.background,

@@ -34,21 +34,76 @@
 //! Display units exist only here: gap µm, load N, air consumption Nl/min, valve
 //! pressure P1 MPa (absolute), membrane–nozzle distance µm, stiffness N/µm.
 //!
-//! # Later charts
+//! # Operating point and stability on the steady charts
+//!
+//! [`Scene::operating`] marks the operating point on every chart as a large ring with
+//! a crosshair ([`figure::Shape::Target`], legend [`LEGEND_OPERATING`]), distinct from
+//! the hover disc [`Scene::marker`]. [`Scene::stability`] ([`StabilityMarks`]: one
+//! `Option<Vec<bool>>` per series, from `dynamics::stability_along`, and the mass)
+//! overdraws the dynamically unstable stretches thick and dashed in
+//! [`Theme::unstable`], legend [`legend_unstable`]`(M)` ("dynamically unstable at
+//! M = 0.5 kg", dimmed when nothing is unstable). A flag list whose length differs
+//! from its curve is [`ChartError::LengthMismatch`].
+//!
+//! # Step-force lab ([`step`])
+//!
+//! [`draw_step`]`(root, `[`StepKind`]`::{Gap, P1, X, Flow}, &`[`StepScene`]`)` draws
+//! h \[µm\], P1 \[MPa\], x \[µm\] or Q \[Nl/min\] against t \[ms\] from a
+//! `dynamics::Transient`. `StepScene { t_now_s: Some(t), prediction, unstable, .. }`
+//! (start from [`StepScene::new`]`(&run)`): the axes span the whole run (they do not
+//! move while animating), the trajectory is drawn up to `t_now_s` with a dot and its
+//! value there; the value before the step is a faint line, [`Prediction::Steady`] the
+//! dashed static prediction for F + ΔF. Notes make every outcome explicit:
+//! "touchdown at t = … ms" (with the contact line h_c on the gap chart) and
+//! "lift-off at t = … ms" once the clock reaches the event, [`NOTE_UNSTABLE`] when
+//! `unstable` is set, "no equilibrium at F + ΔF = … N" for
+//! [`Prediction::NoEquilibrium`], "still moving at t = … ms" at the end of an
+//! unsettled run.
+//!
+//! # Dynamic stiffness ([`dynstiff`])
+//!
+//! [`draw_dynamic_stiffness`]`(root, &`[`DynStiffScene`]`)`: |K| \[N/µm\] (log axis
+//! when it spans more than ×4) above the phase \[deg, 45° ticks\], both over log
+//! frequency with lined-up axes; dashed |k_static| and dotted film K∞ reference lines
+//! when supplied ([`DynStiffScene::new`] takes both from the sweep). Returns a
+//! [`DynStiffLayout`] with both panels' layouts in the area's pixels.
+//!
+//! # Schematic ([`schematic`])
+//!
+//! [`draw_schematic`]`(root, &`[`SchematicScene`]`)`: a section of valve and pad,
+//! pressures as colour (YlGnBu from Pa to Ps, with a colour bar marking P1 and P0),
+//! flows G1, G2 (per orifice), G3 as arrows of thickness ∝ mass flow (scale fixed by
+//! `flow_ref`), x and h exaggerated by the printed factors ("x ×20", "gap h ×100"),
+//! and a readout of P1, P0, x, h, Q, G2, G3, F. Build the scene with
+//! [`SchematicScene::from_point`] (steady) or [`SchematicScene::from_sample`]
+//! (transient). Needs at least 300 × 300 CSS px.
+//!
+//! # Other charts
 //!
 //! [`figure::Figure`] + [`figure::draw_figure`] is a small generic chart (linear or
-//! log axes, bands, lines, markers, legend); a step response or a dynamic stiffness
-//! chart builds a `Figure` of its own and gets the same look, clipping and layout.
+//! log axes, bands, lines, markers, notes, legend); every chart here is one or two
+//! `Figure`s and gets the same look, clipping and layout.
 
 pub mod axis;
+pub mod dynstiff;
 pub mod figure;
+pub mod schematic;
 pub mod steady;
+pub mod step;
 pub mod theme;
 
 pub use aeropad_model::{CurvePoint, SteadyCurve};
 pub use axis::{AxisRange, AxisScale, Layout, PixelRect};
+pub use dynstiff::{
+    draw_dynamic_stiffness, DynStiffLayout, DynStiffScene, LEGEND_MAGNITUDE, LEGEND_PHASE,
+};
 pub use figure::{draw_figure, Figure, Style};
-pub use steady::{chart_xy, nearest, Hit, LEGEND_FOLD, LEGEND_NEGATIVE, LEGEND_PASSIVE};
+pub use schematic::{draw_schematic, pressure_color, SchematicInfo, SchematicScene};
+pub use steady::{
+    chart_xy, legend_unstable, nearest, Hit, LEGEND_FOLD, LEGEND_NEGATIVE, LEGEND_OPERATING,
+    LEGEND_PASSIVE,
+};
+pub use step::{Prediction, StepKind, StepScene, LEGEND_RESPONSE, NOTE_UNSTABLE};
 pub use theme::Theme;
 
 use plotters::coord::Shift;
@@ -138,9 +193,16 @@ pub struct Scene {
     pub series: Vec<Series>,
     /// The passive pad (no valve), drawn dashed grey; not on the membrane chart.
     pub passive: Option<SteadyCurve>,
-    /// Operating / hovered point, marked on every chart (clamped to the plot edge when
-    /// outside, e.g. at a fold on the stiffness chart).
+    /// Hovered (or picked) point, marked on every chart as a filled disc with dashed
+    /// guides to the axes (clamped to the plot edge when outside, e.g. at a fold on the
+    /// stiffness chart).
     pub marker: Option<CurvePoint>,
+    /// The operating point (the load the lab is set to), marked on every chart as a
+    /// large ring with a crosshair, distinct from [`Scene::marker`]; clamped likewise.
+    pub operating: Option<CurvePoint>,
+    /// Dynamic stability along the curves at one moving mass: the unstable stretches
+    /// are overdrawn thick, dashed in [`Theme::unstable`], on every chart.
+    pub stability: Option<StabilityMarks>,
     /// Gap window \[µm\]: the h axis range, and the points that set the other ranges.
     /// Default (0, 40). Must satisfy 0 ≤ min < max.
     pub h_range_um: (f64, f64),
@@ -159,12 +221,28 @@ impl Default for Scene {
             series: Vec::new(),
             passive: None,
             marker: None,
+            operating: None,
+            stability: None,
             h_range_um: (0.0, 40.0),
             dark: false,
             scale: 1.0,
             title: true,
         }
     }
+}
+
+/// Dynamic stability flags along the scene's curves, for one moving mass (from
+/// `aeropad_model::dynamics::stability_along`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StabilityMarks {
+    /// The moving mass M the flags hold for \[kg\] (named in the legend). Finite, > 0.
+    pub mass_kg: f64,
+    /// Per entry of [`Scene::series`], in order: `None` = not computed, or one flag per
+    /// point of that curve (`true` = dynamically stable). Missing trailing entries
+    /// count as `None`; a flag list of the wrong length is an error.
+    pub series: Vec<Option<Vec<bool>>>,
+    /// Flags for [`Scene::passive`] (same rules).
+    pub passive: Option<Vec<bool>>,
 }
 
 /// Why a chart could not be drawn.
@@ -207,6 +285,33 @@ pub enum ChartError {
         /// The scale asked for.
         scale: f64,
     },
+    /// A step or dynamic-stiffness scene without any data point.
+    #[error("nothing to draw: the run or sweep has no samples")]
+    NoSamples,
+    /// A scene value that is not usable (`field` names it, e.g. `t_now_s`, `mass_kg`).
+    #[error("invalid {field}: {value} ({rule})")]
+    BadValue {
+        /// The field at fault.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+        /// What it must satisfy.
+        rule: &'static str,
+    },
+    /// A per-point list does not match its curve (`what` names it, e.g.
+    /// `stability.series[0]`).
+    #[error("{what} has {got} entries for a curve of {expected} points")]
+    LengthMismatch {
+        /// Which list.
+        what: String,
+        /// Points of the curve.
+        expected: usize,
+        /// Entries given.
+        got: usize,
+    },
+    /// The model rejected the parameters a scene was built from.
+    #[error("parameters: {0}")]
+    Model(String),
     /// The drawing backend failed (canvas / SVG error text).
     #[error("drawing backend: {0}")]
     Backend(String),
@@ -228,6 +333,33 @@ pub fn draw<DB: DrawingBackend>(
 ) -> Result<Layout, ChartError> {
     let fig = steady::figure(kind, scene)?;
     draw_figure(root, &fig, &style_of(scene, 1.0))
+}
+
+/// Draw step-response chart `kind` of `scene` on `root` (the whole area is used).
+pub fn draw_step<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    kind: StepKind,
+    scene: &StepScene,
+) -> Result<Layout, ChartError> {
+    let fig = step::figure(kind, scene)?;
+    draw_figure(root, &fig, &step_style(scene, 1.0))
+}
+
+fn step_style(scene: &StepScene, font_factor: f64) -> Style {
+    Style {
+        scale: scene.scale,
+        theme: Theme::new(scene.dark),
+        font_factor,
+    }
+}
+
+#[cfg(feature = "svg")]
+fn dyn_style(scene: &DynStiffScene, font_factor: f64) -> Style {
+    Style {
+        scale: scene.scale,
+        theme: Theme::new(scene.dark),
+        font_factor,
+    }
 }
 
 /// Clear `root` and write `message` centred on it, in the scene's theme and scale.
@@ -286,4 +418,48 @@ pub fn render_figure_svg(
         draw_figure(&root, fig, &style)?
     };
     Ok((buf, layout))
+}
+
+/// Step chart `kind` of `scene` as an SVG document of `width` × `height` px, with its layout.
+#[cfg(feature = "svg")]
+pub fn render_step_svg(
+    kind: StepKind,
+    scene: &StepScene,
+    width: u32,
+    height: u32,
+) -> Result<(String, Layout), ChartError> {
+    let fig = step::figure(kind, scene)?;
+    render_figure_svg(&fig, &step_style(scene, SVG_FONT_FACTOR), width, height)
+}
+
+/// The dynamic stiffness chart as an SVG document, with its panel layouts.
+#[cfg(feature = "svg")]
+pub fn render_dynamic_stiffness_svg(
+    scene: &DynStiffScene,
+    width: u32,
+    height: u32,
+) -> Result<(String, DynStiffLayout), ChartError> {
+    use plotters::prelude::{IntoDrawingArea, SVGBackend};
+    let mut buf = String::new();
+    let layout = {
+        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
+        dynstiff::draw_styled(&root, scene, &dyn_style(scene, SVG_FONT_FACTOR))?
+    };
+    Ok((buf, layout))
+}
+
+/// The schematic as an SVG document, with the scales it used.
+#[cfg(feature = "svg")]
+pub fn render_schematic_svg(
+    scene: &SchematicScene,
+    width: u32,
+    height: u32,
+) -> Result<(String, SchematicInfo), ChartError> {
+    use plotters::prelude::{IntoDrawingArea, SVGBackend};
+    let mut buf = String::new();
+    let info = {
+        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
+        schematic::draw_with(&root, scene, SVG_FONT_FACTOR)?
+    };
+    Ok((buf, info))
 }

@@ -48,7 +48,96 @@ pub(crate) fn validate(scene: &Scene) -> Result<(), ChartError> {
     if !(scene.scale.is_finite() && scene.scale > 0.0 && scene.scale <= 16.0) {
         return Err(ChartError::BadScale(scene.scale));
     }
+    if let Some(st) = &scene.stability {
+        if !(st.mass_kg.is_finite() && st.mass_kg > 0.0) {
+            return Err(ChartError::BadValue {
+                field: "stability.mass_kg",
+                value: st.mass_kg,
+                rule: "must be positive and finite",
+            });
+        }
+        if st.series.len() > scene.series.len() {
+            return Err(ChartError::LengthMismatch {
+                what: "stability.series (one entry per series)".into(),
+                expected: scene.series.len(),
+                got: st.series.len(),
+            });
+        }
+        for (i, flags) in st.series.iter().enumerate() {
+            if let Some(f) = flags {
+                let n = scene.series[i].curve.points.len();
+                if f.len() != n {
+                    return Err(ChartError::LengthMismatch {
+                        what: format!("stability.series[{i}]"),
+                        expected: n,
+                        got: f.len(),
+                    });
+                }
+            }
+        }
+        if let Some(f) = &st.passive {
+            let n = scene.passive.as_ref().map_or(0, |c| c.points.len());
+            if f.len() != n {
+                return Err(ChartError::LengthMismatch {
+                    what: "stability.passive".into(),
+                    expected: n,
+                    got: f.len(),
+                });
+            }
+        }
+    }
     Ok(())
+}
+
+/// Index runs of `false` (unstable) flags; with `widen`, one more point on both sides
+/// so the overlay joins the curve where stability changes.
+pub(crate) fn unstable_runs(flags: &[bool], widen: bool) -> Vec<(usize, usize)> {
+    let n = flags.len();
+    let mut runs = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if !flags[i] {
+            let start = i;
+            while i < n && !flags[i] {
+                i += 1;
+            }
+            if widen {
+                runs.push((start.saturating_sub(1), i.min(n - 1)));
+            } else {
+                runs.push((start, i - 1));
+            }
+        } else {
+            i += 1;
+        }
+    }
+    runs
+}
+
+/// Legend text of the unstable overlay for moving mass `mass_kg`.
+pub fn legend_unstable(mass_kg: f64) -> String {
+    format!("dynamically unstable at M = {} kg", format_mass(mass_kg))
+}
+
+/// Legend text of the operating point marker.
+pub const LEGEND_OPERATING: &str = "operating point";
+
+/// A mass for people: up to 3 significant digits, no trailing zeros.
+fn format_mass(m: f64) -> String {
+    let digits = if m >= 100.0 {
+        0
+    } else if m >= 10.0 {
+        1
+    } else if m >= 1.0 {
+        2
+    } else {
+        3
+    };
+    let s = format!("{m:.digits$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
 }
 
 /// Index of the primary series (the first flagged one, else the first).
@@ -392,6 +481,9 @@ fn zone_bands(
     )
 }
 
+/// Width of the dynamically-unstable overlay \[CSS px\].
+pub const UNSTABLE_WIDTH: f64 = 4.0;
+
 /// Legend texts (stable: the tests and the page may look for them).
 pub const LEGEND_PASSIVE: &str = "passive pad (no valve)";
 /// Legend text of the negative-stiffness highlight.
@@ -413,21 +505,15 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
         title: scene
             .title
             .then(|| (title(kind).0.to_string(), title(kind).1.to_string())),
-        x: Axis {
-            range: xr,
-            label: xl.into(),
-            short_label: Some(xs.into()),
-        },
-        y: Axis {
-            range: yr,
-            label: yl.into(),
-            short_label: Some(ys.into()),
-        },
+        x: Axis::new(xr, xl, Some(xs)),
+        y: Axis::new(yr, yl, Some(ys)),
         bands: Vec::new(),
         ref_lines: Vec::new(),
         lines: Vec::new(),
         markers: Vec::new(),
         legend: Vec::new(),
+        notes: Vec::new(),
+        min_left: 0.0,
     };
 
     let pcurve = &scene.series[primary].curve;
@@ -487,6 +573,42 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
             width: line_w(i),
             dash: Dash::Solid,
         });
+    }
+
+    // Dynamically unstable stretches: thick dashes over the curves.
+    let mut any_unstable = false;
+    if let Some(st) = &scene.stability {
+        let mut overlays: Vec<(&SteadyCurve, &[bool])> = Vec::new();
+        for (i, flags) in st.series.iter().enumerate() {
+            if let Some(f) = flags {
+                overlays.push((&scene.series[i].curve, f));
+            }
+        }
+        if let (Some(c), Some(f), true) = (&scene.passive, &st.passive, kind != ChartKind::Membrane)
+        {
+            overlays.push((c, f));
+        }
+        for (c, flags) in overlays {
+            for (a, b) in unstable_runs(flags, kind != ChartKind::Stiffness) {
+                let piece = SteadyCurve {
+                    points: c.points[a..=b].to_vec(),
+                    b: None,
+                    c: None,
+                    folds: Vec::new(),
+                };
+                let pts = line_points(kind, &piece, y_span);
+                if pts.iter().any(|p| p.0.is_finite()) {
+                    any_unstable = true;
+                }
+                fig.lines.push(Line {
+                    points: pts,
+                    color: theme.unstable,
+                    alpha: 1.0,
+                    width: UNSTABLE_WIDTH,
+                    dash: Dash::Dashed,
+                });
+            }
+        }
     }
 
     // Folds: a diamond on the curve; on the stiffness chart (k = ±∞) a dotted
@@ -550,7 +672,23 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
         }
     }
 
-    // The operating / hovered point, on every chart.
+    // The operating point: a ring with a crosshair, under the hover marker.
+    if let Some(m) = &scene.operating {
+        if shown(kind, m) {
+            fig.markers.push(Marker {
+                at: chart_xy(kind, m),
+                shape: Shape::Target,
+                size: 8.0,
+                fill: None,
+                stroke: Some(theme.operating),
+                label: None,
+                guides: false,
+                clamp: true,
+            });
+        }
+    }
+
+    // The hovered point, on every chart.
     if let Some(m) = &scene.marker {
         if shown(kind, m) {
             fig.markers.push(Marker {
@@ -613,6 +751,30 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
         },
         dimmed: !any_fold,
     });
+    if let Some(st) = &scene.stability {
+        fig.legend.push(LegendEntry {
+            label: legend_unstable(st.mass_kg),
+            short_label: Some(format!("unstable (M = {} kg)", format_mass(st.mass_kg))),
+            swatch: Swatch::Line {
+                color: theme.unstable,
+                width: UNSTABLE_WIDTH,
+                dash: Dash::Dashed,
+            },
+            dimmed: !any_unstable,
+        });
+    }
+    if scene.operating.is_some() {
+        fig.legend.push(LegendEntry {
+            label: LEGEND_OPERATING.into(),
+            short_label: None,
+            swatch: Swatch::Marker {
+                shape: Shape::Target,
+                fill: None,
+                stroke: Some(theme.operating),
+            },
+            dimmed: false,
+        });
+    }
     Ok(fig)
 }
 

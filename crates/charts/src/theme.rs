@@ -27,8 +27,12 @@ pub struct Theme {
     pub negative_alpha: f64,
     /// Fold (infinite stiffness) markers.
     pub fold: RGBColor,
-    /// The operating / hovered point marker.
+    /// The hovered point marker (and the moving dot of the step charts' clock).
     pub marker: RGBColor,
+    /// The operating point (ring with crosshair).
+    pub operating: RGBColor,
+    /// Dynamically unstable stretches of a curve, outcome warnings.
+    pub unstable: RGBColor,
     /// Zone bands: by-pass, regulation, saturation.
     pub zones: [RGBColor; 3],
     /// Opacity of the zone bands.
@@ -51,6 +55,8 @@ impl Theme {
         negative_alpha: 0.42,
         fold: RGBColor(17, 24, 39),
         marker: RGBColor(17, 24, 39),
+        operating: RGBColor(17, 24, 39),
+        unstable: RGBColor(153, 27, 27),
         zones: [
             RGBColor(96, 165, 250),
             RGBColor(52, 211, 153),
@@ -81,6 +87,8 @@ impl Theme {
         negative_alpha: 0.6,
         fold: RGBColor(243, 244, 246),
         marker: RGBColor(250, 250, 250),
+        operating: RGBColor(250, 250, 250),
+        unstable: RGBColor(254, 178, 178),
         zones: [
             RGBColor(96, 165, 250),
             RGBColor(52, 211, 153),

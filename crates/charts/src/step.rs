@@ -1,0 +1,604 @@
+//! The step-force lab: gap h(t), valve pressure P1(t), membrane–nozzle distance x(t)
+//! and supply flow Q(t) after a load step, from a `Transient` of the model, drawn up to
+//! an animation clock with a moving dot, the value before the step, the static
+//! prediction for the new load, and explicit outcome notes (touchdown, lift-off,
+//! instability, no equilibrium) so that a chart is never silently empty.
+
+use crate::axis::{widen_degenerate, AxisRange, AxisScale};
+use crate::figure::{Axis, Dash, Figure, LegendEntry, Line, Marker, Note, RefLine, Shape, Swatch};
+use crate::theme::Theme;
+use crate::ChartError;
+use aeropad_model::dynamics::{Outcome, Sample, Transient};
+use aeropad_model::CurvePoint;
+
+/// The four step-response charts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum StepKind {
+    /// Gap h \[µm\] vs time.
+    Gap,
+    /// Valve chamber pressure P1 \[MPa, absolute\] vs time.
+    P1,
+    /// Membrane–nozzle distance x \[µm\] vs time.
+    X,
+    /// Supply flow through the valve nozzle, G1 as Q \[Nl/min\], vs time.
+    Flow,
+}
+
+impl StepKind {
+    /// All step charts, in page order.
+    pub const ALL: [StepKind; 4] = [StepKind::Gap, StepKind::P1, StepKind::X, StepKind::Flow];
+
+    /// Short name: `gap`, `p1`, `x`, `flow`.
+    pub fn name(self) -> &'static str {
+        match self {
+            StepKind::Gap => "gap",
+            StepKind::P1 => "p1",
+            StepKind::X => "x",
+            StepKind::Flow => "flow",
+        }
+    }
+
+    /// A canvas element id for the page: `chart-step-gap`, …
+    pub fn element_id(self) -> &'static str {
+        match self {
+            StepKind::Gap => "chart-step-gap",
+            StepKind::P1 => "chart-step-p1",
+            StepKind::X => "chart-step-x",
+            StepKind::Flow => "chart-step-flow",
+        }
+    }
+
+    /// The kind with this [`StepKind::name`] or [`StepKind::element_id`].
+    pub fn from_name(name: &str) -> Option<StepKind> {
+        StepKind::ALL
+            .into_iter()
+            .find(|k| k.name() == name || k.element_id() == name)
+    }
+
+    /// This chart's quantity of a sample, in display units (µm, MPa, µm, Nl/min).
+    pub fn of_sample(self, s: &Sample) -> f64 {
+        match self {
+            StepKind::Gap => s.h * 1e6,
+            StepKind::P1 => s.p1 * 1e-6,
+            StepKind::X => s.x * 1e6,
+            StepKind::Flow => s.flow_nl_min,
+        }
+    }
+
+    /// This chart's quantity at a steady point, in display units.
+    pub fn of_point(self, p: &CurvePoint) -> f64 {
+        match self {
+            StepKind::Gap => p.h * 1e6,
+            StepKind::P1 => p.p1 * 1e-6,
+            StepKind::X => p.x * 1e6,
+            StepKind::Flow => p.flow_nl_min,
+        }
+    }
+
+    /// Unit shown after values.
+    pub fn unit(self) -> &'static str {
+        match self {
+            StepKind::Gap | StepKind::X => "µm",
+            StepKind::P1 => "MPa",
+            StepKind::Flow => "Nl/min",
+        }
+    }
+
+    /// Symbol of the quantity.
+    fn symbol(self) -> &'static str {
+        match self {
+            StepKind::Gap => "h",
+            StepKind::P1 => "P1",
+            StepKind::X => "x",
+            StepKind::Flow => "Q",
+        }
+    }
+
+    /// y-axis labels (long, short).
+    fn labels(self) -> (&'static str, &'static str) {
+        match self {
+            StepKind::Gap => ("gap h [µm]", "h [µm]"),
+            StepKind::P1 => ("valve pressure P1 (absolute) [MPa]", "P1 [MPa]"),
+            StepKind::X => ("membrane–nozzle distance x [µm]", "x [µm]"),
+            StepKind::Flow => ("supply flow Q [Nl/min]", "Q [Nl/min]"),
+        }
+    }
+
+    /// Title stem (long, short).
+    fn title(self) -> (&'static str, &'static str) {
+        match self {
+            StepKind::Gap => ("Gap h(t)", "Gap h(t)"),
+            StepKind::P1 => ("Valve pressure P1(t)", "P1(t)"),
+            StepKind::X => ("Membrane–nozzle distance x(t)", "x(t)"),
+            StepKind::Flow => ("Supply flow Q(t)", "Q(t)"),
+        }
+    }
+
+    /// Decimals for a value of this quantity in a label.
+    fn decimals(self) -> usize {
+        match self {
+            StepKind::Gap | StepKind::X => 2,
+            StepKind::P1 => 4,
+            StepKind::Flow => 3,
+        }
+    }
+}
+
+/// The static solution for the load after the step, F + ΔF.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Prediction {
+    /// Not computed: no prediction line, no note.
+    #[default]
+    Unknown,
+    /// The steady point carrying F + ΔF (e.g. `aeropad_model::point_at_load`): drawn as
+    /// a dashed horizontal line at its value of each chart's quantity.
+    Steady(CurvePoint),
+    /// No equilibrium carries F + ΔF: the charts say "no equilibrium at F + ΔF = … N".
+    NoEquilibrium,
+}
+
+/// Everything the four step charts show at one moment of the animation.
+///
+/// Build with [`StepScene::new`] and set fields with `..StepScene::new(&run)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepScene<'a> {
+    /// The run: its uniformly resampled `samples` (SI) and its `outcome`.
+    pub transient: &'a Transient,
+    /// Animation clock \[s since the step\]: the trajectory is drawn up to here (linearly
+    /// interpolated between samples) with a dot at its end and a faint time cursor.
+    /// `None` draws the whole run without a dot. Finite values are clamped to the run;
+    /// NaN is an error.
+    pub t_now_s: Option<f64>,
+    /// Static prediction for the new load.
+    pub prediction: Prediction,
+    /// The equilibrium at the operating point is dynamically unstable at the current
+    /// mass (from `aeropad_model::dynamics::stability_at`): adds "unstable: oscillation
+    /// grows" to every chart.
+    pub unstable: bool,
+    /// Contact height h_c \[m\] drawn on the gap chart. `None`: on touchdown the run's
+    /// last gap is used (the run stops at h = h_c), otherwise no contact line.
+    pub h_contact_m: Option<f64>,
+    /// End of the time axis \[s\]; `None` = the last sample (the configured duration, or
+    /// the event that stopped the run, plus 4 %). Must exceed 0.
+    pub duration_s: Option<f64>,
+    /// Dark theme.
+    pub dark: bool,
+    /// Backend pixels per CSS pixel (see [`crate::Scene::scale`]), in (0, 16].
+    pub scale: f64,
+    /// Draw the title inside the drawing.
+    pub title: bool,
+}
+
+impl<'a> StepScene<'a> {
+    /// The whole run, no prediction, light theme, scale 1, with title.
+    pub fn new(transient: &'a Transient) -> StepScene<'a> {
+        StepScene {
+            transient,
+            t_now_s: None,
+            prediction: Prediction::Unknown,
+            unstable: false,
+            h_contact_m: None,
+            duration_s: None,
+            dark: false,
+            scale: 1.0,
+            title: true,
+        }
+    }
+}
+
+/// Legend text of the trajectory line.
+pub const LEGEND_RESPONSE: &str = "response";
+/// Note text of an unstable operating point.
+pub const NOTE_UNSTABLE: &str = "unstable: oscillation grows";
+
+/// A number with `d` decimals and a true minus sign.
+fn num(v: f64, d: usize) -> String {
+    format!("{v:.d$}").replace('-', "\u{2212}")
+}
+
+/// A force step with its sign: "+20 N", "−20 N".
+fn signed_n(v: f64) -> String {
+    if v >= 0.0 {
+        format!("+{} N", num(v, 0))
+    } else {
+        format!("{} N", num(v, 0))
+    }
+}
+
+/// The sample values at time `t` \[s\], linearly interpolated (clamped to the run).
+fn value_at(kind: StepKind, samples: &[Sample], t: f64) -> f64 {
+    let i = samples.partition_point(|s| s.t <= t);
+    if i == 0 {
+        return kind.of_sample(&samples[0]);
+    }
+    if i >= samples.len() {
+        return kind.of_sample(&samples[samples.len() - 1]);
+    }
+    let (a, b) = (&samples[i - 1], &samples[i]);
+    let w = if b.t > a.t {
+        (t - a.t) / (b.t - a.t)
+    } else {
+        1.0
+    };
+    let (va, vb) = (kind.of_sample(a), kind.of_sample(b));
+    va + w * (vb - va)
+}
+
+/// The time of the event that stopped the run \[s\], if any.
+fn event_time(o: &Outcome) -> Option<f64> {
+    match *o {
+        Outcome::Touchdown { t } | Outcome::LiftOff { t } => Some(t),
+        Outcome::Settled | Outcome::TimeUp => None,
+    }
+}
+
+pub(crate) fn validate(scene: &StepScene) -> Result<(), ChartError> {
+    if !(scene.scale.is_finite() && scene.scale > 0.0 && scene.scale <= 16.0) {
+        return Err(ChartError::BadScale(scene.scale));
+    }
+    if scene.transient.samples.is_empty() {
+        return Err(ChartError::NoSamples);
+    }
+    if let Some(t) = scene.t_now_s {
+        if t.is_nan() {
+            return Err(ChartError::BadValue {
+                field: "t_now_s",
+                value: t,
+                rule: "must be a number (it is clamped to the run)",
+            });
+        }
+    }
+    if let Some(d) = scene.duration_s {
+        if !(d.is_finite() && d > 0.0) {
+            return Err(ChartError::BadValue {
+                field: "duration_s",
+                value: d,
+                rule: "must be positive and finite",
+            });
+        }
+    }
+    if let Some(h) = scene.h_contact_m {
+        if !(h.is_finite() && h >= 0.0) {
+            return Err(ChartError::BadValue {
+                field: "h_contact_m",
+                value: h,
+                rule: "must be ≥ 0 and finite",
+            });
+        }
+    }
+    for s in &scene.transient.samples {
+        if !s.t.is_finite() {
+            return Err(ChartError::BadValue {
+                field: "transient.samples[].t",
+                value: s.t,
+                rule: "sample times must be finite",
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The figure of step chart `kind`.
+pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
+    validate(scene)?;
+    let theme = Theme::new(scene.dark);
+    let samples = &scene.transient.samples;
+    let outcome = scene.transient.outcome;
+    let first = &samples[0];
+    let last = &samples[samples.len() - 1];
+    let t_end = last.t.max(first.t);
+    let t_event = event_time(&outcome);
+
+    // Time axis [ms]: the whole run, fixed while the animation plays.
+    let axis_end_s = match scene.duration_s {
+        Some(d) => d,
+        None if t_event.is_some() => t_end * 1.04,
+        None => t_end,
+    };
+    let (t0, t1) = widen_degenerate(0.0_f64.min(first.t) * 1e3, axis_end_s * 1e3);
+    let t1 = if t1 > t0 { t1 } else { t0 + 1.0 };
+    let x = AxisRange::new("x", t0, t1, AxisScale::Linear)?;
+
+    // Clock.
+    let now = scene.t_now_s.map(|t| t.clamp(first.t, t_end));
+    let event_reached = match (t_event, now) {
+        (Some(te), Some(tn)) => tn >= te,
+        (Some(_), None) => true,
+        _ => false,
+    };
+    let at_end = now.is_none_or(|tn| tn >= t_end);
+
+    let contact_um = match (scene.h_contact_m, outcome) {
+        (Some(h), _) => Some(h * 1e6),
+        (None, Outcome::Touchdown { .. }) => Some(last.h * 1e6),
+        _ => None,
+    };
+    let predicted = match scene.prediction {
+        Prediction::Steady(p) => Some(kind.of_point(&p)).filter(|v| v.is_finite()),
+        _ => None,
+    };
+    let initial = kind.of_sample(first);
+
+    // Value axis: every sample (not only the drawn ones: the axis must not move while
+    // the animation plays), the initial value, the prediction, the contact line.
+    let mut values: Vec<f64> = samples
+        .iter()
+        .map(|s| kind.of_sample(s))
+        .filter(|v| v.is_finite())
+        .collect();
+    values.extend(predicted);
+    // The contact line joins the gap axis when the pad touches down or comes within
+    // 4 h_c of it; otherwise it would squash the response into the top of the chart.
+    let min_gap_um = samples
+        .iter()
+        .map(|s| s.h * 1e6)
+        .fold(f64::INFINITY, f64::min);
+    let contact_shown = kind == StepKind::Gap
+        && contact_um.is_some_and(|hc| {
+            matches!(outcome, Outcome::Touchdown { .. }) || min_gap_um <= 4.0 * hc
+        });
+    if contact_shown {
+        values.extend(contact_um);
+    }
+    if values.is_empty() {
+        return Err(ChartError::NoSamples);
+    }
+    let (lo, hi) = values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let (lo, hi) = widen_degenerate(lo, hi);
+    let m = 0.1 * (hi - lo);
+    let (mut y0, y1) = (lo - m, hi + m);
+    if kind == StepKind::Gap && lo >= 0.0 {
+        // A gap is never negative: do not show room below zero.
+        y0 = y0.max(0.0);
+    }
+    let y = AxisRange::new("y", y0, y1, AxisScale::Linear)?;
+
+    let (yl, ys) = kind.labels();
+    let mut fig = Figure::new(
+        Axis::new(x, "time after the step t [ms]", Some("t [ms]")),
+        Axis::new(y, yl, Some(ys)),
+    );
+    let load_before = first.load;
+    let load_after = first.f_ext;
+    let step = load_after - load_before;
+    if scene.title {
+        let (long, short) = kind.title();
+        fig.title = Some((
+            format!(
+                "{long} after a {} step ({} → {} N)",
+                signed_n(step),
+                num(load_before, 0),
+                num(load_after, 0)
+            ),
+            format!("{short} after {}", signed_n(step)),
+        ));
+    }
+
+    let unit = kind.unit();
+    let dec = kind.decimals();
+    let line_color = theme.series(0);
+
+    // Reference lines: the value before the step (faint), the prediction (dashed),
+    // the contact height (gap chart).
+    fig.ref_lines.push(RefLine {
+        at: initial,
+        vertical: false,
+        color: theme.muted,
+        alpha: 0.55,
+        width: 1.4,
+        dash: Dash::Solid,
+    });
+    if let Some(v) = predicted {
+        fig.ref_lines.push(RefLine {
+            at: v,
+            vertical: false,
+            color: theme.text,
+            alpha: 0.85,
+            width: 1.5,
+            dash: Dash::Dashed,
+        });
+    }
+    let touchdown = matches!(outcome, Outcome::Touchdown { .. });
+    if let (StepKind::Gap, Some(hc)) = (kind, contact_um) {
+        fig.ref_lines.push(RefLine {
+            at: hc,
+            vertical: false,
+            color: theme.unstable,
+            alpha: if touchdown { 0.95 } else { 0.55 },
+            width: if touchdown { 2.0 } else { 1.2 },
+            dash: Dash::Solid,
+        });
+    }
+    if let (Some(te), true) = (t_event, event_reached) {
+        fig.ref_lines.push(RefLine {
+            at: te * 1e3,
+            vertical: true,
+            color: theme.unstable,
+            alpha: 0.8,
+            width: 1.2,
+            dash: Dash::Dotted,
+        });
+    }
+    if let Some(tn) = now {
+        fig.ref_lines.push(RefLine {
+            at: tn * 1e3,
+            vertical: true,
+            color: theme.muted,
+            alpha: 0.45,
+            width: 1.0,
+            dash: Dash::Dotted,
+        });
+    }
+
+    // The trajectory up to the clock.
+    let mut pts: Vec<(f64, f64)> = samples
+        .iter()
+        .take_while(|s| now.is_none_or(|tn| s.t <= tn))
+        .map(|s| (s.t * 1e3, kind.of_sample(s)))
+        .collect();
+    let now_value = now.map(|tn| value_at(kind, samples, tn));
+    if let (Some(tn), Some(v)) = (now, now_value) {
+        if pts.last().is_none_or(|p| p.0 < tn * 1e3) {
+            pts.push((tn * 1e3, v));
+        }
+    }
+    fig.lines.push(Line {
+        points: pts,
+        color: line_color,
+        alpha: 1.0,
+        width: 2.0,
+        dash: Dash::Solid,
+    });
+
+    // Touchdown / lift-off point, then the moving dot on top.
+    if let (Some(te), true) = (t_event, event_reached) {
+        fig.markers.push(Marker {
+            at: (te * 1e3, kind.of_sample(last)),
+            shape: Shape::Diamond,
+            size: 4.5,
+            fill: Some(theme.unstable),
+            stroke: None,
+            label: None,
+            guides: false,
+            clamp: true,
+        });
+    }
+    if let (Some(tn), Some(v)) = (now, now_value) {
+        fig.markers.push(Marker {
+            at: (tn * 1e3, v),
+            shape: Shape::Circle,
+            size: 4.5,
+            fill: Some(line_color),
+            stroke: None,
+            label: None,
+            guides: false,
+            clamp: true,
+        });
+        // The value at the dot, boxed beside it, clear of the data and the reference lines.
+        fig.notes.push(Note {
+            text: format!("{} {unit}", num(v, dec)),
+            short_text: None,
+            color: theme.text,
+            near: Some((tn * 1e3, v)),
+        });
+    }
+
+    // Notes: instability and missing equilibrium always (they are properties of the
+    // set-up), events once the clock has reached them.
+    let warn = theme.unstable;
+    if scene.unstable {
+        fig.notes.push(Note {
+            text: NOTE_UNSTABLE.into(),
+            short_text: Some("unstable".into()),
+            color: warn,
+            near: None,
+        });
+    }
+    if scene.prediction == Prediction::NoEquilibrium {
+        fig.notes.push(Note {
+            text: format!("no equilibrium at F + ΔF = {} N", num(load_after, 0)),
+            short_text: Some("no equilibrium at F + ΔF".into()),
+            color: warn,
+            near: None,
+        });
+    }
+    if event_reached {
+        let event_pos = t_event.map(|te| (te * 1e3, kind.of_sample(last)));
+        match outcome {
+            Outcome::Touchdown { t } => fig.notes.push(Note {
+                text: format!("touchdown at t = {} ms", num(t * 1e3, 2)),
+                short_text: Some(format!("touchdown {} ms", num(t * 1e3, 1))),
+                color: warn,
+                near: event_pos,
+            }),
+            Outcome::LiftOff { t } => fig.notes.push(Note {
+                text: format!(
+                    "lift-off at t = {} ms: the pad left the air film",
+                    num(t * 1e3, 2)
+                ),
+                short_text: Some(format!("lift-off {} ms", num(t * 1e3, 1))),
+                color: warn,
+                near: event_pos,
+            }),
+            Outcome::Settled | Outcome::TimeUp => {}
+        }
+    }
+    if at_end && outcome == Outcome::TimeUp && !scene.unstable {
+        fig.notes.push(Note {
+            text: format!("still moving at t = {} ms", num(t_end * 1e3, 0)),
+            short_text: Some("not settled".into()),
+            color: theme.muted,
+            near: None,
+        });
+    }
+
+    // Legend (a fixed set per chart kind, dimmed when absent, so the plot area does
+    // not jump when the operating point moves).
+    let sym = kind.symbol();
+    fig.legend.push(LegendEntry {
+        label: format!("{LEGEND_RESPONSE} {sym}(t)"),
+        short_label: Some(format!("{sym}(t)")),
+        swatch: Swatch::Line {
+            color: line_color,
+            width: 2.0,
+            dash: Dash::Solid,
+        },
+        dimmed: false,
+    });
+    fig.legend.push(LegendEntry {
+        label: format!(
+            "before the step ({} N): {} {unit}",
+            num(load_before, 0),
+            num(initial, dec)
+        ),
+        short_label: Some(format!("before: {} {unit}", num(initial, dec))),
+        swatch: Swatch::Line {
+            color: theme.muted,
+            width: 1.4,
+            dash: Dash::Solid,
+        },
+        dimmed: false,
+    });
+    let (pred_label, pred_short) = match (scene.prediction, predicted) {
+        (Prediction::Steady(_), Some(v)) => (
+            format!(
+                "static prediction at {} N: {} {unit}",
+                num(load_after, 0),
+                num(v, dec)
+            ),
+            format!("prediction: {} {unit}", num(v, dec)),
+        ),
+        (Prediction::NoEquilibrium, _) => (
+            format!("static prediction: none at {} N", num(load_after, 0)),
+            "prediction: none".to_string(),
+        ),
+        _ => ("static prediction".to_string(), "prediction".to_string()),
+    };
+    fig.legend.push(LegendEntry {
+        label: pred_label,
+        short_label: Some(pred_short),
+        swatch: Swatch::Line {
+            color: theme.text,
+            width: 1.5,
+            dash: Dash::Dashed,
+        },
+        dimmed: predicted.is_none(),
+    });
+    if let (StepKind::Gap, Some(hc)) = (kind, contact_um) {
+        fig.legend.push(LegendEntry {
+            label: format!("contact h_c = {} µm", num(hc, 2)),
+            short_label: Some("contact".into()),
+            swatch: Swatch::Line {
+                color: theme.unstable,
+                width: 2.0,
+                dash: Dash::Solid,
+            },
+            dimmed: !contact_shown,
+        });
+    }
+    Ok(fig)
+}
