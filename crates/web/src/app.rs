@@ -4,12 +4,19 @@
 //! back into the DOM in ways that fire synchronous events. Flow: a control changes
 //! [`PageState`] → [`Scheduler::submit`] → worker → `Done` → the four charts are drawn
 //! with plotters-canvas → `data-render-seq` on `<body>` is incremented.
+//!
+//! Supervision: a worker that panics ([`FromWorker::Panicked`] or an `error` event),
+//! does not say `Ready` in time or does not answer in time ([`Watchdog`]) is terminated
+//! and replaced, the newest request is resent, and `#worker-alert` says what happened.
+//! `data-worker-gen` on `<body>` counts the workers started (a test hook, like
+//! `data-render-seq`).
 
 use crate::dom::{self, listen, log_error, now_ms, set_text, JsResult};
 use crate::fmt::sig;
 use crate::pick;
-use crate::schedule::{Scheduler, Verdict};
-use crate::state::{unit_suffix, LinkProblem, PageState};
+use crate::schedule::{Awaited, Recovery, Scheduler, Verdict, Watchdog, STARTUP_TIMEOUT_MS};
+use crate::state::{check_field, unit_suffix, LinkProblem, PageState};
+use crate::test_hook::TestHook;
 use crate::ui::{Ui, CHARTS};
 use aeropad_charts::{ChartKind, Layout, Scene, Series};
 use aeropad_model::params::{Params, KEYS};
@@ -18,7 +25,8 @@ use aeropad_model::query::format_number;
 use aeropad_model::steady::{CurvePoint, Zone};
 use aeropad_worker::js::{from_js, to_js};
 use aeropad_worker::protocol::{
-    same_configuration, Curves, FromWorker, SolveRequest, ToWorker, WorkerError, PROTOCOL_VERSION,
+    same_configuration, Curves, Fault, FromWorker, SolveRequest, ToWorker, WorkerError,
+    PROTOCOL_VERSION, TEST_FAULTS_WORKER_NAME, WORKER_NAME,
 };
 use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
@@ -27,7 +35,8 @@ use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{
-    HtmlCanvasElement, KeyboardEvent, MessageEvent, PointerEvent, Worker, WorkerOptions, WorkerType,
+    ErrorEvent, HtmlCanvasElement, KeyboardEvent, MessageEvent, PointerEvent, Worker,
+    WorkerOptions, WorkerType,
 };
 
 /// The worker script Trunk writes for the `data-type="worker"` link (`<bin>_loader.js`).
@@ -53,7 +62,19 @@ struct App {
     ui: Ui,
     state: PageState,
     scheduler: Scheduler,
-    worker: Worker,
+    /// The model worker (`None` between its loss and its replacement, or after giving up).
+    worker: Option<Worker>,
+    /// Number of workers started so far; events of older workers are ignored.
+    worker_gen: u32,
+    /// Test faults enabled by the test hook (the worker is named for them).
+    faults: bool,
+    watchdog: Watchdog,
+    watchdog_cb: Option<Rc<Closure<dyn FnMut()>>>,
+    /// The armed watchdog timer: its handle and when it fires \[ms, `performance.now()`\].
+    watchdog_timer: Option<(i32, f64)>,
+    /// What happened to the last lost worker, shown until an answer to a request made
+    /// after the loss is drawn; with the newest request id at the time of the loss.
+    loss_notice: Option<(String, u64)>,
     /// The last drawn answer (curves as chart series), with the marker.
     scene: Option<Scene>,
     layouts: Vec<Option<Layout>>,
@@ -80,12 +101,18 @@ pub fn start() -> JsResult<()> {
     let dark = window
         .match_media("(prefers-color-scheme: dark)")?
         .is_some_and(|m| m.matches());
-    let worker = spawn_worker()?;
+    let hook = TestHook::read(&window);
     let app = Rc::new(RefCell::new(App {
         ui,
         state: restored.state,
         scheduler: Scheduler::new(),
-        worker,
+        worker: None,
+        worker_gen: 0,
+        faults: hook.faults,
+        watchdog: Watchdog::new(hook.answer_timeout_ms, STARTUP_TIMEOUT_MS),
+        watchdog_cb: None,
+        watchdog_timer: None,
+        loss_notice: None,
         scene: None,
         layouts: vec![None; CHARTS.len()],
         picked: None,
@@ -101,65 +128,93 @@ pub fn start() -> JsResult<()> {
     }));
     {
         let a = app.borrow_mut();
-        a.show_link_problems(&restored.problems)?;
+        a.show_link_problems(&restored.problems, restored.unlisted)?;
         a.show_state(None);
         set_text(&a.ui.status, "Starting the model worker…");
     }
-    wire_worker(&app)?;
+    let a = app.clone();
+    let watchdog = Closure::<dyn FnMut()>::new(move || App::on_watchdog(&a));
+    app.borrow_mut().watchdog_cb = Some(Rc::new(watchdog));
+    App::start_worker(&app)?;
     wire_controls(&app)?;
     wire_charts(&app)?;
     wire_actions(&app)?;
     wire_environment(&app)?;
+    if hook.faults {
+        install_fault_hooks(&app, &hook)?;
+    }
     app.borrow_mut().request();
     Ok(())
 }
 
-fn spawn_worker() -> JsResult<Worker> {
+/// Start a model worker; `faults`: under the name that makes it honour test faults.
+fn spawn_worker(faults: bool) -> JsResult<Worker> {
     let opts = WorkerOptions::new();
     opts.set_type(WorkerType::Module);
-    opts.set_name("aeropad-model");
+    opts.set_name(if faults {
+        TEST_FAULTS_WORKER_NAME
+    } else {
+        WORKER_NAME
+    });
     Worker::new_with_options(WORKER_URL, &opts)
+}
+
+/// Give the test harness's hook object `panicWorker()` and `hangWorker(ms)` (only when
+/// it asked for them with `faults: true`, see [`TestHook`]).
+fn install_fault_hooks(app: &Shared, hook: &TestHook) -> JsResult<()> {
+    let a = app.clone();
+    let panic = Closure::<dyn FnMut()>::new(move || App::inject_fault(&a, Fault::Panic));
+    let a = app.clone();
+    let hang = Closure::<dyn FnMut(f64)>::new(move |ms: f64| {
+        // Saturating cast: NaN → 0, negative → 0, huge → u32::MAX (capped by the worker).
+        App::inject_fault(&a, Fault::Hang { ms: ms as u32 });
+    });
+    hook.define("panicWorker", panic.as_ref())?;
+    hook.define("hangWorker", hang.as_ref())?;
+    // The hooks live as long as the page.
+    panic.forget();
+    hang.forget();
+    Ok(())
 }
 
 // ---------------------------------------------------------------------------------
 // Wiring
 
-fn wire_worker(app: &Shared) -> JsResult<()> {
-    let worker = app.borrow().worker.clone();
+/// Listen to worker number `gen`; its events are ignored once it has been replaced.
+fn wire_worker(app: &Shared, worker: &Worker, gen: u32) -> JsResult<()> {
+    let current = move |a: &Shared| {
+        let a = a.borrow();
+        a.worker_gen == gen && a.worker.is_some()
+    };
     let a = app.clone();
-    listen(&worker, "message", move |ev: MessageEvent| {
-        App::on_worker_message(&a, ev.data());
+    listen(worker, "message", move |ev: MessageEvent| {
+        if current(&a) {
+            App::on_worker_message(&a, ev.data());
+        }
     })?;
     let a = app.clone();
-    listen(&worker, "error", move |ev: web_sys::ErrorEvent| {
+    listen(worker, "messageerror", move |_: MessageEvent| {
+        if current(&a) {
+            App::on_unreadable(&a, "a message from the model worker could not be received");
+        }
+    })?;
+    let a = app.clone();
+    // An uncaught exception in the worker (a wasm trap after a panic) is an ErrorEvent;
+    // a worker script that cannot be loaded fires a plain Event.
+    listen(worker, "error", move |ev: web_sys::Event| {
         ev.prevent_default();
-        let text = format!(
-            "The model worker stopped: {}. Change a parameter to try again.",
-            if ev.message().is_empty() {
-                "it could not be started".to_string()
-            } else {
-                ev.message()
-            }
-        );
-        // Start a new worker and wait for its `Ready`. The request that was in flight
-        // is not resent, so a request that kills the worker cannot loop.
-        {
-            let mut app = a.borrow_mut();
-            app.show_worker_error(Some(&text));
-            app.worker.terminate();
-            app.scheduler.on_restart(None);
-            app.show_busy();
-            match spawn_worker() {
-                Ok(w) => app.worker = w,
-                Err(e) => {
-                    log_error("cannot restart the model worker", &e);
-                    return;
-                }
-            }
+        if !current(&a) {
+            return;
         }
-        if let Err(e) = wire_worker(&a) {
-            log_error("cannot listen to the new model worker", &e);
-        }
+        let message = ev
+            .dyn_ref::<ErrorEvent>()
+            .map(|e| e.message())
+            .filter(|m| !m.is_empty());
+        let loss = match message {
+            Some(m) => Loss::Error(m),
+            None => Loss::NotLoaded,
+        };
+        App::worker_lost(&a, loss);
     })?;
     Ok(())
 }
@@ -356,6 +411,38 @@ enum Nav {
     Clear,
 }
 
+/// How a worker was lost.
+#[derive(Debug, Clone, PartialEq)]
+enum Loss {
+    /// It reported a panic (its message).
+    Panicked(String),
+    /// An uncaught error in it (the event's message).
+    Error(String),
+    /// Its script could not be loaded or started.
+    NotLoaded,
+    /// No `Ready` within this many ms.
+    NoReady(f64),
+    /// Request `id` not answered within this many ms.
+    NoAnswer(u64, f64),
+}
+
+impl Loss {
+    /// What happened, in one sentence for the user.
+    fn describe(&self) -> String {
+        let secs = |ms: f64| format_number(ms / 1000.0);
+        match self {
+            Loss::Panicked(m) => format!("The model worker crashed (it panicked: {m})."),
+            Loss::Error(m) => format!("The model worker stopped with an error: {m}."),
+            Loss::NotLoaded => "The model worker could not be loaded or started.".into(),
+            Loss::NoReady(ms) => format!("The model worker did not start within {} s.", secs(*ms)),
+            Loss::NoAnswer(id, ms) => format!(
+                "The model worker did not answer request {id} within {} s (it hung).",
+                secs(*ms)
+            ),
+        }
+    }
+}
+
 /// Where a parameter change came from (the field being typed in is not rewritten).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Source {
@@ -400,11 +487,12 @@ impl App {
     }
 
     /// Text typed into key `i`'s number field.
+    /// Only a value inside the key's allowed range reaches the state (and the worker);
+    /// anything else marks the field invalid and keeps the last valid value.
     fn typed(&mut self, i: usize, text: &str) {
-        let key = &KEYS[i];
-        match key.parse(text).and_then(|v| key.check(v).map(|_| v)) {
+        match check_field(&KEYS[i], text) {
             Ok(v) => self.set_key(i, v, Source::Number),
-            Err(e) => self.ui.controls[i].set_error(Some(&e.to_string())),
+            Err(message) => self.ui.controls[i].set_error(Some(&message)),
         }
     }
 
@@ -471,9 +559,11 @@ impl App {
 
     fn post(&mut self, req: SolveRequest) {
         let id = req.id;
-        let sent = to_js(&ToWorker::Solve(req))
-            .map_err(|e| JsValue::from_str(&e.to_string()))
-            .and_then(|v| self.worker.post_message(&v));
+        let sent = self.send(&ToWorker::Solve(req));
+        if sent.is_ok() {
+            self.watchdog.posted(id, now_ms());
+            self.arm_watchdog();
+        }
         if let Err(e) = sent {
             log_error("cannot post to the worker", &e);
             // Nothing is in flight after all.
@@ -484,59 +574,233 @@ impl App {
         }
     }
 
+    /// Post a message to the current worker.
+    fn send(&self, msg: &ToWorker) -> JsResult<()> {
+        let worker = self
+            .worker
+            .as_ref()
+            .ok_or_else(|| JsValue::from_str("no model worker is running"))?;
+        let value = to_js(msg).map_err(|e| JsValue::from_str(&e.to_string()))?;
+        worker.post_message(&value)
+    }
+
+    /// Start a new worker (the first, or the replacement of a lost one) and listen to it.
+    fn start_worker(app: &Shared) -> JsResult<()> {
+        let (worker, gen) = {
+            let mut a = app.borrow_mut();
+            let worker = spawn_worker(a.faults)?;
+            a.worker_gen += 1;
+            a.worker = Some(worker.clone());
+            a.watchdog.started(now_ms());
+            a.arm_watchdog();
+            let _ =
+                a.ui.body
+                    .set_attribute("data-worker-gen", &a.worker_gen.to_string());
+            (worker, a.worker_gen)
+        };
+        wire_worker(app, &worker, gen)
+    }
+
+    /// The worker panicked, failed or timed out: terminate it, say so, and start a new
+    /// one that gets the newest request (see [`Scheduler::on_worker_lost`]).
+    fn worker_lost(app: &Shared, loss: Loss) {
+        let restart = {
+            let mut a = app.borrow_mut();
+            if let Some(w) = a.worker.take() {
+                w.terminate();
+            }
+            a.watchdog.satisfied();
+            let recovery = a.scheduler.on_worker_lost();
+            a.show_loss(&loss, &recovery);
+            a.show_busy();
+            recovery.restart
+        };
+        if restart {
+            if let Err(e) = App::start_worker(app) {
+                log_error("cannot restart the model worker", &e);
+                let a = app.borrow();
+                a.show_worker_error(Some(&format!(
+                    "{} It could not be restarted: reload the page.",
+                    loss.describe()
+                )));
+            }
+        }
+    }
+
+    fn show_loss(&mut self, loss: &Loss, recovery: &Recovery) {
+        let what = loss.describe();
+        let text = if !recovery.restart {
+            format!(
+                "{what} It failed {} times in a row and is not restarted again: reload the page.",
+                crate::schedule::MAX_LOSSES_IN_A_ROW
+            )
+        } else if recovery.dropped.is_some() {
+            format!(
+                "{what} It was restarted; the current configuration stopped it twice and is \
+                 not sent again: change a parameter."
+            )
+        } else if recovery.resend.is_some() {
+            format!("{what} Restarting it and computing the curves again…")
+        } else {
+            format!("{what} Restarting it…")
+        };
+        self.show_worker_error(Some(&text));
+        self.loss_notice = Some((what, self.scheduler.newest_id()));
+        set_text(
+            &self.ui.status,
+            if recovery.restart {
+                "Restarting the model worker…"
+            } else {
+                "The model worker is not running."
+            },
+        );
+    }
+
+    /// Test hook: post a fault to the worker (only installed when faults are enabled).
+    fn inject_fault(app: &Shared, fault: Fault) {
+        let mut a = app.borrow_mut();
+        if let Err(e) = a.send(&ToWorker::Fault(fault)) {
+            log_error("cannot post the test fault", &e);
+            return;
+        }
+        if matches!(fault, Fault::Hang { .. }) {
+            // A request behind the hang, so that the watchdog has an answer to wait for.
+            a.request();
+        }
+    }
+
+    /// Arm the watchdog timer for the current deadline (unless an earlier one is armed).
+    fn arm_watchdog(&mut self) {
+        let Some((at, _)) = self.watchdog.deadline() else {
+            return;
+        };
+        let Ok(w) = dom::window() else { return };
+        if let Some((handle, fire_at)) = self.watchdog_timer {
+            if fire_at <= at {
+                return;
+            }
+            w.clear_timeout_with_handle(handle);
+            self.watchdog_timer = None;
+        }
+        let Some(cb) = self.watchdog_cb.clone() else {
+            return;
+        };
+        let now = now_ms();
+        // +1 ms: timers may fire a little early relative to performance.now().
+        let wait = ((at - now).max(0.0).ceil() + 1.0).min(f64::from(i32::MAX));
+        match w.set_timeout_with_callback_and_timeout_and_arguments_0(
+            (*cb).as_ref().unchecked_ref(),
+            wait as i32,
+        ) {
+            Ok(handle) => self.watchdog_timer = Some((handle, now + wait)),
+            Err(e) => log_error("cannot arm the worker watchdog", &e),
+        }
+    }
+
+    fn on_watchdog(app: &Shared) {
+        let overdue = {
+            let mut a = app.borrow_mut();
+            a.watchdog_timer = None;
+            let overdue = a.watchdog.overdue(now_ms());
+            if overdue.is_none() {
+                // The deadline moved (a newer post): wait for the new one.
+                a.arm_watchdog();
+            }
+            overdue.map(|what| match what {
+                Awaited::Ready => Loss::NoReady(a.watchdog.startup_ms),
+                Awaited::Answer(id) => Loss::NoAnswer(id, a.watchdog.answer_ms),
+            })
+        };
+        if let Some(loss) = overdue {
+            App::worker_lost(app, loss);
+        }
+    }
+
+    /// Something arrived from the worker that is not a protocol message.
+    fn on_unreadable(app: &Shared, what: &str) {
+        let mut a = app.borrow_mut();
+        a.watchdog.satisfied();
+        a.show_worker_error(Some(&format!(
+            "Unreadable answer from the model worker: {what}"
+        )));
+        let (_, next) = a.scheduler.on_answer(None);
+        if let Some(next) = next {
+            a.post(next);
+        }
+        a.show_busy();
+    }
+
     fn on_worker_message(app: &Shared, data: JsValue) {
         let msg = match from_js::<FromWorker>(data) {
             Ok(m) => m,
-            Err(e) => {
-                let mut a = app.borrow_mut();
-                a.show_worker_error(Some(&format!(
-                    "Unreadable answer from the model worker: {e}"
-                )));
-                let (_, next) = a.scheduler.on_answer(None);
-                if let Some(next) = next {
-                    a.post(next);
-                }
-                a.show_busy();
-                return;
-            }
+            Err(e) => return App::on_unreadable(app, &e.to_string()),
         };
-        let mut a = app.borrow_mut();
-        match msg {
-            FromWorker::Ready { protocol } => {
-                if protocol != PROTOCOL_VERSION {
-                    a.show_worker_error(Some(&format!(
-                        "The model worker speaks protocol {protocol}, this page {PROTOCOL_VERSION}: reload the page."
-                    )));
-                    return;
+        let lost = {
+            let mut a = app.borrow_mut();
+            let lost = match msg {
+                FromWorker::Ready { protocol } => {
+                    a.watchdog.satisfied();
+                    if protocol != PROTOCOL_VERSION {
+                        a.show_worker_error(Some(&format!(
+                            "The model worker speaks protocol {protocol}, this page {PROTOCOL_VERSION}: reload the page."
+                        )));
+                        return;
+                    }
+                    set_text(&a.ui.status, "Computing…");
+                    if let Some(req) = a.scheduler.on_ready() {
+                        a.post(req);
+                    }
+                    None
                 }
-                set_text(&a.ui.status, "Computing…");
-                if let Some(req) = a.scheduler.on_ready() {
-                    a.post(req);
+                FromWorker::Done { id, curves } => {
+                    a.watchdog.satisfied();
+                    let (verdict, next) = a.scheduler.on_answer(Some(id));
+                    // Post the next request first: the worker computes while we draw.
+                    if let Some(next) = next {
+                        a.post(next);
+                    }
+                    if verdict == Verdict::Newest {
+                        a.show_recovered(id);
+                        a.accept(curves);
+                        a.redraw();
+                    }
+                    None
                 }
+                FromWorker::Failed { id, error } => {
+                    a.watchdog.satisfied();
+                    let (verdict, next) = a.scheduler.on_answer(id);
+                    if let Some(next) = next {
+                        a.post(next);
+                    }
+                    if verdict == Verdict::Newest {
+                        a.show_failure(&error);
+                    }
+                    None
+                }
+                FromWorker::Panicked { message } => Some(Loss::Panicked(message)),
+            };
+            a.show_busy();
+            lost
+        };
+        // The worker traps right after reporting its panic: replace it.
+        if let Some(loss) = lost {
+            App::worker_lost(app, loss);
+        }
+    }
+
+    /// The newest answer (`id`) is about to be drawn: clear the worker alert, or, right
+    /// after a restart, say that the worker was restarted and the charts redrawn.
+    fn show_recovered(&mut self, id: u64) {
+        match &self.loss_notice {
+            Some((what, newest_at_loss)) if id <= *newest_at_loss => {
+                let text = format!("{what} It was restarted and the charts redrawn.");
+                self.show_worker_error(Some(&text));
             }
-            FromWorker::Done { id, curves } => {
-                let (verdict, next) = a.scheduler.on_answer(Some(id));
-                // Post the next request first: the worker computes while we draw.
-                if let Some(next) = next {
-                    a.post(next);
-                }
-                if verdict == Verdict::Newest {
-                    a.show_worker_error(None);
-                    a.accept(curves);
-                    a.redraw();
-                }
-            }
-            FromWorker::Failed { id, error } => {
-                let (verdict, next) = a.scheduler.on_answer(id);
-                if let Some(next) = next {
-                    a.post(next);
-                }
-                if verdict == Verdict::Newest {
-                    a.show_failure(&error);
-                }
+            _ => {
+                self.loss_notice = None;
+                self.show_worker_error(None);
             }
         }
-        a.show_busy();
     }
 
     fn show_failure(&mut self, error: &WorkerError) {
@@ -778,22 +1042,40 @@ impl App {
     // -----------------------------------------------------------------------------
     // URL, link, export
 
-    fn show_link_problems(&self, problems: &[LinkProblem]) -> JsResult<()> {
-        let doc = &self.ui.doc;
+    /// One dismissable `role="alert"` paragraph per problem of the link (text only),
+    /// and one more saying how many were not listed (`unlisted` > 0).
+    fn show_link_problems(&self, problems: &[LinkProblem], unlisted: usize) -> JsResult<()> {
         for p in problems {
-            let el: web_sys::HtmlElement = dom::create(doc, "p", "alert")?;
-            el.set_attribute("role", "alert")?;
-            el.set_attribute("data-key", &p.key)?;
-            dom::append_text(doc, &el, &p.message)?;
-            let close: web_sys::HtmlButtonElement = dom::create(doc, "button", "alert-close")?;
-            close.set_type("button");
-            close.set_attribute("aria-label", "Dismiss this message")?;
-            dom::append_text(doc, &close, "×")?;
-            let target = el.clone();
-            listen(&close, "click", move |_: web_sys::Event| target.remove())?;
-            el.append_child(&close)?;
-            self.ui.link_alerts.append_child(&el)?;
+            self.add_link_alert(&p.message, Some(&p.key))?;
         }
+        if unlisted > 0 {
+            let noun = if unlisted == 1 { "problem" } else { "problems" };
+            self.add_link_alert(
+                &format!(
+                    "Link: and {unlisted} more {noun}, not listed; defaults are used for them."
+                ),
+                None,
+            )?;
+        }
+        Ok(())
+    }
+
+    fn add_link_alert(&self, message: &str, key: Option<&str>) -> JsResult<()> {
+        let doc = &self.ui.doc;
+        let el: web_sys::HtmlElement = dom::create(doc, "p", "alert")?;
+        el.set_attribute("role", "alert")?;
+        if let Some(key) = key {
+            el.set_attribute("data-key", key)?;
+        }
+        dom::append_text(doc, &el, message)?;
+        let close: web_sys::HtmlButtonElement = dom::create(doc, "button", "alert-close")?;
+        close.set_type("button");
+        close.set_attribute("aria-label", "Dismiss this message")?;
+        dom::append_text(doc, &close, "×")?;
+        let target = el.clone();
+        listen(&close, "click", move |_: web_sys::Event| target.remove())?;
+        el.append_child(&close)?;
+        self.ui.link_alerts.append_child(&el)?;
         Ok(())
     }
 

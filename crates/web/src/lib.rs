@@ -3,7 +3,8 @@
 //! the four canvas charts (aeropad-charts on plotters-canvas).
 //!
 //! Pure logic lives in modules that are tested natively ([`state`], [`schedule`],
-//! [`csv`], [`pick`], [`fmt`]); the DOM side is [`app`], [`ui`] and [`dom`].
+//! [`csv`], [`pick`], [`fmt`]); the DOM side is [`app`], [`ui`], [`dom`] and
+//! [`test_hook`] (the end-to-end tests' entry point).
 
 #![warn(missing_docs)]
 
@@ -14,4 +15,5 @@ pub mod fmt;
 pub mod pick;
 pub mod schedule;
 pub mod state;
+pub mod test_hook;
 pub mod ui;

@@ -1,10 +1,23 @@
-//! Request coalescing between the page and the worker: at most one request in flight
-//! and one pending (the newest replaces an older pending one), nothing sent before the
-//! worker is ready, and only the answer to the newest request is drawn.
+//! Request coalescing and supervision of the link between the page and the worker: at
+//! most one request in flight and one pending (the newest replaces an older pending
+//! one), nothing sent before the worker is ready, only the answer to the newest request
+//! is drawn; deadlines for the worker's `Ready` and answers ([`Watchdog`]); and what to
+//! do when the worker is lost (crashed, hung, never started): [`Scheduler::on_worker_lost`].
 //!
-//! Pure state machine (no DOM), so its rules are unit-tested natively.
+//! Pure state machines (no DOM, time passed in as milliseconds), unit-tested natively.
 
 use aeropad_worker::protocol::SolveRequest;
+
+/// How long the worker may take to answer one request before it counts as hung \[ms\].
+/// A default curve takes ~2 ms in the worker and a preset family ~10 ms.
+pub const ANSWER_TIMEOUT_MS: f64 = 5_000.0;
+
+/// How long a new worker may take to say `Ready` (fetch + compile its wasm) \[ms\].
+pub const STARTUP_TIMEOUT_MS: f64 = 20_000.0;
+
+/// Losses in a row (crash, hang, no `Ready`) without a `Ready` in between after which
+/// the worker is not restarted any more.
+pub const MAX_LOSSES_IN_A_ROW: u32 = 3;
 
 /// What to do with an answer that just arrived.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -15,13 +28,31 @@ pub enum Verdict {
     Stale,
 }
 
-/// The coalescing scheduler. Ids start at 1 and strictly increase.
+/// What to do after the worker was lost ([`Scheduler::on_worker_lost`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Recovery {
+    /// Start a new worker (false: [`MAX_LOSSES_IN_A_ROW`] reached, give up).
+    pub restart: bool,
+    /// Id of the request that will be posted once the new worker is ready.
+    pub resend: Option<u64>,
+    /// Id of the newest request when it is not resent because a worker was already
+    /// lost on it after being resent once (so a request that kills the worker cannot loop).
+    pub dropped: Option<u64>,
+}
+
+/// The coalescing scheduler. Ids start at 1 and strictly increase; a resent request
+/// keeps its id.
 #[derive(Debug, Default)]
 pub struct Scheduler {
     ready: bool,
     last_id: u64,
     in_flight: Option<u64>,
     pending: Option<SolveRequest>,
+    /// A copy of the newest request (for a resend after a loss).
+    newest: Option<SolveRequest>,
+    /// Id of the request last resent after a loss.
+    resent: Option<u64>,
+    losses_in_a_row: u32,
 }
 
 impl Scheduler {
@@ -50,11 +81,17 @@ impl Scheduler {
         self.pending.is_some()
     }
 
+    /// Id of the request last resent after a loss of the worker, if any.
+    pub fn resent(&self) -> Option<u64> {
+        self.resent
+    }
+
     /// Make a new request (built by `make` from its id). Returns it when it may be
     /// posted now; otherwise it replaces any pending request and waits.
     pub fn submit(&mut self, make: impl FnOnce(u64) -> SolveRequest) -> Option<SolveRequest> {
         self.last_id += 1;
         let req = make(self.last_id);
+        self.newest = Some(req.clone());
         if self.ready && self.in_flight.is_none() {
             self.in_flight = Some(req.id);
             Some(req)
@@ -67,6 +104,7 @@ impl Scheduler {
     /// The worker said `Ready`: returns the pending request to post, if any.
     pub fn on_ready(&mut self) -> Option<SolveRequest> {
         self.ready = true;
+        self.losses_in_a_row = 0;
         self.take_pending()
     }
 
@@ -91,15 +129,36 @@ impl Scheduler {
         (verdict, next)
     }
 
-    /// The worker is gone (crashed or restarted): forget what was in flight and wait for
-    /// a new `Ready`. The newest request is kept pending when `resend` is given.
-    pub fn on_restart(&mut self, resend: Option<SolveRequest>) {
+    /// The worker is gone (panicked, hung, failed to start) and has been terminated:
+    /// forget what was in flight, wait for a new `Ready`, and keep the newest request
+    /// pending so the charts are redrawn — unless the worker was lost on that very
+    /// request after it had already been resent once.
+    pub fn on_worker_lost(&mut self) -> Recovery {
         self.ready = false;
-        self.in_flight = None;
-        if let Some(req) = resend {
-            self.last_id = self.last_id.max(req.id);
-            self.pending = Some(req);
+        let lost_on = self.in_flight.take();
+        self.losses_in_a_row += 1;
+        let restart = self.losses_in_a_row < MAX_LOSSES_IN_A_ROW;
+        let mut recovery = Recovery {
+            restart,
+            resend: None,
+            dropped: None,
+        };
+        if let Some(p) = &self.pending {
+            // A newer request than the one in flight waits anyway.
+            recovery.resend = Some(p.id);
+        } else if let Some(newest) = &self.newest {
+            if lost_on == Some(newest.id) && self.resent == Some(newest.id) {
+                recovery.dropped = Some(newest.id);
+            } else {
+                self.pending = Some(newest.clone());
+                self.resent = Some(newest.id);
+                recovery.resend = Some(newest.id);
+            }
         }
+        if !restart {
+            recovery.resend = None;
+        }
+        recovery
     }
 
     fn take_pending(&mut self) -> Option<SolveRequest> {
@@ -109,6 +168,71 @@ impl Scheduler {
         let req = self.pending.take()?;
         self.in_flight = Some(req.id);
         Some(req)
+    }
+}
+
+/// What the worker is expected to do before a deadline.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Awaited {
+    /// Say `Ready` (it was just started).
+    Ready,
+    /// Answer request `id`.
+    Answer(u64),
+}
+
+/// The deadline of the worker link: a started worker must say `Ready` within the
+/// startup timeout, a posted request must be answered within the answer timeout.
+/// Times are milliseconds of one monotonic clock (`performance.now()`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Watchdog {
+    /// Answer timeout \[ms\].
+    pub answer_ms: f64,
+    /// Startup timeout \[ms\].
+    pub startup_ms: f64,
+    deadline: Option<(f64, Awaited)>,
+}
+
+impl Default for Watchdog {
+    fn default() -> Self {
+        Watchdog::new(ANSWER_TIMEOUT_MS, STARTUP_TIMEOUT_MS)
+    }
+}
+
+impl Watchdog {
+    /// A watchdog with these timeouts \[ms\], expecting nothing yet.
+    pub fn new(answer_ms: f64, startup_ms: f64) -> Self {
+        Watchdog {
+            answer_ms,
+            startup_ms,
+            deadline: None,
+        }
+    }
+
+    /// A worker was started at `now`.
+    pub fn started(&mut self, now: f64) {
+        self.deadline = Some((now + self.startup_ms, Awaited::Ready));
+    }
+
+    /// Request `id` was posted at `now` (one request is in flight at a time).
+    pub fn posted(&mut self, id: u64, now: f64) {
+        self.deadline = Some((now + self.answer_ms, Awaited::Answer(id)));
+    }
+
+    /// The awaited `Ready` or answer arrived: nothing is awaited.
+    pub fn satisfied(&mut self) {
+        self.deadline = None;
+    }
+
+    /// The current deadline and what it is for.
+    pub fn deadline(&self) -> Option<(f64, Awaited)> {
+        self.deadline
+    }
+
+    /// What is overdue at `now`, if anything.
+    pub fn overdue(&self, now: f64) -> Option<Awaited> {
+        self.deadline
+            .filter(|(at, _)| now >= *at)
+            .map(|(_, what)| what)
     }
 }
 
@@ -164,13 +288,104 @@ mod tests {
     }
 
     #[test]
-    fn restart_resends_the_newest() {
+    fn a_lost_worker_gets_the_newest_request_again() {
         let mut s = Scheduler::new();
         s.on_ready();
         s.submit(req);
-        s.on_restart(Some(req(1)));
+        s.on_answer(Some(1));
+        // Lost while idle (e.g. a test panic): the drawn request is redone.
+        let r = s.on_worker_lost();
+        assert_eq!(
+            r,
+            Recovery {
+                restart: true,
+                resend: Some(1),
+                dropped: None
+            }
+        );
         assert!(!s.is_ready());
         assert!(s.submit(req).is_none(), "waits for the new worker");
+        assert_eq!(
+            s.on_ready().map(|r| r.id),
+            Some(2),
+            "the newer one replaces it"
+        );
+    }
+
+    #[test]
+    fn a_pending_request_survives_the_loss_of_the_one_in_flight() {
+        let mut s = Scheduler::new();
+        s.on_ready();
+        s.submit(req);
+        s.submit(req);
+        let r = s.on_worker_lost();
+        assert_eq!(r.resend, Some(2));
+        assert_eq!(
+            s.resent(),
+            None,
+            "2 was never posted, so it is not a resend"
+        );
         assert_eq!(s.on_ready().map(|r| r.id), Some(2));
+    }
+
+    #[test]
+    fn a_request_that_kills_the_worker_twice_is_dropped() {
+        let mut s = Scheduler::new();
+        s.on_ready();
+        assert_eq!(s.submit(req).map(|r| r.id), Some(1));
+        // 1 kills the worker: resent once.
+        assert_eq!(s.on_worker_lost().resend, Some(1));
+        assert_eq!(s.on_ready().map(|r| r.id), Some(1));
+        // It kills the new worker too: not resent again; the worker is still restarted.
+        let r = s.on_worker_lost();
+        assert_eq!(
+            r,
+            Recovery {
+                restart: true,
+                resend: None,
+                dropped: Some(1)
+            }
+        );
+        assert!(s.on_ready().is_none());
+        // The next change is sent as usual.
+        assert_eq!(s.submit(req).map(|r| r.id), Some(2));
+    }
+
+    #[test]
+    fn losses_without_a_ready_in_between_give_up() {
+        let mut s = Scheduler::new();
+        s.submit(req);
+        for _ in 1..MAX_LOSSES_IN_A_ROW {
+            assert!(s.on_worker_lost().restart);
+        }
+        let r = s.on_worker_lost();
+        assert!(!r.restart);
+        assert_eq!(r.resend, None);
+        // A Ready resets the count.
+        let mut s = Scheduler::new();
+        for _ in 0..10 {
+            assert!(s.on_worker_lost().restart);
+            s.on_ready();
+        }
+    }
+
+    #[test]
+    fn the_watchdog_fires_only_after_its_deadline() {
+        let mut w = Watchdog::new(5_000.0, 20_000.0);
+        assert_eq!(w.overdue(1e9), None, "nothing awaited");
+        w.started(100.0);
+        assert_eq!(w.overdue(20_099.0), None);
+        assert_eq!(w.overdue(20_100.0), Some(Awaited::Ready));
+        w.satisfied();
+        w.posted(7, 1_000.0);
+        assert_eq!(w.deadline(), Some((6_000.0, Awaited::Answer(7))));
+        assert_eq!(w.overdue(5_999.9), None);
+        assert_eq!(w.overdue(6_000.0), Some(Awaited::Answer(7)));
+        // A later post moves the deadline.
+        w.posted(8, 3_000.0);
+        assert_eq!(w.overdue(6_000.0), None);
+        w.satisfied();
+        assert_eq!(w.overdue(1e9), None);
+        assert_eq!(Watchdog::default().answer_ms, ANSWER_TIMEOUT_MS);
     }
 }

@@ -4,14 +4,25 @@
 //!
 //! A preset in a link is the starting point and the listed parameters override it, so
 //! the hand-written `?preset=fig11` is the figure and a link the page wrote restores exactly.
+//! A hostile link yields at most [`MAX_LISTED`] named problems plus a count of the rest.
+//!
+//! [`check_field`] is the rule of the number fields: exactly the key table's
+//! `min..=max` (the same [`Key::check`] the URL codec and the CLI use).
 
-use aeropad_model::params::{self, Params};
+use aeropad_model::params::{self, Key, ParamError, Params};
 use aeropad_model::presets::{self, Preset};
-use aeropad_model::query::{encode_query, parse_query, percent_decode};
+use aeropad_model::query::{encode_query, format_number, parse_query, percent_decode, MAX_ERRORS};
 use aeropad_worker::protocol::{same_configuration, FamilyMember};
 
 /// Non-parameter query keys this page understands.
 pub const EXTRA_KEYS: &[&str] = &["preset"];
+
+/// Most link problems listed one by one (the rest are counted in [`Restored::unlisted`]).
+pub const MAX_LISTED: usize = MAX_ERRORS;
+
+/// Longest raw value the URL codec parses (`aeropad_model::query`'s private
+/// `MAX_VALUE_LEN`; the test `tally_agrees_with_the_codec` keeps the two in step).
+const CODEC_MAX_VALUE_LEN: usize = 256;
 
 /// What the page shows: the parameters of the controls and the preset whose family is drawn.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -36,8 +47,10 @@ pub struct LinkProblem {
 pub struct Restored {
     /// The state to show (defaults where the link was wrong).
     pub state: PageState,
-    /// One entry per problem, in query order.
+    /// One entry per problem, in query order (at most [`MAX_LISTED`]).
     pub problems: Vec<LinkProblem>,
+    /// How many further problems the link has that are not in `problems`.
+    pub unlisted: usize,
 }
 
 impl PageState {
@@ -77,8 +90,28 @@ impl PageState {
 
     /// Restore a state from a query string (with or without `?`). Never fails: every
     /// bad entry becomes a [`LinkProblem`] naming its key, and that key keeps its default.
+    /// Linear in the length of the query.
     pub fn from_query(query: &str) -> Restored {
+        let (state, mut problems, codec_listed) = Self::restore(query);
+        // The codec lists at most MAX_ERRORS problems; count the rest when it was cut.
+        let codec_unlisted = if codec_listed >= MAX_ERRORS {
+            count_entry_problems(query).saturating_sub(codec_listed)
+        } else {
+            0
+        };
+        let cut = problems.len().saturating_sub(MAX_LISTED);
+        problems.truncate(MAX_LISTED);
+        Restored {
+            state,
+            problems,
+            unlisted: codec_unlisted + cut,
+        }
+    }
+
+    /// The state, its problems, and how many of them came from the codec.
+    fn restore(query: &str) -> (PageState, Vec<LinkProblem>, usize) {
         let q = parse_query(query, EXTRA_KEYS);
+        let codec_listed = q.errors.len();
         let mut problems: Vec<LinkProblem> = q
             .errors
             .iter()
@@ -119,13 +152,11 @@ impl PageState {
             }
         }
         let Some(preset) = preset else {
-            return Restored {
-                state: PageState {
-                    params: q.params,
-                    preset: None,
-                },
-                problems,
+            let state = PageState {
+                params: q.params,
+                preset: None,
             };
+            return (state, problems, codec_listed);
         };
         // Start from the preset; copy every key the link gave validly.
         let bad: Vec<&str> = q.errors.iter().map(|e| e.key()).collect();
@@ -145,13 +176,69 @@ impl PageState {
             });
             p = preset.params;
         }
-        Restored {
-            state: PageState {
-                params: p,
-                preset: Some(preset.name),
-            },
-            problems,
+        let state = PageState {
+            params: p,
+            preset: Some(preset.name),
+        };
+        (state, problems, codec_listed)
+    }
+}
+
+/// How many entries of `query` the codec rejects on their own: unknown keys, bad or
+/// out-of-range values, and each repeated key once (cross-field rules not included).
+/// The same rules as [`parse_query`], without its cap of [`MAX_ERRORS`].
+fn count_entry_problems(query: &str) -> usize {
+    let query = query.strip_prefix('?').unwrap_or(query);
+    let mut count = 0;
+    let mut seen: Vec<&'static str> = Vec::new();
+    let mut repeated: Vec<&'static str> = Vec::new();
+    for pair in query.split('&').filter(|s| !s.is_empty()) {
+        let (raw_key, raw_value) = pair.split_once('=').unwrap_or((pair, ""));
+        let key = percent_decode(raw_key);
+        if EXTRA_KEYS.contains(&key.as_str()) {
+            continue;
         }
+        let Some(k) = params::key(&key) else {
+            count += 1;
+            continue;
+        };
+        if seen.contains(&k.key) {
+            if !repeated.contains(&k.key) {
+                repeated.push(k.key);
+                count += 1;
+            }
+            continue;
+        }
+        seen.push(k.key);
+        let bad = raw_value.len() > CODEC_MAX_VALUE_LEN
+            || k.parse(&percent_decode(raw_value))
+                .and_then(|v| k.check(v))
+                .is_err();
+        if bad {
+            count += 1;
+        }
+    }
+    count
+}
+
+/// The rule of a number field: `text` must be a plain number inside the key's allowed
+/// range `min..=max` (display units, [`Key::check`]). `Err` is the message to show at
+/// the field: it names the key and always the allowed range.
+pub fn check_field(key: &Key, text: &str) -> Result<f64, String> {
+    let range = format!(
+        "{} … {}{}",
+        format_number(key.min),
+        format_number(key.max),
+        unit_suffix(key.unit)
+    );
+    if text.trim().is_empty() {
+        return Err(format!("`{}`: enter a number in {range}.", key.key));
+    }
+    match key.parse(text).and_then(|v| key.check(v).map(|()| v)) {
+        Ok(v) => Ok(v),
+        // This message already states the range.
+        Err(e @ ParamError::OutOfRange { .. }) => Err(format!("{e}.")),
+        Err(e) => Err(format!("{e}; allowed: {range}.")),
     }
 }
 
@@ -253,6 +340,97 @@ mod tests {
         let r = PageState::from_query("preset=fig7&preset=fig10");
         assert_eq!(r.state.preset, Some("fig7"));
         assert_eq!(r.problems.len(), 1);
+    }
+
+    #[test]
+    fn fields_accept_exactly_the_allowed_range() {
+        for k in params::KEYS {
+            let ok = |v: f64| check_field(k, &format_number(v));
+            assert_eq!(ok(k.min), Ok(k.min), "{}", k.key);
+            assert_eq!(ok(k.max), Ok(k.max), "{}", k.key);
+            for bad in [k.min - k.min.abs().max(1.0), k.max + k.max.abs().max(1.0)] {
+                let msg = ok(bad).expect_err(k.key);
+                assert!(msg.contains(&format!("`{}`", k.key)), "{msg}");
+                assert!(
+                    msg.contains(&format!(
+                        "{} … {}",
+                        format_number(k.min),
+                        format_number(k.max)
+                    )),
+                    "{msg}"
+                );
+            }
+        }
+        let km = params::key("km").unwrap();
+        assert_eq!(
+            check_field(km, "5").unwrap_err(),
+            "`km` = 5 N/m is outside the allowed range 10000 … 10000000 N/m."
+        );
+        for text in ["", "  ", "abc", "1e400", "NaN", "0x10", "Infinity", "1,5"] {
+            let msg = check_field(km, text).unwrap_err();
+            assert!(msg.starts_with("`km`"), "{text:?}: {msg}");
+            assert!(msg.contains("10000 … 10000000 N/m"), "{text:?}: {msg}");
+        }
+        let n = params::key("n").unwrap();
+        assert!(check_field(n, "2.5").unwrap_err().contains("whole number"));
+        assert_eq!(check_field(n, "4"), Ok(4.0));
+        assert_eq!(check_field(params::key("xn").unwrap(), "-0"), Ok(0.0));
+    }
+
+    #[test]
+    fn tally_agrees_with_the_codec() {
+        let long_ok = format!("{}250000", "%20".repeat(100));
+        let cases = [
+            "",
+            "km=abc&bogus=1&xn=-25",
+            "km=1e400&xn=NaN&ps=0x10&pa=Infinity&dn=&dm",
+            "xn=1&xn=2&xn=3&km=1&km=2",
+            "%=1&%zz=2&%E0%A4%A=3&km=%",
+            "km=-0&xn=-0&preset=fig7&preset=nope",
+            "<img src=x onerror=alert(1)>=1&km=<script>alert(1)</script>",
+            // Decodes to a valid number, but the raw text is over the codec's length limit.
+            &format!("km={long_ok}"),
+            &format!("km={}", "9".repeat(300)),
+        ];
+        for q in cases {
+            let codec = parse_query(q, EXTRA_KEYS);
+            let cross = codec
+                .errors
+                .iter()
+                .filter(|e| matches!(e, ParamError::Inconsistent { .. }))
+                .count();
+            assert!(codec.errors.len() < MAX_ERRORS, "{q}");
+            assert_eq!(
+                count_entry_problems(q) + cross,
+                codec.errors.len(),
+                "{q}: {:?}",
+                codec.errors
+            );
+        }
+    }
+
+    #[test]
+    fn a_hostile_link_lists_a_bounded_number_of_problems() {
+        let many = (0..5_000)
+            .map(|i| format!("k{i}=1"))
+            .collect::<Vec<_>>()
+            .join("&");
+        let r = PageState::from_query(&many);
+        assert_eq!(r.problems.len(), MAX_LISTED);
+        assert_eq!(r.unlisted, 5_000 - MAX_LISTED);
+        assert_eq!(r.state, PageState::default());
+        // 100 kB of garbage, every kind at once: bounded and quick, defaults kept.
+        let unit = "km=1e400&xn=NaN&%zz=%&xn=0x10&<b>=<i>&ps=&";
+        let huge = unit.repeat(100_000 / unit.len() + 1);
+        assert!(huge.len() > 100_000);
+        let t0 = std::time::Instant::now();
+        let r = PageState::from_query(&huge);
+        assert!(t0.elapsed().as_secs_f64() < 1.0, "{:?}", t0.elapsed());
+        assert!(r.problems.len() <= MAX_LISTED);
+        assert!(r.unlisted > 2_000, "{}", r.unlisted);
+        assert_eq!(r.state, PageState::default());
+        // Small links list every problem.
+        assert_eq!(PageState::from_query("a=1&b=2").unlisted, 0);
     }
 
     #[test]

@@ -276,9 +276,9 @@ impl Control {
     /// hold a value outside its usual span; `keep_number` leaves the field being typed in alone).
     pub fn show(&self, params: &Params, keep_number: bool) {
         let v = self.key.display(params);
-        let (lo, hi) = self.key.slider;
-        self.range.set_min(&format_number(lo.min(v)));
-        self.range.set_max(&format_number(hi.max(v)));
+        let (lo, hi) = slider_bounds(self.key, v);
+        self.range.set_min(&format_number(lo));
+        self.range.set_max(&format_number(hi));
         let text = format_number(v);
         self.range.set_value(&text);
         let valuetext = format!("{text}{}", unit_suffix(self.key.unit));
@@ -307,6 +307,40 @@ impl Control {
                 self.error.set_hidden(true);
                 let _ = self.number.remove_attribute("aria-invalid");
             }
+        }
+    }
+}
+
+/// The slider's span while it shows `value` (display units): the table's suggested
+/// span, widened to hold `value`, never beyond the allowed `min..=max`, so the slider
+/// cannot produce a value the key table forbids.
+pub fn slider_bounds(key: &Key, value: f64) -> (f64, f64) {
+    let (lo, hi) = key.slider;
+    (lo.min(value).max(key.min), hi.max(value).min(key.max))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sliders_stay_inside_the_allowed_range() {
+        for k in KEYS {
+            for v in [k.min, k.max, k.default_display(), k.slider.0, k.slider.1] {
+                let (lo, hi) = slider_bounds(k, v);
+                assert!(
+                    k.min <= lo && lo <= v && v <= hi && hi <= k.max,
+                    "{}: {v}",
+                    k.key
+                );
+            }
+            // A value outside the allowed range (never in the state) does not widen it.
+            let (lo, hi) = slider_bounds(k, k.max * 10.0 + 1.0);
+            assert!(hi <= k.max && lo >= k.min, "{}", k.key);
+            assert_eq!(
+                slider_bounds(k, k.default_display()).0,
+                k.slider.0.min(k.default_display())
+            );
         }
     }
 }

@@ -1,24 +1,65 @@
 //! Answers one [`ToWorker`] message with the model: validates every configuration,
-//! traces the primary curve, the family and the passive pad, and times each part.
+//! traces the primary curve, the family and the passive pad, and times each part; and
+//! carries out the test-only [`Fault`]s when the worker was started to honour them.
 //! Pure Rust (the clock is passed in), so native tests exercise exactly this code.
 
 use crate::protocol::{
-    same_configuration, Curves, FromWorker, MemberCurve, SolveRequest, Timings, ToWorker,
-    WorkerError,
+    same_configuration, Curves, Fault, FromWorker, MemberCurve, SolveRequest, Timings, ToWorker,
+    WorkerError, MAX_HANG_MS, TEST_FAULTS_WORKER_NAME,
 };
 use aeropad_model::steady::{solve_curve, solve_passive};
 
-/// Answer `msg`. `clock` returns a monotonic time in milliseconds (`performance.now()`
-/// in the worker, any monotonic clock in native tests); only differences are used.
-pub fn handle(msg: &ToWorker, clock: &dyn Fn() -> f64) -> FromWorker {
+/// How this worker was started.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Config {
+    /// Honour [`ToWorker::Fault`] (false: refuse it). Only for test harnesses.
+    pub test_faults: bool,
+}
+
+impl Config {
+    /// The configuration of a worker started under `name` (the worker's global `name`):
+    /// faults are honoured only under [`TEST_FAULTS_WORKER_NAME`].
+    pub fn from_worker_name(name: &str) -> Self {
+        Config {
+            test_faults: name == TEST_FAULTS_WORKER_NAME,
+        }
+    }
+}
+
+/// The panic message of [`Fault::Panic`] (tests filter the console for it).
+pub const TEST_PANIC_MESSAGE: &str = "aeropad test fault: the page asked the worker to panic";
+
+/// Answer `msg`; `None` means no answer is due (only after a test [`Fault::Hang`]).
+/// `clock` returns a monotonic time in milliseconds (`performance.now()` in the worker,
+/// any monotonic clock in native tests); only differences are used.
+///
+/// # Panics
+/// On [`Fault::Panic`] when `config.test_faults` is set: that is its purpose.
+pub fn handle(msg: &ToWorker, config: Config, clock: &dyn Fn() -> f64) -> Option<FromWorker> {
     match msg {
-        ToWorker::Solve(req) => match solve(req, clock) {
+        ToWorker::Solve(req) => Some(match solve(req, clock) {
             Ok(curves) => FromWorker::Done { id: req.id, curves },
             Err(error) => FromWorker::Failed {
                 id: Some(req.id),
                 error,
             },
-        },
+        }),
+        ToWorker::Fault(_) if !config.test_faults => Some(FromWorker::Failed {
+            id: None,
+            error: WorkerError::protocol(format!(
+                "test faults are refused: this worker was not started as `{TEST_FAULTS_WORKER_NAME}`"
+            )),
+        }),
+        ToWorker::Fault(Fault::Panic) => panic!("{TEST_PANIC_MESSAGE}"),
+        ToWorker::Fault(Fault::Hang { ms }) => {
+            let ms = f64::from((*ms).min(MAX_HANG_MS));
+            let t0 = clock();
+            // Busy on purpose: a hung solver does not yield to the event loop either.
+            while clock() - t0 < ms {
+                std::hint::spin_loop();
+            }
+            None
+        }
     }
 }
 
@@ -83,6 +124,11 @@ mod tests {
     use aeropad_model::presets::preset;
     use std::cell::Cell;
 
+    /// The answer of a worker that refuses faults (every Solve has one).
+    fn answer(msg: &ToWorker, clock: &dyn Fn() -> f64) -> FromWorker {
+        handle(msg, Config::default(), clock).expect("a Solve is always answered")
+    }
+
     fn ticking_clock() -> impl Fn() -> f64 {
         let t = Cell::new(0.0);
         move || {
@@ -94,7 +140,7 @@ mod tests {
     #[test]
     fn solve_yields_primary_and_passive() {
         let clock = ticking_clock();
-        let FromWorker::Done { id, curves } = handle(
+        let FromWorker::Done { id, curves } = answer(
             &ToWorker::Solve(SolveRequest::new(7, Params::default())),
             &clock,
         ) else {
@@ -125,7 +171,7 @@ mod tests {
             })
             .collect();
         req.passive = false;
-        let FromWorker::Done { curves, .. } = handle(&ToWorker::Solve(req), &ticking_clock())
+        let FromWorker::Done { curves, .. } = answer(&ToWorker::Solve(req), &ticking_clock())
         else {
             panic!("expected Done")
         };
@@ -149,7 +195,7 @@ mod tests {
     fn bad_parameter_names_the_key() {
         let mut req = SolveRequest::new(3, Params::default());
         req.params.km = -5.0;
-        let FromWorker::Failed { id, error } = handle(&ToWorker::Solve(req), &ticking_clock())
+        let FromWorker::Failed { id, error } = answer(&ToWorker::Solve(req), &ticking_clock())
         else {
             panic!("expected Failed")
         };
@@ -168,7 +214,7 @@ mod tests {
             label: "wide".into(),
             params: bad,
         });
-        let FromWorker::Failed { error, .. } = handle(&ToWorker::Solve(req), &ticking_clock())
+        let FromWorker::Failed { error, .. } = answer(&ToWorker::Solve(req), &ticking_clock())
         else {
             panic!("expected Failed")
         };
@@ -182,7 +228,7 @@ mod tests {
         let mut req = SolveRequest::new(5, Params::default());
         req.options.max_points = 1_000_000;
         let FromWorker::Failed { error, .. } =
-            handle(&ToWorker::Solve(req.clone()), &ticking_clock())
+            answer(&ToWorker::Solve(req.clone()), &ticking_clock())
         else {
             panic!("expected Failed")
         };
@@ -190,8 +236,54 @@ mod tests {
         req.options = Default::default();
         req.options.h_max = 0.0;
         assert!(matches!(
-            handle(&ToWorker::Solve(req), &ticking_clock()),
+            answer(&ToWorker::Solve(req), &ticking_clock()),
             FromWorker::Failed { .. }
         ));
+    }
+
+    #[test]
+    fn faults_are_refused_unless_the_worker_was_named_for_them() {
+        assert!(!Config::from_worker_name("aeropad-model").test_faults);
+        assert!(!Config::from_worker_name("").test_faults);
+        assert!(Config::from_worker_name(TEST_FAULTS_WORKER_NAME).test_faults);
+        for fault in [Fault::Panic, Fault::Hang { ms: 1_000_000 }] {
+            let Some(FromWorker::Failed { id, error }) =
+                handle(&ToWorker::Fault(fault), Config::default(), &ticking_clock())
+            else {
+                panic!("expected a refusal of {fault:?}")
+            };
+            assert_eq!(id, None);
+            assert_eq!(error.kind, ErrorKind::Protocol);
+            assert!(error.message.contains("refused"), "{}", error.message);
+        }
+    }
+
+    #[test]
+    fn a_test_hang_lasts_its_time_and_answers_nothing() {
+        let calls = Cell::new(0u32);
+        let t = Cell::new(0.0);
+        let clock = || {
+            calls.set(calls.get() + 1);
+            t.set(t.get() + 10.0);
+            t.get()
+        };
+        let on = Config { test_faults: true };
+        assert_eq!(
+            handle(&ToWorker::Fault(Fault::Hang { ms: 100 }), on, &clock),
+            None
+        );
+        // Start at 10 ms, then 20, …, 110: the first reading ≥ 100 ms after the start.
+        assert_eq!(calls.get(), 11);
+        // An absurd duration is capped at MAX_HANG_MS.
+        calls.set(0);
+        handle(&ToWorker::Fault(Fault::Hang { ms: u32::MAX }), on, &clock);
+        assert_eq!(calls.get(), MAX_HANG_MS / 10 + 1);
+    }
+
+    #[test]
+    #[should_panic(expected = "the page asked the worker to panic")]
+    fn a_test_panic_panics() {
+        let on = Config { test_faults: true };
+        handle(&ToWorker::Fault(Fault::Panic), on, &ticking_clock());
     }
 }

@@ -2,7 +2,7 @@
 //! JS objects, so ±∞ stiffness at folds survives, unlike JSON). Used by the worker
 //! binary, by the page (through the same functions) and by the wasm-bindgen tests.
 
-use crate::compute::handle;
+use crate::compute::{handle, Config};
 use crate::protocol::{FromWorker, ToWorker, WorkerError};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -19,16 +19,23 @@ pub fn from_js<T: DeserializeOwned>(value: JsValue) -> Result<T, serde_wasm_bind
 }
 
 /// The worker's whole job for one incoming message: decode it, answer it, encode the
-/// answer. An undecodable message is answered with [`FromWorker::Failed`] (`id: None`).
-pub fn handle_js(value: JsValue, clock: &dyn Fn() -> f64) -> JsValue {
+/// answer (`None`: no answer is due, see [`handle`]). An undecodable message is answered
+/// with [`FromWorker::Failed`] (`id: None`).
+pub fn handle_js(value: JsValue, config: Config, clock: &dyn Fn() -> f64) -> Option<JsValue> {
     let answer = match from_js::<ToWorker>(value) {
-        Ok(msg) => handle(&msg, clock),
+        Ok(msg) => handle(&msg, config, clock)?,
         Err(e) => FromWorker::Failed {
             id: None,
             error: WorkerError::protocol(format!("undecodable request: {e}")),
         },
     };
-    to_js(&answer).unwrap_or_else(|e| {
+    Some(encode_answer(&answer))
+}
+
+/// Encode an answer; if that fails (a bug), a [`FromWorker::Failed`] saying so, or at
+/// worst a plain string the page reports as unreadable.
+pub fn encode_answer(answer: &FromWorker) -> JsValue {
+    to_js(answer).unwrap_or_else(|e| {
         // Every protocol type serialises; reaching this is a bug worth a readable message.
         let fallback = FromWorker::Failed {
             id: None,

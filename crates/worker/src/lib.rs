@@ -2,7 +2,8 @@
 //! page and the worker (plain serde types, shared with the page crate); [`compute`]
 //! answers a request with the model; [`js`] moves messages across the JS boundary.
 //!
-//! The worker binary (`src/main.rs`) only wires `onmessage` to [`js::handle_js`].
+//! The worker binary (`src/main.rs`) only wires `onmessage` to [`js::handle_js`] and
+//! installs a panic hook that reports [`FromWorker::Panicked`] before the wasm traps.
 
 #![warn(missing_docs)]
 
@@ -10,8 +11,8 @@ pub mod compute;
 pub mod js;
 pub mod protocol;
 
-pub use compute::handle;
+pub use compute::{handle, Config};
 pub use protocol::{
-    Curves, ErrorKind, FamilyMember, FromWorker, MemberCurve, SolveRequest, Timings, ToWorker,
-    WorkerError,
+    Curves, ErrorKind, FamilyMember, Fault, FromWorker, MemberCurve, SolveRequest, Timings,
+    ToWorker, WorkerError,
 };

@@ -1,21 +1,34 @@
 //! The Aeropad model worker (built by Trunk's `data-type="worker"` link and started by
-//! the page as a module worker): announces [`FromWorker::Ready`], then answers every
-//! message with [`aeropad_worker::js::handle_js`].
+//! the page as a module worker): installs a panic hook that reports
+//! [`FromWorker::Panicked`] to the page, announces [`FromWorker::Ready`], then answers
+//! every message with [`aeropad_worker::js::handle_js`].
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
-    use aeropad_worker::js::{handle_js, to_js};
+    use aeropad_worker::compute::Config;
+    use aeropad_worker::js::{encode_answer, handle_js};
     use aeropad_worker::protocol::{FromWorker, PROTOCOL_VERSION};
     use wasm_bindgen::prelude::*;
     use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
 
-    console_error_panic_hook::set_once();
+    // A panic aborts (panic = "abort": the wasm traps right after the hook). Log it to
+    // the worker's console and tell the page, which restarts the worker.
+    std::panic::set_hook(Box::new(|info| {
+        console_error_panic_hook::hook(info);
+        let scope: DedicatedWorkerGlobalScope = js_sys::global().unchecked_into();
+        let report = encode_answer(&FromWorker::panicked(&info.to_string()));
+        // Nothing more can be done if this fails: the page still sees the `error` event.
+        let _ = scope.post_message(&report);
+    }));
     let scope: DedicatedWorkerGlobalScope = js_sys::global().unchecked_into();
+    let config = Config::from_worker_name(&scope.name());
     let perf = scope.performance();
     let clock = move || perf.as_ref().map_or_else(js_sys::Date::now, |p| p.now());
     let reply_scope = scope.clone();
     let on_message = Closure::<dyn FnMut(MessageEvent)>::new(move |ev: MessageEvent| {
-        let answer = handle_js(ev.data(), &clock);
+        let Some(answer) = handle_js(ev.data(), config, &clock) else {
+            return;
+        };
         if let Err(e) = reply_scope.post_message(&answer) {
             web_sys::console::error_2(&"aeropad-worker: postMessage failed".into(), &e);
         }
@@ -26,13 +39,8 @@ fn main() {
     let ready = FromWorker::Ready {
         protocol: PROTOCOL_VERSION,
     };
-    match to_js(&ready) {
-        Ok(v) => {
-            if let Err(e) = scope.post_message(&v) {
-                web_sys::console::error_2(&"aeropad-worker: cannot announce readiness".into(), &e);
-            }
-        }
-        Err(e) => web_sys::console::error_1(&format!("aeropad-worker: {e}").into()),
+    if let Err(e) = scope.post_message(&encode_answer(&ready)) {
+        web_sys::console::error_2(&"aeropad-worker: cannot announce readiness".into(), &e);
     }
 }
 

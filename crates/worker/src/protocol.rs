@@ -8,6 +8,11 @@
 //! [`FromWorker::Failed`] with the same `id`. All physical values are SI (see
 //! [`aeropad_model::steady::CurvePoint`]); stiffness may be ±∞ at folds, which
 //! serde-wasm-bindgen carries as JS `Infinity` (no JSON on this path).
+//!
+//! Failure: a panic in the worker posts [`FromWorker::Panicked`] just before the wasm
+//! traps; the page then restarts the worker. [`ToWorker::Fault`] provokes a panic or a
+//! hang for the end-to-end tests and is honoured only by a worker started under the name
+//! [`TEST_FAULTS_WORKER_NAME`] (the page does that only for a test harness, never for a link).
 
 use aeropad_model::params::{ParamError, Params, KEYS};
 use aeropad_model::query::format_number;
@@ -18,7 +23,7 @@ use thiserror::Error;
 
 /// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
 /// worker that speaks another one (a stale cached worker after a deploy).
-pub const PROTOCOL_VERSION: u32 = 1;
+pub const PROTOCOL_VERSION: u32 = 2;
 
 /// Most family members one request may carry (a preset family, later pinned configurations).
 pub const MAX_FAMILY: usize = 12;
@@ -26,11 +31,39 @@ pub const MAX_FAMILY: usize = 12;
 /// Most points one curve may be asked to have (bounds the work of one request).
 pub const MAX_POINTS: usize = 20_000;
 
+/// The worker's name (`new Worker(…, { name })`) in normal use.
+pub const WORKER_NAME: &str = "aeropad-model";
+
+/// The worker's name when test faults ([`ToWorker::Fault`]) are to be honoured.
+pub const TEST_FAULTS_WORKER_NAME: &str = "aeropad-model+test-faults";
+
+/// Longest test hang \[ms\]: a hung worker that nobody terminates recovers by itself.
+pub const MAX_HANG_MS: u32 = 120_000;
+
 /// A message from the page to the worker.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+// `Solve` is large, but each message is built once and moved straight into a JsValue.
+#[allow(clippy::large_enum_variant)]
 pub enum ToWorker {
     /// Trace the characteristic of a configuration, its family and the passive pad.
     Solve(SolveRequest),
+    /// Test only: misbehave on purpose, so that the page's recovery can be tested.
+    /// Refused with [`FromWorker::Failed`] (`id: None`, [`ErrorKind::Protocol`]) unless
+    /// the worker runs under [`TEST_FAULTS_WORKER_NAME`].
+    Fault(Fault),
+}
+
+/// A deliberate worker failure (test only, see [`ToWorker::Fault`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Fault {
+    /// Panic: the worker posts [`FromWorker::Panicked`], then its wasm traps.
+    Panic,
+    /// Stay busy for `ms` milliseconds (at most [`MAX_HANG_MS`]) without answering
+    /// anything, then carry on; messages queue up meanwhile.
+    Hang {
+        /// Duration of the hang \[ms\].
+        ms: u32,
+    },
 }
 
 /// What to compute for one redraw.
@@ -82,7 +115,16 @@ pub enum FromWorker {
         /// What went wrong, naming the parameter when one is at fault.
         error: WorkerError,
     },
+    /// The worker's wasm panicked and is about to trap: it answers nothing more and
+    /// must be restarted. Posted by the worker's panic hook.
+    Panicked {
+        /// The panic message with its source location (at most [`MAX_PANIC_MESSAGE`] characters).
+        message: String,
+    },
 }
+
+/// Longest panic message carried by [`FromWorker::Panicked`] \[characters\].
+pub const MAX_PANIC_MESSAGE: usize = 500;
 
 /// Everything traced for one request.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -193,6 +235,20 @@ impl WorkerError {
     /// A parameter failure.
     pub fn from_param(err: &ParamError, member: Option<&str>) -> Self {
         Self::from_solve(&SolveError::Param(err.clone()), member)
+    }
+}
+
+impl FromWorker {
+    /// The [`FromWorker::Panicked`] report of a panic message (cut at
+    /// [`MAX_PANIC_MESSAGE`] characters, with `…` when cut).
+    pub fn panicked(message: &str) -> Self {
+        let mut chars = message.chars();
+        let mut text: String = chars.by_ref().take(MAX_PANIC_MESSAGE).collect();
+        if chars.next().is_some() {
+            text.pop();
+            text.push('…');
+        }
+        FromWorker::Panicked { message: text }
     }
 }
 

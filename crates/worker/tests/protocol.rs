@@ -1,6 +1,7 @@
 //! The worker protocol in a real browser worker (wasm-bindgen-test in headless
 //! chromium): every message survives a serde-wasm-bindgen round trip, a Solve request
-//! is answered with curves, and a bad parameter with a Failed naming the key.
+//! is answered with curves, a bad parameter with a Failed naming the key, and test
+//! faults are refused unless the worker was started for them.
 //!
 //! Run: `CHROMEDRIVER=/usr/bin/chromedriver cargo test --target wasm32-unknown-unknown -p aeropad-worker`.
 #![cfg(target_arch = "wasm32")]
@@ -8,10 +9,11 @@
 use aeropad_model::params::Params;
 use aeropad_model::presets::preset;
 use aeropad_model::steady::{CurveOptions, CurvePoint, SteadyCurve, Zone};
-use aeropad_worker::js::{from_js, handle_js, to_js};
+use aeropad_worker::compute::Config;
+use aeropad_worker::js::{from_js, to_js};
 use aeropad_worker::protocol::{
-    Curves, ErrorKind, FamilyMember, FromWorker, MemberCurve, SolveRequest, Timings, ToWorker,
-    WorkerError, PROTOCOL_VERSION,
+    Curves, ErrorKind, FamilyMember, Fault, FromWorker, MemberCurve, SolveRequest, Timings,
+    ToWorker, WorkerError, MAX_PANIC_MESSAGE, PROTOCOL_VERSION, TEST_FAULTS_WORKER_NAME,
 };
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
@@ -20,6 +22,11 @@ wasm_bindgen_test_configure!(run_in_dedicated_worker);
 
 fn clock() -> f64 {
     js_sys::Date::now()
+}
+
+/// The worker's answer as a normal (fault-refusing) worker gives it.
+fn handle_js(value: JsValue, clock: &dyn Fn() -> f64) -> JsValue {
+    aeropad_worker::js::handle_js(value, Config::default(), clock).expect("an answer")
 }
 
 fn round_trip<T>(msg: &T) -> T
@@ -114,6 +121,13 @@ fn every_message_round_trips() {
     assert_eq!(curves.primary.points[1].stiffness, f64::INFINITY);
     assert_eq!(curves.primary.points[2].stiffness, f64::NEG_INFINITY);
 
+    for fault in [Fault::Panic, Fault::Hang { ms: 4_000_000_000 }] {
+        let msg = ToWorker::Fault(fault);
+        assert_eq!(round_trip(&msg), msg);
+    }
+    let panicked = FromWorker::panicked("panicked at src/x.rs:1:1:\n\"quoted\" ✗");
+    assert_eq!(round_trip(&panicked), panicked);
+
     for id in [Some(5), None] {
         let failed = FromWorker::Failed {
             id,
@@ -204,4 +218,55 @@ fn garbage_message_yields_failed_without_id() {
         assert_eq!(id, None);
         assert_eq!(error.kind, ErrorKind::Protocol);
     }
+}
+
+#[wasm_bindgen_test]
+fn test_faults_are_refused_by_a_normal_worker() {
+    for fault in [Fault::Panic, Fault::Hang { ms: 60_000 }] {
+        let answer: FromWorker =
+            from_js(handle_js(to_js(&ToWorker::Fault(fault)).unwrap(), &clock)).unwrap();
+        let FromWorker::Failed { id, error } = answer else {
+            panic!("expected Failed, got {answer:?}")
+        };
+        assert_eq!(id, None);
+        assert_eq!(error.kind, ErrorKind::Protocol);
+        assert!(
+            error.message.contains(TEST_FAULTS_WORKER_NAME),
+            "{}",
+            error.message
+        );
+    }
+}
+
+#[wasm_bindgen_test]
+fn a_test_hang_blocks_for_its_time_and_answers_nothing() {
+    let on = Config::from_worker_name(TEST_FAULTS_WORKER_NAME);
+    let msg = to_js(&ToWorker::Fault(Fault::Hang { ms: 30 })).unwrap();
+    let t0 = js_sys::Date::now();
+    assert!(aeropad_worker::js::handle_js(msg, on, &clock).is_none());
+    let took = js_sys::Date::now() - t0;
+    assert!((30.0..5_000.0).contains(&took), "hang took {took} ms");
+    // The worker still answers afterwards.
+    let req = to_js(&ToWorker::Solve(SolveRequest::new(14, Params::default()))).unwrap();
+    let answer: FromWorker =
+        from_js(aeropad_worker::js::handle_js(req, on, &clock).expect("a Solve is answered"))
+            .unwrap();
+    assert!(
+        matches!(answer, FromWorker::Done { id: 14, .. }),
+        "{answer:?}"
+    );
+}
+
+#[wasm_bindgen_test]
+fn a_long_panic_message_is_cut() {
+    let FromWorker::Panicked { message } = FromWorker::panicked(&"é".repeat(2 * MAX_PANIC_MESSAGE))
+    else {
+        unreachable!()
+    };
+    assert_eq!(message.chars().count(), MAX_PANIC_MESSAGE);
+    assert!(message.ends_with('…'));
+    let FromWorker::Panicked { message } = FromWorker::panicked("short") else {
+        unreachable!()
+    };
+    assert_eq!(message, "short");
 }
