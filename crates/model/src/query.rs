@@ -5,7 +5,7 @@
 use crate::params::{self, ParamError, Params, KEYS};
 
 /// Longest value text considered; longer values are rejected without being parsed.
-const MAX_VALUE_LEN: usize = 256;
+pub const MAX_VALUE_LEN: usize = 256;
 /// At most this many problems are reported (a hostile URL can hold thousands).
 pub const MAX_ERRORS: usize = 20;
 
@@ -18,6 +18,8 @@ pub struct Query {
     pub extras: Vec<(String, String)>,
     /// One entry per problem, each naming its key (at most [`MAX_ERRORS`]).
     pub errors: Vec<ParamError>,
+    /// How many problems there were in all (`errors` keeps the first [`MAX_ERRORS`]).
+    pub total_errors: usize,
 }
 
 /// Decode a query string (with or without the leading `?`).
@@ -29,9 +31,11 @@ pub fn parse_query(query: &str, extra_keys: &[&str]) -> Query {
     let mut params = Params::default();
     let mut extras = Vec::new();
     let mut errors = Vec::new();
+    let mut total_errors = 0usize;
     let mut seen: Vec<&'static str> = Vec::new();
     let mut repeated: Vec<&'static str> = Vec::new();
-    let push = |errors: &mut Vec<ParamError>, e: ParamError| {
+    let mut push = |errors: &mut Vec<ParamError>, e: ParamError| {
+        total_errors += 1;
         if errors.len() < MAX_ERRORS {
             errors.push(e);
         }
@@ -106,6 +110,7 @@ pub fn parse_query(query: &str, extra_keys: &[&str]) -> Query {
         params,
         extras,
         errors,
+        total_errors,
     }
 }
 
@@ -272,7 +277,9 @@ mod tests {
         assert!(r.errors.len() <= MAX_ERRORS);
         assert_eq!(r.params, Params::default());
         let many = "zz=1&".repeat(20_000);
-        assert_eq!(parse_query(&many, &[]).errors.len(), MAX_ERRORS);
+        let q = parse_query(&many, &[]);
+        assert_eq!(q.errors.len(), MAX_ERRORS);
+        assert_eq!(q.total_errors, 20_000);
     }
 
     #[test]
