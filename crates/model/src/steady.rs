@@ -558,6 +558,60 @@ pub(crate) fn make_point(
     }
 }
 
+/// The mass balance G1 = n·G2 = G3 of a reported point, each flow evaluated forward
+/// from the point's own state (not from the solver's internals).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Balance {
+    /// Nozzle flow G1(P1, x) \[kg/s\].
+    pub g1: f64,
+    /// Orifice flow n·G2(P1, P2, h) \[kg/s\].
+    pub ng2: f64,
+    /// Film outflow G3(P0, h) \[kg/s\].
+    pub g3: f64,
+    /// Largest relative deviation of n·G2 and G3 from G1.
+    pub error: f64,
+    /// Relative change of G2 that rounding the stored P2 alone causes, |∂ln G2/∂ln P2|·ε:
+    /// at sub-µm gaps P2/P1 → 1 and this exceeds 1e-9, so `error` cannot be smaller.
+    pub conditioning: f64,
+}
+
+impl CurvePoint {
+    /// Forward mass balance of this point (valve-fed points; `c` built from the same parameters).
+    pub fn balance(&self, c: &Circuit) -> Balance {
+        let g1 = c.g1(self.p1, self.x).g;
+        let f2 = c.g2(self.p1, self.p2, self.h);
+        let ng2 = c.n * f2.g;
+        let g3 = c.g3(self.p0, self.h);
+        let rel = |v: f64| ((v - g1) / g1).abs();
+        Balance {
+            g1,
+            ng2,
+            g3,
+            error: rel(ng2).max(rel(g3)),
+            conditioning: (f2.dphi / f2.phi * self.p2 / self.p1).abs() * f64::EPSILON,
+        }
+    }
+
+    /// Every value finite, except the stiffness exactly at a flagged fold (±∞).
+    pub fn is_finite_except_fold(&self) -> bool {
+        let vals = [
+            self.p1,
+            self.p2,
+            self.p0,
+            self.h,
+            self.x,
+            self.load,
+            self.flow,
+            self.flow_nl_min,
+            self.k_passive,
+            self.denominator,
+        ];
+        vals.iter().all(|v| v.is_finite())
+            && (self.stiffness.is_finite() || (self.fold && self.stiffness.is_infinite()))
+            && (self.k_valve.is_finite() || self.fold)
+    }
+}
+
 impl SteadyCurve {
     /// Number of points with h inside the options' window.
     pub fn count_in_window(&self, opts: &CurveOptions) -> usize {

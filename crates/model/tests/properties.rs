@@ -66,34 +66,9 @@ fn wide() -> impl Strategy<Value = Params> {
 }
 
 fn check_point(c: &Circuit, pt: &CurvePoint) -> Result<(), TestCaseError> {
-    let finite = [
-        pt.p1,
-        pt.p2,
-        pt.p0,
-        pt.h,
-        pt.x,
-        pt.load,
-        pt.flow,
-        pt.flow_nl_min,
-        pt.k_passive,
-        pt.denominator,
-    ];
-    prop_assert!(finite.iter().all(|v| v.is_finite()), "{:?}", pt);
-    prop_assert!(
-        pt.stiffness.is_finite() || pt.fold,
-        "unflagged infinite stiffness {:?}",
-        pt
-    );
-    prop_assert!(!pt.stiffness.is_nan());
-    let g1 = c.g1(pt.p1, pt.x).g;
-    let f2 = c.g2(pt.p1, pt.p2, pt.h);
-    let cond = (f2.dphi / f2.phi * pt.p2 / pt.p1).abs() * f64::EPSILON;
-    prop_assert!(
-        ((c.n * f2.g - g1) / g1).abs() < 1e-9 + 4.0 * cond,
-        "{:?}",
-        pt
-    );
-    prop_assert!(((c.g3(pt.p0, pt.h) - g1) / g1).abs() < 1e-9);
+    prop_assert!(pt.is_finite_except_fold(), "{:?}", pt);
+    let b = pt.balance(c);
+    prop_assert!(b.error < 1e-9 + 4.0 * b.conditioning, "{:?}: {:?}", pt, b);
     Ok(())
 }
 

@@ -116,24 +116,14 @@ fn mass_balance_holds_at_every_point() {
     for p in sets {
         let c = Circuit::new(&p).unwrap();
         for pt in &curve(&p).points {
-            let g1 = c.g1(pt.p1, pt.x).g;
-            let f2 = c.g2(pt.p1, pt.p2, pt.h);
-            let ng2 = c.n * f2.g;
-            let g3 = c.g3(pt.p0, pt.h);
-            // At sub-µm gaps P2/P1 → 1 and G2 ∝ √(1 − P2/P1): the rounding of the stored
-            // P2 alone (half an ulp) then moves G2 by more than 1e-9. Allow exactly that
-            // conditioning on top of 1e-9: |∂ln G2/∂ln P2| · ε.
-            let cond = (f2.dphi / f2.phi * pt.p2 / pt.p1).abs() * f64::EPSILON;
-            assert!(
-                rel(ng2, g1) < 1e-9 + 4.0 * cond && rel(g3, g1) < 1e-9,
-                "{pt:?}: G1 {g1:e} nG2 {ng2:e} G3 {g3:e}, cond {cond:e}"
-            );
+            let b = pt.balance(&c);
+            // Within 1e-9 where the stored state resolves it; at sub-µm gaps the rounding
+            // of P2 alone (`b.conditioning`) is larger, and that much more is allowed.
+            assert!(b.error < 1e-9 + 4.0 * b.conditioning, "{pt:?}: {b:?}");
             if pt.h >= 1e-6 {
-                assert!(
-                    rel(ng2, g1) < 1e-9,
-                    "above 1 µm the plain bound holds: {pt:?}"
-                );
+                assert!(b.error < 1e-9, "above 1 µm the plain bound holds: {pt:?}");
             }
+            let g1 = b.g1;
             assert!(rel(pt.flow, g1) < 1e-12);
             assert!(rel(c.p0_of_p2(pt.p2, pt.h), pt.p0) < 1e-12);
             assert_eq!(pt.x, c.x_of_p1(pt.p1).0, "eq 2");

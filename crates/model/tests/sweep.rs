@@ -69,35 +69,14 @@ fn random_valid_parameters_never_break_the_steady_solver() {
                 let c = Circuit::new(&p).unwrap();
                 for pt in &curve.points {
                     points += 1;
-                    let vals = [
-                        pt.p1,
-                        pt.p2,
-                        pt.p0,
-                        pt.h,
-                        pt.x,
-                        pt.load,
-                        pt.flow,
-                        pt.flow_nl_min,
-                        pt.k_passive,
-                        pt.denominator,
-                    ];
-                    assert!(vals.iter().all(|v| v.is_finite()), "{p:?}\n{pt:?}");
+                    assert!(pt.is_finite_except_fold(), "{p:?}\n{pt:?}");
+                    let b = pt.balance(&c);
                     assert!(
-                        pt.stiffness.is_finite() || (pt.fold && pt.stiffness.is_infinite()),
-                        "{p:?}\n{pt:?}"
+                        b.error < 1e-9 + 4.0 * b.conditioning,
+                        "{b:?}\n{p:?}\n{pt:?}"
                     );
-                    let g1 = c.g1(pt.p1, pt.x).g;
-                    let f2 = c.g2(pt.p1, pt.p2, pt.h);
-                    let cond = (f2.dphi / f2.phi * pt.p2 / pt.p1).abs() * f64::EPSILON;
-                    let bal = ((c.n * f2.g - g1) / g1)
-                        .abs()
-                        .max(((c.g3(pt.p0, pt.h) - g1) / g1).abs());
-                    assert!(
-                        bal < 1e-9 + 4.0 * cond,
-                        "balance {bal:e} (cond {cond:e})\n{p:?}\n{pt:?}"
-                    );
-                    if cond < 1e-11 {
-                        worst_balance = worst_balance.max(bal);
+                    if b.conditioning < 1e-11 {
+                        worst_balance = worst_balance.max(b.error);
                     }
                 }
             }
