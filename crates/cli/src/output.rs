@@ -4,30 +4,19 @@
 //! `null` (with `"fold": true`) in JSON; NaN is never printed.
 
 use crate::error::{finite, not_nan, CliError};
+pub use aeropad_model::export::num;
+use aeropad_model::export::{csv_field, curve_row, CURVE_COLUMNS};
 use aeropad_model::{CurvePoint, SteadyCurve};
 use serde::{Serialize, Serializer};
 use std::io::Write;
 
-/// The CSV columns, in order. The first ten are the contract of issue 2; the JSON of
-/// `aeropad point` uses the same names.
-pub const CSV_HEADER: &[&str] = &[
-    "p1_pa",
-    "p2_pa",
-    "p0_pa",
-    "h_um",
-    "x_um",
-    "load_n",
-    "flow_kg_s",
-    "flow_nl_min",
-    "stiffness_n_per_um",
-    "zone",
-    "k_passive_n_per_um",
-    "k_valve_n_per_um",
-    "denominator",
-    "fold",
-    "mark",
-    "stable",
-];
+/// The CSV columns, in order: the model's [`CURVE_COLUMNS`] (the first ten are the
+/// contract of issue 2; the JSON of `aeropad point` uses the same names), then `stable`.
+pub fn csv_header() -> String {
+    let mut cols = CURVE_COLUMNS.to_vec();
+    cols.push("stable");
+    cols.join(",")
+}
 
 /// One equilibrium in display units (Pa, µm, N, kg/s, Nl/min, N/µm).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -87,26 +76,6 @@ impl PointRecord {
             fold: p.fold || stiffness.is_infinite(),
         })
     }
-
-    /// The CSV fields of this record (all columns but `mark`).
-    fn csv_fields(&self) -> [String; 14] {
-        [
-            num(self.p1_pa),
-            num(self.p2_pa),
-            num(self.p0_pa),
-            num(self.h_um),
-            num(self.x_um),
-            num(self.load_n),
-            num(self.flow_kg_s),
-            num(self.flow_nl_min),
-            num(self.stiffness_n_per_um),
-            self.zone.to_string(),
-            num(self.k_passive_n_per_um),
-            num(self.k_valve_n_per_um),
-            num(self.denominator),
-            self.fold.to_string(),
-        ]
-    }
 }
 
 /// Serialize ±∞ as JSON `null` (JSON has no infinity; the record's `fold` says why).
@@ -118,58 +87,24 @@ pub fn finite_or_null<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
     }
 }
 
-/// A number at full precision (shortest text that parses back to the same f64):
-/// plain decimal for 1e-4 ≤ |v| < 1e16, exponent notation otherwise; `inf`/`-inf`.
-pub fn num(v: f64) -> String {
-    let a = v.abs();
-    if v.is_infinite() {
-        if v > 0.0 { "inf" } else { "-inf" }.to_string()
-    } else if v == 0.0 {
-        "0".to_string()
-    } else if (1e-4..1e16).contains(&a) {
-        format!("{v}")
-    } else {
-        format!("{v:e}")
-    }
-}
-
-/// Quote a CSV field if it contains a comma, quote or line break (RFC 4180).
-pub fn csv_field(text: &str) -> String {
-    if text.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_string()
-    }
-}
-
-/// The rows of a curve (records, their B/C mark and their `stable` field: `true`/`false`
-/// from `stable[i]`, empty where the slice has no flag), checked before anything is written.
-fn rows(
-    curve: &SteadyCurve,
-    stable: &[bool],
-) -> Result<Vec<(PointRecord, &'static str, &'static str)>, CliError> {
-    curve
-        .points
-        .iter()
-        .enumerate()
-        .map(|(i, p)| {
-            let mark = match (curve.b == Some(i), curve.c == Some(i)) {
-                (true, true) => "B+C",
-                (true, false) => "B",
-                (false, true) => "C",
-                (false, false) => "",
-            };
+/// The rows of a curve: each point's [`CURVE_COLUMNS`] fields followed by its `stable`
+/// field (`true`/`false` from `stable[i]`, empty where the slice has no flag). Every point
+/// is checked for NaN (via [`PointRecord::from_point`]) before anything is written.
+fn rows(curve: &SteadyCurve, stable: &[bool]) -> Result<Vec<String>, CliError> {
+    (0..curve.points.len())
+        .map(|i| {
+            PointRecord::from_point(&curve.points[i])?;
             let st = match stable.get(i) {
                 Some(true) => "true",
                 Some(false) => "false",
                 None => "",
             };
-            Ok((PointRecord::from_point(p)?, mark, st))
+            Ok(format!("{},{st}", curve_row(curve, i).join(",")))
         })
         .collect()
 }
 
-/// Write `curve` as CSV: the [`CSV_HEADER`] line, then one row per point in the
+/// Write `curve` as CSV: the [`csv_header`] line, then one row per point in the
 /// curve's order (by P1). `mark` is `B`/`C` at the points B and C, else empty;
 /// `stable` is the dynamic-stability flag of each point (`stable[i]`, see
 /// `aeropad_model::dynamics::stability_along`). Nothing is written if any point holds a NaN.
@@ -179,9 +114,9 @@ pub fn write_curve_csv(
     stable: &[bool],
 ) -> Result<(), CliError> {
     let rows = rows(curve, stable)?;
-    writeln!(w, "{}", CSV_HEADER.join(","))?;
-    for (r, mark, st) in &rows {
-        writeln!(w, "{},{},{}", r.csv_fields().join(","), mark, st)?;
+    writeln!(w, "{}", csv_header())?;
+    for row in &rows {
+        writeln!(w, "{row}")?;
     }
     Ok(())
 }
@@ -197,10 +132,10 @@ pub fn write_family_csv(
         .iter()
         .map(|(label, c, stable)| Ok((csv_field(label), rows(c, stable)?)))
         .collect::<Result<Vec<_>, CliError>>()?;
-    writeln!(w, "member,{}", CSV_HEADER.join(","))?;
+    writeln!(w, "member,{}", csv_header())?;
     for (label, rows) in &all {
-        for (r, mark, st) in rows {
-            writeln!(w, "{label},{},{},{}", r.csv_fields().join(","), mark, st)?;
+        for row in rows {
+            writeln!(w, "{label},{row}")?;
         }
     }
     Ok(())
@@ -269,7 +204,13 @@ mod tests {
         assert!(j["stiffness_n_per_um"].is_null());
         assert!(j["k_valve_n_per_um"].is_null());
         assert_eq!(j["fold"], true);
-        let f = r.csv_fields();
+        let curve = SteadyCurve {
+            points: vec![p],
+            b: None,
+            c: None,
+            folds: vec![0],
+        };
+        let f = curve_row(&curve, 0);
         assert_eq!(f[8], "inf");
         assert_eq!(f[13], "true");
     }
@@ -279,8 +220,8 @@ mod tests {
         let r = PointRecord::from_point(&point()).unwrap();
         let j = serde_json::to_value(&r).unwrap();
         let keys: Vec<&str> = j.as_object().unwrap().keys().map(String::as_str).collect();
-        // All columns but `mark` and `stable` (curve-only).
-        for name in &CSV_HEADER[..CSV_HEADER.len() - 2] {
+        // All curve columns but `mark` (curve-only).
+        for name in &CURVE_COLUMNS[..CURVE_COLUMNS.len() - 1] {
             assert!(keys.contains(name), "{name}");
         }
         assert_eq!(j["h_um"], 12e-6 * 1e6);

@@ -14,6 +14,7 @@
 pub mod circuit;
 pub mod dynamics;
 pub mod error;
+pub mod export;
 pub mod flow;
 pub mod linear;
 pub mod ode;
