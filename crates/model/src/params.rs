@@ -430,19 +430,17 @@ impl Params {
         std::f64::consts::PI * self.dm * self.dm / 4.0
     }
 
-    /// Keys whose value differs from the default, with display values.
+    /// Keys whose value differs from the default as written in a link (12 significant
+    /// digits, [`crate::query::format_number`]), with display values. Comparing the text
+    /// keeps encoding stable: a value that prints like the default is the default.
     pub fn non_defaults(&self) -> Vec<(&'static Key, f64)> {
+        use crate::query::format_number;
         let d = Params::default();
         KEYS.iter()
-            .filter(|k| !same_display(k.display(self), k.display(&d)))
+            .filter(|k| format_number(k.display(self)) != format_number(k.display(&d)))
             .map(|k| (k, k.display(self)))
             .collect()
     }
-}
-
-/// Equal to 12 significant digits (what survives a display round trip).
-pub(crate) fn same_display(a: f64, b: f64) -> bool {
-    a == b || (a - b).abs() <= 1e-12 * a.abs().max(b.abs())
 }
 
 #[cfg(test)]

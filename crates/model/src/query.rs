@@ -6,6 +6,10 @@ use crate::params::{self, ParamError, Params, KEYS};
 
 /// Longest value text considered; longer values are rejected without being parsed.
 pub const MAX_VALUE_LEN: usize = 256;
+/// The pairs of keys that `Params::validate`'s cross-field rules link.
+const CROSS_RULES: [(&str, &str); 3] = [("ps", "pa"), ("sup_a", "pad_a"), ("sup_b", "pad_b")];
+/// Longest decoded value of an extra entry (e.g. a pin's own query string).
+pub const MAX_EXTRA_LEN: usize = 1024;
 /// At most this many problems are reported (a hostile URL can hold thousands).
 pub const MAX_ERRORS: usize = 20;
 
@@ -44,8 +48,13 @@ pub fn parse_query(query: &str, extra_keys: &[&str]) -> Query {
         let (raw_key, raw_value) = pair.split_once('=').unwrap_or((pair, ""));
         let key = percent_decode(raw_key);
         if let Some(extra) = extra_keys.iter().find(|k| **k == key) {
-            if raw_value.len() <= 16 * MAX_VALUE_LEN {
-                extras.push(((*extra).to_string(), percent_decode(raw_value)));
+            // The limit is on the decoded value, so that whatever is accepted also survives
+            // re-encoding (which may triple it); the raw guard only bounds the work.
+            if raw_value.len() <= 3 * MAX_EXTRA_LEN {
+                let value = percent_decode(raw_value);
+                if value.len() <= MAX_EXTRA_LEN {
+                    extras.push(((*extra).to_string(), value));
+                }
             }
             continue;
         }
@@ -84,23 +93,29 @@ pub fn parse_query(query: &str, extra_keys: &[&str]) -> Query {
             (k.set)(&mut params, (k.get)(&Params::default()));
         }
     }
-    // Cross-field rules: put the offending key back to its default until valid.
-    for _ in 0..KEYS.len() {
-        match params.validate() {
-            Ok(()) => break,
-            Err(e) => {
-                let reset = params::key(e.key()).map(|k| (k.set, (k.get)(&Params::default())));
-                push(&mut errors, e);
-                match reset {
-                    Some((set, default)) if params != Params::default() => {
-                        set(&mut params, default)
-                    }
-                    _ => {
-                        params = Params::default();
-                        break;
-                    }
-                }
-            }
+    // Cross-field rules: each links two keys. Put the ones the link gave back to their
+    // defaults, and name the first of them (the rule's own key may not have been given).
+    for _ in 0..CROSS_RULES.len() + 1 {
+        let Err(e) = params.validate() else { break };
+        let ParamError::Inconsistent { key, rule } = e else {
+            // Per-key rules were checked entry by entry; this cannot happen, but never loop.
+            params = Params::default();
+            break;
+        };
+        let pair = CROSS_RULES
+            .iter()
+            .find(|(a, b)| *a == key || *b == key)
+            .map_or([key, key], |(a, b)| [*a, *b]);
+        let given: Vec<&'static str> = pair.iter().copied().filter(|k| seen.contains(k)).collect();
+        push(
+            &mut errors,
+            ParamError::Inconsistent {
+                key: given.first().copied().unwrap_or(key),
+                rule,
+            },
+        );
+        for k in pair.iter().filter_map(|k| params::key(k)) {
+            (k.set)(&mut params, (k.get)(&Params::default()));
         }
     }
     if params.validate().is_err() {
@@ -216,7 +231,7 @@ mod tests {
             let q = parse_query(&s, &[]);
             assert!(q.errors.is_empty(), "{}: {:?}", k.key, q.errors);
             assert!(
-                params::same_display(k.display(&q.params), k.display(&p)),
+                format_number(k.display(&q.params)) == format_number(k.display(&p)),
                 "{}: {s}",
                 k.key
             );
@@ -236,6 +251,8 @@ mod tests {
             ("zz=1", "zz"),
             ("xn=1&xn=2", "xn"),
             ("sup_a=61", "sup_a"),
+            ("pad_a=20", "pad_a"),
+            ("pad_b=5", "pad_b"),
             ("xn=%3Cscript%3E", "xn"),
             ("xn=%ZZ", "xn"),
         ];
@@ -245,6 +262,41 @@ mod tests {
             assert_eq!(r.errors[0].key(), key, "{q}");
             assert_eq!(r.params, Params::default(), "{q}: default kept");
         }
+    }
+
+    /// Fuzz finding (issue 6): a cross-field rule broken by the *other* key of the pair
+    /// reset everything to defaults and reported the rule 20 times.
+    #[test]
+    fn issue6_cross_rule_names_the_given_key_and_keeps_the_rest() {
+        let r = parse_query("km=250000&pad_a=20", &[]);
+        assert_eq!(r.errors.len(), 1, "{:?}", r.errors);
+        assert_eq!(r.errors[0].key(), "pad_a");
+        assert_eq!(r.params.km, 250000.0);
+        assert_eq!(r.params.pad_a, Params::default().pad_a);
+    }
+
+    /// Fuzz finding (issue 6): encoding must be a fixed point after one round trip.
+    #[test]
+    fn issue6_encoding_is_stable_near_the_default() {
+        for q in ["km=180000.0000004", "xn=-20.00000000004"] {
+            let once = encode_query(&parse_query(q, &[]).params, &[]);
+            let twice = encode_query(&parse_query(&once, &[]).params, &[]);
+            assert_eq!(once, twice, "{q}");
+        }
+    }
+
+    /// Fuzz finding (issue 6): an accepted extra survives re-encoding.
+    #[test]
+    fn issue6_accepted_extras_survive_reencoding() {
+        let q = format!("load={}", "+".repeat(1000));
+        let r = parse_query(&q, &["load"]);
+        let again = parse_query(
+            &encode_query(&r.params, &[("load", r.extras[0].1.clone())]),
+            &["load"],
+        );
+        assert_eq!(again.extras, r.extras);
+        let too_long = format!("load={}", "+".repeat(MAX_EXTRA_LEN + 1));
+        assert!(parse_query(&too_long, &["load"]).extras.is_empty());
     }
 
     #[test]
