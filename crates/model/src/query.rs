@@ -2,7 +2,7 @@
 //! units of [`crate::params::KEYS`]. Parsing never fails as a whole: each bad entry
 //! becomes a [`ParamError`] naming its key, and that key keeps its default.
 
-use crate::params::{self, ParamError, Params, KEYS};
+use crate::params::{self, ParamError, Params};
 
 /// Longest value text considered; longer values are rejected without being parsed.
 pub const MAX_VALUE_LEN: usize = 256;
@@ -195,6 +195,7 @@ pub fn percent_encode(s: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::params::KEYS;
 
     #[test]
     fn defaults_encode_to_nothing() {

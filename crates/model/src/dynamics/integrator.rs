@@ -1,9 +1,11 @@
 //! Two adaptive integrators for small fixed-size systems, with per-component tolerances
 //! and dense output: the explicit Dormand–Prince 5(4) (Hairer's PI step control, a
 //! stiffness indicator) and the linearly implicit Rosenbrock 4(3) method with
-//! Shampine's coefficients (the analytic Jacobian enters every step). Both call back
-//! after each accepted step; the transient samples the dense output there and locates
-//! events (touchdown) on it.
+//! Shampine's coefficients (the analytic Jacobian enters every step). One driver runs
+//! both (step budget, end of the span, rejections, a callback after each accepted
+//! step); each method supplies only its step with its error estimate, its dense output
+//! and its step-size controller. The transient samples the dense output in the callback
+//! and locates events (touchdown) on it.
 
 // Index loops over the components mirror the method's formulas.
 #![allow(clippy::needless_range_loop)]
@@ -19,6 +21,25 @@ pub struct Tolerances<const N: usize> {
     pub rtol: f64,
     /// Absolute tolerance per component, in that component's unit.
     pub atol: [f64; N],
+}
+
+impl<const N: usize> Tolerances<N> {
+    /// Error scale of component `i` on a step from `a` to `b`:
+    /// `atol[i] + rtol·max(|a[i]|, |b[i]|)`, in that component's unit.
+    fn scale(&self, a: &[f64; N], b: &[f64; N], i: usize) -> f64 {
+        self.atol[i] + self.rtol * a[i].abs().max(b[i].abs())
+    }
+
+    /// Σᵢ (v[i] / scale_i)² \[-\], with the scales of a step from `a` to `b`.
+    fn scaled_sum_sq(&self, v: &[f64; N], a: &[f64; N], b: &[f64; N]) -> f64 {
+        (0..N).map(|i| (v[i] / self.scale(a, b, i)).powi(2)).sum()
+    }
+
+    /// RMS of the scaled local error `e` of a step from `y` to `y1` \[-\]: the step is
+    /// within tolerance when this is ≤ 1.
+    fn error_norm(&self, e: &[f64; N], y: &[f64; N], y1: &[f64; N]) -> f64 {
+        (self.scaled_sum_sq(e, y, y1) / N as f64).sqrt()
+    }
 }
 
 /// Step limits.
@@ -90,7 +111,8 @@ impl<const N: usize> Dense<N> {
         self.t0 + self.dt
     }
 
-    /// State at time `t` in `[t0, t0 + dt]` (4th-order accurate).
+    /// State at time `t` in `[t0, t0 + dt]` (4th-order accurate for Dormand–Prince,
+    /// 3rd-order for Rosenbrock).
     pub fn at(&self, t: f64) -> [f64; N] {
         let th = ((t - self.t0) / self.dt).clamp(0.0, 1.0);
         let th1 = 1.0 - th;
@@ -99,9 +121,291 @@ impl<const N: usize> Dense<N> {
             r[0][i] + th * (r[1][i] + th1 * (r[2][i] + th * (r[3][i] + th1 * r[4][i])))
         })
     }
+
+    /// The cubic Hermite interpolant of a step from its end points and end slopes (the
+    /// last coefficient of `contd5` left zero).
+    fn hermite<S>(s: &Accepted<'_, N, S>) -> Self {
+        let mut r = [[0.0; N]; 5];
+        for i in 0..N {
+            let dy = s.y1[i] - s.y[i];
+            let bspl = s.h * s.f0[i] - dy;
+            r[0][i] = s.y[i];
+            r[1][i] = dy;
+            r[2][i] = bspl;
+            r[3][i] = dy - s.h * s.f1[i] - bspl;
+        }
+        Dense {
+            t0: s.t,
+            dt: s.h,
+            y1: s.y1,
+            r,
+        }
+    }
 }
 
-// Dormand–Prince 5(4) coefficients (Hairer, Nørsett & Wanner, vol. I, table 5.2).
+/// Integrate `y' = f(t, y)` from `(t0, y0)` to `t_end` with Dormand–Prince 5(4). `f`
+/// returns `None` where the state is outside the model's domain (the step is then
+/// rejected and shrunk). `on_step` sees every accepted step and may stop the run.
+/// Returns the statistics and the last accepted (time, state).
+pub fn integrate<const N: usize>(
+    f: impl FnMut(f64, &[f64; N]) -> Option<[f64; N]>,
+    t0: f64,
+    y0: [f64; N],
+    t_end: f64,
+    tol: &Tolerances<N>,
+    lim: &Limits,
+    on_step: impl FnMut(&Dense<N>) -> Control,
+) -> Result<(Stats, f64, [f64; N]), (Failure, Stats)> {
+    let scheme = DormandPrince { err_old: 1e-4 };
+    drive(scheme, f, t0, y0, t_end, tol, lim, on_step)
+}
+
+/// Integrate the autonomous system `y' = f(y)` with the Rosenbrock 4(3) method; `jac`
+/// gives ∂f/∂y. Same conventions as [`integrate`]. `Stats::stiff_steps` is not
+/// measured here (0); `rhs_evals` counts `f` only (one Jacobian per accepted step:
+/// rejected steps retry with the Jacobian of their start point).
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_rosenbrock<const N: usize>(
+    f: impl FnMut(f64, &[f64; N]) -> Option<[f64; N]>,
+    jac: impl FnMut(&[f64; N]) -> [[f64; N]; N],
+    t0: f64,
+    y0: [f64; N],
+    t_end: f64,
+    tol: &Tolerances<N>,
+    lim: &Limits,
+    on_step: impl FnMut(&Dense<N>) -> Control,
+) -> Result<(Stats, f64, [f64; N]), (Failure, Stats)> {
+    let scheme = Rosenbrock {
+        jac,
+        at_start: None,
+    };
+    drive(scheme, f, t0, y0, t_end, tol, lim, on_step)
+}
+
+// ---------------------------------------------------------------------------------------
+// The driver shared by both methods.
+
+/// The right-hand side `f(t, y)`: `None` where `y` is outside the model's domain.
+trait Rhs<const N: usize>: FnMut(f64, &[f64; N]) -> Option<[f64; N]> {}
+
+impl<const N: usize, F: FnMut(f64, &[f64; N]) -> Option<[f64; N]>> Rhs<N> for F {}
+
+/// What the driver and the method share during one integration.
+struct Run<'a, F, const N: usize> {
+    f: F,
+    tol: &'a Tolerances<N>,
+    /// `t_end − t0` \[s\].
+    span: f64,
+    /// Largest step, at most the span \[s\].
+    h_max: f64,
+    stats: Stats,
+}
+
+impl<F: Rhs<N>, const N: usize> Run<'_, F, N> {
+    /// `f(t, y)`, counted; a non-finite value counts as outside the domain.
+    fn eval(&mut self, t: f64, y: &[f64; N]) -> Option<[f64; N]> {
+        self.stats.rhs_evals += 1;
+        (self.f)(t, y).filter(|k| k.iter().all(|v| v.is_finite()))
+    }
+}
+
+/// An attempted step whose stages stayed in the domain.
+struct Trial<const N: usize, S> {
+    /// State at the end of the step.
+    y1: [f64; N],
+    /// Local error estimate per component, in that component's unit.
+    err: [f64; N],
+    /// `f(t + h, y1)` if the stages already evaluated it (first same as last); `None`
+    /// lets the driver evaluate it once the step is within tolerance.
+    f1: Option<[f64; N]>,
+    /// What the method keeps for its controller and dense output.
+    stages: S,
+}
+
+/// A step within tolerance whose end point is in the domain: from `(t, y)` with slope
+/// `f0` to `(t + h, y1)` with slope `f1`.
+struct Accepted<'a, const N: usize, S> {
+    t: f64,
+    h: f64,
+    y: &'a [f64; N],
+    f0: &'a [f64; N],
+    y1: [f64; N],
+    f1: [f64; N],
+    /// Scaled error, ≤ 1 ([`Tolerances::error_norm`]).
+    err: f64,
+    stages: S,
+}
+
+/// One adaptive method as the driver ([`drive`]) uses it.
+trait Scheme<const N: usize> {
+    /// Stage values an accepted step needs beyond its end points and end slopes.
+    type Stages;
+
+    /// First step size from `(t0, y0)` with `f0 = f(t0, y0)`, at most `run.h_max`.
+    fn initial_step<F: Rhs<N>>(
+        &mut self,
+        run: &mut Run<'_, F, N>,
+        t0: f64,
+        y0: &[f64; N],
+        f0: &[f64; N],
+    ) -> f64;
+
+    /// Attempt a step of size `h` from `(t, y)` with `f0 = f(t, y)`; `None` if a stage
+    /// left the domain.
+    fn attempt<F: Rhs<N>>(
+        &mut self,
+        run: &mut Run<'_, F, N>,
+        t: f64,
+        y: &[f64; N],
+        f0: &[f64; N],
+        h: f64,
+    ) -> Option<Trial<N, Self::Stages>>;
+
+    /// Step size to retry with after a step of size `h` missed the tolerance (scaled
+    /// error `err` > 1).
+    fn shrink(&self, h: f64, err: f64) -> f64;
+
+    /// Record an accepted step (the method's own statistics and state) and propose the
+    /// size of the next one.
+    fn accept<F: Rhs<N>>(
+        &mut self,
+        run: &mut Run<'_, F, N>,
+        step: &Accepted<'_, N, Self::Stages>,
+    ) -> f64;
+
+    /// The continuous extension of an accepted step.
+    fn dense(&self, step: &Accepted<'_, N, Self::Stages>) -> Dense<N>;
+}
+
+// Step-size control shared by both methods (Hairer's DOPRI5 defaults): safety factor,
+// smallest factor after an accepted step, and the factor after a stage or the end point
+// left the domain.
+const SAFE: f64 = 0.9;
+const FAC_MIN: f64 = 0.2;
+const DOMAIN_SHRINK: f64 = 0.25;
+
+/// What became of an attempted step.
+enum Verdict<'a, const N: usize, S> {
+    Accept(Accepted<'a, N, S>),
+    /// Rejected: retry from the same point with this step size \[s\].
+    Retry(f64),
+}
+
+/// Attempt a step of size `h` from `(t, y)` and judge it. It is rejected if a stage or
+/// the end point leaves the domain (retried with a quarter of the step) or if its error
+/// misses the tolerance (the method's controller shrinks it).
+fn judge<'a, const N: usize, S: Scheme<N>, F: Rhs<N>>(
+    scheme: &mut S,
+    run: &mut Run<'_, F, N>,
+    t: f64,
+    y: &'a [f64; N],
+    f0: &'a [f64; N],
+    h: f64,
+) -> Verdict<'a, N, S::Stages> {
+    let Some(trial) = scheme.attempt(run, t, y, f0, h) else {
+        return Verdict::Retry(h * DOMAIN_SHRINK);
+    };
+    let err = run.tol.error_norm(&trial.err, y, &trial.y1);
+    if err <= 1.0 {
+        // The end point must be inside the domain too: its slope starts the next step.
+        match trial.f1.or_else(|| run.eval(t + h, &trial.y1)) {
+            Some(f1) => Verdict::Accept(Accepted {
+                t,
+                h,
+                y,
+                f0,
+                y1: trial.y1,
+                f1,
+                err,
+                stages: trial.stages,
+            }),
+            None => Verdict::Retry(h * DOMAIN_SHRINK),
+        }
+    } else {
+        Verdict::Retry(scheme.shrink(h, err))
+    }
+}
+
+/// The adaptive loop of [`integrate`] and [`integrate_rosenbrock`]: step budget and
+/// underflow checks, the last step cut to end exactly at `t_end`, rejections, and
+/// `on_step` after every accepted step. After a rejection the next step may not grow.
+#[allow(clippy::too_many_arguments)]
+fn drive<const N: usize, S: Scheme<N>>(
+    mut scheme: S,
+    f: impl FnMut(f64, &[f64; N]) -> Option<[f64; N]>,
+    t0: f64,
+    y0: [f64; N],
+    t_end: f64,
+    tol: &Tolerances<N>,
+    lim: &Limits,
+    mut on_step: impl FnMut(&Dense<N>) -> Control,
+) -> Result<(Stats, f64, [f64; N]), (Failure, Stats)> {
+    let span = t_end - t0;
+    let mut run = Run {
+        f,
+        tol,
+        span,
+        h_max: lim.h_max.min(span).max(0.0),
+        stats: Stats::default(),
+    };
+    let Some(mut f0) = run.eval(t0, &y0) else {
+        return Err((Failure::BadStart, run.stats));
+    };
+    let mut h = scheme.initial_step(&mut run, t0, &y0, &f0);
+    let (mut t, mut y) = (t0, y0);
+    let mut last_rejected = false;
+    while t < t_end {
+        if run.stats.accepted + run.stats.rejected >= lim.max_steps as u64 {
+            return Err((Failure::TooManySteps { t }, run.stats));
+        }
+        if h < 1e-14 * span.max(t.abs()) {
+            return Err((Failure::StepUnderflow { t }, run.stats));
+        }
+        let last = t + h >= t_end;
+        if last {
+            h = t_end - t;
+        }
+        match judge(&mut scheme, &mut run, t, &y, &f0, h) {
+            Verdict::Retry(h_retry) => {
+                run.stats.rejected += 1;
+                h = h_retry;
+                last_rejected = true;
+            }
+            Verdict::Accept(step) => {
+                run.stats.accepted += 1;
+                let h_next = scheme.accept(&mut run, &step);
+                let dense = scheme.dense(&step);
+                (y, f0) = (step.y1, step.f1);
+                t = if last { t_end } else { t + h };
+                if on_step(&dense) == Control::Stop {
+                    break;
+                }
+                let h_next = if last_rejected { h_next.min(h) } else { h_next };
+                h = h_next.min(run.h_max);
+                last_rejected = false;
+            }
+        }
+    }
+    Ok((run.stats, t, y))
+}
+
+/// The first-order estimate of Hairer's `hinit`: h = 0.01·‖y0‖/‖f0‖ in the scaled norm
+/// (1e-6 when either norm is tiny), at most `run.h_max` \[s\].
+fn first_order_step<F, const N: usize>(run: &Run<'_, F, N>, y0: &[f64; N], f0: &[f64; N]) -> f64 {
+    let dnf = run.tol.scaled_sum_sq(f0, y0, y0);
+    let dny = run.tol.scaled_sum_sq(y0, y0, y0);
+    let h = if dnf <= 1e-10 || dny <= 1e-10 {
+        1e-6
+    } else {
+        (dny / dnf).sqrt() * 0.01
+    };
+    h.min(run.h_max)
+}
+
+// ---------------------------------------------------------------------------------------
+// Dormand–Prince 5(4).
+
+// Coefficients (Hairer, Nørsett & Wanner, vol. I, table 5.2).
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
 const C4: f64 = 4.0 / 5.0;
@@ -139,194 +443,152 @@ const D5: f64 = 701980252875.0 / 199316789632.0;
 const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
 
-// Step-size control (Hairer's DOPRI5 defaults).
-const SAFE: f64 = 0.9;
-const FAC_MIN: f64 = 0.2;
+// PI step-size control (Hairer's DOPRI5 defaults; SAFE and FAC_MIN with the driver's).
 const FAC_MAX: f64 = 10.0;
 const BETA: f64 = 0.04;
 const EXPO1: f64 = 0.2 - BETA * 0.75;
 
+/// `y + h·Σ c·k` over the `(c, k)` terms.
 fn comb<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f64; N] {
     std::array::from_fn(|i| y[i] + h * terms.iter().map(|(c, k)| c * k[i]).sum::<f64>())
 }
 
-/// Integrate `y' = f(t, y)` from `(t0, y0)` to `t_end`. `f` returns `None` where the
-/// state is outside the model's domain (the step is then rejected and shrunk).
-/// `on_step` sees every accepted step and may stop the run. Returns the statistics and
-/// the last accepted (time, state).
-pub fn integrate<const N: usize>(
-    mut f: impl FnMut(f64, &[f64; N]) -> Option<[f64; N]>,
-    t0: f64,
-    y0: [f64; N],
-    t_end: f64,
-    tol: &Tolerances<N>,
-    lim: &Limits,
-    mut on_step: impl FnMut(&Dense<N>) -> Control,
-) -> Result<(Stats, f64, [f64; N]), (Failure, Stats)> {
-    let mut st = Stats::default();
-    let mut eval = |t: f64, y: &[f64; N], st: &mut Stats| {
-        st.rhs_evals += 1;
-        f(t, y).filter(|k| k.iter().all(|v| v.is_finite()))
-    };
-    let Some(mut k1) = eval(t0, &y0, &mut st) else {
-        return Err((Failure::BadStart, st));
-    };
-    let sk =
-        |a: &[f64; N], b: &[f64; N], i: usize| tol.atol[i] + tol.rtol * a[i].abs().max(b[i].abs());
-    let span = t_end - t0;
-    let h_max = lim.h_max.min(span).max(0.0);
-    // Initial step (Hairer's `hinit`).
-    let mut h = {
-        let (mut dnf, mut dny) = (0.0, 0.0);
-        for i in 0..N {
-            let s = sk(&y0, &y0, i);
-            dnf += (k1[i] / s).powi(2);
-            dny += (y0[i] / s).powi(2);
-        }
-        let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
-            1e-6
-        } else {
-            (dny / dnf).sqrt() * 0.01
-        };
-        h = h.min(h_max);
-        let y1 = comb(&y0, h, &[(1.0, &k1)]);
-        let der2 = match eval(t0 + h, &y1, &mut st) {
+/// Dormand–Prince 5(4) with Hairer's PI step-size control and stiffness indicator.
+struct DormandPrince {
+    /// Scaled error of the last accepted step, at least 1e-4: the PI controller's memory.
+    err_old: f64,
+}
+
+/// Stages of a Dormand–Prince step besides k1 = f0 and k7 = f1 (first same as last;
+/// k2 enters neither the error estimate nor the dense output).
+struct DpStages<const N: usize> {
+    k3: [f64; N],
+    k4: [f64; N],
+    k5: [f64; N],
+    k6: [f64; N],
+    /// State of the sixth stage, at `t + h` (k6 = f(y6)): with y1 and k7 it gives the
+    /// stiffness indicator.
+    y6: [f64; N],
+}
+
+impl<const N: usize> Scheme<N> for DormandPrince {
+    type Stages = DpStages<N>;
+
+    /// Hairer's `hinit`: the first-order estimate, refined with a second-derivative
+    /// estimate from one explicit Euler step.
+    fn initial_step<F: Rhs<N>>(
+        &mut self,
+        run: &mut Run<'_, F, N>,
+        t0: f64,
+        y0: &[f64; N],
+        f0: &[f64; N],
+    ) -> f64 {
+        let h = first_order_step(run, y0, f0);
+        let y1 = comb(y0, h, &[(1.0, f0)]);
+        let der2 = match run.eval(t0 + h, &y1) {
             Some(f1) => {
-                (0..N)
-                    .map(|i| ((f1[i] - k1[i]) / sk(&y0, &y0, i)).powi(2))
-                    .sum::<f64>()
-                    .sqrt()
-                    / h
+                let df: [f64; N] = std::array::from_fn(|i| f1[i] - f0[i]);
+                run.tol.scaled_sum_sq(&df, y0, y0).sqrt() / h
             }
             None => f64::INFINITY,
         };
-        let der12 = der2.max(dnf.sqrt());
+        let der12 = der2.max(run.tol.scaled_sum_sq(f0, y0, y0).sqrt());
         let h1 = if der12 <= 1e-15 {
             (h * 1e-3).max(1e-6)
         } else {
             (0.01 / der12).powf(0.2)
         };
-        (100.0 * h).min(h1).min(h_max)
-    };
-    let mut t = t0;
-    let mut y = y0;
-    let mut fac_old: f64 = 1e-4;
-    let mut last_rejected = false;
-    while t < t_end {
-        if st.accepted + st.rejected >= lim.max_steps as u64 {
-            return Err((Failure::TooManySteps { t }, st));
-        }
-        if h < 1e-14 * span.max(t.abs()) {
-            return Err((Failure::StepUnderflow { t }, st));
-        }
-        let last = t + h >= t_end;
-        if last {
-            h = t_end - t;
-        }
-        // Stages; any stage outside the domain rejects the step.
-        let stages = (|| {
-            let k2 = eval(t + C2 * h, &comb(&y, h, &[(A21, &k1)]), &mut st)?;
-            let k3 = eval(t + C3 * h, &comb(&y, h, &[(A31, &k1), (A32, &k2)]), &mut st)?;
-            let k4 = eval(
-                t + C4 * h,
-                &comb(&y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
-                &mut st,
-            )?;
-            let k5 = eval(
-                t + C5 * h,
-                &comb(&y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
-                &mut st,
-            )?;
-            let y6 = comb(
-                &y,
-                h,
-                &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
-            );
-            let k6 = eval(t + h, &y6, &mut st)?;
-            let y7 = comb(
-                &y,
-                h,
-                &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
-            );
-            let k7 = eval(t + h, &y7, &mut st)?;
-            Some((k2, k3, k4, k5, k6, k7, y6, y7))
-        })();
-        let Some((_k2, k3, k4, k5, k6, k7, y6, y7)) = stages else {
-            st.rejected += 1;
-            h *= 0.25;
-            last_rejected = true;
-            continue;
-        };
-        let mut err = 0.0;
-        for i in 0..N {
-            let e =
-                h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-            err += (e / sk(&y, &y7, i)).powi(2);
-        }
-        err = (err / N as f64).sqrt();
-        let fac11 = err.powf(EXPO1);
-        if err <= 1.0 {
-            // Accepted.
-            let fac = (fac11 / fac_old.powf(BETA) / SAFE).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
-            let mut h_new = h / fac;
-            fac_old = err.max(1e-4);
-            st.accepted += 1;
-            // Stiffness indicator on the scaled components.
-            let (mut num, mut den) = (0.0, 0.0);
-            for i in 0..N {
-                let s = sk(&y, &y7, i);
-                num += ((k7[i] - k6[i]) / s).powi(2);
-                den += ((y7[i] - y6[i]) / s).powi(2);
-            }
-            if den > 0.0 && h * (num / den).sqrt() > 3.25 {
-                st.stiff_steps += 1;
-            }
-            let r: [[f64; N]; 5] = {
-                let mut r = [[0.0; N]; 5];
-                for i in 0..N {
-                    let dy = y7[i] - y[i];
-                    let bspl = h * k1[i] - dy;
-                    r[0][i] = y[i];
-                    r[1][i] = dy;
-                    r[2][i] = bspl;
-                    r[3][i] = dy - h * k7[i] - bspl;
-                    r[4][i] = h
-                        * (D1 * k1[i]
-                            + D3 * k3[i]
-                            + D4 * k4[i]
-                            + D5 * k5[i]
-                            + D6 * k6[i]
-                            + D7 * k7[i]);
-                }
-                r
-            };
-            let dense = Dense {
-                t0: t,
-                dt: h,
-                y1: y7,
-                r,
-            };
-            t = if last { t_end } else { t + h };
-            y = y7;
-            k1 = k7;
-            if on_step(&dense) == Control::Stop {
-                break;
-            }
-            if last_rejected {
-                h_new = h_new.min(h);
-            }
-            last_rejected = false;
-            h = h_new.min(h_max);
-        } else {
-            st.rejected += 1;
-            h /= (fac11 / SAFE).min(1.0 / FAC_MIN);
-            last_rejected = true;
-        }
+        (100.0 * h).min(h1).min(run.h_max)
     }
-    Ok((st, t, y))
+
+    fn attempt<F: Rhs<N>>(
+        &mut self,
+        run: &mut Run<'_, F, N>,
+        t: f64,
+        y: &[f64; N],
+        k1: &[f64; N],
+        h: f64,
+    ) -> Option<Trial<N, DpStages<N>>> {
+        let k2 = run.eval(t + C2 * h, &comb(y, h, &[(A21, k1)]))?;
+        let k3 = run.eval(t + C3 * h, &comb(y, h, &[(A31, k1), (A32, &k2)]))?;
+        let k4 = run.eval(
+            t + C4 * h,
+            &comb(y, h, &[(A41, k1), (A42, &k2), (A43, &k3)]),
+        )?;
+        let k5 = run.eval(
+            t + C5 * h,
+            &comb(y, h, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+        )?;
+        let y6 = comb(
+            y,
+            h,
+            &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        );
+        let k6 = run.eval(t + h, &y6)?;
+        let y7 = comb(
+            y,
+            h,
+            &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+        );
+        let k7 = run.eval(t + h, &y7)?;
+        let err = std::array::from_fn(|i| {
+            h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i])
+        });
+        Some(Trial {
+            y1: y7,
+            err,
+            f1: Some(k7),
+            stages: DpStages { k3, k4, k5, k6, y6 },
+        })
+    }
+
+    fn shrink(&self, h: f64, err: f64) -> f64 {
+        h / (err.powf(EXPO1) / SAFE).min(1.0 / FAC_MIN)
+    }
+
+    /// Counts the step as stiff when h·‖k7 − k6‖/‖y1 − y6‖ (an estimate of h·|λ| for
+    /// the dominant eigenvalue) exceeds 3.25, near the method's stability boundary;
+    /// then PI control.
+    fn accept<F: Rhs<N>>(
+        &mut self,
+        run: &mut Run<'_, F, N>,
+        s: &Accepted<'_, N, DpStages<N>>,
+    ) -> f64 {
+        let st = &s.stages;
+        let dk: [f64; N] = std::array::from_fn(|i| s.f1[i] - st.k6[i]);
+        let dy: [f64; N] = std::array::from_fn(|i| s.y1[i] - st.y6[i]);
+        let num = run.tol.scaled_sum_sq(&dk, s.y, &s.y1);
+        let den = run.tol.scaled_sum_sq(&dy, s.y, &s.y1);
+        if den > 0.0 && s.h * (num / den).sqrt() > 3.25 {
+            run.stats.stiff_steps += 1;
+        }
+        let fac = (s.err.powf(EXPO1) / self.err_old.powf(BETA) / SAFE)
+            .clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+        self.err_old = s.err.max(1e-4);
+        s.h / fac
+    }
+
+    /// Hairer's `contd5`: the Hermite interpolant plus the term that makes it 4th order.
+    fn dense(&self, s: &Accepted<'_, N, DpStages<N>>) -> Dense<N> {
+        let mut dense = Dense::hermite(s);
+        let (k1, k7, st) = (s.f0, &s.f1, &s.stages);
+        for i in 0..N {
+            dense.r[4][i] = s.h
+                * (D1 * k1[i]
+                    + D3 * st.k3[i]
+                    + D4 * st.k4[i]
+                    + D5 * st.k5[i]
+                    + D6 * st.k6[i]
+                    + D7 * k7[i]);
+        }
+        dense
+    }
 }
 
-// Rosenbrock 4(3), Shampine's parameters (Hairer & Wanner vol. II, table 7.1 "SHAMP";
+// ---------------------------------------------------------------------------------------
+// Rosenbrock 4(3).
+
+// Shampine's parameters (Hairer & Wanner vol. II, table 7.1 "SHAMP";
 // the form of Numerical Recipes' `stiff`): W = I/(γh) − J, stage increments g_i.
 const R_GAM: f64 = 1.0 / 2.0;
 const R_A21: f64 = 2.0;
@@ -386,125 +648,67 @@ pub fn rosenbrock_step<const N: usize>(
     Some((y1, err))
 }
 
-/// Integrate the autonomous system `y' = f(y)` with the Rosenbrock 4(3) method; `jac`
-/// gives ∂f/∂y. Same conventions as [`integrate`]. `Stats::stiff_steps` is not
-/// measured here (0); `rhs_evals` counts `f` only (one Jacobian per attempted step).
-#[allow(clippy::too_many_arguments)]
-pub fn integrate_rosenbrock<const N: usize>(
-    mut f: impl FnMut(f64, &[f64; N]) -> Option<[f64; N]>,
-    mut jac: impl FnMut(&[f64; N]) -> [[f64; N]; N],
-    t0: f64,
-    y0: [f64; N],
-    t_end: f64,
-    tol: &Tolerances<N>,
-    lim: &Limits,
-    mut on_step: impl FnMut(&Dense<N>) -> Control,
-) -> Result<(Stats, f64, [f64; N]), (Failure, Stats)> {
-    let mut st = Stats::default();
-    let mut eval = |t: f64, y: &[f64; N], st: &mut Stats| {
-        st.rhs_evals += 1;
-        f(t, y).filter(|k| k.iter().all(|v| v.is_finite()))
-    };
-    let Some(mut f0) = eval(t0, &y0, &mut st) else {
-        return Err((Failure::BadStart, st));
-    };
-    let sk =
-        |a: &[f64; N], b: &[f64; N], i: usize| tol.atol[i] + tol.rtol * a[i].abs().max(b[i].abs());
-    let span = t_end - t0;
-    let h_max = lim.h_max.min(span).max(0.0);
-    // Initial step: the first-order estimate h = 0.01·‖y‖/‖f‖ of `hinit`, capped.
-    let mut h = {
-        let (mut dnf, mut dny) = (0.0, 0.0);
-        for i in 0..N {
-            let s = sk(&y0, &y0, i);
-            dnf += (f0[i] / s).powi(2);
-            dny += (y0[i] / s).powi(2);
-        }
-        let h = if dnf <= 1e-10 || dny <= 1e-10 {
-            1e-6
-        } else {
-            (dny / dnf).sqrt() * 0.01
-        };
-        h.min(h_max).min(1e-3 * span)
-    };
-    let mut t = t0;
-    let mut y = y0;
-    let mut last_rejected = false;
-    let mut j = jac(&y);
-    while t < t_end {
-        if st.accepted + st.rejected >= lim.max_steps as u64 {
-            return Err((Failure::TooManySteps { t }, st));
-        }
-        if h < 1e-14 * span.max(t.abs()) {
-            return Err((Failure::StepUnderflow { t }, st));
-        }
-        let last = t + h >= t_end;
-        if last {
-            h = t_end - t;
-        }
-        let mut counted = |tt: f64, yy: &[f64; N]| eval(tt, yy, &mut st);
-        let step = rosenbrock_step(&mut counted, t, &y, &f0, &j, h);
-        let Some((y1, e)) = step.filter(|(y1, _)| y1.iter().all(|v| v.is_finite())) else {
-            st.rejected += 1;
-            h *= 0.25;
-            last_rejected = true;
-            continue;
-        };
-        let mut err = 0.0;
-        for i in 0..N {
-            err += (e[i] / sk(&y, &y1, i)).powi(2);
-        }
-        err = (err / N as f64).sqrt();
-        // The end point must be inside the domain too: its f starts the next step.
-        let f1 = if err <= 1.0 {
-            eval(t + h, &y1, &mut st)
-        } else {
-            None
-        };
-        match f1 {
-            Some(f1) => {
-                st.accepted += 1;
-                let mut r = [[0.0; N]; 5];
-                for i in 0..N {
-                    let dy = y1[i] - y[i];
-                    let bspl = h * f0[i] - dy;
-                    r[0][i] = y[i];
-                    r[1][i] = dy;
-                    r[2][i] = bspl;
-                    r[3][i] = dy - h * f1[i] - bspl;
-                }
-                let dense = Dense {
-                    t0: t,
-                    dt: h,
-                    y1,
-                    r,
-                };
-                t = if last { t_end } else { t + h };
-                y = y1;
-                f0 = f1;
-                if on_step(&dense) == Control::Stop {
-                    break;
-                }
-                let mut fac = (SAFE * err.max(1e-10).powf(-0.25)).clamp(FAC_MIN, 5.0);
-                if last_rejected {
-                    fac = fac.min(1.0);
-                }
-                last_rejected = false;
-                h = (h * fac).min(h_max);
-                j = jac(&y);
-            }
-            None => {
-                st.rejected += 1;
-                h *= if err <= 1.0 {
-                    0.25
-                } else {
-                    (SAFE * err.powf(-1.0 / 3.0)).clamp(0.1, 0.5)
-                };
-                last_rejected = true;
-            }
-        }
+/// Rosenbrock 4(3) with the Jacobian `jac` of each step's start point.
+struct Rosenbrock<J, const N: usize> {
+    jac: J,
+    /// ∂f/∂y at the current start point, once computed; cleared when a step is accepted
+    /// (rejected steps retry with it).
+    at_start: Option<[[f64; N]; N]>,
+}
+
+impl<J: FnMut(&[f64; N]) -> [[f64; N]; N], const N: usize> Scheme<N> for Rosenbrock<J, N> {
+    type Stages = ();
+
+    /// The first-order estimate of `hinit`, at most a thousandth of the span.
+    fn initial_step<F: Rhs<N>>(
+        &mut self,
+        run: &mut Run<'_, F, N>,
+        _t0: f64,
+        y0: &[f64; N],
+        f0: &[f64; N],
+    ) -> f64 {
+        first_order_step(run, y0, f0).min(1e-3 * run.span)
     }
-    Ok((st, t, y))
+
+    fn attempt<F: Rhs<N>>(
+        &mut self,
+        run: &mut Run<'_, F, N>,
+        t: f64,
+        y: &[f64; N],
+        f0: &[f64; N],
+        h: f64,
+    ) -> Option<Trial<N, ()>> {
+        let jac = &mut self.jac;
+        let j = self.at_start.get_or_insert_with(|| jac(y));
+        let mut f = |t: f64, y: &[f64; N]| run.eval(t, y);
+        let (y1, err) = rosenbrock_step(&mut f, t, y, f0, j, h)?;
+        // The stages evaluate f at y2 and y3 only: a non-finite y1 is rejected here.
+        y1.iter().all(|v| v.is_finite()).then_some(Trial {
+            y1,
+            err,
+            f1: None,
+            stages: (),
+        })
+    }
+
+    /// SAFE·err^(−1/3) within 0.1–0.5: more cautious than the −1/4 the estimate's
+    /// O(h⁴) suggests.
+    fn shrink(&self, h: f64, err: f64) -> f64 {
+        h * (SAFE * err.powf(-1.0 / 3.0)).clamp(0.1, 0.5)
+    }
+
+    /// Step-size factor SAFE·err^(−1/4) within 0.2–5 (the embedded third-order solution
+    /// has a local error O(h⁴)); the start point moves, so the next attempt computes a
+    /// new Jacobian.
+    fn accept<F: Rhs<N>>(&mut self, _run: &mut Run<'_, F, N>, s: &Accepted<'_, N, ()>) -> f64 {
+        self.at_start = None;
+        s.h * (SAFE * s.err.max(1e-10).powf(-0.25)).clamp(FAC_MIN, 5.0)
+    }
+
+    /// The cubic Hermite interpolant (3rd-order accurate).
+    fn dense(&self, s: &Accepted<'_, N, ()>) -> Dense<N> {
+        Dense::hermite(s)
+    }
 }
 
 #[cfg(test)]

@@ -278,22 +278,158 @@ fn in_domain(y: &[f64; 4]) -> bool {
     y[0] > 0.0 && y[1] > 0.0 && y[2] > 0.0
 }
 
+/// The output of a run as it is produced: the uniform sample grid, the samples so far
+/// (`samples[i]` is at grid time i·duration/(samples − 1)) and the event that stopped
+/// the run, if any. Both integrators feed it step by step.
+struct Recorder<'a> {
+    c: &'a Circuit,
+    f_ext: f64,
+    cfg: &'a TransientConfig,
+    samples: Vec<Sample>,
+    /// Touchdown or lift-off: the outcome and the state there.
+    stop: Option<(Outcome, State)>,
+}
+
+impl<'a> Recorder<'a> {
+    /// Check the start and sample it; a start at or below the contact height, or at or
+    /// above the lift-off gap, is already the event (at t = 0).
+    fn start(
+        c: &'a Circuit,
+        y0: &State,
+        f_ext: f64,
+        cfg: &'a TransientConfig,
+    ) -> Result<Self, DynamicsError> {
+        check_start(c, y0, f_ext, cfg)?;
+        let mut samples = Vec::with_capacity(cfg.samples);
+        samples.push(sample(c, 0.0, y0, f_ext));
+        let mut rec = Recorder {
+            c,
+            f_ext,
+            cfg,
+            samples,
+            stop: None,
+        };
+        if let Some((_, event)) = rec.gap_event(y0.h) {
+            rec.stop = Some((event.outcome(0.0), *y0));
+        }
+        Ok(rec)
+    }
+
+    /// Whether the run has stopped at an event.
+    fn stopped(&self) -> bool {
+        self.stop.is_some()
+    }
+
+    /// The gap event at the end of a step with gap `h1` \[m\], if any, with the level
+    /// crossed \[m\].
+    fn gap_event(&self, h1: f64) -> Option<(f64, GapEvent)> {
+        gap_event(h1, self.c.p.h_contact, self.cfg.lift_off_gap)
+    }
+
+    /// Time of grid sample `i` \[s\] (the last one exactly at the duration).
+    fn t_of(&self, i: usize) -> f64 {
+        let (n, dur) = (self.cfg.samples, self.cfg.duration);
+        if i + 1 == n {
+            dur
+        } else {
+            dur * i as f64 / (n - 1) as f64
+        }
+    }
+
+    /// Sample the grid times due while `due(t)` holds, the state taken from the step's
+    /// interpolant `state_at`.
+    fn sample_while(&mut self, due: impl Fn(f64) -> bool, state_at: impl Fn(f64) -> [f64; 4]) {
+        while self.samples.len() < self.cfg.samples {
+            let t = self.t_of(self.samples.len());
+            if !due(t) {
+                break;
+            }
+            let s = sample(self.c, t, &from_array(&state_at(t)), self.f_ext);
+            self.samples.push(s);
+        }
+    }
+
+    /// Sample the grid times up to `t1`, the end of a step, from its interpolant.
+    fn step_to(&mut self, t1: f64, state_at: impl Fn(f64) -> [f64; 4]) {
+        self.sample_while(|t| t <= t1, state_at);
+    }
+
+    /// End the run at the event `kind` at time `t` \[s\], where the gap crosses `level`
+    /// \[m\] in a step with interpolant `state_at`: the grid samples before `t`, then
+    /// the event itself with state `at` (its gap set to `level` exactly).
+    fn stop_at(
+        &mut self,
+        t: f64,
+        level: f64,
+        kind: GapEvent,
+        at: [f64; 4],
+        state_at: impl Fn(f64) -> [f64; 4],
+    ) {
+        self.sample_while(|ti| ti < t, state_at);
+        let mut at = from_array(&at);
+        at.h = level;
+        self.samples.push(sample(self.c, t, &at, self.f_ext));
+        self.stop = Some((kind.outcome(t), at));
+    }
+
+    /// The finished run, `y_end` \[SI\] the state where the integration ended. Without
+    /// an event, it is [`Outcome::Settled`] or [`Outcome::TimeUp`] by [`settled`].
+    fn finish(self, stats: Stats, y_end: State) -> Transient {
+        let (outcome, last) = self.stop.unwrap_or_else(|| {
+            let at_rest = settled(self.c, &self.samples, self.f_ext, self.cfg.settle_rel);
+            let outcome = if at_rest {
+                Outcome::Settled
+            } else {
+                Outcome::TimeUp
+            };
+            (outcome, y_end)
+        });
+        Transient {
+            samples: self.samples,
+            outcome,
+            stats,
+            last,
+        }
+    }
+}
+
+/// The first time in the step where the gap crosses `level` \[m\], by bisection on the
+/// dense output (the gap at the end of the step is past `level`).
+fn first_crossing(d: &Dense<4>, level: f64) -> f64 {
+    let side = |t: f64| (d.at(t)[2] - level).signum();
+    let before = side(d.t0);
+    let (mut a, mut b) = (d.t0, d.t1());
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if side(m) == before {
+            a = m;
+        } else {
+            b = m;
+        }
+        if b - a <= 1e-15 * b.max(1e-12) {
+            break;
+        }
+    }
+    b
+}
+
 /// Integrate from state `y0` under constant external load `f_ext` \[N\] with the adaptive
 /// method of `cfg` (Rosenbrock 4(3) by default).
 ///
 /// Why hand-written integrators, not a crate: `ode_solvers` (the maintained Dopri5) pulls
 /// in `nalgebra` + `simba`, takes one scalar atol (the states span Pa to µm) and has no
 /// event location; the stiff `diffsol` defaults to `nalgebra` + `faer` backends, far more
-/// than a 4-state problem needs in the wasm bundle. Why Rosenbrock by default: the system is mildly stiff. Measured on `fig11`
-/// (M = 0.5 kg, 120 N → 100 N, 0.3 s, rtol 1e-6, native release): eigenvalues
-/// −97.7 ± 3724i, −417 and −2.6e4 1/s; Dormand–Prince needs 2926 steps (18 056 rhs
-/// evaluations), 1670 of them at its stability limit h ≈ 1.16e-4 s = 3/2.6e4 once the
-/// ringing has died out; Rosenbrock needs 3068 steps (9785 rhs evaluations + one
-/// analytic Jacobian a step) and, after settling, steps of the 0.015 s cap. Medians
-/// (criterion, `benches/dynamics.rs`, two runs): Rosenbrock 4.7–5.1 ms, Dormand–Prince
-/// 5.7–6.2 ms, the paper's explicit Euler at 1e-7 s 0.94–0.97 s (≈ 190× slower). Rosenbrock's lead grows with the simulated
-/// time after settling and wherever the film mode is stiffer: removing all 120 N on
-/// `fig11` (lift-off at 1 mm after 11.6 ms) takes it 218 steps, Dormand–Prince 40 550.
+/// than a 4-state problem needs in the wasm bundle. Why Rosenbrock by default: the system
+/// is mildly stiff. Measured on `fig11` (M = 0.5 kg, 120 N → 100 N, 0.3 s, rtol 1e-6,
+/// native release): eigenvalues −97.7 ± 3724i, −417 and −2.6e4 1/s; Dormand–Prince needs
+/// 2926 steps (18 056 rhs evaluations), 1670 of them at its stability limit
+/// h ≈ 1.16e-4 s = 3/2.6e4 once the ringing has died out; Rosenbrock needs 3068 steps
+/// (9785 rhs evaluations + one analytic Jacobian a step) and, after settling, steps of
+/// the 0.015 s cap. Medians (criterion, `benches/dynamics.rs`, two runs): Rosenbrock
+/// 4.7–5.1 ms, Dormand–Prince 5.7–6.2 ms, the paper's explicit Euler at 1e-7 s
+/// 0.94–0.97 s (≈ 190× slower). Rosenbrock's lead grows with the simulated time after
+/// settling and wherever the film mode is stiffer: removing all 120 N on `fig11`
+/// (lift-off at 1 mm after 11.6 ms) takes it 218 steps, Dormand–Prince 40 550.
 pub fn simulate(
     params: &Params,
     y0: &State,
@@ -302,29 +438,10 @@ pub fn simulate(
 ) -> Result<Transient, DynamicsError> {
     cfg.validate()?;
     let c = Circuit::new(params)?;
-    check_start(&c, y0, f_ext, cfg)?;
-    let n = cfg.samples;
-    let dur = cfg.duration;
-    let t_of = |i: usize| {
-        if i + 1 == n {
-            dur
-        } else {
-            dur * i as f64 / (n - 1) as f64
-        }
-    };
-    let (hc, hl) = (params.h_contact, cfg.lift_off_gap);
-    let mut samples = Vec::with_capacity(n);
-    samples.push(sample(&c, 0.0, y0, f_ext));
-    if let Some((_, event)) = gap_event(y0.h, hc, hl) {
-        return Ok(Transient {
-            samples,
-            outcome: event.outcome(0.0),
-            stats: Stats::default(),
-            last: *y0,
-        });
+    let mut rec = Recorder::start(&c, y0, f_ext, cfg)?;
+    if rec.stopped() {
+        return Ok(rec.finish(Stats::default(), *y0));
     }
-    let mut next = 1;
-    let mut event: Option<(f64, State, Outcome)> = None;
     let tol = Tolerances {
         rtol: cfg.rtol,
         atol: to_array(&cfg.atol),
@@ -333,7 +450,7 @@ pub fn simulate(
         h_max: if cfg.max_step > 0.0 {
             cfg.max_step
         } else {
-            dur / 20.0
+            cfg.duration / 20.0
         },
         max_steps: cfg.max_steps,
     };
@@ -344,93 +461,38 @@ pub fn simulate(
         let r = rates(&c, &from_array(y), f_ext);
         Some([r.dp1, r.dp0, r.dh, r.dv])
     };
-    let on_step = |d: &Dense<4>| {
-        // Touchdown or lift-off: h crossed a level inside this step; locate the first
-        // crossing on the dense output by bisection (h − level changes sign at b).
-        if let Some((level, kind)) = gap_event(d.y1[2], hc, hl) {
-            let side = |t: f64| (d.at(t)[2] - level).signum();
-            let before = side(d.t0);
-            let (mut a, mut b) = (d.t0, d.t1());
-            for _ in 0..200 {
-                let m = 0.5 * (a + b);
-                if side(m) == before {
-                    a = m;
-                } else {
-                    b = m;
-                }
-                if b - a <= 1e-15 * b.max(1e-12) {
-                    break;
-                }
-            }
-            while next < n && t_of(next) < b {
-                samples.push(sample(
-                    &c,
-                    t_of(next),
-                    &from_array(&d.at(t_of(next))),
-                    f_ext,
-                ));
-                next += 1;
-            }
-            let mut at = from_array(&d.at(b));
-            at.h = level;
-            event = Some((b, at, kind.outcome(b)));
-            return Control::Stop;
+    let on_step = |d: &Dense<4>| match rec.gap_event(d.y1[2]) {
+        // Touchdown or lift-off: the gap crossed a level inside this step.
+        Some((level, kind)) => {
+            let t = first_crossing(d, level);
+            rec.stop_at(t, level, kind, d.at(t), |t| d.at(t));
+            Control::Stop
         }
-        while next < n && t_of(next) <= d.t1() {
-            samples.push(sample(
-                &c,
-                t_of(next),
-                &from_array(&d.at(t_of(next))),
-                f_ext,
-            ));
-            next += 1;
+        None => {
+            rec.step_to(d.t1(), |t| d.at(t));
+            Control::Continue
         }
-        Control::Continue
     };
+    let (y0, dur) = (to_array(y0), cfg.duration);
     let result = match cfg.method {
         Method::Rosenbrock => {
             let jac = |y: &[f64; 4]| jacobian(&c, &from_array(y));
-            integrate_rosenbrock(rhs, jac, 0.0, to_array(y0), dur, &tol, &lim, on_step)
+            integrate_rosenbrock(rhs, jac, 0.0, y0, dur, &tol, &lim, on_step)
         }
-        Method::DormandPrince => integrate(rhs, 0.0, to_array(y0), dur, &tol, &lim, on_step),
+        Method::DormandPrince => integrate(rhs, 0.0, y0, dur, &tol, &lim, on_step),
     };
-    let (stats, y_end) = match result {
-        Ok((stats, _, y)) => (stats, y),
-        Err((Failure::StepUnderflow { t }, _)) => return Err(DynamicsError::StepUnderflow { t }),
-        Err((Failure::TooManySteps { t }, _)) => {
-            return Err(DynamicsError::TooManySteps {
-                max_steps: cfg.max_steps,
-                t,
-            })
-        }
-        Err((Failure::BadStart, _)) => {
-            return Err(DynamicsError::Config {
-                field: "initial state",
-                rule: "rates are not finite there",
-            })
-        }
-    };
-    if let Some((t, at, outcome)) = event {
-        samples.push(sample(&c, t, &at, f_ext));
-        return Ok(Transient {
-            samples,
-            outcome,
-            stats,
-            last: at,
-        });
+    match result {
+        Ok((stats, _, y_end)) => Ok(rec.finish(stats, from_array(&y_end))),
+        Err((Failure::StepUnderflow { t }, _)) => Err(DynamicsError::StepUnderflow { t }),
+        Err((Failure::TooManySteps { t }, _)) => Err(DynamicsError::TooManySteps {
+            max_steps: cfg.max_steps,
+            t,
+        }),
+        Err((Failure::BadStart, _)) => Err(DynamicsError::Config {
+            field: "initial state",
+            rule: "rates are not finite there",
+        }),
     }
-    let last = from_array(&y_end);
-    let outcome = if settled(&c, &samples, f_ext, cfg.settle_rel) {
-        Outcome::Settled
-    } else {
-        Outcome::TimeUp
-    };
-    Ok(Transient {
-        samples,
-        outcome,
-        stats,
-        last,
-    })
 }
 
 /// Whether the run ended at an equilibrium. For the linearised system the displacement
@@ -459,7 +521,8 @@ fn settled(c: &Circuit, samples: &[Sample], f_ext: f64, rel: f64) -> bool {
 
 /// The fixed-step explicit Euler baseline (the paper's integrator, MODEL.md §5) with
 /// the same output as [`simulate`]: samples are linearly interpolated between steps,
-/// touchdown is located likewise. `dt` \[s\] is the step (the paper uses 1e-7 s).
+/// touchdown (and lift-off) is located on the same line. `dt` \[s\] is the step (the
+/// paper uses 1e-7 s).
 pub fn simulate_euler(
     params: &Params,
     y0: &State,
@@ -475,29 +538,12 @@ pub fn simulate_euler(
         });
     }
     let c = Circuit::new(params)?;
-    check_start(&c, y0, f_ext, cfg)?;
-    let n = cfg.samples;
-    let dur = cfg.duration;
-    let t_of = |i: usize| {
-        if i + 1 == n {
-            dur
-        } else {
-            dur * i as f64 / (n - 1) as f64
-        }
-    };
-    let (hc, hl) = (params.h_contact, cfg.lift_off_gap);
-    let steps = (dur / dt).ceil() as u64;
-    let mut samples = Vec::with_capacity(n);
-    samples.push(sample(&c, 0.0, y0, f_ext));
-    if let Some((_, event)) = gap_event(y0.h, hc, hl) {
-        return Ok(Transient {
-            samples,
-            outcome: event.outcome(0.0),
-            stats: Stats::default(),
-            last: *y0,
-        });
+    let mut rec = Recorder::start(&c, y0, f_ext, cfg)?;
+    if rec.stopped() {
+        return Ok(rec.finish(Stats::default(), *y0));
     }
-    let mut next = 1;
+    let dur = cfg.duration;
+    let steps = (dur / dt).ceil() as u64;
     let mut y = to_array(y0);
     let mut stats = Stats::default();
     let lerp = |a: &[f64; 4], b: &[f64; 4], w: f64| -> [f64; 4] {
@@ -513,54 +559,18 @@ pub fn simulate_euler(
         let y1: [f64; 4] = std::array::from_fn(|i| y[i] + (t1 - t0) * d[i]);
         // Below the contact height is touchdown (next branch); anything else outside the
         // domain is the fixed step failing.
-        if !y1.iter().all(|v| v.is_finite()) || (!in_domain(&y1) && y1[2] > hc) {
+        if !y1.iter().all(|v| v.is_finite()) || (!in_domain(&y1) && y1[2] > c.p.h_contact) {
             return Err(DynamicsError::Diverged { t: t0 });
         }
-        if let Some((level, kind)) = gap_event(y1[2], hc, hl) {
+        let line = |t: f64| lerp(&y, &y1, (t - t0) / (t1 - t0));
+        if let Some((level, kind)) = rec.gap_event(y1[2]) {
             let w = (y[2] - level) / (y[2] - y1[2]);
             let tc = t0 + w * (t1 - t0);
-            while next < n && t_of(next) < tc {
-                let wi = (t_of(next) - t0) / (t1 - t0);
-                samples.push(sample(
-                    &c,
-                    t_of(next),
-                    &from_array(&lerp(&y, &y1, wi)),
-                    f_ext,
-                ));
-                next += 1;
-            }
-            let mut at = from_array(&lerp(&y, &y1, w));
-            at.h = level;
-            samples.push(sample(&c, tc, &at, f_ext));
-            return Ok(Transient {
-                samples,
-                outcome: kind.outcome(tc),
-                stats,
-                last: at,
-            });
+            rec.stop_at(tc, level, kind, lerp(&y, &y1, w), line);
+            break;
         }
-        while next < n && t_of(next) <= t1 {
-            let wi = (t_of(next) - t0) / (t1 - t0);
-            samples.push(sample(
-                &c,
-                t_of(next),
-                &from_array(&lerp(&y, &y1, wi)),
-                f_ext,
-            ));
-            next += 1;
-        }
+        rec.step_to(t1, line);
         y = y1;
     }
-    let last = from_array(&y);
-    let outcome = if settled(&c, &samples, f_ext, cfg.settle_rel) {
-        Outcome::Settled
-    } else {
-        Outcome::TimeUp
-    };
-    Ok(Transient {
-        samples,
-        outcome,
-        stats,
-        last,
-    })
+    Ok(rec.finish(stats, from_array(&y)))
 }
