@@ -13,6 +13,8 @@ mod params_check;
 #[path = "../../../fuzz/src/query_check.rs"]
 mod query_check;
 #[path = "../../../fuzz/src/replay.rs"]
+// `assert_open_fixed` is for findings still open (none now).
+#[allow(dead_code)]
 mod replay;
 
 use std::path::PathBuf;
@@ -31,31 +33,4 @@ fn kept_query_inputs_hold() {
 #[test]
 fn kept_params_inputs_hold() {
     replay::assert_kept_hold(&regressions("params"), params_check::check_params);
-}
-
-#[test]
-fn open_query_cross_rule_reset_is_fixed() {
-    replay::assert_open_fixed(
-        &regressions("query"),
-        "open-cross-rule-",
-        query_check::check_query,
-    );
-}
-
-#[test]
-fn open_query_extras_round_trip_is_fixed() {
-    replay::assert_open_fixed(
-        &regressions("query"),
-        "open-extras-",
-        query_check::check_query,
-    );
-}
-
-#[test]
-fn open_query_encoding_stability_is_fixed() {
-    replay::assert_open_fixed(
-        &regressions("query"),
-        "open-unstable-",
-        query_check::check_query,
-    );
 }
