@@ -1,8 +1,10 @@
 #!/usr/bin/env node
 // Screenshots of the built page (not a test): desktop 1280 px and phone 390 px (DPR 3),
-// light and dark, default and the fig7 family with a picked point. Taken after the
-// page signals a completed redraw (data-render-seq), never before the worker answered.
-//   node tests/e2e/screenshots.mjs [OUTDIR=screenshots] [--port 8182]
+// light and dark, default and the fig7 family with a picked point; and the README's
+// overcompensation demo (fig11 at 120 N, the step-force lab paused mid-animation):
+// `teaching-*.png`. Taken after the page signals a completed redraw (data-render-seq),
+// never before the worker answered.
+//   node tests/e2e/screenshots.mjs [OUTDIR=screenshots] [--port 8182] [--only teaching]
 import { chromium } from '@playwright/test';
 import { spawn } from 'node:child_process';
 import { mkdirSync, existsSync } from 'node:fs';
@@ -41,9 +43,16 @@ const shots = [
   { name: 'desktop-fig7', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?xn=-30&preset=fig7', pick: true },
   { name: 'desktop-dark-fig11', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'dark', path: '?km=115000&xn=-17.5&preset=fig11', pick: true },
   { name: 'phone', viewport: { width: 390, height: 844 }, dpr: 3, scheme: 'light', path: '', full: true },
+  // The overcompensation demo: the steady charts with the operating point, then the lab
+  // paused at t ≈ 6 ms (mid-ringing), then the schematic and the dynamic stiffness.
+  { name: 'teaching-overview', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: null },
+  { name: 'teaching-step-lab', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: '#op-panel' },
+  { name: 'teaching-schematic', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: '#lab .step-charts' },
 ];
+const oi = process.argv.indexOf('--only');
+const only = oi > 0 ? process.argv[oi + 1] : null;
 try {
-  for (const s of shots) {
+  for (const s of shots.filter((x) => !only || x.name.startsWith(only))) {
     const ctx = await browser.newContext({ viewport: s.viewport, deviceScaleFactor: s.dpr, colorScheme: s.scheme });
     const page = await ctx.newPage();
     page.on('console', (m) => { if (m.type() === 'error') console.error(`${s.name}: console error: ${m.text()}`); });
@@ -54,6 +63,23 @@ try {
       const n = await seq(page);
       await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.45);
       await drawn(page, n);
+    }
+    if (s.lab !== undefined) {
+      // Slowest speed, restart, pause once the clock passes `lab` ms.
+      await page.waitForFunction(() => document.getElementById('charts').getAttribute('aria-busy') === 'false');
+      await page.selectOption('#step-speed', '0.001');
+      await page.click('#step-restart');
+      await page.waitForFunction((ms) => Number(document.getElementById('lab').dataset.stepT) >= ms, s.lab, { timeout: 30_000 });
+      await page.click('#step-pause');
+      if (s.scroll) {
+        await page.locator(s.scroll).evaluate((el) => el.scrollIntoView({ block: 'start' }));
+      } else {
+        await page.evaluate(() => window.scrollTo(0, 0));
+      }
+      const n = await seq(page);
+      await page.setViewportSize(s.viewport);
+      await page.waitForTimeout(200);
+      void n;
     }
     const file = join(out, `${s.name}.png`);
     await page.screenshot({ path: file, fullPage: !!s.full });

@@ -10,24 +10,39 @@
 //! and replaced, the newest request is resent, and `#worker-alert` says what happened.
 //! `data-worker-gen` on `<body>` counts the workers started (a test hook, like
 //! `data-render-seq`).
+//!
+//! Teaching lab (issue 5): every request carries the operating load and the step; the
+//! answer's lab marks the operating point on the steady charts, fills the eq-24 panel,
+//! and feeds the step-force lab, whose requestAnimationFrame loop draws the four step
+//! charts and the schematic at the animation clock ([`Clock`]). Test hooks: on
+//! `#charts`, `data-folds` (folds of the primary curve) and `data-unstable-points`
+//! (dynamically unstable points of it at the current mass); on `#lab`,
+//! `data-step-state` (`playing` / `paused` / `ended`) and `data-step-t` (ms).
 
 use crate::dom::{self, listen, log_error, now_ms, set_text, JsResult};
 use crate::fmt::sig;
+use crate::lab::{self, Clock, Play};
 use crate::pick;
 use crate::schedule::{Awaited, Recovery, Scheduler, Verdict, Watchdog, STARTUP_TIMEOUT_MS};
-use crate::state::{check_field, unit_suffix, LinkProblem, PageState};
+use crate::state::{check_field, unit_suffix, LinkProblem, PageState, MAX_PINS};
 use crate::test_hook::TestHook;
 use crate::ui::{Ui, CHARTS};
-use aeropad_charts::{ChartKind, Layout, Scene, Series};
+use aeropad_charts::{
+    ChartKind, DynStiffScene, Layout, Prediction, Scene, SchematicScene, Series, StabilityMarks,
+    StepKind, StepScene, Theme,
+};
 use aeropad_model::params::{Params, KEYS};
 use aeropad_model::presets;
 use aeropad_model::query::format_number;
 use aeropad_model::steady::{CurvePoint, Zone};
 use aeropad_worker::js::{from_js, to_js};
 use aeropad_worker::protocol::{
-    same_configuration, Curves, Fault, FromWorker, SolveRequest, ToWorker, WorkerError,
-    PROTOCOL_VERSION, TEST_FAULTS_WORKER_NAME, WORKER_NAME,
+    same_configuration, Curves, Fault, FromWorker, LabRequest, LabResult, Predicted, SolveRequest,
+    ToWorker, TuneTarget, Tuned, WorkerError, PROTOCOL_VERSION, TEST_FAULTS_WORKER_NAME,
+    WORKER_NAME,
 };
+use plotters::coord::Shift;
+use plotters::drawing::DrawingArea;
 use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
 use std::cell::RefCell;
@@ -46,8 +61,14 @@ const PICK_RADIUS_CSS: f64 = 48.0;
 /// Shortest interval between two `history.replaceState` calls \[ms\] (browsers throttle
 /// more than ~100 per 10 s); the last state is always written.
 const URL_INTERVAL_MS: f64 = 150.0;
+/// Default slow-motion factor of the step animation (simulated s per real s).
+const DEFAULT_SPEED: f64 = 0.005;
+/// Default simulated duration of the step response \[s\].
+const DEFAULT_DURATION_S: f64 = 0.06;
 
 type Shared = Rc<RefCell<App>>;
+/// The step animation's requestAnimationFrame callback (its argument: the frame time, ms).
+type AnimCallback = Rc<Closure<dyn FnMut(f64)>>;
 
 /// Which point the readout and the markers show: a series of the scene (or the passive
 /// pad) and a point index in it.
@@ -89,6 +110,19 @@ struct App {
     /// Worker time and point count of the drawn answer, for the status line.
     last_worker_ms: f64,
     last_points: usize,
+    last_lab_ms: f64,
+    /// The lab's charts need redrawing at the next redraw (not only the steady ones).
+    lab_dirty: bool,
+    /// The lab of the drawn answer and the parameters it belongs to.
+    lab: Option<LabResult>,
+    lab_params: Params,
+    /// The step animation's clock.
+    clock: Clock,
+    anim_pending: bool,
+    anim_last_ms: Option<f64>,
+    anim_cb: Option<AnimCallback>,
+    /// Tuning to send with the next request (the "Find infinite stiffness" button).
+    tune_next: Option<TuneTarget>,
 }
 
 /// Build the page and start the worker. Called once from `main`.
@@ -125,6 +159,20 @@ pub fn start() -> JsResult<()> {
         url_cb: None,
         last_worker_ms: 0.0,
         last_points: 0,
+        last_lab_ms: 0.0,
+        lab_dirty: true,
+        lab: None,
+        lab_params: Params::default(),
+        clock: Clock {
+            play: Play::Paused,
+            t_s: 0.0,
+            end_s: 0.0,
+            speed: DEFAULT_SPEED,
+        },
+        anim_pending: false,
+        anim_last_ms: None,
+        anim_cb: None,
+        tune_next: None,
     }));
     {
         let a = app.borrow_mut();
@@ -140,6 +188,8 @@ pub fn start() -> JsResult<()> {
     wire_charts(&app)?;
     wire_actions(&app)?;
     wire_environment(&app)?;
+    wire_lab(&app)?;
+    App::render_pins(&app);
     if hook.faults {
         install_fault_hooks(&app, &hook)?;
     }
@@ -290,6 +340,16 @@ fn wire_charts(app: &Shared) -> JsResult<()> {
                 "Home" => Nav::First,
                 "End" => Nav::Last,
                 "Escape" => Nav::Clear,
+                // Enter: the readout's point becomes the operating point (as a click on
+                // the load chart does).
+                "Enter" => {
+                    ev.prevent_default();
+                    let mut app = a.borrow_mut();
+                    if let Some(p) = app.picked_point() {
+                        app.set_load(p.load, false);
+                    }
+                    return;
+                }
                 _ => return,
             };
             ev.prevent_default();
@@ -338,6 +398,140 @@ fn wire_actions(app: &Shared) -> JsResult<()> {
     Ok(())
 }
 
+fn wire_lab(app: &Shared) -> JsResult<()> {
+    let ui = app.borrow().ui.lab.clone();
+    let a = app.clone();
+    let range = ui.load.clone();
+    listen(&ui.load, "input", move |_: web_sys::Event| {
+        let v = range.value_as_number();
+        a.borrow_mut().set_load(v, false);
+    })?;
+    let a = app.clone();
+    let num = ui.load_num.clone();
+    listen(&ui.load_num, "input", move |_: web_sys::Event| {
+        if let Some(v) = finite_number(&num.value()) {
+            a.borrow_mut().set_load(v, true);
+        }
+    })?;
+    let a = app.clone();
+    let range = ui.step.clone();
+    listen(&ui.step, "input", move |_: web_sys::Event| {
+        let v = range.value_as_number();
+        a.borrow_mut().set_step(v, false);
+    })?;
+    let a = app.clone();
+    let num = ui.step_num.clone();
+    listen(&ui.step_num, "input", move |_: web_sys::Event| {
+        if let Some(v) =
+            finite_number(&num.value()).filter(|v| v.abs() <= crate::state::MAX_FORCE_N)
+        {
+            a.borrow_mut().set_step(v, true);
+        }
+    })?;
+    // Clicking (tapping) the load chart moves the operating point to the nearest point's load.
+    let a = app.clone();
+    let canvas = app.borrow().ui.canvases[0].clone();
+    let c = canvas.clone();
+    listen(&canvas, "click", move |ev: web_sys::MouseEvent| {
+        let (px, py) = backend_px(&c, ev.offset_x() as f64, ev.offset_y() as f64);
+        let mut app = a.borrow_mut();
+        app.pick_at(0, px, py);
+        if let Some(p) = app.picked_point() {
+            app.set_load(p.load, false);
+        }
+    })?;
+    for (button, action) in [
+        (&ui.play, Play::Playing),
+        (&ui.pause, Play::Paused),
+        (&ui.restart, Play::Ended),
+    ] {
+        let a = app.clone();
+        listen(button, "click", move |_: web_sys::Event| {
+            let mut app = a.borrow_mut();
+            match action {
+                Play::Playing => app.clock.play(),
+                Play::Paused => app.clock.pause(),
+                // (Ended stands for "restart" here.)
+                Play::Ended => app.clock.restart(),
+            }
+            app.anim_last_ms = None;
+            app.draw_lab_frame();
+            app.schedule_anim();
+        })?;
+    }
+    let a = app.clone();
+    let speed = ui.speed.clone();
+    listen(&ui.speed, "change", move |_: web_sys::Event| {
+        if let Some(v) = finite_number(&speed.value()).filter(|v| *v > 0.0) {
+            a.borrow_mut().clock.speed = v;
+        }
+    })?;
+    let a = app.clone();
+    listen(&ui.duration, "change", move |_: web_sys::Event| {
+        a.borrow_mut().request();
+    })?;
+    let a = app.clone();
+    let target = ui.tune_target.clone();
+    listen(&ui.find_infinite, "click", move |_: web_sys::Event| {
+        let t = if target.value() == "xn" {
+            TuneTarget::Xn
+        } else {
+            TuneTarget::Km
+        };
+        let mut app = a.borrow_mut();
+        app.tune_next = Some(t);
+        set_text(
+            &app.ui.lab.tune_status,
+            &format!("Searching the {} of infinite stiffness…", t.key()),
+        );
+        app.request();
+    })?;
+    let a = app.clone();
+    listen(&ui.pin, "click", move |_: web_sys::Event| {
+        let pinned = {
+            let mut app = a.borrow_mut();
+            let ok = app.state.pin();
+            if !ok {
+                let why = if app.state.pins.len() >= MAX_PINS {
+                    format!("At most {MAX_PINS} pins: remove one first.")
+                } else {
+                    "This configuration is already pinned.".to_string()
+                };
+                set_text(&app.ui.lab.tune_status, &why);
+            }
+            ok
+        };
+        if pinned {
+            App::render_pins(&a);
+            let mut app = a.borrow_mut();
+            app.request();
+            app.url_changed();
+        }
+    })?;
+    let a = app.clone();
+    let anim = Closure::<dyn FnMut(f64)>::new(move |ts: f64| {
+        let mut app = a.borrow_mut();
+        app.anim_pending = false;
+        if let Some(last) = app.anim_last_ms {
+            app.clock.advance(ts - last);
+        }
+        app.anim_last_ms = Some(ts);
+        app.draw_lab_frame();
+        if app.clock.play == Play::Playing {
+            app.schedule_anim();
+        } else {
+            app.anim_last_ms = None;
+        }
+    });
+    app.borrow_mut().anim_cb = Some(Rc::new(anim));
+    Ok(())
+}
+
+/// A number typed in a field, if it is one (finite).
+fn finite_number(text: &str) -> Option<f64> {
+    text.trim().parse::<f64>().ok().filter(|v| v.is_finite())
+}
+
 fn wire_environment(app: &Shared) -> JsResult<()> {
     let window = dom::window()?;
     // Redraws are coalesced to one per animation frame.
@@ -358,24 +552,42 @@ fn wire_environment(app: &Shared) -> JsResult<()> {
 
     // Size changes of any chart (layout, rotation, zoom) → redraw at the new size.
     let a = app.clone();
-    let on_resize = Closure::<dyn FnMut()>::new(move || App::schedule_frame(&a));
+    let on_resize = Closure::<dyn FnMut()>::new(move || {
+        a.borrow_mut().lab_dirty = true;
+        App::schedule_frame(&a)
+    });
     let observer = web_sys::ResizeObserver::new(on_resize.as_ref().unchecked_ref())?;
     on_resize.forget();
-    for canvas in &app.borrow().ui.canvases {
-        if let Some(parent) = canvas.parent_element() {
-            observer.observe(&parent);
+    {
+        let a = app.borrow();
+        let lab = &a.ui.lab;
+        let all =
+            a.ui.canvases
+                .iter()
+                .chain(lab.step_canvases.iter())
+                .chain([&lab.dynstiff, &lab.schematic]);
+        for canvas in all {
+            if let Some(parent) = canvas.parent_element() {
+                observer.observe(&parent);
+            }
         }
     }
     // devicePixelRatio changes (zoom, moving to another screen) fire `resize`.
     let a = app.clone();
     listen(&window, "resize", move |_: web_sys::Event| {
+        a.borrow_mut().lab_dirty = true;
         App::schedule_frame(&a)
     })?;
     if let Some(mq) = window.match_media("(prefers-color-scheme: dark)")? {
         let a = app.clone();
         let m = mq.clone();
         listen(&mq, "change", move |_: web_sys::Event| {
-            a.borrow_mut().dark = m.matches();
+            {
+                let mut app = a.borrow_mut();
+                app.dark = m.matches();
+                app.lab_dirty = true;
+            }
+            App::render_pins(&a);
             App::schedule_frame(&a);
         })?;
     }
@@ -503,7 +715,9 @@ impl App {
     }
 
     /// Replace the whole state (preset, reset all).
-    fn set_state(&mut self, state: PageState) {
+    fn set_state(&mut self, mut state: PageState) {
+        // Pins survive presets and "reset all": they are there to compare against.
+        state.pins = std::mem::take(&mut self.state.pins);
         self.state = state;
         for c in &self.ui.controls {
             c.set_error(None);
@@ -529,6 +743,94 @@ impl App {
             .map(|p| format!("{}: {}", p.name, p.description))
             .unwrap_or_default();
         set_text(&self.ui.preset_desc, &desc);
+        let lab = &self.ui.lab;
+        let step = format_number(self.state.step());
+        lab.step.set_value(&step);
+        if typing_lab(&lab.step_num) {
+            return;
+        }
+        lab.step_num.set_value(&step);
+    }
+
+    /// Move the operating point to `load_n` \[N\] (`typed`: from the number field).
+    fn set_load(&mut self, load_n: f64, typed: bool) {
+        if !load_n.is_finite() {
+            return;
+        }
+        self.state.load_n = Some(load_n);
+        if !typed {
+            self.ui.lab.load_num.set_value(&format_number(load_n));
+        }
+        self.request();
+        self.url_changed();
+    }
+
+    /// Set the lab's load step ΔF \[N\] (`typed`: from the number field).
+    fn set_step(&mut self, step_n: f64, typed: bool) {
+        if !step_n.is_finite() {
+            return;
+        }
+        self.state.step_n = Some(step_n);
+        if typed {
+            self.ui.lab.step.set_value(&format_number(step_n));
+        } else {
+            self.ui.lab.step_num.set_value(&format_number(step_n));
+        }
+        self.request();
+        self.url_changed();
+    }
+
+    /// Draw the pins' list (colour swatch, label, remove button).
+    fn render_pins(app: &Shared) {
+        let (doc, list, pins, dark) = {
+            let a = app.borrow();
+            (
+                a.ui.doc.clone(),
+                a.ui.lab.pins.clone(),
+                a.state.pins.clone(),
+                a.dark,
+            )
+        };
+        list.set_text_content(None);
+        let theme = Theme::new(dark);
+        for (i, pin) in pins.iter().enumerate() {
+            let built = (|| -> JsResult<()> {
+                let li: web_sys::HtmlElement = dom::create(&doc, "li", "pin")?;
+                let sw: web_sys::HtmlElement = dom::create(&doc, "span", "swatch")?;
+                let c = theme.series(pin.color);
+                sw.style()
+                    .set_property("background", &format!("rgb({}, {}, {})", c.0, c.1, c.2))?;
+                sw.set_attribute("aria-hidden", "true")?;
+                li.append_child(&sw)?;
+                let label: web_sys::HtmlElement = dom::create(&doc, "span", "pin-label")?;
+                let text = pin.label();
+                dom::append_text(&doc, &label, &text)?;
+                li.append_child(&label)?;
+                let rm: web_sys::HtmlButtonElement = dom::create(&doc, "button", "pin-remove")?;
+                rm.set_type("button");
+                rm.set_attribute("aria-label", &format!("Remove the pin {text}"))?;
+                dom::append_text(&doc, &rm, "×")?;
+                let a = app.clone();
+                listen(&rm, "click", move |_: web_sys::Event| {
+                    {
+                        let mut app = a.borrow_mut();
+                        if i < app.state.pins.len() {
+                            app.state.pins.remove(i);
+                        }
+                        app.request();
+                        app.url_changed();
+                    }
+                    App::render_pins(&a);
+                })?;
+                li.append_child(&rm)?;
+                list.append_child(&li)?;
+                Ok(())
+            })();
+            if let Err(e) = built {
+                log_error("cannot show a pin", &e);
+            }
+        }
+        let _ = list.set_attribute("data-count", &pins.len().to_string());
     }
 
     // -----------------------------------------------------------------------------
@@ -537,9 +839,24 @@ impl App {
     /// Ask for the curves of the current state (coalesced).
     fn request(&mut self) {
         let state = self.state.clone();
-        let req = self.scheduler.submit(|id| SolveRequest {
-            family: state.family(),
-            ..SolveRequest::new(id, state.params)
+        let lab = LabRequest {
+            load_n: state.load_n,
+            step_n: state.step(),
+            duration_s: finite_number(&self.ui.lab.duration.value())
+                .filter(|d| *d > 0.0 && *d <= aeropad_worker::protocol::MAX_STEP_DURATION_S)
+                .unwrap_or(DEFAULT_DURATION_S),
+            ..LabRequest::default()
+        };
+        let tune = self.tune_next.take();
+        let req = self.scheduler.submit(|id| {
+            let mut family = state.family();
+            family.extend(state.pin_members());
+            SolveRequest {
+                family,
+                lab: Some(lab),
+                tune,
+                ..SolveRequest::new(id, state.params)
+            }
         });
         if let Some(req) = req {
             self.post(req);
@@ -840,16 +1157,22 @@ impl App {
     fn accept(&mut self, curves: Curves) {
         self.last_worker_ms = curves.timings.total_ms;
         self.last_points = curves.point_count();
+        self.last_lab_ms = curves.timings.lab_ms;
+        self.take_tuning(curves.tuned.as_ref());
+        let folds = curves.primary.folds.len();
         let picked_h = self.picked_point().map(|p| p.h);
         let old_series = self.picked.map(|p| p.series);
         let mut series: Vec<Series> = Vec::with_capacity(curves.family.len() + 1);
-        let has_primary_member = curves.family.iter().any(|m| m.primary);
+        // The family is the preset's members, then the pins (never primary).
+        let n_preset = self.state.family().len().min(curves.family.len());
+        let has_primary_member = curves.family[..n_preset].iter().any(|m| m.primary);
         for (i, m) in curves.family.into_iter().enumerate() {
+            let pin = i.checked_sub(n_preset).and_then(|j| self.state.pins.get(j));
             series.push(Series {
                 label: m.label,
-                color: i,
+                color: pin.map_or(i, |p| p.color),
                 curve: m.curve,
-                primary: m.primary,
+                primary: m.primary && pin.is_none(),
             });
         }
         if !has_primary_member {
@@ -866,11 +1189,41 @@ impl App {
                 primary: true,
             });
         }
+        let primary_index = series.iter().position(|s| s.primary);
+        let lab = curves.lab;
+        let stability = match (&lab, primary_index) {
+            (Some(l), Some(pi)) => l.along.as_ref().ok().map(|flags| {
+                let mut per_series = vec![None; series.len()];
+                per_series[pi] = Some(flags.clone());
+                StabilityMarks {
+                    mass_kg: l.mass_kg,
+                    series: per_series,
+                    passive: None,
+                }
+            }),
+            _ => None,
+        };
+        let unstable = lab
+            .as_ref()
+            .and_then(|l| l.along.as_ref().ok())
+            .map_or(0, |f| f.iter().filter(|s| !**s).count());
+        let _ = self
+            .ui
+            .charts
+            .set_attribute("data-folds", &folds.to_string());
+        let _ = self
+            .ui
+            .charts
+            .set_attribute("data-unstable-points", &unstable.to_string());
         let scene = Scene {
             series,
             passive: curves.passive,
+            operating: lab.as_ref().map(|l| l.operating),
+            stability,
             ..Scene::default()
         };
+        self.lab_params = self.state.params;
+        self.accept_lab(lab);
         self.picked = match (old_series, picked_h) {
             (Some(s), Some(h)) => {
                 let curve = match s {
@@ -923,6 +1276,12 @@ impl App {
             let canvas = &self.ui.canvases[i];
             self.layouts[i] = draw_chart(canvas, *kind, scene, dpr);
         }
+        // Hovering redraws only the steady charts; a new answer, a resize or a theme
+        // change redraws the lab too.
+        if std::mem::take(&mut self.lab_dirty) {
+            self.draw_dynstiff(dpr);
+            self.draw_lab_frame();
+        }
         self.render_seq += 1;
         let _ = self
             .ui
@@ -932,9 +1291,10 @@ impl App {
         set_text(
             &self.ui.status,
             &format!(
-                "Model worker: {} ms for {} points · charts drawn in {} ms",
+                "Model worker: {} ms for {} points (lab {} ms) · charts drawn in {} ms",
                 sig(self.last_worker_ms, 3),
                 self.last_points,
+                sig(self.last_lab_ms, 3),
                 sig(draw_ms, 3)
             ),
         );
@@ -1251,6 +1611,316 @@ fn draw_chart(
                 );
             }
             None
+        }
+    }
+}
+
+/// Whether the user is typing in `field` (it has the focus): it is then left alone.
+fn typing_lab(field: &web_sys::HtmlInputElement) -> bool {
+    dom::document()
+        .ok()
+        .and_then(|d| d.active_element())
+        .is_some_and(|el| el == ***field)
+}
+
+/// Size `canvas`'s backing store to its CSS size × `dpr` and give its drawing area
+/// (`None`: the canvas is not laid out, e.g. hidden).
+fn canvas_root(canvas: &HtmlCanvasElement, dpr: f64) -> Option<DrawingArea<CanvasBackend, Shift>> {
+    let rect = canvas.get_bounding_client_rect();
+    let (w, h) = (
+        (rect.width() * dpr).round() as u32,
+        (rect.height() * dpr).round() as u32,
+    );
+    if w == 0 || h == 0 {
+        return None;
+    }
+    if canvas.width() != w {
+        canvas.set_width(w);
+    }
+    if canvas.height() != h {
+        canvas.set_height(h);
+    }
+    Some(CanvasBackend::with_canvas_object(canvas.clone())?.into_drawing_area())
+}
+
+/// Write `message` on the canvas (a chart that cannot be drawn says why, never blank).
+fn canvas_message(canvas: &HtmlCanvasElement, message: &str, dark: bool, dpr: f64) {
+    let Some(root) = canvas_root(canvas, dpr) else {
+        return;
+    };
+    let style = Scene {
+        dark,
+        scale: dpr,
+        ..Scene::default()
+    };
+    if let Err(e) = aeropad_charts::draw_message(&root, message, &style) {
+        log_error("cannot draw a message", &JsValue::from_str(&e.to_string()));
+    }
+}
+
+fn device_pixel_ratio() -> f64 {
+    dom::window()
+        .map_or(1.0, |w| w.device_pixel_ratio())
+        .clamp(0.5, 8.0)
+}
+
+impl App {
+    /// Adopt the outcome of a tuning request: the curves belong to the tuned parameters.
+    fn take_tuning(&mut self, tuned: Option<&Tuned>) {
+        match tuned {
+            Some(Tuned::Set {
+                target,
+                value,
+                threshold,
+                params,
+            }) => {
+                self.state.params = *params;
+                if self
+                    .state
+                    .preset
+                    .and_then(presets::preset)
+                    .is_some_and(|p| !same_configuration(&p.params, params))
+                {
+                    self.state.preset = None;
+                }
+                for c in &self.ui.controls {
+                    c.set_error(None);
+                }
+                self.show_state(None);
+                self.url_changed();
+                set_text(
+                    &self.ui.lab.tune_status,
+                    &lab::tune_done(*target, *value, *threshold, params),
+                );
+            }
+            Some(Tuned::Failed { target, error }) => set_text(
+                &self.ui.lab.tune_status,
+                &format!(
+                    "No {} gives infinite stiffness: {}",
+                    target.key(),
+                    error.message
+                ),
+            ),
+            None => {}
+        }
+    }
+
+    /// Keep the lab of a new answer: sliders, panel, and the animation from t = 0.
+    fn accept_lab(&mut self, lab: Option<LabResult>) {
+        let Some(l) = lab else {
+            self.lab = None;
+            return;
+        };
+        let ui = &self.ui.lab;
+        let (lo, hi) = l.load_span;
+        ui.load.set_min(&format_number(lo.floor()));
+        ui.load.set_max(&format_number(hi.ceil()));
+        ui.load.set_value(&format_number(l.load_n));
+        ui.load_num.set_min(&format_number(lo.floor()));
+        ui.load_num.set_max(&format_number(hi.ceil()));
+        if !typing_lab(&ui.load_num) {
+            ui.load_num
+                .set_value(&format_number((l.load_n * 1e3).round() / 1e3));
+        }
+        let _ = ui
+            .load
+            .set_attribute("aria-valuetext", &format!("{} N", sig(l.load_n, 4)));
+        let p = &l.operating;
+        let stab = l.stability.as_ref().ok();
+        let [h, k, kp, kv, d, zone, stable, crit, sentence] = &ui.op;
+        set_text(h, &format!("{} µm", sig(p.h * 1e6, 4)));
+        set_text(k, &lab::n_per_um(p.stiffness));
+        set_text(kp, &lab::n_per_um(p.k_passive));
+        set_text(kv, &lab::n_per_um(p.k_valve));
+        set_text(d, &lab::denominator_text(p.denominator));
+        set_text(zone, p.zone.as_str());
+        match &l.stability {
+            Ok(s) => {
+                set_text(stable, &lab::stability_text(s));
+                set_text(crit, &lab::critical_text(&s.critical_mass));
+            }
+            Err(e) => {
+                set_text(stable, &format!("not computed: {}", e.message));
+                set_text(crit, "—");
+            }
+        }
+        set_text(sentence, &lab::sentence(p, stab));
+        let end_s = l
+            .transient
+            .as_ref()
+            .ok()
+            .and_then(|r| r.samples.last())
+            .map_or(0.0, |s| s.t);
+        self.clock = Clock::start(end_s, self.clock.speed);
+        self.anim_last_ms = None;
+        self.lab = Some(l);
+        self.lab_dirty = true;
+        self.schedule_anim();
+    }
+
+    fn schedule_anim(&mut self) {
+        if self.anim_pending || self.clock.play != Play::Playing {
+            return;
+        }
+        let Some(cb) = self.anim_cb.clone() else {
+            return;
+        };
+        if let Ok(w) = dom::window() {
+            if w.request_animation_frame((*cb).as_ref().unchecked_ref())
+                .is_ok()
+            {
+                self.anim_pending = true;
+            }
+        }
+    }
+
+    /// The dynamic stiffness chart of the drawn lab.
+    fn draw_dynstiff(&self, dpr: f64) {
+        let canvas = &self.ui.lab.dynstiff;
+        let Some(l) = &self.lab else { return };
+        match &l.dynamic_stiffness {
+            Some(Ok(sweep)) => {
+                let Some(root) = canvas_root(canvas, dpr) else {
+                    return;
+                };
+                let scene = DynStiffScene {
+                    dark: self.dark,
+                    scale: dpr,
+                    ..DynStiffScene::new(sweep)
+                };
+                if let Err(e) = aeropad_charts::draw_dynamic_stiffness(&root, &scene) {
+                    canvas_message(canvas, &e.to_string(), self.dark, dpr);
+                }
+            }
+            Some(Err(e)) => canvas_message(
+                canvas,
+                &format!("Dynamic stiffness: {}", e.message),
+                self.dark,
+                dpr,
+            ),
+            None => {}
+        }
+    }
+
+    /// The step charts and the schematic at the animation clock, and the lab's readouts
+    /// and test hooks.
+    fn draw_lab_frame(&self) {
+        let Some(l) = &self.lab else { return };
+        let dpr = device_pixel_ratio();
+        let dark = self.dark;
+        let ui = &self.ui.lab;
+        let t = self.clock.t_s;
+        let [time, gap_now, final_gap, predicted, outcome] = &ui.step_ro;
+        let _ = ui
+            .lab
+            .set_attribute("data-step-state", self.clock.play.as_str());
+        let _ = ui
+            .lab
+            .set_attribute("data-step-t", &format_number((t * 1e6).round() / 1e3));
+        let unstable = l.stability.as_ref().is_ok_and(|s| !s.stable);
+        let prediction = match l.prediction {
+            Predicted::Steady(p) => Prediction::Steady(p),
+            Predicted::NoEquilibrium => Prediction::NoEquilibrium,
+        };
+        set_text(
+            predicted,
+            &match l.prediction {
+                Predicted::Steady(p) => {
+                    format!("{} µm at F + ΔF = {} N", sig(p.h * 1e6, 4), sig(p.load, 4))
+                }
+                Predicted::NoEquilibrium => format!(
+                    "no equilibrium at F + ΔF = {} N",
+                    sig(l.load_n + l.step_n, 4)
+                ),
+            },
+        );
+        let run = match &l.transient {
+            Ok(run) => run,
+            Err(e) => {
+                for canvas in &ui.step_canvases {
+                    canvas_message(canvas, &format!("Step response: {}", e.message), dark, dpr);
+                }
+                for el in [time, gap_now, final_gap] {
+                    set_text(el, "—");
+                }
+                set_text(outcome, &format!("not computed: {}", e.message));
+                self.draw_schematic(
+                    SchematicScene::from_point(&self.lab_params, &l.operating),
+                    dpr,
+                );
+                return;
+            }
+        };
+        for (canvas, kind) in ui.step_canvases.iter().zip(StepKind::ALL) {
+            let scene = StepScene {
+                t_now_s: Some(t),
+                prediction,
+                unstable,
+                dark,
+                scale: dpr,
+                ..StepScene::new(run)
+            };
+            let Some(root) = canvas_root(canvas, dpr) else {
+                continue;
+            };
+            if let Err(e) = aeropad_charts::draw_step(&root, kind, &scene) {
+                canvas_message(canvas, &e.to_string(), dark, dpr);
+            }
+        }
+        let now = lab::sample_at(&run.samples, t);
+        set_text(time, &format!("{} ms", sig(t * 1e3, 3)));
+        set_text(
+            gap_now,
+            &lab::value_at(&run.samples, t, |s| s.h)
+                .map_or("—".into(), |h| format!("{} µm", sig(h * 1e6, 4))),
+        );
+        set_text(
+            final_gap,
+            &run.samples
+                .last()
+                .map_or("—".into(), |s| format!("{} µm", sig(s.h * 1e6, 4))),
+        );
+        let mut text = lab::outcome_text(&run.outcome);
+        if unstable {
+            text.push_str("; the operating point is dynamically unstable");
+        }
+        set_text(outcome, &text);
+        let scene = match now {
+            Some(s) => SchematicScene::from_sample(&self.lab_params, s),
+            None => SchematicScene::from_point(&self.lab_params, &l.operating),
+        };
+        // Fixed scales over the whole run, so the drawing does not jump while it plays.
+        let flow_ref = run
+            .samples
+            .iter()
+            .map(|s| s.flow)
+            .fold(l.operating.flow, f64::max);
+        let h_top = run
+            .samples
+            .iter()
+            .map(|s| s.h)
+            .fold(l.operating.h, f64::max);
+        let scene = scene.map(|sc| SchematicScene {
+            flow_ref: (flow_ref > 0.0 && flow_ref.is_finite()).then_some(flow_ref),
+            h_max: sc.h_max.max(1.25 * h_top),
+            ..sc
+        });
+        self.draw_schematic(scene, dpr);
+    }
+
+    fn draw_schematic(&self, scene: Result<SchematicScene, aeropad_charts::ChartError>, dpr: f64) {
+        let canvas = &self.ui.lab.schematic;
+        let scene = scene.map(|sc| SchematicScene {
+            dark: self.dark,
+            scale: dpr,
+            ..sc
+        });
+        let result = scene.and_then(|sc| {
+            let root = canvas_root(canvas, dpr).ok_or(aeropad_charts::ChartError::NoSamples)?;
+            aeropad_charts::draw_schematic(&root, &sc).map(|_| ())
+        });
+        if let Err(e) = result {
+            canvas_message(canvas, &format!("Schematic: {e}"), self.dark, dpr);
         }
     }
 }

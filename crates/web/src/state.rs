@@ -1,6 +1,8 @@
 //! The page's shareable state and its URL form: every non-default parameter in the
 //! query string (keys and display units of [`aeropad_model::params::KEYS`], through
-//! [`aeropad_model::query`]) plus the active preset (`?preset=fig7`).
+//! [`aeropad_model::query`]) plus the active preset (`?preset=fig7`), the lab's
+//! operating load and step (`load=120&step=-20`, N) and the pinned configurations
+//! (`pin=<percent-encoded query of the pin>`, repeated, at most [`MAX_PINS`]).
 //!
 //! A preset in a link is the starting point and the listed parameters override it, so
 //! the hand-written `?preset=fig11` is the figure and a link the page wrote restores exactly.
@@ -11,26 +13,71 @@
 
 use aeropad_model::params::{self, Key, ParamError, Params};
 use aeropad_model::presets::{self, Preset};
-use aeropad_model::query::{encode_query, format_number, parse_query, percent_decode, MAX_ERRORS};
+use aeropad_model::query::{
+    encode_query, format_number, parse_query, percent_decode, MAX_ERRORS, MAX_VALUE_LEN,
+};
 use aeropad_worker::protocol::{same_configuration, FamilyMember};
 
 /// Non-parameter query keys this page understands.
-pub const EXTRA_KEYS: &[&str] = &["preset"];
+pub const EXTRA_KEYS: &[&str] = &["preset", "load", "step", "pin"];
 
 /// Most link problems listed one by one (the rest are counted in [`Restored::unlisted`]).
 pub const MAX_LISTED: usize = MAX_ERRORS;
 
-/// Longest raw value the URL codec parses (`aeropad_model::query`'s private
-/// `MAX_VALUE_LEN`; the test `tally_agrees_with_the_codec` keeps the two in step).
-const CODEC_MAX_VALUE_LEN: usize = 256;
+/// Most pinned configurations.
+pub const MAX_PINS: usize = 5;
 
-/// What the page shows: the parameters of the controls and the preset whose family is drawn.
+/// The lab's load step when neither the link nor the preset gives one \[N\].
+pub const DEFAULT_STEP_N: f64 = -20.0;
+
+/// Largest |load| or |step| a link may give \[N\] (the pad carries a few hundred N).
+pub const MAX_FORCE_N: f64 = 1e5;
+
+/// Palette index of the pin in slot `i` (fixed per slot: a pin keeps its colour).
+pub fn pin_color(slot: usize) -> usize {
+    2 + slot
+}
+
+/// A pinned configuration, drawn with the current one for comparison.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pin {
+    /// Its parameters, SI.
+    pub params: Params,
+    /// Its palette index ([`pin_color`] of the slot it was pinned in).
+    pub color: usize,
+}
+
+impl Pin {
+    /// What differs from the defaults, e.g. `k_m 250000, x_n −25` (`defaults` if nothing).
+    pub fn label(&self) -> String {
+        let diffs: Vec<String> = self
+            .params
+            .non_defaults()
+            .into_iter()
+            .map(|(k, v)| format!("{} {}", k.symbol, format_number(v).replace('-', "−")))
+            .collect();
+        if diffs.is_empty() {
+            "defaults".into()
+        } else {
+            diffs.join(", ")
+        }
+    }
+}
+
+/// What the page shows: the parameters of the controls, the preset whose family is
+/// drawn, the lab's operating load and step, and the pins.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct PageState {
     /// Parameters of the primary curve, SI.
     pub params: Params,
     /// Name of the preset whose family is drawn with it (one of [`presets::NAMES`]).
     pub preset: Option<&'static str>,
+    /// Operating load \[N\] (`None`: the middle of the curve's load span).
+    pub load_n: Option<f64>,
+    /// Load step of the lab \[N\] (`None`: the preset's, else [`DEFAULT_STEP_N`]).
+    pub step_n: Option<f64>,
+    /// Pinned configurations, in pinning order (at most [`MAX_PINS`]).
+    pub pins: Vec<Pin>,
 }
 
 /// A problem found in a link: the key it is about and one line for the user.
@@ -59,17 +106,67 @@ impl PageState {
         PageState {
             params: p.params,
             preset: Some(p.name),
+            ..PageState::default()
         }
+    }
+
+    /// The step in force \[N\]: the state's, else the preset's, else [`DEFAULT_STEP_N`].
+    pub fn step(&self) -> f64 {
+        self.step_n
+            .or_else(|| self.preset.and_then(presets::preset).and_then(|p| p.step_n))
+            .unwrap_or(DEFAULT_STEP_N)
+    }
+
+    /// Pin the current parameters (false: [`MAX_PINS`] reached, or already pinned).
+    /// The pin takes the lowest free colour slot.
+    pub fn pin(&mut self) -> bool {
+        if self.pins.len() >= MAX_PINS
+            || self
+                .pins
+                .iter()
+                .any(|p| same_configuration(&p.params, &self.params))
+        {
+            return false;
+        }
+        let slot = (0..MAX_PINS)
+            .find(|i| self.pins.iter().all(|p| p.color != pin_color(*i)))
+            .unwrap_or(0);
+        self.pins.push(Pin {
+            params: self.params,
+            color: pin_color(slot),
+        });
+        true
     }
 
     /// The query string of this state (no leading `?`; empty for the defaults).
     pub fn to_query(&self) -> String {
-        let extras: Vec<(&str, String)> = self
+        let mut extras: Vec<(&str, String)> = self
             .preset
             .map(|p| ("preset", p.to_string()))
             .into_iter()
             .collect();
+        if let Some(l) = self.load_n {
+            extras.push(("load", format_number(l)));
+        }
+        if let Some(s) = self.step_n {
+            extras.push(("step", format_number(s)));
+        }
+        // Each pin's own query, percent-encoded by encode_query as a value.
+        for p in &self.pins {
+            extras.push(("pin", encode_query(&p.params, &[])));
+        }
         encode_query(&self.params, &extras)
+    }
+
+    /// The pins as worker family members (labelled `pin: …`).
+    pub fn pin_members(&self) -> Vec<FamilyMember> {
+        self.pins
+            .iter()
+            .map(|p| FamilyMember {
+                label: format!("pin: {}", p.label()),
+                params: p.params,
+            })
+            .collect()
     }
 
     /// The preset's family as worker requests (empty without a preset).
@@ -92,13 +189,9 @@ impl PageState {
     /// bad entry becomes a [`LinkProblem`] naming its key, and that key keeps its default.
     /// Linear in the length of the query.
     pub fn from_query(query: &str) -> Restored {
-        let (state, mut problems, codec_listed) = Self::restore(query);
-        // The codec lists at most MAX_ERRORS problems; count the rest when it was cut.
-        let codec_unlisted = if codec_listed >= MAX_ERRORS {
-            count_entry_problems(query).saturating_sub(codec_listed)
-        } else {
-            0
-        };
+        let (state, mut problems, codec_listed, codec_total) = Self::restore(query);
+        // The codec lists at most MAX_ERRORS problems and counts them all.
+        let codec_unlisted = codec_total.saturating_sub(codec_listed);
         let cut = problems.len().saturating_sub(MAX_LISTED);
         problems.truncate(MAX_LISTED);
         Restored {
@@ -108,10 +201,13 @@ impl PageState {
         }
     }
 
-    /// The state, its problems, and how many of them came from the codec.
-    fn restore(query: &str) -> (PageState, Vec<LinkProblem>, usize) {
+    /// The state, its problems, how many of them came from the codec (listed) and how
+    /// many problems the codec found in all.
+    fn restore(query: &str) -> (PageState, Vec<LinkProblem>, usize, usize) {
         let q = parse_query(query, EXTRA_KEYS);
         let codec_listed = q.errors.len();
+        let codec_total = q.total_errors;
+        let (load_n, step_n, pins, lab_problems) = restore_lab(&q.extras);
         let mut problems: Vec<LinkProblem> = q
             .errors
             .iter()
@@ -151,12 +247,16 @@ impl PageState {
                 }),
             }
         }
+        problems.extend(lab_problems);
         let Some(preset) = preset else {
             let state = PageState {
                 params: q.params,
                 preset: None,
+                load_n,
+                step_n,
+                pins,
             };
-            return (state, problems, codec_listed);
+            return (state, problems, codec_listed, codec_total);
         };
         // Start from the preset; copy every key the link gave validly.
         let bad: Vec<&str> = q.errors.iter().map(|e| e.key()).collect();
@@ -179,46 +279,96 @@ impl PageState {
         let state = PageState {
             params: p,
             preset: Some(preset.name),
+            load_n,
+            step_n,
+            pins,
         };
-        (state, problems, codec_listed)
+        (state, problems, codec_listed, codec_total)
     }
 }
 
-/// How many entries of `query` the codec rejects on their own: unknown keys, bad or
-/// out-of-range values, and each repeated key once (cross-field rules not included).
-/// The same rules as [`parse_query`], without its cap of [`MAX_ERRORS`].
-fn count_entry_problems(query: &str) -> usize {
-    let query = query.strip_prefix('?').unwrap_or(query);
-    let mut count = 0;
-    let mut seen: Vec<&'static str> = Vec::new();
-    let mut repeated: Vec<&'static str> = Vec::new();
-    for pair in query.split('&').filter(|s| !s.is_empty()) {
-        let (raw_key, raw_value) = pair.split_once('=').unwrap_or((pair, ""));
-        let key = percent_decode(raw_key);
-        if EXTRA_KEYS.contains(&key.as_str()) {
-            continue;
-        }
-        let Some(k) = params::key(&key) else {
-            count += 1;
-            continue;
-        };
-        if seen.contains(&k.key) {
-            if !repeated.contains(&k.key) {
-                repeated.push(k.key);
-                count += 1;
+/// A force extra (`load`, `step`) of a link: a finite number with |v| ≤ [`MAX_FORCE_N`].
+fn force_extra(key: &str, text: &str) -> Result<f64, LinkProblem> {
+    let shown: String = text.chars().take(40).collect();
+    match text.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v.abs() <= MAX_FORCE_N && !text.trim().is_empty() => Ok(v),
+        _ => Err(LinkProblem {
+            key: key.to_string(),
+            message: format!(
+                "Link: `{key}` = `{shown}` is not a force in −{} … {} N; ignored.",
+                format_number(MAX_FORCE_N),
+                format_number(MAX_FORCE_N)
+            ),
+        }),
+    }
+}
+
+type LabExtras = (Option<f64>, Option<f64>, Vec<Pin>, Vec<LinkProblem>);
+
+/// The lab's extras of a link: operating load, step and pins, each bad one a named problem.
+fn restore_lab(extras: &[(String, String)]) -> LabExtras {
+    let mut problems = Vec::new();
+    let mut load_n = None;
+    let mut step_n = None;
+    let mut state = PageState::default();
+    let mut pin_no = 0usize;
+    for (k, v) in extras {
+        match k.as_str() {
+            "load" | "step" => {
+                let slot = if k == "load" {
+                    &mut load_n
+                } else {
+                    &mut step_n
+                };
+                if slot.is_some() {
+                    problems.push(LinkProblem {
+                        key: k.clone(),
+                        message: format!("Link: `{k}` is given more than once; using the first."),
+                    });
+                    continue;
+                }
+                match force_extra(k, v) {
+                    Ok(f) => *slot = Some(f),
+                    Err(p) => problems.push(p),
+                }
             }
-            continue;
-        }
-        seen.push(k.key);
-        let bad = raw_value.len() > CODEC_MAX_VALUE_LEN
-            || k.parse(&percent_decode(raw_value))
-                .and_then(|v| k.check(v))
-                .is_err();
-        if bad {
-            count += 1;
+            "pin" => {
+                pin_no += 1;
+                if state.pins.len() >= MAX_PINS {
+                    if state.pins.len() == MAX_PINS && pin_no == MAX_PINS + 1 {
+                        problems.push(LinkProblem {
+                            key: "pin".into(),
+                            message: format!(
+                                "Link: more than {MAX_PINS} pins; only the first {MAX_PINS} are kept."
+                            ),
+                        });
+                    }
+                    continue;
+                }
+                if v.len() > 16 * MAX_VALUE_LEN {
+                    continue;
+                }
+                let q = parse_query(v, &[]);
+                if let Some(e) = q.errors.first() {
+                    let more = q.total_errors.saturating_sub(1);
+                    let more = if more > 0 {
+                        format!(" (and {more} more)")
+                    } else {
+                        String::new()
+                    };
+                    problems.push(LinkProblem {
+                        key: "pin".into(),
+                        message: format!("Link: pin {pin_no}: {e}{more}; this pin is ignored."),
+                    });
+                    continue;
+                }
+                state.params = q.params;
+                state.pin();
+            }
+            _ => {}
         }
     }
-    count
+    (load_n, step_n, state.pins, problems)
 }
 
 /// The rule of a number field: `text` must be a plain number inside the key's allowed
@@ -378,35 +528,70 @@ mod tests {
     }
 
     #[test]
-    fn tally_agrees_with_the_codec() {
-        let long_ok = format!("{}250000", "%20".repeat(100));
-        let cases = [
-            "",
-            "km=abc&bogus=1&xn=-25",
-            "km=1e400&xn=NaN&ps=0x10&pa=Infinity&dn=&dm",
-            "xn=1&xn=2&xn=3&km=1&km=2",
-            "%=1&%zz=2&%E0%A4%A=3&km=%",
-            "km=-0&xn=-0&preset=fig7&preset=nope",
-            "<img src=x onerror=alert(1)>=1&km=<script>alert(1)</script>",
-            // Decodes to a valid number, but the raw text is over the codec's length limit.
-            &format!("km={long_ok}"),
-            &format!("km={}", "9".repeat(300)),
-        ];
-        for q in cases {
-            let codec = parse_query(q, EXTRA_KEYS);
-            let cross = codec
-                .errors
-                .iter()
-                .filter(|e| matches!(e, ParamError::Inconsistent { .. }))
-                .count();
-            assert!(codec.errors.len() < MAX_ERRORS, "{q}");
-            assert_eq!(
-                count_entry_problems(q) + cross,
-                codec.errors.len(),
-                "{q}: {:?}",
-                codec.errors
-            );
-        }
+    fn unlisted_problems_are_the_codec_total_beyond_the_list() {
+        // 30 unknown keys and 3 repeated xn: 33 problems, 20 listed.
+        let mut q: Vec<String> = (0..30).map(|i| format!("u{i}=1")).collect();
+        q.extend(["xn=1", "xn=2", "xn=3"].map(String::from));
+        let q = q.join("&");
+        let codec = parse_query(&q, EXTRA_KEYS);
+        assert_eq!(codec.total_errors, 31, "{:?}", codec.errors.len());
+        let r = PageState::from_query(&q);
+        assert_eq!(r.problems.len(), MAX_LISTED);
+        assert_eq!(r.problems.len() + r.unlisted, codec.total_errors);
+        // Over-long values count as problems like any other bad value.
+        let r = PageState::from_query(&format!("km={}", "9".repeat(MAX_VALUE_LEN + 1)));
+        assert_eq!((r.problems.len(), r.unlisted), (1, 0));
+    }
+
+    #[test]
+    fn lab_extras_and_pins_round_trip() {
+        let mut s = PageState::from_preset(&presets::preset("fig11").unwrap());
+        s.load_n = Some(120.0);
+        s.step_n = Some(-20.0);
+        assert!(s.pin());
+        assert!(!s.pin(), "the same configuration is pinned once");
+        s.params.km = 250_000.0;
+        s.params.xn = -25e-6;
+        s.preset = None;
+        assert!(s.pin());
+        let q = s.to_query();
+        assert!(q.contains("load=120&step=-20&pin="), "{q}");
+        let r = PageState::from_query(&q);
+        assert!(r.problems.is_empty(), "{:?}", r.problems);
+        assert_eq!(r.state, s);
+        assert_eq!(r.state.pins[1].label(), "k_m 250000, x_n −25");
+        assert_eq!(r.state.pins[0].color, pin_color(0));
+        assert_eq!(r.state.pins[1].color, pin_color(1));
+        assert_eq!(r.state.step(), -20.0);
+        assert_eq!(PageState::default().step(), DEFAULT_STEP_N);
+    }
+
+    #[test]
+    fn bad_pins_and_forces_are_named_and_ignored() {
+        let r = PageState::from_query("load=abc&step=1e400&pin=km%3Dbad&pin=xn%3D-25&load=5");
+        let keys: Vec<&str> = r.problems.iter().map(|p| p.key.as_str()).collect();
+        // The second `load` is taken: the first was not a force.
+        assert_eq!(keys, ["load", "step", "pin"], "{:?}", r.problems);
+        assert!(
+            r.problems[2].message.contains("pin 1"),
+            "{}",
+            r.problems[2].message
+        );
+        assert!(
+            r.problems[2].message.contains("`km`"),
+            "{}",
+            r.problems[2].message
+        );
+        assert_eq!(r.state.pins.len(), 1);
+        assert_eq!(r.state.load_n, Some(5.0));
+        assert_eq!(r.state.step_n, None);
+        let r = PageState::from_query("load=1&load=2");
+        assert_eq!((r.state.load_n, r.problems.len()), (Some(1.0), 1));
+        // At most MAX_PINS pins, one problem for the rest.
+        let many: Vec<String> = (1..=8).map(|i| format!("pin=xn%3D-{i}")).collect();
+        let r = PageState::from_query(&many.join("&"));
+        assert_eq!(r.state.pins.len(), MAX_PINS);
+        assert_eq!(r.problems.len(), 1, "{:?}", r.problems);
     }
 
     #[test]

@@ -55,6 +55,60 @@ pub struct Readout {
     pub zone: Element,
 }
 
+/// The step-force lab's canvases, in [`aeropad_charts::StepKind::ALL`] order.
+pub const STEP_CANVASES: [&str; 4] = [
+    "chart-step-gap",
+    "chart-step-p1",
+    "chart-step-x",
+    "chart-step-flow",
+];
+
+/// The operating-point panel, the step-force lab, the stability view and the pins.
+#[derive(Debug, Clone)]
+pub struct LabUi {
+    /// Operating load slider \[N\] (`#load`) and its number field (`#load-num`).
+    pub load: HtmlInputElement,
+    /// See `load`.
+    pub load_num: HtmlInputElement,
+    /// Load step slider \[N\] (`#step`) and its number field (`#step-num`).
+    pub step: HtmlInputElement,
+    /// See `step`.
+    pub step_num: HtmlInputElement,
+    /// Operating point readouts: gap, k, passive term, valve term, D, zone, stability,
+    /// critical mass, and the sentence.
+    pub op: [Element; 9],
+    /// Tuning target (`km` / `xn`) and the button.
+    pub tune_target: web_sys::HtmlSelectElement,
+    /// "Find infinite stiffness".
+    pub find_infinite: HtmlButtonElement,
+    /// What the tuning did.
+    pub tune_status: HtmlElement,
+    /// "Pin this configuration".
+    pub pin: HtmlButtonElement,
+    /// The list of pins.
+    pub pins: HtmlElement,
+    /// The lab's container (carries `data-step-state` and `data-step-t`).
+    pub lab: HtmlElement,
+    /// Play, pause, restart.
+    pub play: HtmlButtonElement,
+    /// See `play`.
+    pub pause: HtmlButtonElement,
+    /// See `play`.
+    pub restart: HtmlButtonElement,
+    /// Slow-motion factor (simulated seconds per real second).
+    pub speed: web_sys::HtmlSelectElement,
+    /// Simulated duration \[s\].
+    pub duration: web_sys::HtmlSelectElement,
+    /// Step readouts: time, gap now, final gap, predicted gap, outcome.
+    pub step_ro: [Element; 5],
+    /// The four step charts, in [`STEP_CANVASES`] order.
+    pub step_canvases: Vec<HtmlCanvasElement>,
+    /// The dynamic stiffness chart.
+    pub dynstiff: HtmlCanvasElement,
+    /// The schematic.
+    pub schematic: HtmlCanvasElement,
+}
+
 /// Every element the page drives.
 #[derive(Debug, Clone)]
 pub struct Ui {
@@ -94,6 +148,8 @@ pub struct Ui {
     pub share_msg: HtmlElement,
     /// "Download CSV".
     pub export_csv: HtmlButtonElement,
+    /// The teaching panels.
+    pub lab: LabUi,
 }
 
 impl Ui {
@@ -104,9 +160,12 @@ impl Ui {
             .ok_or_else(|| wasm_bindgen::JsValue::from_str("no <body>"))?;
         let main_box: Element = by_id(doc, "main-controls")?;
         let adv_box: Element = by_id(doc, "advanced-controls")?;
+        // The moving mass lives with the stability view, in plain sight.
+        let stab_box: Element = by_id(doc, "stability-controls")?;
         let mut controls = Vec::with_capacity(KEYS.len());
         for key in KEYS {
             let parent = match key.group {
+                _ if key.key == "mass" => &stab_box,
                 Group::Main => &main_box,
                 Group::Advanced => &adv_box,
             };
@@ -150,6 +209,55 @@ impl Ui {
             share_box: by_id(doc, "share")?,
             share_msg: by_id(doc, "share-msg")?,
             export_csv: by_id(doc, "export-csv")?,
+            lab: LabUi::build(doc)?,
+        })
+    }
+}
+
+impl LabUi {
+    fn build(doc: &Document) -> JsResult<LabUi> {
+        let el = |id: &str| by_id::<Element>(doc, id);
+        let mut step_canvases = Vec::new();
+        for id in STEP_CANVASES {
+            step_canvases.push(by_id(doc, id)?);
+        }
+        Ok(LabUi {
+            load: by_id(doc, "load")?,
+            load_num: by_id(doc, "load-num")?,
+            step: by_id(doc, "step")?,
+            step_num: by_id(doc, "step-num")?,
+            op: [
+                el("op-h-val")?,
+                el("op-k")?,
+                el("op-kp")?,
+                el("op-kv")?,
+                el("op-d")?,
+                el("op-zone")?,
+                el("op-stable")?,
+                el("op-crit")?,
+                el("op-sentence")?,
+            ],
+            tune_target: by_id(doc, "tune-target")?,
+            find_infinite: by_id(doc, "find-infinite")?,
+            tune_status: by_id(doc, "tune-status")?,
+            pin: by_id(doc, "pin")?,
+            pins: by_id(doc, "pins")?,
+            lab: by_id(doc, "lab")?,
+            play: by_id(doc, "step-play")?,
+            pause: by_id(doc, "step-pause")?,
+            restart: by_id(doc, "step-restart")?,
+            speed: by_id(doc, "step-speed")?,
+            duration: by_id(doc, "step-duration")?,
+            step_ro: [
+                el("step-time")?,
+                el("step-gap")?,
+                el("step-final")?,
+                el("step-predicted")?,
+                el("step-outcome")?,
+            ],
+            step_canvases,
+            dynstiff: by_id(doc, "chart-dynstiff")?,
+            schematic: by_id(doc, "schematic")?,
         })
     }
 }

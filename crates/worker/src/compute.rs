@@ -4,10 +4,18 @@
 //! Pure Rust (the clock is passed in), so native tests exercise exactly this code.
 
 use crate::protocol::{
-    same_configuration, Curves, Fault, FromWorker, MemberCurve, SolveRequest, Timings, ToWorker,
-    WorkerError, MAX_HANG_MS, TEST_FAULTS_WORKER_NAME,
+    same_configuration, Curves, Fault, FromWorker, LabRequest, LabResult, MemberCurve, Predicted,
+    SolveRequest, Timings, ToWorker, TuneTarget, Tuned, WorkerError, MAX_HANG_MS,
+    TEST_FAULTS_WORKER_NAME,
 };
-use aeropad_model::steady::{solve_curve, solve_passive};
+use aeropad_model::dynamics::{
+    dynamic_stiffness, simulate, stability_along, stability_at, DynStiffConfig, MassScan,
+    TransientConfig,
+};
+use aeropad_model::ode::State;
+use aeropad_model::params::Params;
+use aeropad_model::steady::{point_on_curve, solve_curve, solve_passive, SteadyCurve, Tracer};
+use aeropad_model::tune::{km_for_infinite_stiffness, xn_for_infinite_stiffness};
 
 /// How this worker was started.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -75,12 +83,34 @@ fn solve(req: &SolveRequest, clock: &dyn Fn() -> f64) -> Result<Curves, WorkerEr
             .validate()
             .map_err(|e| WorkerError::from_param(&e, Some(&m.label)))?;
     }
+    let (params, tuned) = match req.tune {
+        Some(target) => match tune(&req.params, target) {
+            Ok((params, threshold)) => {
+                let value = match target {
+                    TuneTarget::Km => params.km,
+                    TuneTarget::Xn => params.xn,
+                };
+                (
+                    params,
+                    Some(Tuned::Set {
+                        target,
+                        value,
+                        threshold,
+                        params,
+                    }),
+                )
+            }
+            Err(error) => (req.params, Some(Tuned::Failed { target, error })),
+        },
+        None => (req.params, None),
+    };
+    let tune_ms = clock() - t0;
     let primary =
-        solve_curve(&req.params, &req.options).map_err(|e| WorkerError::from_solve(&e, None))?;
+        solve_curve(&params, &req.options).map_err(|e| WorkerError::from_solve(&e, None))?;
     let t1 = clock();
     let mut family = Vec::with_capacity(req.family.len());
     for m in &req.family {
-        let is_primary = same_configuration(&m.params, &req.params);
+        let is_primary = same_configuration(&m.params, &params);
         let curve = if is_primary {
             primary.clone()
         } else {
@@ -96,30 +126,123 @@ fn solve(req: &SolveRequest, clock: &dyn Fn() -> f64) -> Result<Curves, WorkerEr
     let t2 = clock();
     let passive = if req.passive {
         Some(
-            solve_passive(&req.params, &req.options)
+            solve_passive(&params, &req.options)
                 .map_err(|e| WorkerError::from_solve(&e, Some("passive pad")))?,
         )
     } else {
         None
     };
     let t3 = clock();
+    let lab = match &req.lab {
+        Some(lab) => Some(run_lab(&params, &primary, lab)?),
+        None => None,
+    };
+    let t4 = clock();
     Ok(Curves {
         primary,
         family,
         passive,
+        lab,
+        tuned,
         timings: Timings {
-            total_ms: t3 - t0,
-            primary_ms: t1 - t0,
+            total_ms: t4 - t0,
+            primary_ms: t1 - t0 - tune_ms,
             family_ms: t2 - t1,
             passive_ms: t3 - t2,
+            lab_ms: t4 - t3 + tune_ms,
         },
+    })
+}
+
+fn dyn_err(e: aeropad_model::DynamicsError) -> WorkerError {
+    WorkerError::from_dynamics(&e)
+}
+
+/// How far past the tuning threshold the tuned value is put, relative (k_m) or in
+/// metres (x_n), on the side without an S-bend: exactly at the threshold the curve has
+/// one point of infinite stiffness that the tracer may flag as a fold.
+pub const TUNE_MARGIN_REL: f64 = 1e-3;
+/// See [`TUNE_MARGIN_REL`] \[m\].
+pub const TUNE_MARGIN_XN_M: f64 = 0.02e-6;
+
+/// `params` with `target` set just past the value at which the S-bend vanishes
+/// (quasi-static infinite stiffness), on the side without an S-bend; with that value.
+fn tune(params: &Params, target: TuneTarget) -> Result<(Params, f64), WorkerError> {
+    let mut p = *params;
+    let err = |e: aeropad_model::SolveError| WorkerError::from_solve(&e, None);
+    let threshold = match target {
+        TuneTarget::Km => {
+            let k = km_for_infinite_stiffness(params).map_err(err)?;
+            // Stiffer membranes have no S-bend.
+            p.km = k * (1.0 + TUNE_MARGIN_REL);
+            k
+        }
+        TuneTarget::Xn => {
+            let x = xn_for_infinite_stiffness(params).map_err(err)?;
+            // More open nozzles (larger x_n) have no S-bend.
+            p.xn = x + TUNE_MARGIN_XN_M;
+            x
+        }
+    };
+    p.validate()
+        .map_err(|e| WorkerError::from_param(&e, None))?;
+    Ok((p, threshold))
+}
+
+/// The lab at the operating load of `req` on `curve` (the primary curve of `params`).
+/// Fails only when no operating point can be found; each dynamics part carries its own
+/// error otherwise.
+fn run_lab(
+    params: &Params,
+    curve: &SteadyCurve,
+    req: &LabRequest,
+) -> Result<LabResult, WorkerError> {
+    let load_span = curve.load_span();
+    let (lo, hi) = load_span;
+    if !(lo.is_finite() && hi.is_finite()) {
+        return Err(WorkerError::protocol(
+            "the primary curve has no finite load",
+        ));
+    }
+    let load_n = req.load_n.unwrap_or(0.5 * (lo + hi)).clamp(lo, hi);
+    let tracer = Tracer::new(params).map_err(|e| WorkerError::from_solve(&e, None))?;
+    let operating =
+        point_on_curve(&tracer, curve, load_n).map_err(|e| WorkerError::from_solve(&e, None))?;
+    let scan = MassScan::default();
+    let stability = stability_at(params, &operating, &scan).map_err(dyn_err);
+    let along = stability_along(params, curve).map_err(dyn_err);
+    let target = load_n + req.step_n;
+    let prediction = match point_on_curve(&tracer, curve, target) {
+        Ok(p) => Predicted::Steady(p),
+        Err(_) => Predicted::NoEquilibrium,
+    };
+    let cfg = TransientConfig {
+        duration: req.duration_s,
+        samples: req.samples,
+        ..TransientConfig::default()
+    };
+    let transient = simulate(params, &State::at_rest(&operating), target, &cfg).map_err(dyn_err);
+    let dynamic_stiffness = req.dynamic_stiffness.then(|| {
+        dynamic_stiffness(params, &operating, &DynStiffConfig::default()).map_err(dyn_err)
+    });
+    Ok(LabResult {
+        load_n,
+        load_span,
+        step_n: req.step_n,
+        mass_kg: params.mass,
+        operating,
+        stability,
+        along,
+        transient,
+        prediction,
+        dynamic_stiffness,
     })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::protocol::{ErrorKind, FamilyMember};
+    use crate::protocol::{ErrorKind, FamilyMember, LabRequest, Predicted, TuneTarget, Tuned};
     use aeropad_model::params::Params;
     use aeropad_model::presets::preset;
     use std::cell::Cell;
@@ -154,8 +277,10 @@ mod tests {
             curves.point_count(),
             curves.primary.points.len() + passive.points.len()
         );
-        // The ticking clock advances 1 ms a call: four calls, three intervals.
-        assert_eq!(curves.timings.total_ms, 3.0);
+        // The ticking clock advances 1 ms a call: six calls (start, after tuning, primary,
+        // family, passive, lab), five intervals.
+        assert_eq!(curves.timings.total_ms, 5.0);
+        assert!(curves.lab.is_none() && curves.tuned.is_none());
     }
 
     #[test]
@@ -285,5 +410,111 @@ mod tests {
     fn a_test_panic_panics() {
         let on = Config { test_faults: true };
         handle(&ToWorker::Fault(Fault::Panic), on, &ticking_clock());
+    }
+
+    fn lab_answer(params: Params, lab: LabRequest, tune: Option<TuneTarget>) -> Curves {
+        let mut req = SolveRequest::new(9, params);
+        req.lab = Some(lab);
+        req.tune = tune;
+        match answer(&ToWorker::Solve(req), &ticking_clock()) {
+            FromWorker::Done { curves, .. } => curves,
+            other => panic!("expected Done, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn the_lab_steps_from_the_operating_point_to_the_prediction() {
+        let fig = preset("fig11").expect("fig11");
+        let curves = lab_answer(
+            fig.params,
+            LabRequest {
+                load_n: Some(120.0),
+                ..LabRequest::default()
+            },
+            None,
+        );
+        let lab = curves.lab.expect("lab requested");
+        assert_eq!(lab.load_n, 120.0);
+        assert!((lab.operating.load - 120.0).abs() < 1e-6 * 120.0);
+        assert!(
+            lab.operating.stiffness < 0.0,
+            "fig11 at 120 N overcompensates"
+        );
+        let Predicted::Steady(next) = lab.prediction else {
+            panic!("100 N is carried")
+        };
+        let run = lab.transient.expect("a run");
+        let last = run.samples.last().expect("samples");
+        assert!(
+            (last.h - next.h).abs() < 0.01 * next.h,
+            "end {} vs prediction {}",
+            last.h,
+            next.h
+        );
+        // Overcompensation: less load, smaller gap.
+        assert!(next.h < lab.operating.h);
+        let along = lab.along.expect("flags");
+        assert_eq!(along.len(), curves.primary.points.len());
+        assert!(lab.stability.expect("stability").stable);
+        assert!(lab.dynamic_stiffness.expect("requested").is_ok());
+    }
+
+    #[test]
+    fn the_lab_clamps_the_load_and_defaults_to_mid_span() {
+        let curves = lab_answer(
+            Params::default(),
+            LabRequest {
+                load_n: Some(1e9),
+                dynamic_stiffness: false,
+                ..LabRequest::default()
+            },
+            None,
+        );
+        let lab = curves.lab.expect("lab");
+        assert_eq!(lab.load_n, lab.load_span.1);
+        assert!(lab.dynamic_stiffness.is_none());
+        // The largest load plus a negative step is carried; a step beyond it is not.
+        let curves = lab_answer(
+            Params::default(),
+            LabRequest {
+                load_n: None,
+                step_n: 1e6,
+                ..LabRequest::default()
+            },
+            None,
+        );
+        let lab = curves.lab.expect("lab");
+        let (lo, hi) = lab.load_span;
+        assert!((lab.load_n - 0.5 * (lo + hi)).abs() < 1e-9 * hi);
+        assert_eq!(lab.prediction, Predicted::NoEquilibrium);
+    }
+
+    #[test]
+    fn tuning_removes_the_s_bend() {
+        let fig = preset("fig10").expect("fig10");
+        let mut p = fig.params;
+        p.km = 1.5e5;
+        let before = lab_answer(p, LabRequest::default(), None);
+        assert!(!before.primary.folds.is_empty(), "k_m 1.5e5 has an S-bend");
+        for target in [TuneTarget::Km, TuneTarget::Xn] {
+            let after = lab_answer(p, LabRequest::default(), Some(target));
+            let Some(Tuned::Set {
+                params,
+                value,
+                threshold,
+                ..
+            }) = after.tuned
+            else {
+                panic!("{target:?}: {:?}", after.tuned)
+            };
+            assert!(value > threshold, "{target:?}: {value} ≤ {threshold}");
+            assert!((value - threshold).abs() <= 1e-3 * threshold.abs().max(1e-4));
+            assert_ne!(params, p);
+            assert!(
+                after.primary.folds.is_empty(),
+                "{target:?} = {value}: folds {:?}",
+                after.primary.folds
+            );
+        }
     }
 }

@@ -9,21 +9,29 @@
 //! [`aeropad_model::steady::CurvePoint`]); stiffness may be ±∞ at folds, which
 //! serde-wasm-bindgen carries as JS `Infinity` (no JSON on this path).
 //!
+//! Version 3 adds the teaching lab: a [`SolveRequest`] may carry a [`LabRequest`]
+//! (operating load, load step, moving mass from the parameters) answered in
+//! [`Curves::lab`] by a [`LabResult`] (operating point, its stability, the stability flags
+//! along the primary curve, the step transient with its static prediction, the dynamic
+//! stiffness), and a [`TuneTarget`] answered in [`Curves::tuned`] (the primary
+//! configuration is tuned for infinite stiffness before anything is traced).
+//!
 //! Failure: a panic in the worker posts [`FromWorker::Panicked`] just before the wasm
 //! traps; the page then restarts the worker. [`ToWorker::Fault`] provokes a panic or a
 //! hang for the end-to-end tests and is honoured only by a worker started under the name
 //! [`TEST_FAULTS_WORKER_NAME`] (the page does that only for a test harness, never for a link).
 
+use aeropad_model::dynamics::{DynamicStiffness, DynamicsError, Stability, Transient};
 use aeropad_model::params::{ParamError, Params, KEYS};
 use aeropad_model::query::format_number;
-use aeropad_model::steady::{CurveOptions, SteadyCurve};
+use aeropad_model::steady::{CurveOptions, CurvePoint, SteadyCurve};
 use aeropad_model::SolveError;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 /// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
 /// worker that speaks another one (a stale cached worker after a deploy).
-pub const PROTOCOL_VERSION: u32 = 2;
+pub const PROTOCOL_VERSION: u32 = 3;
 
 /// Most family members one request may carry (a preset family, later pinned configurations).
 pub const MAX_FAMILY: usize = 12;
@@ -80,6 +88,65 @@ pub struct SolveRequest {
     pub passive: bool,
     /// Resolution and gap window of every curve.
     pub options: CurveOptions,
+    /// The teaching lab at an operating point of the primary configuration (`None`:
+    /// curves only). Computed for the primary configuration alone.
+    pub lab: Option<LabRequest>,
+    /// Tune the primary configuration for infinite stiffness first: the curves (and the
+    /// lab) are then those of the tuned configuration, reported in [`Curves::tuned`].
+    pub tune: Option<TuneTarget>,
+}
+
+/// Longest step-response duration a request may ask for \[s\].
+pub const MAX_STEP_DURATION_S: f64 = 2.0;
+
+/// Most output samples of one step response.
+pub const MAX_STEP_SAMPLES: usize = 5_000;
+
+/// What the lab computes at the operating point. The moving mass is the parameters' `mass`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LabRequest {
+    /// Operating load \[N\], clamped to the primary curve's load span; `None`: the
+    /// middle of the span.
+    pub load_n: Option<f64>,
+    /// Load step ΔF \[N\] (negative: the load decreases, the pad lifts).
+    pub step_n: f64,
+    /// Simulated time after the step \[s\], in (0, [`MAX_STEP_DURATION_S`]].
+    pub duration_s: f64,
+    /// Output samples of the step response, 2 … [`MAX_STEP_SAMPLES`].
+    pub samples: usize,
+    /// Also sweep the dynamic stiffness at the operating point.
+    pub dynamic_stiffness: bool,
+}
+
+impl Default for LabRequest {
+    fn default() -> Self {
+        LabRequest {
+            load_n: None,
+            step_n: -20.0,
+            duration_s: 0.06,
+            samples: 601,
+            dynamic_stiffness: true,
+        }
+    }
+}
+
+/// Which parameter the infinite-stiffness tuning sets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum TuneTarget {
+    /// The membrane stiffness k_m (`km`).
+    Km,
+    /// The nozzle preload x_n (`xn`).
+    Xn,
+}
+
+impl TuneTarget {
+    /// The key table's key of the parameter set.
+    pub fn key(self) -> &'static str {
+        match self {
+            TuneTarget::Km => "km",
+            TuneTarget::Xn => "xn",
+        }
+    }
 }
 
 /// One labelled configuration of a family.
@@ -135,8 +202,71 @@ pub struct Curves {
     pub family: Vec<MemberCurve>,
     /// The passive pad of the primary configuration, if requested.
     pub passive: Option<SteadyCurve>,
+    /// The lab at the operating point, if requested.
+    pub lab: Option<LabResult>,
+    /// The outcome of the requested tuning, if any.
+    pub tuned: Option<Tuned>,
     /// Where the worker's time went.
     pub timings: Timings,
+}
+
+/// The outcome of a [`TuneTarget`] request.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum Tuned {
+    /// The parameter was set: `params` is the tuned primary configuration (the one the
+    /// curves belong to) and `value` the new value \[SI: N/m or m\].
+    Set {
+        /// Which parameter.
+        target: TuneTarget,
+        /// Its new value, SI: just past `threshold`, on the side without an S-bend.
+        value: f64,
+        /// The value at which the S-bend vanishes (the tuning result), SI.
+        threshold: f64,
+        /// The whole tuned configuration.
+        params: Params,
+    },
+    /// No setting exists (or the tuning failed): the curves are of the untuned
+    /// configuration.
+    Failed {
+        /// Which parameter.
+        target: TuneTarget,
+        /// Why, for the user.
+        error: WorkerError,
+    },
+}
+
+/// The static prediction for the load after the step, F + ΔF.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Predicted {
+    /// The equilibrium carrying F + ΔF (the largest-gap one).
+    Steady(CurvePoint),
+    /// No equilibrium carries F + ΔF.
+    NoEquilibrium,
+}
+
+/// The lab at one operating point of the primary configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LabResult {
+    /// The operating load used \[N\] (the requested one, clamped to `load_span`).
+    pub load_n: f64,
+    /// Smallest and largest load of the primary curve \[N\].
+    pub load_span: (f64, f64),
+    /// The load step ΔF used \[N\].
+    pub step_n: f64,
+    /// The moving mass the stability holds for \[kg\].
+    pub mass_kg: f64,
+    /// The operating point (the largest-gap equilibrium carrying `load_n`).
+    pub operating: CurvePoint,
+    /// Its linear stability at `mass_kg`, with the critical mass.
+    pub stability: Result<Stability, WorkerError>,
+    /// Dynamic stability of every point of the primary curve at `mass_kg`.
+    pub along: Result<Vec<bool>, WorkerError>,
+    /// The response to the step (starting at rest at the operating point).
+    pub transient: Result<Transient, WorkerError>,
+    /// The static prediction for `load_n + step_n`.
+    pub prediction: Predicted,
+    /// The dynamic stiffness at the operating point, if requested.
+    pub dynamic_stiffness: Option<Result<DynamicStiffness, WorkerError>>,
 }
 
 impl Curves {
@@ -175,6 +305,8 @@ pub struct Timings {
     pub family_ms: f64,
     /// The passive curve.
     pub passive_ms: f64,
+    /// The lab (operating point, stability, transient, dynamic stiffness) and tuning.
+    pub lab_ms: f64,
 }
 
 /// What kind of failure a [`WorkerError`] is.
@@ -232,6 +364,19 @@ impl WorkerError {
         }
     }
 
+    /// A dynamics failure (of the primary configuration's lab).
+    pub fn from_dynamics(err: &DynamicsError) -> Self {
+        match err {
+            DynamicsError::Solve(e) => Self::from_solve(e, None),
+            _ => WorkerError {
+                kind: ErrorKind::Solve,
+                key: None,
+                member: None,
+                message: err.to_string(),
+            },
+        }
+    }
+
     /// A parameter failure.
     pub fn from_param(err: &ParamError, member: Option<&str>) -> Self {
         Self::from_solve(&SolveError::Param(err.clone()), member)
@@ -261,6 +406,8 @@ impl SolveRequest {
             family: Vec::new(),
             passive: true,
             options: CurveOptions::default(),
+            lab: None,
+            tune: None,
         }
     }
 
@@ -284,6 +431,26 @@ impl SolveRequest {
                 "{} family members requested, at most {MAX_FAMILY}",
                 self.family.len()
             )));
+        }
+        if let Some(lab) = &self.lab {
+            let finite = |v: f64| v.is_finite();
+            if !lab.load_n.is_none_or(finite) || !finite(lab.step_n) {
+                return Err(WorkerError::protocol(
+                    "the lab's load and step must be finite numbers",
+                ));
+            }
+            if !(lab.duration_s > 0.0 && lab.duration_s <= MAX_STEP_DURATION_S) {
+                return Err(WorkerError::protocol(format!(
+                    "step duration {} s must lie in (0, {MAX_STEP_DURATION_S}] s",
+                    lab.duration_s
+                )));
+            }
+            if !(2..=MAX_STEP_SAMPLES).contains(&lab.samples) {
+                return Err(WorkerError::protocol(format!(
+                    "{} step samples requested, 2 … {MAX_STEP_SAMPLES} allowed",
+                    lab.samples
+                )));
+            }
         }
         Ok(())
     }

@@ -12,8 +12,9 @@ use aeropad_model::steady::{CurveOptions, CurvePoint, SteadyCurve, Zone};
 use aeropad_worker::compute::Config;
 use aeropad_worker::js::{from_js, to_js};
 use aeropad_worker::protocol::{
-    Curves, ErrorKind, FamilyMember, Fault, FromWorker, MemberCurve, SolveRequest, Timings,
-    ToWorker, WorkerError, MAX_PANIC_MESSAGE, PROTOCOL_VERSION, TEST_FAULTS_WORKER_NAME,
+    Curves, ErrorKind, FamilyMember, Fault, FromWorker, LabRequest, MemberCurve, Predicted,
+    SolveRequest, Timings, ToWorker, TuneTarget, WorkerError, MAX_PANIC_MESSAGE, PROTOCOL_VERSION,
+    TEST_FAULTS_WORKER_NAME,
 };
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
@@ -76,6 +77,11 @@ fn every_message_round_trips() {
             min_points: 50,
             max_points: 500,
         },
+        lab: Some(LabRequest {
+            load_n: Some(120.0),
+            ..LabRequest::default()
+        }),
+        tune: Some(TuneTarget::Xn),
     });
     assert_eq!(round_trip(&solve), solve);
 
@@ -105,11 +111,14 @@ fn every_message_round_trips() {
                 curve: curve.clone(),
             }],
             passive: None,
+            lab: None,
+            tuned: None,
             timings: Timings {
                 total_ms: 3.5,
                 primary_ms: 2.0,
                 family_ms: 0.25,
                 passive_ms: 1.25,
+                lab_ms: 0.0,
             },
         },
     };
@@ -269,4 +278,35 @@ fn a_long_panic_message_is_cut() {
         unreachable!()
     };
     assert_eq!(message, "short");
+}
+
+#[wasm_bindgen_test]
+fn a_lab_request_survives_the_js_boundary() {
+    let p = preset("fig11").expect("fig11");
+    let mut req = SolveRequest::new(15, p.params);
+    req.lab = Some(LabRequest {
+        load_n: Some(120.0),
+        ..LabRequest::default()
+    });
+    let answer: FromWorker =
+        from_js(handle_js(to_js(&ToWorker::Solve(req)).unwrap(), &clock)).unwrap();
+    let FromWorker::Done { curves, .. } = answer else {
+        panic!("expected Done, got {answer:?}")
+    };
+    // The whole answer, lab included (Result fields, the transient), round-trips exactly.
+    let done = FromWorker::Done {
+        id: 15,
+        curves: curves.clone(),
+    };
+    assert_eq!(round_trip(&done), done);
+    let lab = curves.lab.expect("lab requested");
+    assert!((lab.operating.load - 120.0).abs() < 1e-6 * 120.0);
+    let run = lab.transient.expect("a step response");
+    assert!(run.samples.len() > 100);
+    let Predicted::Steady(next) = lab.prediction else {
+        panic!("100 N is carried on fig11")
+    };
+    assert!((next.load - 100.0).abs() < 1e-3);
+    let along = lab.along.expect("stability flags");
+    assert_eq!(along.len(), curves.primary.points.len());
 }
