@@ -93,20 +93,31 @@ const firstDrawProbe = () => {
   else document.addEventListener('DOMContentLoaded', watch);
 };
 
-// One input on a range control; resolves with [ms to the redraw hook, ms to the next frame].
+// One input on a range control; resolves with [ms to the redraw hook, ms to the next
+// frame, ms until the whole state is drawn]. The page draws the curves first and the lab
+// (step response, stability, K(ω)) after; `aria-busy="false"` on #charts marks the end.
 async function move(page, id, value) {
   return page.evaluate(([id, value]) => new Promise((resolve) => {
     const el = document.getElementById(id);
+    const charts = document.getElementById('charts');
     const seq0 = Number(document.body.dataset.renderSeq);
     let t0 = 0;
-    const obs = new MutationObserver(() => {
-      if (Number(document.body.dataset.renderSeq) > seq0) {
+    let drawn = null;
+    let framed = null;
+    const done = () => {
+      if (drawn !== null && framed !== null && charts.getAttribute('aria-busy') === 'false') {
         obs.disconnect();
-        const drawn = performance.now() - t0;
-        requestAnimationFrame(() => resolve([drawn, performance.now() - t0]));
+        resolve([drawn, framed, performance.now() - t0]);
       }
+    };
+    const obs = new MutationObserver(() => {
+      if (drawn === null && Number(document.body.dataset.renderSeq) > seq0) {
+        drawn = performance.now() - t0;
+        requestAnimationFrame(() => { framed = performance.now() - t0; done(); });
+      }
+      done();
     });
-    obs.observe(document.body, { attributes: true, attributeFilter: ['data-render-seq'] });
+    obs.observe(document.body, { attributes: true, subtree: true, attributeFilter: ['data-render-seq', 'aria-busy'] });
     t0 = performance.now();
     el.value = String(value);
     el.dispatchEvent(new Event('input', { bubbles: true }));
@@ -137,14 +148,15 @@ try {
   await page.goto(base);
   await page.waitForFunction(() => Number(document.body.dataset.renderSeq) >= 1);
   for (let i = 0; i < 5; i++) await move(page, 'km', 170000 + 1000 * i); // warm-up
-  const drawn = [], framed = [];
+  const drawn = [], framed = [], complete = [];
   for (let i = 0; i < moves; i++) {
     // Alternate the two main sliders over their usual span.
-    const [a, b] = i % 2 === 0
+    const [a, b, c] = i % 2 === 0
       ? await move(page, 'km', 100000 + 5000 * (i % 40))
       : await move(page, 'xn', -35 + 0.5 * (i % 50));
     drawn.push(a);
     framed.push(b);
+    complete.push(c);
   }
   const status = await page.locator('#status').textContent();
 
@@ -183,6 +195,7 @@ try {
     dpr,
     slider_to_redraw_ms: stats(drawn),
     slider_to_next_frame_ms: stats(framed),
+    slider_to_complete_ms: stats(complete),
     drag_60_inputs_per_s: drag,
     cold_load_to_first_chart_ms: { ...stats(cold), all: cold },
     sizes,
@@ -194,6 +207,7 @@ try {
   console.log(`Aeropad web benchmark (headless ${browser.version()}, devicePixelRatio ${dpr})`);
   console.log(`  slider input → redraw      median ${ms(result.slider_to_redraw_ms.median)}, p95 ${ms(result.slider_to_redraw_ms.p95)}  (${moves} moves of #km/#xn; max ${ms(result.slider_to_redraw_ms.max)})`);
   console.log(`  slider input → next frame  median ${ms(result.slider_to_next_frame_ms.median)}, p95 ${ms(result.slider_to_next_frame_ms.p95)}`);
+  console.log(`  slider input → all drawn  median ${ms(result.slider_to_complete_ms.median)}, p95 ${ms(result.slider_to_complete_ms.p95)}  (curves, then the step/stability lab)`);
   console.log(`  1 s drag at 60 inputs/s     ${drag.redraws} redraws for ${drag.inputs} inputs; last input → redraw ${ms(drag.lastInputToDraw)}`);
   console.log(`  cold load → first chart     median ${ms(result.cold_load_to_first_chart_ms.median)} (${cold.map((c) => c.toFixed(0)).join(', ')} ms)`);
   console.log(`  wasm + js gzip -9           ${(gzipTotal / 1024).toFixed(1)} KiB`);

@@ -37,9 +37,9 @@ use aeropad_model::query::format_number;
 use aeropad_model::steady::{CurvePoint, Zone};
 use aeropad_worker::js::{from_js, to_js};
 use aeropad_worker::protocol::{
-    same_configuration, Curves, Fault, FromWorker, LabRequest, LabResult, Predicted, SolveRequest,
-    ToWorker, TuneTarget, Tuned, WorkerError, PROTOCOL_VERSION, TEST_FAULTS_WORKER_NAME,
-    WORKER_NAME,
+    same_configuration, Curves, FamilyMember, Fault, FromWorker, LabRequest, LabResult, Predicted,
+    SolveRequest, ToWorker, TuneTarget, Tuned, WorkerError, PROTOCOL_VERSION,
+    TEST_FAULTS_WORKER_NAME, WORKER_NAME,
 };
 use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
@@ -113,6 +113,14 @@ struct App {
     last_lab_ms: f64,
     /// The lab's charts need redrawing at the next redraw (not only the steady ones).
     lab_dirty: bool,
+    /// The drawn curves came without their lab; a complete request follows when idle.
+    lab_missing: bool,
+    /// What the newest request's curves were computed for (parameters, family).
+    requested_curves: Option<(Params, Vec<FamilyMember>)>,
+    /// What the drawn curves were computed for.
+    drawn_curves: Option<(Params, Vec<FamilyMember>)>,
+    /// The parameters (valve keys at their defaults) of the drawn passive-pad curve.
+    drawn_passive: Option<Params>,
     /// The lab of the drawn answer and the parameters it belongs to.
     lab: Option<LabResult>,
     lab_params: Params,
@@ -161,6 +169,10 @@ pub fn start() -> JsResult<()> {
         last_points: 0,
         last_lab_ms: 0.0,
         lab_dirty: true,
+        lab_missing: false,
+        requested_curves: None,
+        drawn_curves: None,
+        drawn_passive: None,
         lab: None,
         lab_params: Params::default(),
         clock: Clock {
@@ -848,15 +860,24 @@ impl App {
             ..LabRequest::default()
         };
         let tune = self.tune_next.take();
-        let req = self.scheduler.submit(|id| {
-            let mut family = state.family();
-            family.extend(state.pin_members());
-            SolveRequest {
-                family,
-                lab: Some(lab),
-                tune,
-                ..SolveRequest::new(id, state.params)
-            }
+        let mut family = state.family();
+        family.extend(state.pin_members());
+        // Curves first: when the curves change, ask for them alone (a few ms) and draw
+        // them; the lab (transient, stability, K(ω): the heavy part) follows in a second
+        // request once the worker is idle. When only the lab's inputs changed (load,
+        // step, duration), ask for everything at once.
+        let curves_key = (state.params, family.clone());
+        let with_lab = tune.is_some() || self.drawn_curves.as_ref() == Some(&curves_key);
+        self.requested_curves = Some(curves_key);
+        // The passive pad does not depend on the valve: trace it again only when one of
+        // its own parameters changed (it is 40 % of an answer's points).
+        let with_passive = self.drawn_passive.as_ref() != Some(&passive_pad_params(&state.params));
+        let req = self.scheduler.submit(|id| SolveRequest {
+            family,
+            passive: with_passive,
+            lab: with_lab.then_some(lab),
+            tune,
+            ..SolveRequest::new(id, state.params)
         });
         if let Some(req) = req {
             self.post(req);
@@ -1080,6 +1101,12 @@ impl App {
                         a.show_recovered(id);
                         a.accept(curves);
                         a.redraw();
+                        // The curves came without their lab (asked for during a drag):
+                        // now that nothing else is queued, ask for the complete state.
+                        let idle = a.scheduler.in_flight().is_none() && !a.scheduler.has_pending();
+                        if a.lab_missing && idle {
+                            a.request();
+                        }
                     }
                     None
                 }
@@ -1217,13 +1244,27 @@ impl App {
             .set_attribute("data-unstable-points", &unstable.to_string());
         let scene = Scene {
             series,
-            passive: curves.passive,
+            passive: match curves.passive {
+                Some(p) => {
+                    self.drawn_passive = Some(passive_pad_params(&self.state.params));
+                    Some(p)
+                }
+                // Not asked for: the drawn one is still the passive pad of these parameters.
+                None => self.scene.as_mut().and_then(|s| s.passive.take()),
+            },
             operating: lab.as_ref().map(|l| l.operating),
             stability,
             ..Scene::default()
         };
-        self.lab_params = self.state.params;
-        self.accept_lab(lab);
+        // Without a lab (curves-only answer during a drag) the previous lab stays on its
+        // panel and charts until the complete answer arrives; only its marks on the
+        // steady charts, which belong to the old curve, are left out above.
+        self.lab_missing = lab.is_none();
+        self.drawn_curves = self.requested_curves.clone();
+        if lab.is_some() {
+            self.lab_params = self.state.params;
+            self.accept_lab(lab);
+        }
         self.picked = match (old_series, picked_h) {
             (Some(s), Some(h)) => {
                 let curve = match s {
@@ -1922,5 +1963,23 @@ impl App {
         if let Err(e) = result {
             canvas_message(canvas, &format!("Schematic: {e}"), self.dark, dpr);
         }
+    }
+}
+
+/// `p` with every valve-only parameter at its default: two configurations with equal
+/// results have the same passive pad (orifices fed straight from Ps).
+fn passive_pad_params(p: &Params) -> Params {
+    let d = Params::default();
+    Params {
+        km: d.km,
+        xn: d.xn,
+        xbp: d.xbp,
+        dn: d.dn,
+        dm: d.dm,
+        s: d.s,
+        v1: d.v1,
+        mass: d.mass,
+        h_contact: d.h_contact,
+        ..*p
     }
 }
