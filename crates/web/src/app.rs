@@ -1626,22 +1626,7 @@ fn draw_chart(
     scene: &Scene,
     dpr: f64,
 ) -> Option<Layout> {
-    let rect = canvas.get_bounding_client_rect();
-    let (w, h) = (
-        (rect.width() * dpr).round() as u32,
-        (rect.height() * dpr).round() as u32,
-    );
-    if w == 0 || h == 0 {
-        return None;
-    }
-    if canvas.width() != w {
-        canvas.set_width(w);
-    }
-    if canvas.height() != h {
-        canvas.set_height(h);
-    }
-    let backend = CanvasBackend::with_canvas_object(canvas.clone())?;
-    let root = backend.into_drawing_area();
+    let root = canvas_root(canvas, dpr)?;
     match aeropad_charts::draw(&root, kind, scene) {
         Ok(layout) => Some(layout),
         Err(e) => {
