@@ -128,6 +128,8 @@ struct App {
     clock: Clock,
     anim_pending: bool,
     anim_last_ms: Option<f64>,
+    /// Time stamp of the last drawn animation frame \[ms\].
+    anim_drawn_ms: Option<f64>,
     anim_cb: Option<AnimCallback>,
     /// Tuning to send with the next request (the "Find infinite stiffness" button).
     tune_next: Option<TuneTarget>,
@@ -183,6 +185,7 @@ pub fn start() -> JsResult<()> {
         },
         anim_pending: false,
         anim_last_ms: None,
+        anim_drawn_ms: None,
         anim_cb: None,
         tune_next: None,
     }));
@@ -528,8 +531,17 @@ fn wire_lab(app: &Shared) -> JsResult<()> {
             app.clock.advance(ts - last);
         }
         app.anim_last_ms = Some(ts);
-        app.draw_lab_frame();
-        if app.clock.play == Play::Playing {
+        // Slow motion needs no 60 fps: draw at most every 30 ms, and not at all while the
+        // worker is busy with a newer state (its answer will replace this lab), so that
+        // the animation never delays a slider's redraw. The last frame is always drawn.
+        let busy = app.scheduler.in_flight().is_some() || app.scheduler.has_pending();
+        let due = app.anim_drawn_ms.is_none_or(|d| ts - d >= ANIM_FRAME_MS);
+        let playing = app.clock.play == Play::Playing;
+        if !playing || (due && !busy) {
+            app.draw_lab_frame();
+            app.anim_drawn_ms = Some(ts);
+        }
+        if playing {
             app.schedule_anim();
         } else {
             app.anim_last_ms = None;
@@ -538,6 +550,9 @@ fn wire_lab(app: &Shared) -> JsResult<()> {
     app.borrow_mut().anim_cb = Some(Rc::new(anim));
     Ok(())
 }
+
+/// Least time between two drawn frames of the step animation \[ms\].
+const ANIM_FRAME_MS: f64 = 30.0;
 
 /// A number typed in a field, if it is one (finite).
 fn finite_number(text: &str) -> Option<f64> {
