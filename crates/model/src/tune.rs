@@ -80,7 +80,8 @@ fn rel_d(d: f64, _p1: f64, tracer: &Tracer) -> f64 {
 }
 
 /// Find where `f` (min D) changes from ≥ 0 (no S-bend) to < 0, scanning `grid` in order
-/// from the no-S-bend end, then bisecting. Returns the value at the threshold.
+/// from the no-S-bend end, then bisecting to 1e-9 relative. Returns the threshold's
+/// no-S-bend side (f ≥ 0 there).
 fn threshold(
     grid: &[f64],
     f: impl Fn(f64) -> Result<f64, SolveError>,
@@ -103,7 +104,8 @@ fn threshold(
                         break;
                     }
                 }
-                return Ok(0.5 * (ok + bad));
+                // The no-S-bend side of the final bracket: at the returned value min D ≥ 0.
+                return Ok(ok);
             }
         }
         prev = Some((v, fv));
@@ -118,8 +120,8 @@ fn threshold(
     })
 }
 
-/// k_m \[N/m\] at which the S-bend just vanishes for the other parameters of `params`
-/// (the largest k_m with an S-bend, approached from the stiff side).
+/// k_m \[N/m\] at which the S-bend just vanishes for the other parameters of `params`:
+/// the softest membrane without one (to 1e-9 relative), approached from the stiff side.
 pub fn km_for_infinite_stiffness(params: &Params) -> Result<f64, SolveError> {
     params.validate()?;
     let k = params::key("km").ok_or(SolveError::OutOfDomain { what: "km key" })?;
@@ -137,8 +139,9 @@ pub fn km_for_infinite_stiffness(params: &Params) -> Result<f64, SolveError> {
     threshold(&grid, f, "membrane stiffness k_m").map(f64::exp)
 }
 
-/// x_n \[m\] at which the S-bend just vanishes for the other parameters of `params`
-/// (approached from the open side: the least preload that makes an S-bend).
+/// x_n \[m\] at which the S-bend just vanishes for the other parameters of `params`:
+/// the strongest preload without one, approached from the open side (a far stronger
+/// preload that never lets the valve regulate has none either; that is not this one).
 pub fn xn_for_infinite_stiffness(params: &Params) -> Result<f64, SolveError> {
     params.validate()?;
     let k = params::key("xn").ok_or(SolveError::OutOfDomain { what: "xn key" })?;
