@@ -7,99 +7,15 @@ use aeropad_model::{
     partials, point_at_load, presets, solve_curve, solve_passive, CurveOptions, Params,
 };
 use serde_json::Value;
-use std::process::{Command, Output};
+mod common;
+
+use common::{bad, ok, run, Csv};
 
 const HEADER: &str =
     "p1_pa,p2_pa,p0_pa,h_um,x_um,load_n,flow_kg_s,flow_nl_min,stiffness_n_per_um,zone";
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_aeropad"))
-        .args(args)
-        .output()
-        .expect("the aeropad binary runs")
-}
-
-/// Run, expect exit 0, empty stderr and no NaN; return stdout.
-fn ok(args: &[&str]) -> String {
-    let out = run(args);
-    let stdout = String::from_utf8(out.stdout).expect("utf-8 stdout");
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(0), "{args:?}: stderr {stderr}");
-    assert!(stderr.is_empty(), "{args:?}: stderr {stderr}");
-    assert!(
-        !stdout.to_ascii_lowercase().contains("nan"),
-        "{args:?}: NaN in output"
-    );
-    stdout
-}
-
-/// Run, expect exit 2, nothing on stdout and exactly one stderr line containing `needle`.
-fn bad(args: &[&str], needle: &str) -> String {
-    let out = run(args);
-    let stderr = String::from_utf8(out.stderr).expect("utf-8 stderr");
-    assert_eq!(out.status.code(), Some(2), "{args:?}: stderr {stderr}");
-    assert!(out.stdout.is_empty(), "{args:?}: stdout not empty");
-    let lines: Vec<&str> = stderr.lines().collect();
-    assert_eq!(lines.len(), 1, "{args:?}: stderr not one line: {stderr}");
-    assert!(
-        lines[0].contains(needle),
-        "{args:?}: `{needle}` not in `{}`",
-        lines[0]
-    );
-    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
-    lines[0].to_string()
-}
-
 fn json(args: &[&str]) -> Value {
     serde_json::from_str(&ok(args)).expect("stdout is JSON")
-}
-
-/// A parsed curve CSV: the header's columns and the rows' fields.
-struct Csv {
-    cols: Vec<String>,
-    rows: Vec<Vec<String>>,
-}
-
-impl Csv {
-    fn parse(text: &str) -> Csv {
-        let mut lines = text.lines();
-        let cols: Vec<String> = lines
-            .next()
-            .expect("header")
-            .split(',')
-            .map(String::from)
-            .collect();
-        let rows: Vec<Vec<String>> = lines
-            .map(|l| l.split(',').map(String::from).collect())
-            .collect();
-        for r in &rows {
-            assert_eq!(r.len(), cols.len(), "row {r:?}");
-        }
-        Csv { cols, rows }
-    }
-
-    fn col(&self, name: &str) -> usize {
-        self.cols
-            .iter()
-            .position(|c| c == name)
-            .unwrap_or_else(|| panic!("no column {name}"))
-    }
-
-    fn num(&self, name: &str) -> Vec<f64> {
-        let i = self.col(name);
-        self.rows
-            .iter()
-            .map(|r| {
-                r[i].parse::<f64>()
-                    .unwrap_or_else(|_| panic!("{name}: {}", r[i]))
-            })
-            .collect()
-    }
-
-    fn text(&self, name: &str) -> Vec<&str> {
-        let i = self.col(name);
-        self.rows.iter().map(|r| r[i].as_str()).collect()
-    }
 }
 
 /// Relative closeness for comparing with the library in this process: the CLI binary and

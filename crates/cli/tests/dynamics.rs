@@ -5,75 +5,11 @@
 use aeropad_model::dynamics::{film_stiffness, step_response, TransientConfig};
 use aeropad_model::{point_at_load, presets, Params};
 use serde_json::Value;
-use std::process::{Command, Output};
+mod common;
+
+use common::{bad, ok_out as ok, Csv};
 
 const STEP_HEADER: &str = "t_s,h_um,p1_pa,p0_pa,x_um,flow_nl_min";
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_aeropad"))
-        .args(args)
-        .output()
-        .expect("the aeropad binary runs")
-}
-
-/// Run, expect exit 0 and no NaN; return (stdout, stderr).
-fn ok(args: &[&str]) -> (String, String) {
-    let out = run(args);
-    let stdout = String::from_utf8(out.stdout).expect("utf-8 stdout");
-    let stderr = String::from_utf8(out.stderr).expect("utf-8 stderr");
-    assert_eq!(out.status.code(), Some(0), "{args:?}: stderr {stderr}");
-    assert!(
-        !stdout.to_ascii_lowercase().contains("nan"),
-        "{args:?}: NaN in output"
-    );
-    (stdout, stderr)
-}
-
-/// Run, expect exit 2, nothing on stdout and exactly one stderr line containing `needle`.
-fn bad(args: &[&str], needle: &str) {
-    let out = run(args);
-    let stderr = String::from_utf8(out.stderr).expect("utf-8 stderr");
-    assert_eq!(out.status.code(), Some(2), "{args:?}: stderr {stderr}");
-    assert!(out.stdout.is_empty(), "{args:?}: stdout not empty");
-    let lines: Vec<&str> = stderr.lines().collect();
-    assert_eq!(lines.len(), 1, "{args:?}: stderr not one line: {stderr}");
-    assert!(
-        lines[0].contains(needle),
-        "{args:?}: `{needle}` not in `{}`",
-        lines[0]
-    );
-}
-
-/// Header columns and numeric rows of a CSV.
-fn csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut lines = text.lines();
-    let cols: Vec<String> = lines
-        .next()
-        .expect("header")
-        .split(',')
-        .map(String::from)
-        .collect();
-    let rows: Vec<Vec<String>> = lines
-        .map(|l| l.split(',').map(String::from).collect())
-        .collect();
-    for r in &rows {
-        assert_eq!(r.len(), cols.len(), "row {r:?}");
-    }
-    (cols, rows)
-}
-
-fn column(cols: &[String], rows: &[Vec<String>], name: &str) -> Vec<f64> {
-    let i = cols
-        .iter()
-        .position(|c| c == name)
-        .unwrap_or_else(|| panic!("no column {name}"));
-    rows.iter()
-        .map(|r| {
-            r[i].parse::<f64>()
-                .unwrap_or_else(|_| panic!("{name}: {}", r[i]))
-        })
-        .collect()
-}
 
 fn fig11() -> Params {
     presets::preset("fig11").expect("fig11").params
@@ -99,17 +35,17 @@ fn step_prints_the_transient_and_settles_at_the_static_gap() {
         "{}",
         out.lines().next().unwrap_or("")
     );
-    let (cols, rows) = csv(&out);
+    let csv = Csv::parse(&out);
     for name in ["p2_pa", "load_n"] {
-        assert!(cols.iter().any(|c| c == name), "{name}");
+        assert!(csv.cols.iter().any(|c| c == name), "{name}");
     }
     assert!(
         err.is_empty(),
         "a settled run prints nothing on stderr: {err}"
     );
-    assert_eq!(rows.len(), TransientConfig::default().samples);
-    let t = column(&cols, &rows, "t_s");
-    let h = column(&cols, &rows, "h_um");
+    assert_eq!(csv.rows.len(), TransientConfig::default().samples);
+    let t = csv.num("t_s");
+    let h = csv.num("h_um");
     assert_eq!((t[0], *t.last().unwrap()), (0.0, 0.3));
     // Lifts first, settles lower, at the static gap for 100 N.
     let start = point_at_load(&fig11(), 120.0).expect("start").h * 1e6;
@@ -131,7 +67,7 @@ fn step_prints_the_transient_and_settles_at_the_static_gap() {
             s.h * 1e6
         );
     }
-    let f_ext = column(&cols, &rows, "f_ext_n");
+    let f_ext = csv.num("f_ext_n");
     assert!(f_ext.iter().all(|f| *f == 100.0));
 }
 
@@ -150,16 +86,16 @@ fn step_touchdown_ends_with_the_contact_row_and_says_so() {
         "--samples",
         "101",
     ]);
-    let (cols, rows) = csv(&out);
-    let t = column(&cols, &rows, "t_s");
-    let h = column(&cols, &rows, "h_um");
+    let csv = Csv::parse(&out);
+    let t = csv.num("t_s");
+    let h = csv.num("h_um");
     assert_eq!(
         *h.last().unwrap(),
         0.5,
         "the last row is the contact (hc = 0.5 µm)"
     );
     assert!(h[..h.len() - 1].iter().all(|v| *v > 0.5));
-    assert!(rows.len() < 101 && rows.len() > 5);
+    assert!(csv.rows.len() < 101 && csv.rows.len() > 5);
     let tc = *t.last().unwrap();
     assert!(
         err.contains("touchdown") && err.lines().count() == 1,
@@ -183,8 +119,8 @@ fn step_touchdown_ends_with_the_contact_row_and_says_so() {
         "--hc",
         "2",
     ]);
-    let (cols, rows) = csv(&out);
-    assert_eq!(*column(&cols, &rows, "h_um").last().unwrap(), 2.0);
+    let csv = Csv::parse(&out);
+    assert_eq!(*csv.num("h_um").last().unwrap(), 2.0);
     assert!(err.contains("touchdown"));
 }
 
@@ -252,11 +188,11 @@ fn dynstiff_spans_1_hz_to_100_khz_between_the_static_and_film_stiffness() {
         "{}",
         out.lines().next().unwrap_or("")
     );
-    let (cols, rows) = csv(&out);
-    let f = column(&cols, &rows, "freq_hz");
-    let mag = column(&cols, &rows, "mag_n_per_um");
-    let phase = column(&cols, &rows, "phase_deg");
-    assert_eq!(rows.len(), 101);
+    let csv = Csv::parse(&out);
+    let f = csv.num("freq_hz");
+    let mag = csv.num("mag_n_per_um");
+    let phase = csv.num("phase_deg");
+    assert_eq!(csv.rows.len(), 101);
     assert_eq!((f[0], f[100]), (1.0, 1e5));
     assert!(f.windows(2).all(|w| w[1] > w[0]));
     assert!(phase.iter().all(|p| *p > -180.0 && *p <= 180.0));
@@ -291,9 +227,10 @@ fn dynstiff_spans_1_hz_to_100_khz_between_the_static_and_film_stiffness() {
 fn curve_has_a_stable_column_for_the_current_mass() {
     let flags = |args: &[&str]| -> Vec<String> {
         let (out, _) = ok(args);
-        let (cols, rows) = csv(&out);
-        assert_eq!(cols.last().map(String::as_str), Some("stable"));
-        rows.into_iter()
+        let csv = Csv::parse(&out);
+        assert_eq!(csv.cols.last().map(String::as_str), Some("stable"));
+        csv.rows
+            .into_iter()
             .map(|r| r.last().cloned().unwrap_or_default())
             .collect()
     };
@@ -306,9 +243,10 @@ fn curve_has_a_stable_column_for_the_current_mass() {
         .iter()
         .all(|s| s == "true"));
     let (out, _) = ok(&["curve", "--preset", "fig7", "--family"]);
-    let (cols, rows) = csv(&out);
-    assert_eq!(cols.last().map(String::as_str), Some("stable"));
-    assert!(rows
+    let csv = Csv::parse(&out);
+    assert_eq!(csv.cols.last().map(String::as_str), Some("stable"));
+    assert!(csv
+        .rows
         .iter()
         .all(|r| r.last().is_some_and(|s| s == "true" || s == "false")));
 }
