@@ -173,15 +173,7 @@ impl PageState {
     pub fn family(&self) -> Vec<FamilyMember> {
         self.preset
             .and_then(presets::preset)
-            .map(|p| {
-                p.family
-                    .into_iter()
-                    .map(|m| FamilyMember {
-                        label: m.label,
-                        params: m.params,
-                    })
-                    .collect()
-            })
+            .map(|p| p.family.into_iter().map(FamilyMember::from).collect())
             .unwrap_or_default()
     }
 

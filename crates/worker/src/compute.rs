@@ -287,14 +287,7 @@ mod tests {
     fn family_member_equal_to_primary_is_a_copy() {
         let p = preset("fig7").expect("fig7 exists");
         let mut req = SolveRequest::new(1, p.params);
-        req.family = p
-            .family
-            .iter()
-            .map(|m| FamilyMember {
-                label: m.label.clone(),
-                params: m.params,
-            })
-            .collect();
+        req.family = p.family.iter().cloned().map(FamilyMember::from).collect();
         req.passive = false;
         let FromWorker::Done { curves, .. } = answer(&ToWorker::Solve(req), &ticking_clock())
         else {

@@ -158,6 +158,16 @@ pub struct FamilyMember {
     pub params: Params,
 }
 
+impl From<aeropad_model::presets::Member> for FamilyMember {
+    /// A preset's family member as a request entry.
+    fn from(m: aeropad_model::presets::Member) -> Self {
+        FamilyMember {
+            label: m.label,
+            params: m.params,
+        }
+    }
+}
+
 /// A message from the worker to the page.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 // `Done` is large, but it is built once per answer and moved straight into a JsValue.

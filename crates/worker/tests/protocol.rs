@@ -178,14 +178,7 @@ fn solve_request_yields_done_with_curves() {
 fn family_preset_yields_every_member() {
     let p = preset("fig10").expect("fig10");
     let mut req = SolveRequest::new(12, p.params);
-    req.family = p
-        .family
-        .iter()
-        .map(|m| FamilyMember {
-            label: m.label.clone(),
-            params: m.params,
-        })
-        .collect();
+    req.family = p.family.iter().cloned().map(FamilyMember::from).collect();
     let answer: FromWorker =
         from_js(handle_js(to_js(&ToWorker::Solve(req)).unwrap(), &clock)).unwrap();
     let FromWorker::Done { curves, .. } = answer else {
