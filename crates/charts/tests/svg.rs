@@ -8,6 +8,9 @@ use aeropad_charts::{
 use aeropad_model::{presets, solve_curve, solve_passive, CurveOptions, Params};
 use std::sync::OnceLock;
 
+mod common;
+use common::{attr, tags, texts};
+
 const W: u32 = 640;
 const H: u32 = 420;
 
@@ -50,39 +53,6 @@ fn fixtures() -> &'static Fixtures {
         };
         Fixtures { default, fig7 }
     })
-}
-
-/// Text contents of all `<text>` elements.
-fn texts(svg: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut rest = svg;
-    while let Some(i) = rest.find("<text") {
-        rest = &rest[i..];
-        let Some(open_end) = rest.find('>') else {
-            break;
-        };
-        let Some(close) = rest.find("</text>") else {
-            break;
-        };
-        out.push(rest[open_end + 1..close].trim().to_string());
-        rest = &rest[close + 7..];
-    }
-    out
-}
-
-/// The full start tags of all elements named `name`.
-fn tags<'a>(svg: &'a str, name: &str) -> Vec<&'a str> {
-    let pat = format!("<{name} ");
-    svg.match_indices(&pat)
-        .filter_map(|(i, _)| svg[i..].find('>').map(|e| &svg[i..i + e + 1]))
-        .collect()
-}
-
-fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
-    let pat = format!(" {name}=\"");
-    let i = tag.find(&pat)? + pat.len();
-    let e = tag[i..].find('"')?;
-    Some(&tag[i..i + e])
 }
 
 fn hex(c: plotters::style::RGBColor) -> String {

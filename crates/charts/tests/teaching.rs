@@ -16,6 +16,9 @@ use aeropad_model::dynamics::{
 use aeropad_model::{point_at_load, presets, solve_curve, CurveOptions, Params, SteadyCurve};
 use std::sync::OnceLock;
 
+mod common;
+use common::{attr, tags, texts};
+
 const LOAD: f64 = 120.0;
 const STEP: f64 = -20.0;
 
@@ -65,40 +68,6 @@ fn fx() -> &'static Fixtures {
 }
 
 // ------------------------------------------------------------------ SVG helpers
-
-fn texts(svg: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut rest = svg;
-    while let Some(i) = rest.find("<text") {
-        rest = &rest[i..];
-        let (Some(open_end), Some(close)) = (rest.find('>'), rest.find("</text>")) else {
-            break;
-        };
-        let raw = rest[open_end + 1..close].trim();
-        out.push(
-            raw.replace("&lt;", "<")
-                .replace("&gt;", ">")
-                .replace("&quot;", "\"")
-                .replace("&amp;", "&"),
-        );
-        rest = &rest[close + 7..];
-    }
-    out
-}
-
-fn tags<'a>(svg: &'a str, name: &str) -> Vec<&'a str> {
-    let pat = format!("<{name} ");
-    svg.match_indices(&pat)
-        .filter_map(|(i, _)| svg[i..].find('>').map(|e| &svg[i..i + e + 1]))
-        .collect()
-}
-
-fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
-    let pat = format!(" {name}=\"");
-    let i = tag.find(&pat)? + pat.len();
-    let e = tag[i..].find('"')?;
-    Some(&tag[i..i + e])
-}
 
 fn int_attr(tag: &str, name: &str) -> Option<i32> {
     attr(tag, name).and_then(|v| v.parse().ok())

@@ -1,0 +1,41 @@
+//! SVG helpers shared by the chart tests.
+
+// Each test binary uses its own subset of these helpers.
+#![allow(dead_code)]
+
+/// Text contents of all `<text>` elements, entities decoded.
+pub fn texts(svg: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest = svg;
+    while let Some(i) = rest.find("<text") {
+        rest = &rest[i..];
+        let (Some(open_end), Some(close)) = (rest.find('>'), rest.find("</text>")) else {
+            break;
+        };
+        let raw = rest[open_end + 1..close].trim();
+        out.push(
+            raw.replace("&lt;", "<")
+                .replace("&gt;", ">")
+                .replace("&quot;", "\"")
+                .replace("&amp;", "&"),
+        );
+        rest = &rest[close + 7..];
+    }
+    out
+}
+
+/// The full start tags of all elements named `name`.
+pub fn tags<'a>(svg: &'a str, name: &str) -> Vec<&'a str> {
+    let pat = format!("<{name} ");
+    svg.match_indices(&pat)
+        .filter_map(|(i, _)| svg[i..].find('>').map(|e| &svg[i..i + e + 1]))
+        .collect()
+}
+
+/// The value of attribute `name` in a start tag.
+pub fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
+    let pat = format!(" {name}=\"");
+    let i = tag.find(&pat)? + pat.len();
+    let e = tag[i..].find('"')?;
+    Some(&tag[i..i + e])
+}
