@@ -5,6 +5,7 @@
 
 use crate::circuit::Circuit;
 use crate::error::SolveError;
+use crate::flow::Flow;
 use crate::params::Params;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -47,6 +48,20 @@ pub fn partials_at_state(
     x: f64,
     regulating: bool,
 ) -> Partials {
+    partials_with_valve(c, p1, p2, h, x, regulating, &c.g1(p1, x))
+}
+
+/// As [`partials_at_state`], with the nozzle flow `f1` = G1(P1, x) already evaluated
+/// (the steady sweep has it: it is what the gap was solved for).
+pub(crate) fn partials_with_valve(
+    c: &Circuit,
+    p1: f64,
+    p2: f64,
+    h: f64,
+    x: f64,
+    regulating: bool,
+    f1: &Flow,
+) -> Partials {
     let p = &c.p;
     let pa = p.pa;
     let kc = c.iso.kc;
@@ -72,7 +87,6 @@ pub fn partials_at_state(
     let df_dp1 = c.fc * l * dp2_dp1;
     let df_dh = c.fc * (dl * (p2 - pa) + l * dp2_dh);
     // Valve: G1(P1, x) from Ps.
-    let f1 = c.g1(p1, x);
     let dg1_dp1 = f1.m * kc * PI * p.dn * x * f1.dphi;
     let dg1_dx = f1.m * kc * PI * p.dn * p.ps * f1.phi;
     let dx_dp1 = if regulating { c.am / p.km } else { 0.0 };

@@ -5,7 +5,7 @@
 use crate::circuit::Circuit;
 use crate::error::SolveError;
 use crate::flow::cd;
-use crate::linear::{partials_at_state, Partials};
+use crate::linear::{partials_at_state, partials_with_valve, Partials};
 use crate::params::Params;
 use crate::roots::{brent, brent_with};
 use serde::{Deserialize, Serialize};
@@ -248,9 +248,10 @@ impl Tracer {
         let c = &self.c;
         let (x, reg) = c.x_of_p1(p1);
         let reg = regulating.unwrap_or(reg);
-        let g1 = c.g1(p1, x).g;
+        let f1 = c.g1(p1, x);
+        let g1 = f1.g;
         let (h, p2, p0) = self.gap_for_flow(p1, g1, h_guess)?;
-        let lin = partials_at_state(c, p1, p2, h, x, reg);
+        let lin = partials_with_valve(c, p1, p2, h, x, reg, &f1);
         if [lin.k, lin.denominator, lin.k_passive]
             .iter()
             .any(|v| v.is_nan())
