@@ -1,0 +1,325 @@
+//! The lesson format (one JSON file per lesson in `lessons/`, documented for teachers in
+//! `lessons/README.md`): a lesson is a name, a title, a summary and 4–8 steps; a step
+//! sets the whole state of the app, names the element to highlight and says two or
+//! three sentences whose numbers come from the model.
+
+use crate::error::StepError;
+use crate::template::Template;
+use aeropad_model::params::{self, Params};
+use aeropad_model::presets;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// Fewest steps a lesson has.
+pub const MIN_STEPS: usize = 4;
+/// Most steps a lesson has.
+pub const MAX_STEPS: usize = 8;
+/// Longest lesson name.
+pub const MAX_NAME_LEN: usize = 40;
+/// The lab's run when a step gives none \[ms\] (the page's default run).
+pub const DEFAULT_RUN_MS: f64 = 60.0;
+/// The lab's step when neither the step nor its preset gives one \[N\] (as the page).
+pub const DEFAULT_STEP_N: f64 = -20.0;
+
+/// A lesson: what the lessons panel lists and `?lesson=<name>` opens.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Lesson {
+    /// Link name: lower-case letters, digits and `-` (the file is `lessons/<name>.json`).
+    pub name: String,
+    /// Title shown in the list and on top of each step.
+    pub title: String,
+    /// One or two sentences for the list.
+    pub summary: String,
+    /// The steps, 4–8, in order (`step=1` is the first).
+    pub steps: Vec<Step>,
+}
+
+/// One step of a lesson.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Step {
+    /// Short heading of the step.
+    pub title: String,
+    /// The whole state of the app at this step.
+    pub state: StepState,
+    /// Id of the page element to highlight (e.g. `chart-load`, `km`, `find-infinite`).
+    pub target: String,
+    /// Two or three sentences; a template with named model quantities.
+    pub text: String,
+    /// A question for the class, with its answer revealed on a click.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub question: Option<Question>,
+    /// When the page plays the step-force lab's animation.
+    #[serde(default, skip_serializing_if = "Play::is_never")]
+    pub play: Play,
+    /// Conditions the step's fixed words rely on, checked at test time (e.g. "rises"
+    /// needs `dh_um` > 0).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub expect: Vec<Expect>,
+}
+
+/// A question and its answer, both templates.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Question {
+    /// The question (one or two sentences).
+    pub ask: String,
+    /// The answer, revealed on a click (one to three sentences).
+    pub answer: String,
+}
+
+/// When the lab's animation plays.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Play {
+    /// Never (the default).
+    #[default]
+    Never,
+    /// As soon as the step opens.
+    Open,
+    /// When the answer is revealed (it is the answer).
+    Answer,
+}
+
+impl Play {
+    fn is_never(&self) -> bool {
+        *self == Play::Never
+    }
+}
+
+/// The panel the page opens (shows, scrolls to) at a step.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Panel {
+    /// The steady charts only (the default).
+    #[default]
+    Charts,
+    /// The operating point: its readout of eq 24 (k, the pad's and the valve's shares,
+    /// D, zone) and "Find infinite stiffness".
+    Point,
+    /// The step-force lab.
+    Lab,
+    /// The operating point's stability readout (eigenvalues, critical mass).
+    Stability,
+    /// The live schematic of valve and pad (with the dynamic stiffness).
+    Schematic,
+    /// The pinned configurations.
+    Pins,
+}
+
+/// Which parameter "Find infinite stiffness" tunes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Tune {
+    /// The membrane stiffness k_m, for the state's x_n.
+    Km,
+    /// The preload x_n, for the state's k_m.
+    Xn,
+}
+
+/// The whole state of the app at a step. Parameters are the preset's (or the
+/// defaults), then `params` by key of the key table in its display units (the moving
+/// mass is the `mass` key, kg), then, if `tune` is set, "Find infinite stiffness".
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StepState {
+    /// Preset (`fig7`, `fig10`, `fig11`): its parameters and its family of curves.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset: Option<String>,
+    /// Overrides by key, display units (e.g. `{"km": 150000, "mass": 0.8}`).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub params: BTreeMap<String, f64>,
+    /// Press "Find infinite stiffness" for this parameter after the overrides.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tune: Option<Tune>,
+    /// Operating load \[N\] (`None`: the middle of the curve's load span, as the page).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub load_n: Option<f64>,
+    /// The lab's load step \[N\] (`None`: the preset's, else −20 N).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub step_n: Option<f64>,
+    /// The lab's run \[ms\] (`None`: 60 ms).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub run_ms: Option<f64>,
+    /// Panel to open.
+    #[serde(default)]
+    pub panel: Panel,
+}
+
+/// A condition on a quantity at the step's state: a number's bounds or a word's value.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Expect {
+    /// Quantity name.
+    pub quantity: String,
+    /// The number is at least this.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<f64>,
+    /// The number is at most this.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<f64>,
+    /// The word is this.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub is: Option<String>,
+}
+
+impl StepState {
+    /// The parameters before tuning: preset (or defaults), then the overrides, each
+    /// checked by its key ([`params::Key::check`]), then the cross-field rules.
+    pub fn base_params(&self) -> Result<Params, StepError> {
+        let mut p = match &self.preset {
+            Some(name) => {
+                presets::preset(name)
+                    .ok_or_else(|| StepError::UnknownPreset {
+                        preset: name.clone(),
+                        known: presets::NAMES.join(", "),
+                    })?
+                    .params
+            }
+            None => Params::default(),
+        };
+        for (key, &value) in &self.params {
+            let k = params::key(key).ok_or_else(|| StepError::UnknownKey {
+                key: key.clone(),
+                known: params::known_keys(),
+            })?;
+            p.set_display(k, value).map_err(StepError::Param)?;
+        }
+        p.validate().map_err(StepError::Param)?;
+        Ok(p)
+    }
+
+    /// The lab's step in force \[N\]: the state's, else the preset's, else −20 N.
+    pub fn step(&self) -> f64 {
+        self.step_n
+            .or_else(|| {
+                self.preset
+                    .as_deref()
+                    .and_then(presets::preset)
+                    .and_then(|p| p.step_n)
+            })
+            .unwrap_or(DEFAULT_STEP_N)
+    }
+
+    /// The lab's run \[s\].
+    pub fn run_s(&self) -> f64 {
+        self.run_ms.unwrap_or(DEFAULT_RUN_MS) * 1e-3
+    }
+
+    /// Check the numbers that are not parameters (finite, a run of 1 ms … 1 s).
+    pub fn check_numbers(&self) -> Result<(), StepError> {
+        let finite = |field: &'static str, v: Option<f64>| match v {
+            Some(v) if !v.is_finite() => Err(StepError::Field {
+                field,
+                rule: "must be finite",
+            }),
+            _ => Ok(()),
+        };
+        finite("load_n", self.load_n)?;
+        finite("step_n", self.step_n)?;
+        finite("run_ms", self.run_ms)?;
+        if let Some(r) = self.run_ms {
+            if !(1.0..=1000.0).contains(&r) {
+                return Err(StepError::Field {
+                    field: "run_ms",
+                    rule: "must lie in 1 … 1000 ms",
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Whether `name` is a valid lesson name (1–40 of `a-z`, `0-9`, `-`, not starting with `-`).
+pub fn valid_name(name: &str) -> bool {
+    !name.is_empty()
+        && name.len() <= MAX_NAME_LEN
+        && !name.starts_with('-')
+        && name
+            .bytes()
+            .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'-')
+}
+
+/// Whether `id` can be an element id the page looks up (letters, digits, `-`, `_`;
+/// starting with a letter): a plain `getElementById` argument, no selector syntax.
+pub fn valid_target(id: &str) -> bool {
+    id.bytes().next().is_some_and(|b| b.is_ascii_alphabetic())
+        && id.len() <= 64
+        && id
+            .bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b == b'-' || b == b'_')
+}
+
+/// The templates of a step, parsed: (field name, template).
+pub fn step_templates(step: &Step) -> Result<Vec<(&'static str, Template)>, StepError> {
+    let parse = |field: &'static str, text: &str| {
+        Template::parse(text)
+            .map(|t| (field, t))
+            .map_err(|source| StepError::Template { field, source })
+    };
+    let mut out = vec![parse("text", &step.text)?];
+    if let Some(q) = &step.question {
+        out.push(parse("question.ask", &q.ask)?);
+        out.push(parse("question.answer", &q.answer)?);
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_and_targets() {
+        assert!(valid_name("why-a-valve"));
+        for bad in ["", "-x", "Why", "a b", "x/y", &"a".repeat(41)] {
+            assert!(!valid_name(bad), "{bad}");
+        }
+        assert!(valid_target("chart-load") && valid_target("find-infinite"));
+        for bad in ["", "1x", "#km", "a b", "x\"y", "a.b"] {
+            assert!(!valid_target(bad), "{bad}");
+        }
+    }
+
+    #[test]
+    fn state_overrides_the_preset_by_key_in_display_units() {
+        let s: StepState =
+            serde_json::from_str(r#"{"preset":"fig10","params":{"km":150000,"mass":0.8}}"#)
+                .unwrap();
+        let p = s.base_params().unwrap();
+        assert_eq!((p.km, p.xn, p.mass), (150_000.0, -25e-6, 0.8));
+        // fig11's own step, else −20 N.
+        let s: StepState = serde_json::from_str(r#"{"preset":"fig11"}"#).unwrap();
+        assert_eq!(s.step(), -20.0);
+        assert_eq!(StepState::default().run_s(), 0.06);
+    }
+
+    #[test]
+    fn bad_states_name_the_key() {
+        let bad = |json: &str| {
+            serde_json::from_str::<StepState>(json)
+                .unwrap()
+                .base_params()
+                .unwrap_err()
+        };
+        assert!(matches!(bad(r#"{"params":{"km":-5}}"#),
+            StepError::Param(e) if e.key() == "km"));
+        assert!(matches!(bad(r#"{"params":{"kmm":5}}"#),
+            StepError::UnknownKey { key, .. } if key == "kmm"));
+        assert!(matches!(bad(r#"{"preset":"fig99"}"#),
+            StepError::UnknownPreset { preset, .. } if preset == "fig99"));
+        assert!(matches!(bad(r#"{"params":{"sup_a":70}}"#),
+            StepError::Param(e) if e.key() == "sup_a"));
+        // A typo in a field name is refused, not ignored.
+        assert!(serde_json::from_str::<StepState>(r#"{"laod_n":3}"#).is_err());
+        let s = StepState {
+            run_ms: Some(5000.0),
+            ..StepState::default()
+        };
+        assert!(matches!(
+            s.check_numbers(),
+            Err(StepError::Field { field: "run_ms", .. })
+        ));
+    }
+}
