@@ -319,7 +319,10 @@ mod tests {
         };
         assert!(matches!(
             s.check_numbers(),
-            Err(StepError::Field { field: "run_ms", .. })
+            Err(StepError::Field {
+                field: "run_ms",
+                ..
+            })
         ));
     }
 }

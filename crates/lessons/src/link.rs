@@ -121,7 +121,10 @@ mod tests {
             LessonLink::parse("step=2&lesson=tuning"),
             Ok(Some(link("tuning", 2)))
         );
-        assert_eq!(LessonLink::parse("lesson=tuning"), Ok(Some(link("tuning", 1))));
+        assert_eq!(
+            LessonLink::parse("lesson=tuning"),
+            Ok(Some(link("tuning", 1)))
+        );
         // The free app's `step` (the lab's load step) without a lesson is not ours.
         assert_eq!(LessonLink::parse("?preset=fig11&step=-20"), Ok(None));
         assert_eq!(LessonLink::parse(""), Ok(None));

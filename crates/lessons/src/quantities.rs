@@ -71,6 +71,7 @@ macro_rules! q {
 
 /// Every quantity a template may use, besides `p_<key>` for each key of
 /// [`aeropad_model::params::KEYS`] (its value in the key's display unit).
+#[rustfmt::skip]
 pub const QUANTITIES: &[Quantity] = &[
     q!("load_n", "N", Number, Point, "operating load: the step's, else the middle of the curve's load span"),
     q!("h_um", "µm", Number, Point, "gap at the operating point"),
@@ -103,6 +104,7 @@ pub const QUANTITIES: &[Quantity] = &[
     q!("critical_mass_kg", "kg", Number, Stability, "mass at which stability changes (scan 0.01–100 kg)"),
     q!("critical_hz", "Hz", Number, Stability, "frequency of the pair that crosses at the critical mass"),
     q!("damping_per_s", "1/s", Number, Stability, "decay rate −Re λ of the least-damped eigenvalue (negative: grows)"),
+    q!("growth_per_s", "1/s", Number, Stability, "growth rate Re λ of the least-damped eigenvalue (positive: unstable)"),
     q!("osc_hz", "Hz", Number, Stability, "frequency |Im λ|/2π of the least-damped eigenvalue"),
     q!("step_n", "N", Number, Lab, "the lab's load step ΔF (negative: load removed)"),
     q!("target_load_n", "N", Number, Lab, "load after the step, F + ΔF"),
@@ -246,7 +248,9 @@ impl Quantities {
         let reg = pts
             .iter()
             .filter(|p| p.zone == Zone::Regulation && !p.fold && p.stiffness.is_finite());
-        let lo = reg.clone().min_by(|a, b| a.stiffness.total_cmp(&b.stiffness));
+        let lo = reg
+            .clone()
+            .min_by(|a, b| a.stiffness.total_cmp(&b.stiffness));
         let hi = reg.max_by(|a, b| a.stiffness.total_cmp(&b.stiffness));
         if let (Some(lo), Some(hi)) = (lo, hi) {
             self.set("k_min_n_per_um", lo.stiffness * N_PER_UM);
@@ -280,10 +284,12 @@ impl Quantities {
         match s.eigenvalues.first() {
             Some(w) => {
                 self.set("damping_per_s", -w.re);
+                self.set("growth_per_s", w.re);
                 self.set("osc_hz", w.im.abs() / (2.0 * std::f64::consts::PI));
             }
             None => {
                 self.set_unavailable("damping_per_s", "no eigenvalues");
+                self.set_unavailable("growth_per_s", "no eigenvalues");
                 self.set_unavailable("osc_hz", "no eigenvalues");
             }
         }
@@ -366,7 +372,12 @@ mod tests {
             if let Some((_, s)) = suffix.iter().find(|(u, _)| *u == q.unit) {
                 assert!(q.name.ends_with(s), "{} should end with {s}", q.name);
             } else {
-                assert!(q.unit.is_empty(), "{}: unit {} has no suffix rule", q.name, q.unit);
+                assert!(
+                    q.unit.is_empty(),
+                    "{}: unit {} has no suffix rule",
+                    q.name,
+                    q.unit
+                );
             }
         }
     }

@@ -45,7 +45,13 @@ fn every_lesson_validates_at_its_live_state() {
             if let (Some(a), Some(b)) = (&r.question, &r.answer) {
                 println!("   Q: {a}\n   A: {b}");
             }
-            assert_ne!(previous, Some(r.text.as_str()), "{} step {}", lesson.name, i + 1);
+            assert_ne!(
+                previous,
+                Some(r.text.as_str()),
+                "{} step {}",
+                lesson.name,
+                i + 1
+            );
             previous = Some(&r.text);
         }
     }
@@ -62,7 +68,10 @@ fn the_lessons_directory_is_exactly_the_builtin_list() {
     on_disk.sort();
     let mut listed: Vec<String> = BUILTIN.iter().map(|(f, _)| f.to_string()).collect();
     listed.sort();
-    assert_eq!(on_disk, listed, "add new lesson files to aeropad_lessons::BUILTIN");
+    assert_eq!(
+        on_disk, listed,
+        "add new lesson files to aeropad_lessons::BUILTIN"
+    );
     for (file, json) in BUILTIN {
         assert_eq!(std::fs::read_to_string(dir.join(file)).unwrap(), *json);
     }
@@ -72,7 +81,11 @@ fn the_lessons_directory_is_exactly_the_builtin_list() {
 fn the_teachers_readme_documents_every_quantity() {
     let readme = include_str!("../../../lessons/README.md");
     for q in QUANTITIES {
-        assert!(readme.contains(&format!("`{}`", q.name)), "{} is not in lessons/README.md", q.name);
+        assert!(
+            readme.contains(&format!("`{}`", q.name)),
+            "{} is not in lessons/README.md",
+            q.name
+        );
     }
 }
 
@@ -94,7 +107,10 @@ fn issue14_fig11_at_120_n_renders_the_models_stiffness() {
     );
     let p = point_at_load(&preset("fig11").unwrap().params, 120.0).unwrap();
     let model = format!("{:.0}", p.stiffness * 1e-6).replace('-', "−");
-    assert!(text.contains(&format!("is {model} N/µm")), "{text} vs {model}");
+    assert!(
+        text.contains(&format!("is {model} N/µm")),
+        "{text} vs {model}"
+    );
     // And in the built-in lesson's first step, at the same state.
     let lib = Library::builtin().unwrap();
     let step = lib.step("overcompensation", 1).unwrap();
@@ -116,7 +132,10 @@ fn every_quantity_is_produced_by_a_full_computation() {
         assert!(found, "{} is not computed", x.name);
     }
     for name in q.numbers.keys().chain(q.words.keys()) {
-        assert!(aeropad_lessons::quantity_info(name).is_some(), "{name} is not in the table");
+        assert!(
+            aeropad_lessons::quantity_info(name).is_some(),
+            "{name} is not in the table"
+        );
     }
     // fig11 has one fold: the second is unavailable, with the reason.
     assert!(q.unavailable["fold2_h_um"].contains("1 fold"));
@@ -143,7 +162,9 @@ fn unknown_lessons_and_steps_are_typed_errors_naming_them() {
             }
         );
     }
-    let link = LessonLink::parse("?lesson=why-a-valve&step=2").unwrap().unwrap();
+    let link = LessonLink::parse("?lesson=why-a-valve&step=2")
+        .unwrap()
+        .unwrap();
     let (l, s) = lib.open(&link).unwrap();
     assert_eq!((l.name.as_str(), s), ("why-a-valve", &l.steps[1]));
 }
@@ -161,17 +182,27 @@ const GOOD_STEP: &str = r#"{"title":"t","state":{"preset":"fig11","load_n":120},
 fn broken_lessons_are_refused_naming_what_is_wrong() {
     let ok = lesson_json("demo", 4, GOOD_STEP);
     parse_lesson("demo.json", &ok).unwrap();
-    assert!(matches!(parse_lesson("other.json", &ok), Err(LessonError::FileName { .. })));
+    assert!(matches!(
+        parse_lesson("other.json", &ok),
+        Err(LessonError::FileName { .. })
+    ));
     assert_eq!(
         parse_lesson("demo.json", &lesson_json("demo", 3, GOOD_STEP)).unwrap_err(),
-        LessonError::StepCount { lesson: "demo".into(), count: 3 }
+        LessonError::StepCount {
+            lesson: "demo".into(),
+            count: 3
+        }
     );
     assert!(matches!(
         parse_lesson("demo.json", "{\"name\":1}"),
         Err(LessonError::Parse { file, .. }) if file == "demo.json"
     ));
     let in_step = |step: &str| match parse_lesson("demo.json", &lesson_json("demo", 4, step)) {
-        Err(LessonError::InStep { lesson, step: 1, source }) if lesson == "demo" => source,
+        Err(LessonError::InStep {
+            lesson,
+            step: 1,
+            source,
+        }) if lesson == "demo" => source,
         other => panic!("{other:?}"),
     };
     let bad_key = GOOD_STEP.replace(r#""load_n":120"#, r#""load_n":120,"params":{"km":1}"#);
@@ -181,8 +212,13 @@ fn broken_lessons_are_refused_naming_what_is_wrong() {
         StepError::Template { field: "text", source: TemplateError::UnknownQuantity { name } } if name == "k_typo"));
     let bad_target = GOOD_STEP.replace("chart-load", "#x<y");
     assert!(matches!(in_step(&bad_target), StepError::Target { .. }));
-    let bad_expect = GOOD_STEP.replace(r#""text""#, r#""expect":[{"quantity":"zone","min":1}],"text""#);
-    assert!(matches!(in_step(&bad_expect), StepError::Expect { quantity, .. } if quantity == "zone"));
+    let bad_expect = GOOD_STEP.replace(
+        r#""text""#,
+        r#""expect":[{"quantity":"zone","min":1}],"text""#,
+    );
+    assert!(
+        matches!(in_step(&bad_expect), StepError::Expect { quantity, .. } if quantity == "zone")
+    );
 }
 
 #[test]
@@ -191,24 +227,39 @@ fn validation_at_the_state_catches_what_parsing_cannot() {
     let step = &lib.get("demo").unwrap().steps[0];
     let (_, r) = validate_step(step, &|_| true).unwrap();
     assert_eq!(r.text, "k is −97 N/µm. It is negative.");
-    assert!(matches!(validate_step(step, &|_| false), Err(StepError::Target { .. })));
+    assert!(matches!(
+        validate_step(step, &|_| false),
+        Err(StepError::Target { .. })
+    ));
     // A claim the numbers contradict.
     let mut wrong = step.clone();
     wrong.expect = serde_json::from_str(r#"[{"quantity":"k_n_per_um","min":0}]"#).unwrap();
-    assert!(matches!(validate_step(&wrong, &|_| true), Err(StepError::Expect { .. })));
+    assert!(matches!(
+        validate_step(&wrong, &|_| true),
+        Err(StepError::Expect { .. })
+    ));
     // A load the curve cannot carry.
     let mut heavy = step.clone();
     heavy.state.load_n = Some(5000.0);
-    assert!(matches!(validate_step(&heavy, &|_| true), Err(StepError::LoadOutOfRange { .. })));
+    assert!(matches!(
+        validate_step(&heavy, &|_| true),
+        Err(StepError::LoadOutOfRange { .. })
+    ));
     // One sentence is not a step's text.
     let mut short = step.clone();
     short.text = "k is {k_n_per_um:0} N/µm.".into();
-    assert!(matches!(validate_step(&short, &|_| true), Err(StepError::Sentences { count: 1, .. })));
+    assert!(matches!(
+        validate_step(&short, &|_| true),
+        Err(StepError::Sentences { count: 1, .. })
+    ));
     // A quantity the state does not have.
     let mut fold2 = step.clone();
     fold2.text = "Second fold at {fold2_h_um:1} µm. Yes.".into();
     assert!(matches!(
         validate_step(&fold2, &|_| true),
-        Err(StepError::Template { source: TemplateError::Unavailable { .. }, .. })
+        Err(StepError::Template {
+            source: TemplateError::Unavailable { .. },
+            ..
+        })
     ));
 }
