@@ -11,6 +11,8 @@ use aeropad_model::dynamics::{simulate, stability_at, MassScan, TransientConfig}
 use aeropad_model::linear::partials_at_state;
 use aeropad_model::ode::State;
 use aeropad_model::params::Params;
+use aeropad_model::presets;
+use aeropad_model::query::{encode_query, format_number};
 use aeropad_model::roots::brent;
 use aeropad_model::steady::{point_on_curve, CurveOptions, CurvePoint, Tracer};
 use aeropad_model::tune::{km_for_infinite_stiffness, xn_for_infinite_stiffness};
@@ -38,6 +40,25 @@ pub struct Setup {
     pub run_s: f64,
     /// The parameter tuned and the threshold found (SI: N/m or m).
     pub tuned: Option<(Tune, f64)>,
+    /// The preset whose family is drawn.
+    pub preset: Option<&'static str>,
+}
+
+impl Setup {
+    /// The free app's query for this state (no leading `?`): the parameters that differ
+    /// from the defaults, `preset`, `load` (if the step gives one) and `step`, as the
+    /// page writes them. Leaving a lesson opens the free app with it.
+    pub fn app_query(&self) -> String {
+        let mut extras: Vec<(&str, String)> = Vec::new();
+        if let Some(p) = self.preset {
+            extras.push(("preset", p.to_string()));
+        }
+        if let Some(l) = self.load_n {
+            extras.push(("load", format_number(l)));
+        }
+        extras.push(("step", format_number(self.step_n)));
+        encode_query(&self.params, &extras)
+    }
 }
 
 fn model_err(e: impl std::fmt::Display) -> StepError {
@@ -70,6 +91,10 @@ pub fn resolve(state: &StepState) -> Result<Setup, StepError> {
         step_n: state.step(),
         run_s: state.run_s(),
         tuned,
+        preset: state
+            .preset
+            .as_deref()
+            .and_then(|n| presets::NAMES.iter().copied().find(|p| *p == n)),
     })
 }
 
@@ -231,4 +256,65 @@ pub fn passive_point(c: &Circuit, load: f64) -> Result<CurvePoint, SolveError> {
         zone: aeropad_model::Zone::Passive,
         fold: false,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use aeropad_model::query::parse_query;
+
+    #[test]
+    fn find_infinite_stiffness_sets_km_just_past_the_threshold() {
+        let state: StepState =
+            serde_json::from_str(r#"{"preset":"fig10","params":{"km":150000},"tune":"km"}"#)
+                .unwrap();
+        let s = resolve(&state).unwrap();
+        let Some((Tune::Km, k)) = s.tuned else {
+            panic!("not tuned: {s:?}");
+        };
+        assert_eq!(s.params.km, k * (1.0 + TUNE_MARGIN_REL));
+        // The threshold is where min D over the regulation zone is 0: just softer has
+        // an S-bend (min D < 0), the tuned value none.
+        let d = |km: f64| aeropad_model::tune::min_denominator(&Params { km, ..s.params }).unwrap();
+        assert!(d(k * 0.99) < 0.0 && d(s.params.km) >= 0.0);
+    }
+
+    #[test]
+    fn the_app_query_restores_the_same_parameters() {
+        let state: StepState = serde_json::from_str(
+            r#"{"preset":"fig11","params":{"mass":0.9},"load_n":120,"step_n":-20}"#,
+        )
+        .unwrap();
+        let s = resolve(&state).unwrap();
+        let q = s.app_query();
+        let back = parse_query(&q, &["preset", "load", "step"]);
+        assert!(back.errors.is_empty(), "{q}");
+        assert_eq!(back.params, s.params, "{q}");
+        let extras: Vec<(&str, &str)> = back
+            .extras
+            .iter()
+            .map(|(k, v)| (k.as_str(), v.as_str()))
+            .collect();
+        assert_eq!(
+            extras,
+            [("preset", "fig11"), ("load", "120"), ("step", "-20")]
+        );
+    }
+
+    #[test]
+    fn the_passive_pad_carries_the_load_it_is_solved_for() {
+        let c = Circuit::new(&Params::default()).unwrap();
+        let p = passive_point(&c, 120.0).unwrap();
+        assert!((p.load - 120.0).abs() < 1e-9 * 120.0, "{}", p.load);
+        // Its stiffness is −dF/dh: compare with a central difference of the load.
+        let f = |h: f64| c.pad_state(c.p.ps, h).unwrap().load;
+        let dh = 1e-4 * p.h;
+        let k = -(f(p.h + dh) - f(p.h - dh)) / (2.0 * dh);
+        assert!(
+            (k - p.stiffness).abs() < 1e-5 * k.abs(),
+            "{k} vs {}",
+            p.stiffness
+        );
+        assert!(passive_point(&c, 1e6).is_err());
+    }
 }

@@ -358,6 +358,18 @@ mod tests {
     }
 
     proptest::proptest! {
+        /// A teacher's typo never panics the parser: it is a template or a typed error.
+        #[test]
+        fn any_text_parses_or_is_refused(t in "[{}a-z_:0-9+ µ−.]{0,40}") {
+            if let Ok(tpl) = Template::parse(&t) {
+                let fixed: String = tpl.pieces.iter().filter_map(|p| match p {
+                    Piece::Text(s) => Some(s.as_str()),
+                    Piece::Slot { .. } => None,
+                }).collect();
+                proptest::prop_assert!(fixed.len() <= t.len());
+            }
+        }
+
         /// Whatever the value, the output is a plain number: digits, one point, a sign.
         #[test]
         fn numbers_are_plain_text(v in -1e7f64..1e7, d in 0u8..=6) {
