@@ -224,6 +224,16 @@ impl Step {
         Ok(out)
     }
 
+    /// Everything the page shows at this step, computed here: the concrete state (its
+    /// parameters, tuned if asked; [`Setup::app_query`] for leaving the lesson), the
+    /// quantities its text uses, and the rendered text.
+    pub fn run(&self) -> Result<(Setup, Quantities, Rendered), StepError> {
+        let setup = resolve(&self.state)?;
+        let q = compute(&setup, &self.needs()?)?;
+        let r = self.render(&q)?;
+        Ok((setup, q, r))
+    }
+
     /// Check the step's `expect` conditions against `q`.
     pub fn check_expect(&self, q: &Quantities) -> Result<(), StepError> {
         for e in &self.expect {
@@ -267,8 +277,7 @@ pub fn validate_step(
             rule: "the page has no element with this id",
         });
     }
-    let q = quantities_at(&step.state, &step.needs()?)?;
-    let r = step.render(&q)?;
+    let (_, q, r) = step.run()?;
     step.check_expect(&q)?;
     Ok((q, r))
 }

@@ -36,8 +36,14 @@ fn every_lesson_validates_at_its_live_state() {
     let ids = page_ids();
     let is_id = |id: &str| ids.contains(id);
     for lesson in lib.lessons() {
+        let t0 = std::time::Instant::now();
         let steps = lesson.validate(&is_id).unwrap_or_else(|e| panic!("{e}"));
-        println!("# {} ({} steps)", lesson.title, steps.len());
+        let ms = t0.elapsed().as_secs_f64() * 1e3;
+        println!(
+            "# {} ({} steps, computed in {ms:.0} ms)",
+            lesson.title,
+            steps.len()
+        );
         let mut previous: Option<&str> = None;
         for (i, (q, r)) in steps.iter().enumerate() {
             assert!(q.numbers.values().all(|v| v.is_finite()));
