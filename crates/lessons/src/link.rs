@@ -10,7 +10,8 @@ use thiserror::Error;
 pub const LESSON_KEY: &str = "lesson";
 /// The query key of the step number (inside a lesson).
 pub const STEP_KEY: &str = "step";
-/// Largest step number a link may carry (a lesson has at most 8; more is "unknown step").
+/// Most digits of a step number in a link (a lesson has at most 8 steps; a larger
+/// number is an unknown step of the library, a longer text a bad link).
 pub const MAX_STEP_TEXT: usize = 3;
 
 /// A lesson and one of its steps, as in a link.

@@ -127,7 +127,8 @@ pub const QUANTITIES: &[Quantity] = &[
 /// Prefix of the parameter quantities (`p_km`, `p_xn`, …).
 pub const PARAM_PREFIX: &str = "p_";
 
-/// Kind and group of the quantity `name`, if it is one.
+/// The table row of the quantity `name`, if it is one (for `p_<key>` a row made from
+/// the key table, whose `name` is the key).
 pub fn quantity_info(name: &str) -> Option<Quantity> {
     if let Some(q) = QUANTITIES.iter().find(|q| q.name == name) {
         return Some(*q);
