@@ -4,7 +4,7 @@
 //! steady charts, the four step charts (whole run, mid-animation, touchdown, no
 //! equilibrium), the dynamic stiffness and the schematic (desktop, phone, dark).
 //!
-//! `cargo run -p aeropad-charts --features svg --example preview -- [OUT_DIR]`
+//! `cargo run -p aeropad-charts --example preview -- [OUT_DIR]`
 //! (default `target/chart-previews`). With `rsvg-convert` installed, every SVG is also
 //! converted to PNG.
 
@@ -204,7 +204,7 @@ fn teaching(out: &std::path::Path) -> Result<(), Box<dyn Error>> {
     for kind in StepKind::ALL {
         let k = kind.name();
         let write = |name: String, sc: &StepScene, w: u32, h: u32| -> Result<(), Box<dyn Error>> {
-            std::fs::write(out.join(name), render_step_svg(kind, sc, w, h)?.0)?;
+            std::fs::write(out.join(name), render_step_svg(kind, sc, w, h)?)?;
             Ok(())
         };
         write(format!("step-{k}-whole.svg"), &whole, 640, 360)?;
@@ -224,11 +224,11 @@ fn teaching(out: &std::path::Path) -> Result<(), Box<dyn Error>> {
     };
     std::fs::write(
         out.join("step-gap-touchdown.svg"),
-        render_step_svg(StepKind::Gap, &td, 640, 360)?.0,
+        render_step_svg(StepKind::Gap, &td, 640, 360)?,
     )?;
     std::fs::write(
         out.join("step-p1-touchdown.svg"),
-        render_step_svg(StepKind::P1, &td, 640, 360)?.0,
+        render_step_svg(StepKind::P1, &td, 640, 360)?,
     )?;
     // A step no equilibrium carries.
     let big = 1200.0;
@@ -243,7 +243,7 @@ fn teaching(out: &std::path::Path) -> Result<(), Box<dyn Error>> {
     };
     std::fs::write(
         out.join("step-gap-noeq.svg"),
-        render_step_svg(StepKind::Gap, &none, 640, 360)?.0,
+        render_step_svg(StepKind::Gap, &none, 640, 360)?,
     )?;
 
     // Dynamic stiffness.
@@ -251,7 +251,7 @@ fn teaching(out: &std::path::Path) -> Result<(), Box<dyn Error>> {
     let dsc = DynStiffScene::new(&ds);
     std::fs::write(
         out.join("dynstiff.svg"),
-        render_dynamic_stiffness_svg(&dsc, 640, 520)?.0,
+        render_dynamic_stiffness_svg(&dsc, 640, 520)?,
     )?;
     std::fs::write(
         out.join("dynstiff-phone.svg"),
@@ -262,8 +262,7 @@ fn teaching(out: &std::path::Path) -> Result<(), Box<dyn Error>> {
             },
             780,
             900,
-        )?
-        .0,
+        )?,
     )?;
     std::fs::write(
         out.join("dynstiff-dark.svg"),
@@ -274,8 +273,7 @@ fn teaching(out: &std::path::Path) -> Result<(), Box<dyn Error>> {
             },
             640,
             520,
-        )?
-        .0,
+        )?,
     )?;
 
     // Schematic: the operating point, and a transient sample mid-step.
@@ -324,7 +322,7 @@ fn teaching(out: &std::path::Path) -> Result<(), Box<dyn Error>> {
         ),
     ];
     for (name, sc, w, h) in shots {
-        std::fs::write(out.join(name), render_schematic_svg(&sc, w, h)?.0)?;
+        std::fs::write(out.join(name), render_schematic_svg(&sc, w, h)?)?;
     }
     Ok(())
 }

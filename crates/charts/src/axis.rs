@@ -290,6 +290,14 @@ pub(crate) fn log_ticks(lo: f64, hi: f64, target: usize) -> Vec<(f64, String)> {
 /// U+2212 MINUS SIGN: typographically correct negative numbers.
 const MINUS: char = '\u{2212}';
 
+/// `v` with `d` decimals and a true minus sign; ±∞ as "∞" / "−∞".
+pub(crate) fn num(v: f64, d: usize) -> String {
+    if v.is_infinite() {
+        return if v > 0.0 { "∞" } else { "\u{2212}∞" }.to_string();
+    }
+    format!("{v:.d$}").replace('-', &MINUS.to_string())
+}
+
 /// Label of a tick at `v` on an axis with tick step `step`: just enough decimals,
 /// an exponent for very large or very small magnitudes, and a true minus sign.
 pub fn format_tick(v: f64, step: f64) -> String {

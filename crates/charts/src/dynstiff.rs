@@ -3,11 +3,13 @@
 //! axis, with the static stiffness (low-frequency limit) and the film's air spring
 //! (high-frequency limit) as reference lines.
 
+use crate::axis::num;
 use crate::axis::{widen_degenerate, AxisRange, AxisScale, Layout, PixelRect};
 use crate::figure::{
     backend_err, paint_figure, plan_layout, Axis, Dash, Figure, LegendEntry, Line, Note, RefLine,
     Style, Swatch,
 };
+use crate::render::Render;
 use crate::theme::Theme;
 use crate::ChartError;
 use aeropad_model::dynamics::{DynStiffPoint, DynamicStiffness};
@@ -67,10 +69,6 @@ pub const LEGEND_MAGNITUDE: &str = "|K(f)|";
 /// Legend text of the phase line.
 pub const LEGEND_PHASE: &str = "phase of K(f)";
 
-fn num(v: f64, d: usize) -> String {
-    format!("{v:.d$}").replace('-', "\u{2212}")
-}
-
 /// A stiffness in N/µm with 3 significant digits.
 fn stiff(v: f64) -> String {
     let a = v.abs();
@@ -109,9 +107,7 @@ fn unwrapped_phase(points: &[&DynStiffPoint]) -> Vec<f64> {
 
 /// The two panel figures (magnitude, phase).
 pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
-    if !(scene.scale.is_finite() && scene.scale > 0.0 && scene.scale <= 16.0) {
-        return Err(ChartError::BadScale(scene.scale));
-    }
+    scene.view().check_scale()?;
     for (field, v) in [("k_static", scene.k_static), ("k_film", scene.k_film)] {
         if let Some(v) = v {
             if v.is_nan() {
@@ -346,12 +342,7 @@ pub fn draw_dynamic_stiffness<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     scene: &DynStiffScene,
 ) -> Result<DynStiffLayout, ChartError> {
-    let style = Style {
-        scale: scene.scale,
-        theme: Theme::new(scene.dark),
-        font_factor: 1.0,
-    };
-    draw_styled(root, scene, &style)
+    draw_styled(root, scene, &scene.view().style(1.0))
 }
 
 pub(crate) fn draw_styled<DB: DrawingBackend>(

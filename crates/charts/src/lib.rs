@@ -85,19 +85,30 @@
 //! `Figure`s and gets the same look, clipping and layout.
 
 pub mod axis;
+pub mod describe;
 pub mod dynstiff;
 pub mod figure;
+pub mod render;
 pub mod schematic;
 pub mod steady;
 pub mod step;
+#[cfg(test)]
+mod test_util;
 pub mod theme;
+pub mod window;
 
 pub use aeropad_model::{CurvePoint, SteadyCurve};
 pub use axis::{AxisRange, AxisScale, Layout, PixelRect};
+pub use describe::{describe, table, Table};
 pub use dynstiff::{
     draw_dynamic_stiffness, DynStiffLayout, DynStiffScene, LEGEND_MAGNITUDE, LEGEND_PHASE,
 };
 pub use figure::{draw_figure, Figure, Style};
+pub use render::{
+    render_dynamic_stiffness_svg, render_dynamic_stiffness_svg_layout, render_figure_svg,
+    render_schematic_svg, render_schematic_svg_info, render_step_svg, render_step_svg_layout,
+    render_svg, render_svg_layout, Render, View,
+};
 pub use schematic::{draw_schematic, pressure_color, SchematicInfo, SchematicScene};
 pub use steady::{
     chart_xy, legend_unstable, nearest, Hit, LEGEND_FOLD, LEGEND_NEGATIVE, LEGEND_OPERATING,
@@ -105,6 +116,7 @@ pub use steady::{
 };
 pub use step::{Prediction, StepKind, StepScene, LEGEND_RESPONSE, NOTE_UNSTABLE};
 pub use theme::Theme;
+pub use window::{gap_window_um, PAPER_GAP_WINDOW_UM};
 
 use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
@@ -317,14 +329,6 @@ pub enum ChartError {
     Backend(String),
 }
 
-fn style_of(scene: &Scene, font_factor: f64) -> Style {
-    Style {
-        scale: scene.scale,
-        theme: Theme::new(scene.dark),
-        font_factor,
-    }
-}
-
 /// Draw chart `kind` of `scene` on `root` (the whole area is used and cleared).
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -332,7 +336,7 @@ pub fn draw<DB: DrawingBackend>(
     scene: &Scene,
 ) -> Result<Layout, ChartError> {
     let fig = steady::figure(kind, scene)?;
-    draw_figure(root, &fig, &style_of(scene, 1.0))
+    draw_figure(root, &fig, &scene.view().style(1.0))
 }
 
 /// Draw step-response chart `kind` of `scene` on `root` (the whole area is used).
@@ -342,24 +346,7 @@ pub fn draw_step<DB: DrawingBackend>(
     scene: &StepScene,
 ) -> Result<Layout, ChartError> {
     let fig = step::figure(kind, scene)?;
-    draw_figure(root, &fig, &step_style(scene, 1.0))
-}
-
-fn step_style(scene: &StepScene, font_factor: f64) -> Style {
-    Style {
-        scale: scene.scale,
-        theme: Theme::new(scene.dark),
-        font_factor,
-    }
-}
-
-#[cfg(feature = "svg")]
-fn dyn_style(scene: &DynStiffScene, font_factor: f64) -> Style {
-    Style {
-        scale: scene.scale,
-        theme: Theme::new(scene.dark),
-        font_factor,
-    }
+    draw_figure(root, &fig, &scene.view().style(1.0))
 }
 
 /// Clear `root` and write `message` centred on it, in the scene's theme and scale.
@@ -368,98 +355,5 @@ pub fn draw_message<DB: DrawingBackend>(
     message: &str,
     scene: &Scene,
 ) -> Result<(), ChartError> {
-    figure::draw_message(root, message, &style_of(scene, 1.0))
-}
-
-/// plotters-svg writes `font-size = size / 1.24`; this undoes it so SVG text has the
-/// size the canvas gets.
-#[cfg(feature = "svg")]
-const SVG_FONT_FACTOR: f64 = 1.24;
-
-/// Chart `kind` of `scene` as an SVG document of `width` × `height` px, with its layout.
-#[cfg(feature = "svg")]
-pub fn render_svg_layout(
-    kind: ChartKind,
-    scene: &Scene,
-    width: u32,
-    height: u32,
-) -> Result<(String, Layout), ChartError> {
-    let fig = steady::figure(kind, scene)?;
-    render_figure_svg(&fig, &style_of(scene, SVG_FONT_FACTOR), width, height)
-}
-
-/// Chart `kind` of `scene` as an SVG document of `width` × `height` px.
-#[cfg(feature = "svg")]
-pub fn render_svg(
-    kind: ChartKind,
-    scene: &Scene,
-    width: u32,
-    height: u32,
-) -> Result<String, ChartError> {
-    render_svg_layout(kind, scene, width, height).map(|(svg, _)| svg)
-}
-
-/// Any [`Figure`] as an SVG document (`style.font_factor` is set for SVG here).
-#[cfg(feature = "svg")]
-pub fn render_figure_svg(
-    fig: &Figure,
-    style: &Style,
-    width: u32,
-    height: u32,
-) -> Result<(String, Layout), ChartError> {
-    use plotters::prelude::{IntoDrawingArea, SVGBackend};
-    let style = Style {
-        font_factor: SVG_FONT_FACTOR,
-        ..*style
-    };
-    let mut buf = String::new();
-    let layout = {
-        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
-        draw_figure(&root, fig, &style)?
-    };
-    Ok((buf, layout))
-}
-
-/// Step chart `kind` of `scene` as an SVG document of `width` × `height` px, with its layout.
-#[cfg(feature = "svg")]
-pub fn render_step_svg(
-    kind: StepKind,
-    scene: &StepScene,
-    width: u32,
-    height: u32,
-) -> Result<(String, Layout), ChartError> {
-    let fig = step::figure(kind, scene)?;
-    render_figure_svg(&fig, &step_style(scene, SVG_FONT_FACTOR), width, height)
-}
-
-/// The dynamic stiffness chart as an SVG document, with its panel layouts.
-#[cfg(feature = "svg")]
-pub fn render_dynamic_stiffness_svg(
-    scene: &DynStiffScene,
-    width: u32,
-    height: u32,
-) -> Result<(String, DynStiffLayout), ChartError> {
-    use plotters::prelude::{IntoDrawingArea, SVGBackend};
-    let mut buf = String::new();
-    let layout = {
-        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
-        dynstiff::draw_styled(&root, scene, &dyn_style(scene, SVG_FONT_FACTOR))?
-    };
-    Ok((buf, layout))
-}
-
-/// The schematic as an SVG document, with the scales it used.
-#[cfg(feature = "svg")]
-pub fn render_schematic_svg(
-    scene: &SchematicScene,
-    width: u32,
-    height: u32,
-) -> Result<(String, SchematicInfo), ChartError> {
-    use plotters::prelude::{IntoDrawingArea, SVGBackend};
-    let mut buf = String::new();
-    let info = {
-        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
-        schematic::draw_with(&root, scene, SVG_FONT_FACTOR)?
-    };
-    Ok((buf, info))
+    figure::draw_message(root, message, &scene.view().style(1.0))
 }

@@ -5,7 +5,9 @@
 //! by stated factors. It takes one state (a steady point or a transient sample).
 
 use crate::axis::nice_step;
+use crate::axis::num;
 use crate::figure::{backend_err, mix, px_width, text_width, FONT};
+use crate::render::Render;
 use crate::theme::Theme;
 use crate::ChartError;
 use aeropad_model::circuit::Circuit;
@@ -165,9 +167,7 @@ impl SchematicScene {
     }
 
     fn validate(&self) -> Result<(), ChartError> {
-        if !(self.scale.is_finite() && self.scale > 0.0 && self.scale <= 16.0) {
-            return Err(ChartError::BadScale(self.scale));
-        }
+        self.view().check_scale()?;
         let finite = [
             ("ps", self.ps),
             ("pa", self.pa),
@@ -332,10 +332,6 @@ fn text_on(bg: RGBColor) -> RGBColor {
     } else {
         RGBColor(255, 255, 255)
     }
-}
-
-fn num(v: f64, d: usize) -> String {
-    format!("{v:.d$}").replace('-', "\u{2212}")
 }
 
 /// Colours of the hardware.

@@ -7,6 +7,7 @@ use crate::figure::{
     Axis, Band, BandAxis, Dash, Figure, LegendEntry, Line, Marker, RefLine, Shape, Swatch,
     HALO_WIDTH,
 };
+use crate::render::Render;
 use crate::theme::Theme;
 use crate::{ChartError, ChartKind, Scene};
 use aeropad_model::{CurvePoint, SteadyCurve, Zone};
@@ -23,11 +24,11 @@ pub fn chart_xy(kind: ChartKind, p: &CurvePoint) -> (f64, f64) {
 }
 
 /// Whether point `p` is drawn in chart `kind` at all (the passive pad has no membrane).
-fn shown(kind: ChartKind, p: &CurvePoint) -> bool {
+pub(crate) fn shown(kind: ChartKind, p: &CurvePoint) -> bool {
     !(kind == ChartKind::Membrane && p.zone == Zone::Passive)
 }
 
-fn in_window(scene: &Scene, p: &CurvePoint) -> bool {
+pub(crate) fn in_window(scene: &Scene, p: &CurvePoint) -> bool {
     let h = p.h * 1e6;
     h.is_finite() && h >= scene.h_range_um.0 && h <= scene.h_range_um.1
 }
@@ -45,9 +46,7 @@ pub(crate) fn validate(scene: &Scene) -> Result<(), ChartError> {
             max: hi,
         });
     }
-    if !(scene.scale.is_finite() && scene.scale > 0.0 && scene.scale <= 16.0) {
-        return Err(ChartError::BadScale(scene.scale));
-    }
+    scene.view().check_scale()?;
     if let Some(st) = &scene.stability {
         if !(st.mass_kg.is_finite() && st.mass_kg > 0.0) {
             return Err(ChartError::BadValue {
@@ -146,7 +145,7 @@ pub(crate) fn primary_index(scene: &Scene) -> usize {
 }
 
 /// All curves of the scene drawn in this chart, with their series index (None = passive).
-fn curves(kind: ChartKind, scene: &Scene) -> Vec<(Option<usize>, &SteadyCurve)> {
+pub(crate) fn curves(kind: ChartKind, scene: &Scene) -> Vec<(Option<usize>, &SteadyCurve)> {
     let mut v: Vec<(Option<usize>, &SteadyCurve)> = scene
         .series
         .iter()
@@ -162,7 +161,9 @@ fn curves(kind: ChartKind, scene: &Scene) -> Vec<(Option<usize>, &SteadyCurve)> 
 }
 
 /// Axis labels: (long, short).
-fn labels(kind: ChartKind) -> ((&'static str, &'static str), (&'static str, &'static str)) {
+pub(crate) fn labels(
+    kind: ChartKind,
+) -> ((&'static str, &'static str), (&'static str, &'static str)) {
     const GAP: (&str, &str) = ("gap h [µm]", "h [µm]");
     match kind {
         ChartKind::Load => (GAP, ("load capacity F [N]", "F [N]")),
@@ -175,7 +176,7 @@ fn labels(kind: ChartKind) -> ((&'static str, &'static str), (&'static str, &'st
     }
 }
 
-fn title(kind: ChartKind) -> (&'static str, &'static str) {
+pub(crate) fn title(kind: ChartKind) -> (&'static str, &'static str) {
     match kind {
         ChartKind::Load => ("Load capacity F vs gap h", "Load vs gap"),
         ChartKind::Flow => ("Air consumption Q vs gap h", "Air flow vs gap"),
@@ -371,7 +372,7 @@ pub(crate) fn negative_runs(c: &SteadyCurve, widen: bool) -> Vec<(usize, usize)>
 }
 
 /// Fold indices of a curve: the solver's list plus any point flagged `fold`.
-fn fold_indices(c: &SteadyCurve) -> Vec<usize> {
+pub(crate) fn fold_indices(c: &SteadyCurve) -> Vec<usize> {
     let mut v: Vec<usize> = c
         .folds
         .iter()

@@ -4,8 +4,10 @@
 //! prediction for the new load, and explicit outcome notes (touchdown, lift-off,
 //! instability, no equilibrium) so that a chart is never silently empty.
 
+use crate::axis::num;
 use crate::axis::{widen_degenerate, AxisRange, AxisScale};
 use crate::figure::{Axis, Dash, Figure, LegendEntry, Line, Marker, Note, RefLine, Shape, Swatch};
+use crate::render::Render;
 use crate::theme::Theme;
 use crate::ChartError;
 use aeropad_model::dynamics::{Outcome, Sample, Transient};
@@ -191,11 +193,6 @@ pub const LEGEND_RESPONSE: &str = "response";
 /// Note text of an unstable operating point.
 pub const NOTE_UNSTABLE: &str = "unstable: oscillation grows";
 
-/// A number with `d` decimals and a true minus sign.
-fn num(v: f64, d: usize) -> String {
-    format!("{v:.d$}").replace('-', "\u{2212}")
-}
-
 /// A force step with its sign: "+20 N", "−20 N".
 fn signed_n(v: f64) -> String {
     if v >= 0.0 {
@@ -233,9 +230,7 @@ fn event_time(o: &Outcome) -> Option<f64> {
 }
 
 pub(crate) fn validate(scene: &StepScene) -> Result<(), ChartError> {
-    if !(scene.scale.is_finite() && scene.scale > 0.0 && scene.scale <= 16.0) {
-        return Err(ChartError::BadScale(scene.scale));
-    }
+    scene.view().check_scale()?;
     if scene.transient.samples.is_empty() {
         return Err(ChartError::NoSamples);
     }

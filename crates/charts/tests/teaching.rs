@@ -4,10 +4,10 @@
 //! schematic, and the operating point and unstable stretches on the steady charts.
 
 use aeropad_charts::{
-    chart_xy, legend_unstable, pressure_color, render_dynamic_stiffness_svg, render_schematic_svg,
-    render_step_svg, render_svg, render_svg_layout, ChartError, ChartKind, CurvePoint,
-    DynStiffScene, Prediction, Scene, SchematicScene, Series, StabilityMarks, StepKind, StepScene,
-    Theme, LEGEND_OPERATING, NOTE_UNSTABLE,
+    chart_xy, legend_unstable, pressure_color, render_dynamic_stiffness_svg_layout,
+    render_schematic_svg_info, render_step_svg_layout, render_svg, render_svg_layout, ChartError,
+    ChartKind, CurvePoint, DynStiffScene, Prediction, Scene, SchematicScene, Series,
+    StabilityMarks, StepKind, StepScene, Theme, LEGEND_OPERATING, NOTE_UNSTABLE,
 };
 use aeropad_model::dynamics::{
     dynamic_stiffness, stability_along, stability_at, step_response, DynStiffConfig,
@@ -120,7 +120,7 @@ fn step_scene(run: &Transient) -> StepScene<'_> {
 }
 
 fn step_svg(kind: StepKind, scene: &StepScene) -> String {
-    render_step_svg(kind, scene, 640, 360)
+    render_step_svg_layout(kind, scene, 640, 360)
         .unwrap_or_else(|e| panic!("{kind:?}: {e}"))
         .0
 }
@@ -206,7 +206,7 @@ fn step_charts_have_units_title_legend_and_the_prediction() {
 fn the_prediction_is_a_dashed_line_at_the_predicted_value() {
     let f = fx();
     let scene = step_scene(&f.run);
-    let (svg, layout) = render_step_svg(StepKind::Gap, &scene, 640, 360).expect("render");
+    let (svg, layout) = render_step_svg_layout(StepKind::Gap, &scene, 640, 360).expect("render");
     let (_, py) = layout.to_px(0.0, f.prediction.h * 1e6);
     let dash_color = hex(Theme::LIGHT.text);
     let dashes = tags(&svg, "polyline")
@@ -249,14 +249,15 @@ fn the_clock_draws_a_partial_trajectory_with_a_moving_dot() {
             .max()
             .unwrap_or(i32::MIN)
     };
-    let (full_svg, layout) = render_step_svg(StepKind::Gap, &whole, 640, 360).expect("whole");
+    let (full_svg, layout) =
+        render_step_svg_layout(StepKind::Gap, &whole, 640, 360).expect("whole");
     let mut last_end = i32::MIN;
     for t_ms in [2.0, 12.0, 30.0] {
         let scene = StepScene {
             t_now_s: Some(t_ms * 1e-3),
             ..whole.clone()
         };
-        let (svg, l2) = render_step_svg(StepKind::Gap, &scene, 640, 360).expect("mid");
+        let (svg, l2) = render_step_svg_layout(StepKind::Gap, &scene, 640, 360).expect("mid");
         assert_eq!(
             l2, layout,
             "the axes must not move while the animation plays"
@@ -336,7 +337,7 @@ fn touchdown_is_annotated_once_the_clock_reaches_it() {
         );
     }
     // The contact line on the gap chart: a solid red horizontal line at h_c.
-    let (svg, layout) = render_step_svg(StepKind::Gap, &scene, 640, 360).expect("render");
+    let (svg, layout) = render_step_svg_layout(StepKind::Gap, &scene, 640, 360).expect("render");
     let (_, py) = layout.to_px(0.0, f.params.h_contact * 1e6);
     let red = hex(Theme::LIGHT.unstable);
     assert!(tags(&svg, "polyline").iter().any(|t| {
@@ -390,7 +391,7 @@ fn step_chart_odd_inputs_are_errors_not_panics() {
         ..base.clone()
     };
     assert!(matches!(
-        render_step_svg(StepKind::Gap, &nan, 640, 360),
+        render_step_svg_layout(StepKind::Gap, &nan, 640, 360),
         Err(ChartError::BadValue {
             field: "t_now_s",
             ..
@@ -401,7 +402,7 @@ fn step_chart_odd_inputs_are_errors_not_panics() {
         ..base.clone()
     };
     assert!(matches!(
-        render_step_svg(StepKind::P1, &dur, 640, 360),
+        render_step_svg_layout(StepKind::P1, &dur, 640, 360),
         Err(ChartError::BadValue {
             field: "duration_s",
             ..
@@ -412,11 +413,11 @@ fn step_chart_odd_inputs_are_errors_not_panics() {
         ..base.clone()
     };
     assert_eq!(
-        render_step_svg(StepKind::X, &scale, 640, 360),
+        render_step_svg_layout(StepKind::X, &scale, 640, 360),
         Err(ChartError::BadScale(0.0))
     );
     assert!(matches!(
-        render_step_svg(StepKind::Flow, &base, 50, 40),
+        render_step_svg_layout(StepKind::Flow, &base, 50, 40),
         Err(ChartError::AreaTooSmall { .. })
     ));
     let empty = Transient {
@@ -424,7 +425,7 @@ fn step_chart_odd_inputs_are_errors_not_panics() {
         ..f.run.clone()
     };
     assert_eq!(
-        render_step_svg(StepKind::Gap, &StepScene::new(&empty), 640, 360),
+        render_step_svg_layout(StepKind::Gap, &StepScene::new(&empty), 640, 360),
         Err(ChartError::NoSamples)
     );
     // A run stopped at t = 0 (one sample) and a sample with NaN values still draw.
@@ -458,13 +459,13 @@ fn step_charts_render_on_a_phone_and_in_the_dark() {
         ..phone.clone()
     };
     for kind in StepKind::ALL {
-        let (svg, layout) = render_step_svg(kind, &phone, 780, 560).expect("phone");
+        let (svg, layout) = render_step_svg_layout(kind, &phone, 780, 560).expect("phone");
         assert!(
             layout.plot.width() > 500 && layout.plot.height() > 200,
             "{kind:?}"
         );
         assert!(texts(&svg).iter().any(|t| t.starts_with("prediction: ")));
-        let (svg, _) = render_step_svg(kind, &dark, 780, 560).expect("dark");
+        let (svg, _) = render_step_svg_layout(kind, &dark, 780, 560).expect("dark");
         let bg = hex(Theme::DARK.background);
         assert!(tags(&svg, "rect")
             .iter()
@@ -478,7 +479,7 @@ fn step_charts_render_on_a_phone_and_in_the_dark() {
 fn dynamic_stiffness_chart_has_both_panels_lined_up_with_limits() {
     let f = fx();
     let scene = DynStiffScene::new(&f.sweep);
-    let (svg, layout) = render_dynamic_stiffness_svg(&scene, 640, 520).expect("render");
+    let (svg, layout) = render_dynamic_stiffness_svg_layout(&scene, 640, 520).expect("render");
     for label in [
         "dynamic stiffness |K| [N/µm]",
         "phase of K [deg]",
@@ -550,20 +551,20 @@ fn dynamic_stiffness_without_limits_and_odd_inputs() {
         k_film: None,
         ..DynStiffScene::new(&f.sweep)
     };
-    let (svg, _) = render_dynamic_stiffness_svg(&bare, 640, 520).expect("render");
+    let (svg, _) = render_dynamic_stiffness_svg_layout(&bare, 640, 520).expect("render");
     assert!(!texts(&svg).iter().any(|t| t.contains("static stiffness")));
     let fold = DynStiffScene {
         k_static: Some(f64::INFINITY),
         ..DynStiffScene::new(&f.sweep)
     };
-    let (svg, _) = render_dynamic_stiffness_svg(&fold, 640, 520).expect("fold");
+    let (svg, _) = render_dynamic_stiffness_svg_layout(&fold, 640, 520).expect("fold");
     assert!(has_text(&svg, "static stiffness: infinite (fold)"));
     let nan = DynStiffScene {
         k_film: Some(f64::NAN),
         ..DynStiffScene::new(&f.sweep)
     };
     assert!(matches!(
-        render_dynamic_stiffness_svg(&nan, 640, 520),
+        render_dynamic_stiffness_svg_layout(&nan, 640, 520),
         Err(ChartError::BadValue {
             field: "k_film",
             ..
@@ -574,7 +575,7 @@ fn dynamic_stiffness_without_limits_and_odd_inputs() {
         ..DynStiffScene::new(&f.sweep)
     };
     assert_eq!(
-        render_dynamic_stiffness_svg(&empty, 640, 520).map(|_| ()),
+        render_dynamic_stiffness_svg_layout(&empty, 640, 520).map(|_| ()),
         Err(ChartError::NoSamples)
     );
     let mut zero = f.sweep.points.clone();
@@ -586,11 +587,11 @@ fn dynamic_stiffness_without_limits_and_odd_inputs() {
         ..DynStiffScene::new(&f.sweep)
     };
     assert_eq!(
-        render_dynamic_stiffness_svg(&zero_scene, 640, 520).map(|_| ()),
+        render_dynamic_stiffness_svg_layout(&zero_scene, 640, 520).map(|_| ()),
         Err(ChartError::NoSamples)
     );
     assert!(matches!(
-        render_dynamic_stiffness_svg(&DynStiffScene::new(&f.sweep), 120, 90),
+        render_dynamic_stiffness_svg_layout(&DynStiffScene::new(&f.sweep), 120, 90),
         Err(ChartError::AreaTooSmall { .. })
     ));
     // One point, flat magnitude: drawn on a linear axis.
@@ -600,7 +601,7 @@ fn dynamic_stiffness_without_limits_and_odd_inputs() {
         k_film: None,
         ..DynStiffScene::new(&f.sweep)
     };
-    let (svg, l) = render_dynamic_stiffness_svg(&one, 640, 520).expect("one point");
+    let (svg, l) = render_dynamic_stiffness_svg_layout(&one, 640, 520).expect("one point");
     assert!(finite_attributes(&svg));
     assert_eq!(l.magnitude.y.scale, aeropad_charts::AxisScale::Linear);
     // Phone size.
@@ -608,7 +609,7 @@ fn dynamic_stiffness_without_limits_and_odd_inputs() {
         scale: 2.0,
         ..DynStiffScene::new(&f.sweep)
     };
-    let (svg, l) = render_dynamic_stiffness_svg(&phone, 780, 900).expect("phone");
+    let (svg, l) = render_dynamic_stiffness_svg_layout(&phone, 780, 900).expect("phone");
     assert!(l.phase.plot.height() > 150);
     assert!(texts(&svg)
         .iter()
@@ -622,7 +623,7 @@ fn schematic_svg(
     w: u32,
     h: u32,
 ) -> (String, aeropad_charts::SchematicInfo) {
-    render_schematic_svg(scene, w, h).unwrap_or_else(|e| panic!("{e}"))
+    render_schematic_svg_info(scene, w, h).unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
@@ -789,13 +790,13 @@ fn schematic_odd_inputs_are_errors_not_panics() {
         ),
     ];
     for (bad, field) in cases {
-        match render_schematic_svg(&bad, 760, 460) {
+        match render_schematic_svg_info(&bad, 760, 460) {
             Err(ChartError::BadValue { field: got, .. }) => assert_eq!(got, field),
             other => panic!("{field}: {:?}", other.map(|r| r.1)),
         }
     }
     assert!(matches!(
-        render_schematic_svg(&sc, 200, 150),
+        render_schematic_svg_info(&sc, 200, 150),
         Err(ChartError::AreaTooSmall { .. })
     ));
     let bad_params = Params {

@@ -1,0 +1,36 @@
+//! Constructed curves for the unit tests (numbers chosen by hand, SI inside).
+
+use aeropad_model::{CurvePoint, SteadyCurve, Zone};
+
+/// A point at gap `h_um` \[µm\] in `zone` with load \[N\] and stiffness \[N/µm\]; the
+/// valve values grow with the load so the membrane and flow charts have data.
+pub fn point(h_um: f64, zone: Zone, load: f64, k_n_per_um: f64) -> CurvePoint {
+    CurvePoint {
+        p1: 2e5 + 1e3 * load,
+        p2: 1.8e5 + 1e3 * load,
+        p0: 1.5e5 + 1e3 * load,
+        h: h_um * 1e-6,
+        x: (10.0 + 0.01 * load) * 1e-6,
+        load,
+        flow: 1e-5 * h_um,
+        flow_nl_min: 0.5 * h_um,
+        stiffness: k_n_per_um * 1e6,
+        k_passive: k_n_per_um * 1e6,
+        k_valve: 0.0,
+        denominator: 1.0,
+        zone,
+        fold: false,
+    }
+}
+
+/// A curve through these points (ordered as given), B and C where the zones change.
+pub fn curve(points: Vec<CurvePoint>) -> SteadyCurve {
+    let b = points.iter().position(|p| p.zone == Zone::Regulation);
+    let c = points.iter().position(|p| p.zone == Zone::Saturation);
+    SteadyCurve {
+        points,
+        b,
+        c,
+        folds: Vec::new(),
+    }
+}
