@@ -158,6 +158,10 @@ pub struct Marker {
     pub guides: bool,
     /// Clamp an out-of-range position to the plot edge instead of skipping it.
     pub clamp: bool,
+    /// When clamped: an arrow at the edge pointing out of the plot and the true
+    /// out-of-range value beside it (e.g. "−97" for k = −97 N/µm on an axis that stops
+    /// at −35), so a marker on the clip line is never read as the value there.
+    pub edge_label: bool,
 }
 
 /// What a legend entry shows left of its text.
@@ -733,8 +737,13 @@ pub fn paint_figure<DB: DrawingBackend>(
             }
             // Fully inside the frame, so the symbol is not cut by the title or axes.
             let inset = (m.size + 1.5) * s;
+            let out = (px, py);
             px = px.clamp(l + inset, r - inset);
             py = py.clamp(t + inset, b - inset);
+            if m.edge_label {
+                let color = m.stroke.or(m.fill).unwrap_or(theme.marker).to_rgba();
+                edge_arrow(&pen, m, out, (px, py), (l, t, r, b), color)?;
+            }
         }
         if m.guides {
             let gst = ShapeStyle {
@@ -1225,6 +1234,13 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
             .map_err(backend_err)
     }
 
+    fn polygon(&self, pts: &[(f64, f64)], color: RGBAColor) -> DrawResult<()> {
+        let pts: Vec<(i32, i32)> = pts.iter().copied().map(ipt).collect();
+        self.root
+            .draw(&Polygon::new(pts, color.filled()))
+            .map_err(backend_err)
+    }
+
     fn segment(&self, a: (f64, f64), b: (f64, f64), st: ShapeStyle) -> DrawResult<()> {
         self.root
             .draw(&PathElement::new(vec![ipt(a), ipt(b)], st))
@@ -1466,6 +1482,87 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
             }
         }
     }
+}
+
+/// The edge arrow and true value of marker `m`, whose position `out` (px) lies outside
+/// the plot `(l, t, r, b)` and which is drawn clamped at `at`: for a value beyond the
+/// bottom or top, a triangle on that edge beside the marker pointing out of the plot
+/// and the y value; beyond the left or right edge, likewise with the x value.
+fn edge_arrow<DB: DrawingBackend>(
+    pen: &Pen<'_, DB>,
+    m: &Marker,
+    out: (f64, f64),
+    at: (f64, f64),
+    (l, t, r, b): (f64, f64, f64, f64),
+    color: RGBAColor,
+) -> DrawResult<()> {
+    let s = pen.style.scale;
+    let font = FONT_TICK * s;
+    let (len, half) = (8.0 * s, 4.5 * s);
+    // Beside the symbol (the target's crosshair reaches 1.65 × its radius).
+    let side = (m.size * 1.7 + 4.0) * s;
+    let vertical = out.1 > b + 0.5 || out.1 < t - 0.5;
+    let (value, arrow) = if vertical {
+        let down = out.1 > b;
+        let tip_y = if down { b - 1.0 * s } else { t + 1.0 * s };
+        let base_y = if down { tip_y - len } else { tip_y + len };
+        let label = edge_value(m.at.1);
+        let room = text_width(&label, font) + half + side + 4.0 * s;
+        let x = if at.0 + room <= r {
+            at.0 + side
+        } else {
+            at.0 - side
+        };
+        let tri = [(x, tip_y), (x - half, base_y), (x + half, base_y)];
+        let dir = if at.0 + room <= r { 1.0 } else { -1.0 };
+        (
+            label,
+            (
+                tri,
+                (x + dir * (half + 2.0 * s), (tip_y + base_y) / 2.0),
+                dir,
+            ),
+        )
+    } else {
+        let right = out.0 > r;
+        let tip_x = if right { r - 1.0 * s } else { l + 1.0 * s };
+        let base_x = if right { tip_x - len } else { tip_x + len };
+        let y = if at.1 - side - half >= t {
+            at.1 - side
+        } else {
+            at.1 + side
+        };
+        let tri = [(tip_x, y), (base_x, y - half), (base_x, y + half)];
+        let dir = if right { -1.0 } else { 1.0 };
+        let label_x = if right {
+            base_x - 2.0 * s
+        } else {
+            base_x + 2.0 * s
+        };
+        (edge_value(m.at.0), (tri, (label_x, y), dir))
+    };
+    let (tri, label_at, dir) = arrow;
+    pen.polygon(&tri, color)?;
+    let h = if dir > 0.0 { HPos::Left } else { HPos::Right };
+    pen.text(
+        &value,
+        label_at,
+        font,
+        FontStyle::Bold,
+        color,
+        Pos::new(h, VPos::Center),
+        false,
+    )
+}
+
+/// The true value of an out-of-range marker coordinate: two significant digits, at
+/// least the units digit ("−97", "3.4", "0.52"), "∞" for an infinite one.
+pub(crate) fn edge_value(v: f64) -> String {
+    if !v.is_finite() || v == 0.0 {
+        return crate::axis::num(v, 0);
+    }
+    let d = (1.0 - v.abs().log10().floor()).clamp(0.0, 3.0) as usize;
+    crate::axis::num(v, d)
 }
 
 /// Width of the negative-stiffness highlight \[CSS px\].

@@ -206,17 +206,21 @@ pub struct Scene {
     /// The passive pad (no valve), drawn dashed grey; not on the membrane chart.
     pub passive: Option<SteadyCurve>,
     /// Hovered (or picked) point, marked on every chart as a filled disc with dashed
-    /// guides to the axes (clamped to the plot edge when outside, e.g. at a fold on the
-    /// stiffness chart).
+    /// guides to the axes. Outside the axes (e.g. near a fold on the stiffness chart)
+    /// it is drawn at the plot edge with an arrow pointing out and its true value.
     pub marker: Option<CurvePoint>,
     /// The operating point (the load the lab is set to), marked on every chart as a
-    /// large ring with a crosshair, distinct from [`Scene::marker`]; clamped likewise.
+    /// large ring with a crosshair, distinct from [`Scene::marker`]; outside the axes
+    /// it gets the edge arrow and its true value likewise (k = −97 N/µm on an axis
+    /// that stops at −35: an arrow on the bottom edge labelled "−97").
     pub operating: Option<CurvePoint>,
     /// Dynamic stability along the curves at one moving mass: the unstable stretches
     /// are overdrawn thick, dashed in [`Theme::unstable`], on every chart.
     pub stability: Option<StabilityMarks>,
-    /// Gap window \[µm\]: the h axis range, and the points that set the other ranges.
-    /// Default (0, 40). Must satisfy 0 ≤ min < max.
+    /// Gap window \[µm\]: the h axis range, and the points that set the other ranges
+    /// (the load, flow and stiffness axes follow the data inside it). Default (0, 40),
+    /// the paper's; [`gap_window_um`] picks it from the curves. Must satisfy
+    /// 0 ≤ min < max.
     pub h_range_um: (f64, f64),
     /// Dark theme.
     pub dark: bool,

@@ -643,6 +643,7 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
                 label: None,
                 guides: false,
                 clamp: kind == ChartKind::Stiffness,
+                edge_label: false,
             });
         }
     }
@@ -669,6 +670,7 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
                 label: Some(name.to_string()),
                 guides: false,
                 clamp: false,
+                edge_label: false,
             });
         }
     }
@@ -685,6 +687,7 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
                 label: None,
                 guides: false,
                 clamp: true,
+                edge_label: true,
             });
         }
     }
@@ -701,6 +704,7 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
                 label: None,
                 guides: true,
                 clamp: true,
+                edge_label: true,
             });
         }
     }

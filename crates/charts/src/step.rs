@@ -460,6 +460,7 @@ pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
             label: None,
             guides: false,
             clamp: true,
+            edge_label: false,
         });
     }
     if let (Some(tn), Some(v)) = (now, now_value) {
@@ -472,6 +473,7 @@ pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
             label: None,
             guides: false,
             clamp: true,
+            edge_label: false,
         });
         // The value at the dot, boxed beside it, clear of the data and the reference lines.
         fig.notes.push(Note {

@@ -9,7 +9,7 @@ use aeropad_model::{presets, solve_curve, solve_passive, CurveOptions, Params};
 use std::sync::OnceLock;
 
 mod common;
-use common::{attr, tags, texts};
+use common::{attr, hex, tags, texts};
 
 const W: u32 = 640;
 const H: u32 = 420;
@@ -53,10 +53,6 @@ fn fixtures() -> &'static Fixtures {
         };
         Fixtures { default, fig7 }
     })
-}
-
-fn hex(c: plotters::style::RGBColor) -> String {
-    format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
 }
 
 /// Polylines (opaque) stroked in `color` with at least `min_points` vertices.

@@ -17,7 +17,7 @@ use aeropad_model::{point_at_load, presets, solve_curve, CurveOptions, Params, S
 use std::sync::OnceLock;
 
 mod common;
-use common::{attr, tags, texts};
+use common::{attr, hex, points, tags, texts};
 
 const LOAD: f64 = 120.0;
 const STEP: f64 = -20.0;
@@ -71,21 +71,6 @@ fn fx() -> &'static Fixtures {
 
 fn int_attr(tag: &str, name: &str) -> Option<i32> {
     attr(tag, name).and_then(|v| v.parse().ok())
-}
-
-fn points(tag: &str) -> Vec<(i32, i32)> {
-    attr(tag, "points")
-        .unwrap_or("")
-        .split_whitespace()
-        .filter_map(|p| {
-            let (x, y) = p.split_once(',')?;
-            Some((x.parse().ok()?, y.parse().ok()?))
-        })
-        .collect()
-}
-
-fn hex(c: plotters::style::RGBColor) -> String {
-    format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
 }
 
 fn has_text(svg: &str, want: &str) -> bool {

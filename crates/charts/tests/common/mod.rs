@@ -39,3 +39,20 @@ pub fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
     let e = tag[i..].find('"')?;
     Some(&tag[i..i + e])
 }
+
+/// The `points` attribute of a polyline or polygon tag as integer pixels.
+pub fn points(tag: &str) -> Vec<(i32, i32)> {
+    attr(tag, "points")
+        .unwrap_or("")
+        .split_whitespace()
+        .filter_map(|p| {
+            let (x, y) = p.split_once(',')?;
+            Some((x.parse().ok()?, y.parse().ok()?))
+        })
+        .collect()
+}
+
+/// A colour as the SVG backend writes it: `#RRGGBB`.
+pub fn hex(c: plotters::style::RGBColor) -> String {
+    format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
+}
