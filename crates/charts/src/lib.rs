@@ -88,6 +88,7 @@ pub mod axis;
 pub mod describe;
 pub mod dynstiff;
 pub mod figure;
+mod pen;
 pub mod render;
 pub mod schematic;
 pub mod steady;
