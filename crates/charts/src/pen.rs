@@ -10,7 +10,7 @@ use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
 use plotters::element::{Circle, PathElement, Polygon, Rectangle};
 use plotters::prelude::DrawingBackend;
-use plotters::style::text_anchor::Pos;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{
     Color, FontDesc, FontFamily, FontStyle, FontTransform, RGBAColor, RGBColor, ShapeStyle,
     TextStyle,
@@ -334,6 +334,110 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
                 )
             }
         }
+    }
+}
+
+/// Drawing in layout units (the schematic's CSS px): filled boxes and polygons,
+/// strokes, arrows, labels.
+impl<DB: DrawingBackend> Pen<'_, DB> {
+    pub(crate) fn block(&self, x0: f64, y0: f64, x1: f64, y1: f64, c: RGBColor) -> DrawResult<()> {
+        let st = ShapeStyle {
+            color: c.to_rgba(),
+            filled: true,
+            stroke_width: 0,
+        };
+        self.root
+            .draw(&Rectangle::new([self.px((x0, y0)), self.px((x1, y1))], st))
+            .map_err(backend_err)
+    }
+
+    pub(crate) fn fill(&self, pts: &[(f64, f64)], c: RGBColor) -> DrawResult<()> {
+        let v: Vec<(i32, i32)> = pts.iter().map(|&q| self.px(q)).collect();
+        self.root
+            .draw(&Polygon::new(v, c.filled()))
+            .map_err(backend_err)
+    }
+
+    pub(crate) fn stroke(&self, pts: &[(f64, f64)], c: RGBColor, width: f64) -> DrawResult<()> {
+        let st = ShapeStyle {
+            color: c.to_rgba(),
+            filled: false,
+            stroke_width: px_width(width, self.style.scale),
+        };
+        let v: Vec<(i32, i32)> = pts.iter().map(|&q| self.px(q)).collect();
+        self.root
+            .draw(&PathElement::new(v, st))
+            .map_err(backend_err)
+    }
+
+    /// A dashed segment (4 on, 3 off, in this pen's units).
+    pub(crate) fn dashed(
+        &self,
+        a: (f64, f64),
+        b: (f64, f64),
+        c: RGBColor,
+        width: f64,
+    ) -> DrawResult<()> {
+        for d in dashes(&[a, b], 4.0, 3.0) {
+            self.stroke(&d, c, width)?;
+        }
+        Ok(())
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn label(
+        &self,
+        text: &str,
+        at: (f64, f64),
+        size: f64,
+        bold: bool,
+        color: RGBColor,
+        h: HPos,
+        v: VPos,
+    ) -> DrawResult<()> {
+        let font = FontDesc::new(
+            FontFamily::Name(FONT),
+            size * self.unit * self.style.font_factor,
+            if bold {
+                FontStyle::Bold
+            } else {
+                FontStyle::Normal
+            },
+        );
+        let ts = TextStyle::from(font).color(&color).pos(Pos::new(h, v));
+        self.root
+            .draw_text(text, &ts, self.px(at))
+            .map_err(backend_err)
+    }
+
+    /// A filled arrow from `a` to `b` with shaft thickness `t` (CSS px).
+    pub(crate) fn arrow(&self, a: (f64, f64), b: (f64, f64), t: f64, c: RGBColor) -> DrawResult<()> {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let len = (dx * dx + dy * dy).sqrt();
+        if !(len > 1.0) {
+            return Ok(());
+        }
+        let (ux, uy) = (dx / len, dy / len);
+        let (nx, ny) = (-uy, ux);
+        let head_l = (t * 1.6 + 5.0).min(len * 0.7);
+        let head_w = t + 7.0;
+        let base = (b.0 - ux * head_l, b.1 - uy * head_l);
+        let ht = t / 2.0;
+        let pts = [
+            (a.0 + nx * ht, a.1 + ny * ht),
+            (base.0 + nx * ht, base.1 + ny * ht),
+            (base.0 + nx * head_w / 2.0, base.1 + ny * head_w / 2.0),
+            b,
+            (base.0 - nx * head_w / 2.0, base.1 - ny * head_w / 2.0),
+            (base.0 - nx * ht, base.1 - ny * ht),
+            (a.0 - nx * ht, a.1 - ny * ht),
+        ];
+        self.fill(&pts, c)
+    }
+
+    /// A rectangle outline.
+    pub(crate) fn frame(&self, x0: f64, y0: f64, x1: f64, y1: f64, c: RGBColor, w: f64) -> DrawResult<()> {
+        self.stroke(&[(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)], c, w)
     }
 }
 

@@ -6,7 +6,7 @@
 
 use crate::axis::nice_step;
 use crate::axis::num;
-use crate::figure::{backend_err, mix, px_width, text_width, FONT};
+use crate::pen::{backend_err, mix, text_width, DrawResult, Pen};
 use crate::render::Render;
 use crate::theme::Theme;
 use crate::ChartError;
@@ -15,10 +15,9 @@ use aeropad_model::dynamics::Sample;
 use aeropad_model::{CurvePoint, Params};
 use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
-use plotters::element::{PathElement, Polygon, Rectangle};
 use plotters::prelude::DrawingBackend;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::{Color, FontDesc, FontFamily, FontStyle, RGBColor, ShapeStyle, TextStyle};
+use plotters::style::text_anchor::{HPos, VPos};
+use plotters::style::RGBColor;
 
 /// One state of the valve and the pad, with the geometry and scales to draw it. SI
 /// units (Pa absolute, m, kg/s, N). Build with [`SchematicScene::from_point`] or
@@ -371,128 +370,6 @@ impl Metal {
     }
 }
 
-/// Drawing in CSS px (× scale) on one area.
-struct Painter<'a, DB: DrawingBackend> {
-    root: &'a DrawingArea<DB, Shift>,
-    s: f64,
-    font_factor: f64,
-}
-
-type R = Result<(), ChartError>;
-
-impl<DB: DrawingBackend> Painter<'_, DB> {
-    fn p(&self, (x, y): (f64, f64)) -> (i32, i32) {
-        ((x * self.s).round() as i32, (y * self.s).round() as i32)
-    }
-
-    fn rect(&self, x0: f64, y0: f64, x1: f64, y1: f64, c: RGBColor) -> R {
-        let st = ShapeStyle {
-            color: c.to_rgba(),
-            filled: true,
-            stroke_width: 0,
-        };
-        self.root
-            .draw(&Rectangle::new([self.p((x0, y0)), self.p((x1, y1))], st))
-            .map_err(backend_err)
-    }
-
-    fn poly(&self, pts: &[(f64, f64)], c: RGBColor) -> R {
-        let v: Vec<(i32, i32)> = pts.iter().map(|&q| self.p(q)).collect();
-        self.root
-            .draw(&Polygon::new(v, c.filled()))
-            .map_err(backend_err)
-    }
-
-    fn line(&self, pts: &[(f64, f64)], c: RGBColor, width: f64) -> R {
-        let st = ShapeStyle {
-            color: c.to_rgba(),
-            filled: false,
-            stroke_width: px_width(width, self.s),
-        };
-        let v: Vec<(i32, i32)> = pts.iter().map(|&q| self.p(q)).collect();
-        self.root
-            .draw(&PathElement::new(v, st))
-            .map_err(backend_err)
-    }
-
-    fn dashed(&self, a: (f64, f64), b: (f64, f64), c: RGBColor, width: f64) -> R {
-        let len = ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt();
-        let (on, off) = (4.0, 3.0);
-        let mut t = 0.0;
-        while t < len {
-            let t1 = (t + on).min(len);
-            let f0 = t / len;
-            let f1 = t1 / len;
-            self.line(
-                &[
-                    (a.0 + f0 * (b.0 - a.0), a.1 + f0 * (b.1 - a.1)),
-                    (a.0 + f1 * (b.0 - a.0), a.1 + f1 * (b.1 - a.1)),
-                ],
-                c,
-                width,
-            )?;
-            t += on + off;
-        }
-        Ok(())
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn text(
-        &self,
-        text: &str,
-        at: (f64, f64),
-        size: f64,
-        bold: bool,
-        color: RGBColor,
-        h: HPos,
-        v: VPos,
-    ) -> R {
-        let font = FontDesc::new(
-            FontFamily::Name(FONT),
-            size * self.s * self.font_factor,
-            if bold {
-                FontStyle::Bold
-            } else {
-                FontStyle::Normal
-            },
-        );
-        let ts = TextStyle::from(font).color(&color).pos(Pos::new(h, v));
-        self.root
-            .draw_text(text, &ts, self.p(at))
-            .map_err(backend_err)
-    }
-
-    /// A filled arrow from `a` to `b` with shaft thickness `t` (CSS px).
-    fn arrow(&self, a: (f64, f64), b: (f64, f64), t: f64, c: RGBColor) -> R {
-        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-        let len = (dx * dx + dy * dy).sqrt();
-        if !(len > 1.0) {
-            return Ok(());
-        }
-        let (ux, uy) = (dx / len, dy / len);
-        let (nx, ny) = (-uy, ux);
-        let head_l = (t * 1.6 + 5.0).min(len * 0.7);
-        let head_w = t + 7.0;
-        let base = (b.0 - ux * head_l, b.1 - uy * head_l);
-        let ht = t / 2.0;
-        let pts = [
-            (a.0 + nx * ht, a.1 + ny * ht),
-            (base.0 + nx * ht, base.1 + ny * ht),
-            (base.0 + nx * head_w / 2.0, base.1 + ny * head_w / 2.0),
-            b,
-            (base.0 - nx * head_w / 2.0, base.1 - ny * head_w / 2.0),
-            (base.0 - nx * ht, base.1 - ny * ht),
-            (a.0 - nx * ht, a.1 - ny * ht),
-        ];
-        self.poly(&pts, c)
-    }
-
-    /// A rectangle outline.
-    fn frame(&self, x0: f64, y0: f64, x1: f64, y1: f64, c: RGBColor, w: f64) -> R {
-        self.line(&[(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)], c, w)
-    }
-}
-
 /// Font sizes \[CSS px\].
 const F_TITLE: f64 = 13.0;
 const F_LABEL: f64 = 11.0;
@@ -526,10 +403,11 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     }
     let theme = Theme::new(sc.dark);
     let metal = Metal::new(sc.dark);
-    let pen = Painter {
+    let style = sc.view().style(font_factor);
+    let pen = Pen {
         root,
-        s,
-        font_factor,
+        style: &style,
+        unit: s,
     };
     let text_c = theme.text;
     let muted = theme.muted;
@@ -548,7 +426,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         } else {
             short
         };
-        pen.text(t, (m, m), F_TITLE, true, text_c, HPos::Left, VPos::Top)?;
+        pen.label(t, (m, m), F_TITLE, true, text_c, HPos::Left, VPos::Top)?;
         top += F_TITLE * 1.6;
     }
     let bar_zone = 58.0;
@@ -572,7 +450,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
             0.0
         }
     };
-    let flow_arrow = |a: (f64, f64), b: (f64, f64), g: f64| -> R {
+    let flow_arrow = |a: (f64, f64), b: (f64, f64), g: f64| -> DrawResult<()> {
         let t = thick(g);
         if t <= 0.0 {
             return Ok(());
@@ -615,7 +493,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     let y_mem = y_at(sc.x, y_tip);
 
     // Body.
-    pen.rect(vx0, vy0, vx1, vy1, metal.body)?;
+    pen.block(vx0, vy0, vx1, vy1, metal.body)?;
     // Cap cavity above the membrane (vented: ambient) and chamber below it (P1).
     let membrane: Vec<(f64, f64)> = (0..=40)
         .map(|i| {
@@ -627,12 +505,12 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         .collect();
     let mut cap = vec![(cx0, inner_top), (cx1, inner_top)];
     cap.extend(membrane.iter().rev().copied());
-    pen.poly(&cap, col(sc.pa))?;
+    pen.fill(&cap, col(sc.pa))?;
     let mut chamber = membrane.clone();
     chamber.extend([(cx1, y_floor), (cx0, y_floor)]);
-    pen.poly(&chamber, col(sc.p1))?;
+    pen.fill(&chamber, col(sc.p1))?;
     // Vent in the cap's top wall.
-    pen.rect(
+    pen.block(
         cc + cw * 0.28,
         vy0,
         cc + cw * 0.28 + 6.0,
@@ -642,18 +520,18 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     // Supply channel in the body: from the left face to under the nozzle.
     let nz_bore = (sc.nozzle_diameter * valve_scale).max(4.0);
     let nz_wall = 4.0;
-    pen.rect(vx0, y_ch0, cc + nz_bore / 2.0, y_ch1, col(sc.ps))?;
+    pen.block(vx0, y_ch0, cc + nz_bore / 2.0, y_ch1, col(sc.ps))?;
     // Nozzle: a tube from the floor up to its tip, with the bore at Ps.
     let nz_out = nz_bore / 2.0 + nz_wall;
-    pen.rect(cc - nz_out, y_tip, cc + nz_out, y_floor + 1.0, metal.body)?;
-    pen.rect(
+    pen.block(cc - nz_out, y_tip, cc + nz_out, y_floor + 1.0, metal.body)?;
+    pen.block(
         cc - nz_bore / 2.0,
         y_tip,
         cc + nz_bore / 2.0,
         y_ch1,
         col(sc.ps),
     )?;
-    pen.line(
+    pen.stroke(
         &[
             (cc - nz_out, y_floor),
             (cc - nz_out, y_tip),
@@ -662,7 +540,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         metal.edge,
         1.0,
     )?;
-    pen.line(
+    pen.stroke(
         &[
             (cc + nz_out, y_floor),
             (cc + nz_out, y_tip),
@@ -676,7 +554,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     let y_pipe = (y_floor - 14.0)
         .max(y_tip + 4.0)
         .min(y_floor - pipe_w / 2.0 - 1.0);
-    pen.rect(
+    pen.block(
         cx1 - 1.0,
         y_pipe - pipe_w / 2.0,
         vx1,
@@ -688,15 +566,15 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     pen.frame(cx0, inner_top, cx1, y_floor, metal.edge, 0.8)?;
     // Rest position of the membrane (no pressure, no nozzle): x = x_n.
     pen.dashed((cx0 + 4.0, y_rim), (cx1 - 4.0, y_rim), muted, 1.0)?;
-    pen.line(&membrane, metal.membrane, 2.6)?;
+    pen.stroke(&membrane, metal.membrane, 2.6)?;
     // x: a dimension from the nozzle tip to the membrane, to the right of the nozzle.
     let dim_x = cc + nz_out + 6.0;
     let lbl_bg = col(sc.p1);
     let dim_c = text_on(lbl_bg);
     if (y_tip - y_mem) > 3.0 {
-        pen.line(&[(dim_x, y_tip), (dim_x, y_mem)], dim_c, 1.0)?;
+        pen.stroke(&[(dim_x, y_tip), (dim_x, y_mem)], dim_c, 1.0)?;
         for yy in [y_tip, y_mem] {
-            pen.line(&[(dim_x - 3.0, yy), (dim_x + 3.0, yy)], dim_c, 1.0)?;
+            pen.stroke(&[(dim_x - 3.0, yy), (dim_x + 3.0, yy)], dim_c, 1.0)?;
         }
     }
     let x_lbl = if sc.x <= sc.xbp * (1.0 + 1e-9) {
@@ -707,17 +585,17 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     // The label sits in the chamber just below the tip level, on a patch of its colour
     // (the membrane may pass behind it).
     let (lx, ly) = (dim_x + 5.0, y_tip + 2.0);
-    pen.rect(
+    pen.block(
         lx - 1.5,
         ly,
         lx + text_width(x_lbl, F_SMALL) + 1.5,
         ly + F_SMALL * 1.25,
         lbl_bg,
     )?;
-    pen.text(x_lbl, (lx, ly), F_SMALL, true, dim_c, HPos::Left, VPos::Top)?;
+    pen.label(x_lbl, (lx, ly), F_SMALL, true, dim_c, HPos::Left, VPos::Top)?;
     // Labels inside the valve.
     let v1_label = if cw > 130.0 { "chamber V1" } else { "V1" };
-    pen.text(
+    pen.label(
         v1_label,
         (cx0 + 4.0, y_floor - 3.0),
         F_SMALL,
@@ -733,7 +611,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         } else {
             format!("membrane {}", factor_text(membrane_factor))
         };
-        pen.text(
+        pen.label(
             &mem_label,
             (cx0 + 4.0, inner_top + 2.0),
             F_SMALL,
@@ -743,7 +621,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
             VPos::Top,
         )?;
     }
-    pen.text(
+    pen.label(
         "rest x_n",
         (cx0 + 4.0, y_rim + 2.0),
         F_SMALL * 0.95,
@@ -754,12 +632,12 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     )?;
 
     // Supply inlet and G1.
-    pen.rect(m, y_ch0, vx0, y_ch1, col(sc.ps))?;
-    pen.line(&[(m, y_ch0), (vx0, y_ch0)], metal.edge, 1.0)?;
-    pen.line(&[(m, y_ch1), (vx0, y_ch1)], metal.edge, 1.0)?;
+    pen.block(m, y_ch0, vx0, y_ch1, col(sc.ps))?;
+    pen.stroke(&[(m, y_ch0), (vx0, y_ch0)], metal.edge, 1.0)?;
+    pen.stroke(&[(m, y_ch1), (vx0, y_ch1)], metal.edge, 1.0)?;
     let g1_y = y_ch0 - 6.0 - thick(sc.g1) / 2.0;
     flow_arrow((m + 2.0, g1_y), (vx0 - 4.0, g1_y), sc.g1)?;
-    pen.text(
+    pen.label(
         "G1",
         (m + 2.0, g1_y - thick(sc.g1) / 2.0 - 3.0),
         F_LABEL,
@@ -769,7 +647,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         VPos::Bottom,
     )?;
     let y_sup = (g1_y - thick(sc.g1) / 2.0 - F_LABEL * 1.5).max(vy0 + F_LABEL * 1.2);
-    pen.text(
+    pen.label(
         "supply",
         (m, y_sup - F_LABEL * 1.15),
         F_SMALL,
@@ -778,7 +656,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         HPos::Left,
         VPos::Bottom,
     )?;
-    pen.text(
+    pen.label(
         "Ps",
         (m, y_sup - 2.0),
         F_LABEL,
@@ -823,30 +701,30 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
             let f = ((d - half_a) / (plen / 2.0 - half_a)).clamp(0.0, 1.0);
             sc.p0 + (sc.pa - sc.p0) * f
         };
-        pen.rect(u0, y_pb, u1 + 0.6, y_base.max(y_pb + 1.0), col(p))?;
+        pen.block(u0, y_pb, u1 + 0.6, y_base.max(y_pb + 1.0), col(p))?;
     }
     // Base (guideway), hatched.
     let bx0 = px0 - 26.0;
     let bx1 = px1 + 26.0;
-    pen.rect(bx0, y_base, bx1, y_base + base_h, metal.base)?;
+    pen.block(bx0, y_base, bx1, y_base + base_h, metal.base)?;
     let mut hx = bx0;
     while hx < bx1 {
-        pen.line(
+        pen.stroke(
             &[(hx, y_base + base_h), ((hx + base_h).min(bx1), y_base)],
             metal.hatch,
             0.8,
         )?;
         hx += 7.0;
     }
-    pen.line(&[(bx0, y_base), (bx1, y_base)], metal.edge, 1.2)?;
+    pen.stroke(&[(bx0, y_base), (bx1, y_base)], metal.edge, 1.2)?;
 
     // Pad body with manifold, orifice bores and groove notches.
-    pen.rect(px0, y_pt, px1, y_pb, metal.body)?;
+    pen.block(px0, y_pt, px1, y_pb, metal.body)?;
     let bore = (sc.orifice_diameter * pad_scale).clamp(4.0, 10.0);
     let y_man = y_pt + 0.32 * pad_h;
     let man_h = 7.0;
     let xs_or = [pcx - half_a, pcx + half_a];
-    pen.rect(
+    pen.block(
         xs_or[0] - bore / 2.0,
         y_man - man_h / 2.0,
         xs_or[1] + bore / 2.0,
@@ -857,7 +735,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     let notch_w = 12.0;
     let notch_d = 5.0_f64.min(pad_h * 0.15);
     for &xo in &xs_or {
-        pen.rect(
+        pen.block(
             xo - bore / 2.0,
             y_man,
             xo + bore / 2.0,
@@ -865,14 +743,14 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
             col(sc.p1),
         )?;
         // The orifice: a short narrow restriction into the groove.
-        pen.rect(
+        pen.block(
             xo - bore * 0.22,
             y_pb - neck - notch_d - 0.5,
             xo + bore * 0.22,
             y_pb - notch_d + 0.5,
             col(sc.p2),
         )?;
-        pen.poly(
+        pen.fill(
             &[
                 (xo - notch_w / 2.0, y_pb),
                 (xo + notch_w / 2.0, y_pb),
@@ -884,21 +762,21 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     pen.frame(px0, y_pt, px1, y_pb, metal.edge, 1.2)?;
 
     // Pipe from the valve down into the manifold.
-    pen.rect(
+    pen.block(
         vx1 - 1.0,
         y_pipe - pipe_w / 2.0,
         pipe_x + pipe_w / 2.0,
         y_pipe + pipe_w / 2.0,
         col(sc.p1),
     )?;
-    pen.rect(
+    pen.block(
         pipe_x - pipe_w / 2.0,
         y_pipe - pipe_w / 2.0,
         pipe_x + pipe_w / 2.0,
         y_man,
         col(sc.p1),
     )?;
-    pen.line(
+    pen.stroke(
         &[
             (vx1, y_pipe - pipe_w / 2.0),
             (pipe_x + pipe_w / 2.0, y_pipe - pipe_w / 2.0),
@@ -907,7 +785,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         metal.edge,
         1.0,
     )?;
-    pen.line(
+    pen.stroke(
         &[
             (vx1, y_pipe + pipe_w / 2.0),
             (pipe_x - pipe_w / 2.0, y_pipe + pipe_w / 2.0),
@@ -928,7 +806,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         let ay = y_man + man_h / 2.0 + 2.0;
         flow_arrow((ax, ay), (ax, ay + g2_len), sc.g2)?;
     }
-    pen.text(
+    pen.label(
         "G2",
         (
             xs_or[0] + bore / 2.0 + 6.0 + thick(sc.g2),
@@ -945,7 +823,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     flow_arrow((px0 + 2.0, y_film), (px0 - 30.0, y_film), g3_each)?;
     flow_arrow((px1 - 2.0, y_film), (px1 + 30.0, y_film), g3_each)?;
     let t3 = thick(g3_each);
-    pen.text(
+    pen.label(
         "G3/2",
         (px1 + 4.0, y_film - t3 / 2.0 - 3.0),
         F_LABEL,
@@ -954,7 +832,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         HPos::Left,
         VPos::Bottom,
     )?;
-    pen.text(
+    pen.label(
         "Pa",
         (px0 - 28.0, y_film - t3 / 2.0 - 3.0),
         F_LABEL,
@@ -968,14 +846,14 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     let dim = pcx + 16.0;
     let film_c = text_on(col(sc.p0));
     if gap_px >= 3.0 {
-        pen.line(&[(dim, y_pb), (dim, y_base)], film_c, 1.0)?;
+        pen.stroke(&[(dim, y_pb), (dim, y_base)], film_c, 1.0)?;
         for yy in [y_pb, y_base] {
-            pen.line(&[(dim - 3.0, yy), (dim + 3.0, yy)], film_c, 1.0)?;
+            pen.stroke(&[(dim - 3.0, yy), (dim + 3.0, yy)], film_c, 1.0)?;
         }
     }
     if gap_px >= 11.0 {
         let bg = col(sc.p0);
-        pen.text(
+        pen.label(
             "h",
             (dim + 5.0, y_film),
             F_SMALL,
@@ -984,7 +862,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
             HPos::Left,
             VPos::Center,
         )?;
-        pen.text(
+        pen.label(
             "P0",
             (pcx - 40.0, y_film),
             F_SMALL,
@@ -997,14 +875,14 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     if sc.h_contact > 0.0 && sc.h <= sc.h_contact * (1.0 + 1e-9) {
         let msg = "touchdown: the pad sits on the guideway";
         let (tx, tw) = (pcx - plen * 0.25, text_width(msg, F_SMALL) * 1.08);
-        pen.rect(
+        pen.block(
             tx - tw / 2.0 - 3.0,
             y_base + 0.5,
             tx + tw / 2.0 + 3.0,
             y_base + base_h - 0.5,
             theme.background,
         )?;
-        pen.text(
+        pen.label(
             msg,
             (tx, y_base + 1.5),
             F_SMALL,
@@ -1015,7 +893,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         )?;
     }
     if gap_clipped {
-        pen.text(
+        pen.label(
             "h off scale ↑",
             (dim + 16.0, y_pt - 2.0),
             F_SMALL,
@@ -1027,7 +905,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     }
     // Labels on the pad body.
     if pad_h > 40.0 {
-        pen.text(
+        pen.label(
             if narrow {
                 "pad"
             } else {
@@ -1040,7 +918,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
             HPos::Left,
             VPos::Top,
         )?;
-        pen.text(
+        pen.label(
             "orifice",
             (
                 xs_or[1] - bore / 2.0 - 8.0 - thick(sc.g2),
@@ -1059,7 +937,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     for xf in [pcx - plen * 0.3, pcx + plen * 0.3] {
         pen.arrow((xf, y_pt - 2.0 - f_len), (xf, y_pt - 2.0), 3.0, metal.load)?;
     }
-    pen.text(
+    pen.label(
         &format!("F = {} N", num(sc.load, 0)),
         (pcx + plen * 0.3 + 8.0, y_pt - 2.0 - f_len / 2.0),
         F_LABEL,
@@ -1085,7 +963,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     } else {
         (gap_short.as_str(), or_short.as_str())
     };
-    pen.text(
+    pen.label(
         gn,
         (bx0, y_foot),
         F_SMALL,
@@ -1094,7 +972,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         HPos::Left,
         VPos::Top,
     )?;
-    pen.text(
+    pen.label(
         on,
         (bx1, y_foot),
         F_SMALL,
@@ -1134,7 +1012,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     let row_h = ((upper_bot - main_top - 8.0) / rows.len() as f64).min(F_LABEL * 1.55);
     let mut ry = main_top + 6.0;
     for (name, value) in &rows {
-        pen.text(
+        pen.label(
             name,
             (rx + name_w, ry),
             F_LABEL,
@@ -1143,7 +1021,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
             HPos::Right,
             VPos::Top,
         )?;
-        pen.text(
+        pen.label(
             value,
             (rx + name_w + 8.0, ry),
             F_LABEL,
@@ -1161,7 +1039,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     let y_cap = main_bot + 6.0;
     let y_bar = y_cap + F_SMALL * 1.4 + 12.0;
     let bar_h = 9.0;
-    pen.text(
+    pen.label(
         "pressure (absolute) [MPa]",
         (bar_x0, y_cap),
         F_SMALL,
@@ -1174,7 +1052,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     for i in 0..cells {
         let u0 = bar_x0 + (bar_x1 - bar_x0) * i as f64 / cells as f64;
         let u1 = bar_x0 + (bar_x1 - bar_x0) * (i + 1) as f64 / cells as f64;
-        pen.rect(
+        pen.block(
             u0,
             y_bar,
             u1 + 0.6,
@@ -1204,7 +1082,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
     }
     for (p, label) in &ticks {
         let x = at(*p);
-        pen.line(
+        pen.stroke(
             &[(x, y_bar + bar_h), (x, y_bar + bar_h + 3.0)],
             metal.edge,
             1.0,
@@ -1221,7 +1099,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
             HPos::Right => bar_x1,
             _ => x,
         };
-        pen.text(
+        pen.label(
             label,
             (x, y_bar + bar_h + 4.0),
             F_SMALL,
@@ -1238,7 +1116,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         ("P0", x0p, close && x0p <= x1p),
         ("P1", x1p, close && x1p < x0p),
     ] {
-        pen.poly(
+        pen.fill(
             &[
                 (x - 4.5, y_bar - 8.0),
                 (x + 4.5, y_bar - 8.0),
@@ -1261,7 +1139,7 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
         } else {
             (x + 6.0, HPos::Left)
         };
-        pen.text(
+        pen.label(
             &label,
             (tx, y_bar - 5.0),
             F_SMALL,

@@ -18,7 +18,7 @@ mod occupancy;
 mod paint;
 
 pub use crate::pen::mix;
-pub(crate) use crate::pen::{backend_err, px_width, text_width, FONT};
+pub(crate) use crate::pen::backend_err;
 pub(crate) use clip::clip_polyline;
 pub use layout::plan_layout;
 pub use paint::{draw_figure, draw_message, paint_figure};
