@@ -411,7 +411,13 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     }
 
     /// A filled arrow from `a` to `b` with shaft thickness `t` (CSS px).
-    pub(crate) fn arrow(&self, a: (f64, f64), b: (f64, f64), t: f64, c: RGBColor) -> DrawResult<()> {
+    pub(crate) fn arrow(
+        &self,
+        a: (f64, f64),
+        b: (f64, f64),
+        t: f64,
+        c: RGBColor,
+    ) -> DrawResult<()> {
         let (dx, dy) = (b.0 - a.0, b.1 - a.1);
         let len = (dx * dx + dy * dy).sqrt();
         if !(len > 1.0) {
@@ -436,7 +442,15 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     }
 
     /// A rectangle outline.
-    pub(crate) fn frame(&self, x0: f64, y0: f64, x1: f64, y1: f64, c: RGBColor, w: f64) -> DrawResult<()> {
+    pub(crate) fn frame(
+        &self,
+        x0: f64,
+        y0: f64,
+        x1: f64,
+        y1: f64,
+        c: RGBColor,
+        w: f64,
+    ) -> DrawResult<()> {
         self.stroke(&[(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)], c, w)
     }
 }

@@ -17,8 +17,8 @@ mod layout;
 mod occupancy;
 mod paint;
 
-pub use crate::pen::mix;
 pub(crate) use crate::pen::backend_err;
+pub use crate::pen::mix;
 pub(crate) use clip::clip_polyline;
 pub use layout::plan_layout;
 pub use paint::{draw_figure, draw_message, paint_figure};

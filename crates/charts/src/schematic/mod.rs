@@ -1,0 +1,328 @@
+//! A live schematic of the valve and the pad: supply Ps → valve nozzle → membrane →
+//! chamber V1 → pipe → orifices → grooves → air gap → ambient. Pressures are colours
+//! (with a colour bar from Pa to Ps), flows are arrows whose thickness is proportional
+//! to the mass flow, the membrane–nozzle distance x and the gap h are drawn exaggerated
+//! by stated factors. It takes one state (a steady point or a transient sample).
+
+//!
+//! Files: this one the scene and the order of drawing; `frame` the shared context
+//! and sizes, `colors` the colours, `valve`, `pad` and `readout` (with the colour bar)
+//! the parts.
+
+mod colors;
+mod frame;
+mod pad;
+mod readout;
+mod valve;
+
+pub use colors::pressure_color;
+
+use crate::pen::{backend_err, Pen};
+use crate::render::Render;
+use crate::ChartError;
+use aeropad_model::circuit::Circuit;
+use aeropad_model::dynamics::Sample;
+use aeropad_model::{CurvePoint, Params};
+use frame::Ctx;
+use pad::Pad;
+use plotters::coord::Shift;
+use plotters::drawing::DrawingArea;
+use plotters::prelude::DrawingBackend;
+use readout::{readout, Bar};
+use valve::Valve;
+
+/// One state of the valve and the pad, with the geometry and scales to draw it. SI
+/// units (Pa absolute, m, kg/s, N). Build with [`SchematicScene::from_point`] or
+/// [`SchematicScene::from_sample`], or fill every field yourself.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SchematicScene {
+    /// Supply pressure Ps \[Pa\] (top of the colour scale).
+    pub ps: f64,
+    /// Ambient pressure Pa \[Pa\] (bottom of the colour scale). Must be below `ps`.
+    pub pa: f64,
+    /// Valve chamber pressure P1 \[Pa\].
+    pub p1: f64,
+    /// Orifice outlet pressure P2 \[Pa\].
+    pub p2: f64,
+    /// Mean groove pressure P0 \[Pa\].
+    pub p0: f64,
+    /// Gap h \[m\], ≥ 0.
+    pub h: f64,
+    /// Membrane–nozzle distance x \[m\], ≥ 0 (x_bp in the by-pass zone).
+    pub x: f64,
+    /// Initial membrane–nozzle distance x_n \[m\] (negative = preloaded membrane): drawn
+    /// as the membrane's dashed rest position.
+    pub xn: f64,
+    /// By-pass distance x_bp \[m\]: at x ≤ x_bp the valve is in by-pass.
+    pub xbp: f64,
+    /// Flow through the valve nozzle G1 \[kg/s\] (the supply flow Q).
+    pub g1: f64,
+    /// Flow through one pad orifice G2 \[kg/s\].
+    pub g2: f64,
+    /// Film outflow to ambient G3 \[kg/s\] (all four sides).
+    pub g3: f64,
+    /// External load F \[N\] (pressing the pad down).
+    pub load: f64,
+    /// Number of pad orifices n (the section shows two of them).
+    pub orifices: u32,
+    /// Membrane diameter d_m \[m\]: the chamber is drawn this wide, to scale with the
+    /// nozzle; x is exaggerated relative to it.
+    pub membrane_diameter: f64,
+    /// Nozzle diameter d_n \[m\].
+    pub nozzle_diameter: f64,
+    /// Pad length A \[m\]: the pad's length is the scale of the lower drawing; h is
+    /// exaggerated relative to it.
+    pub pad_length: f64,
+    /// Length a of the grooved supply rectangle \[m\] (the orifices sit at ±a/2).
+    pub groove_length: f64,
+    /// Orifice diameter d_p \[m\].
+    pub orifice_diameter: f64,
+    /// Largest x the drawing makes room for \[m\] (e.g. x at P1 = Ps); fixes the
+    /// membrane's exaggeration factor so it does not change while x moves.
+    pub x_max: f64,
+    /// Largest gap the drawing makes room for \[m\] (larger gaps are clipped and flagged).
+    pub h_max: f64,
+    /// Contact height h_c \[m\]: at h ≤ h_c the drawing says "touchdown" (0 = never).
+    pub h_contact: f64,
+    /// The mass flow drawn with the full arrow thickness \[kg/s\]; `None` = the largest
+    /// of G1, n·G2, G3 of this state. Pass a fixed value while animating.
+    pub flow_ref: Option<f64>,
+    /// Nl/min per kg/s, for the flow labels (ANR air: 1/ρ_ANR · 6·10⁴).
+    pub nl_min_per_kg_s: f64,
+    /// Dark theme.
+    pub dark: bool,
+    /// Backend pixels per CSS pixel, in (0, 16].
+    pub scale: f64,
+    /// Draw the title.
+    pub title: bool,
+}
+
+/// Largest gap drawn by default \[m\].
+pub const DEFAULT_H_MAX: f64 = 30e-6;
+
+impl SchematicScene {
+    /// Geometry, pressures and scales of `params`, with the state of nothing yet
+    /// (P1 = P2 = P0 = Pa, h = h_max / 2, x = x_bp, no flow).
+    pub fn base(params: &Params) -> Result<SchematicScene, ChartError> {
+        let c = Circuit::new(params).map_err(|e| ChartError::Model(e.to_string()))?;
+        Ok(SchematicScene {
+            ps: params.ps,
+            pa: params.pa,
+            p1: params.pa,
+            p2: params.pa,
+            p0: params.pa,
+            h: DEFAULT_H_MAX / 2.0,
+            x: params.xbp,
+            xn: params.xn,
+            xbp: params.xbp,
+            g1: 0.0,
+            g2: 0.0,
+            g3: 0.0,
+            load: 0.0,
+            orifices: params.n,
+            membrane_diameter: params.dm,
+            nozzle_diameter: params.dn,
+            pad_length: params.pad_a,
+            groove_length: params.sup_a,
+            orifice_diameter: params.dp,
+            x_max: c.x_of_p1(params.ps).0,
+            h_max: DEFAULT_H_MAX,
+            h_contact: params.h_contact,
+            flow_ref: None,
+            nl_min_per_kg_s: c.nl_min(1.0),
+            dark: false,
+            scale: 1.0,
+            title: true,
+        })
+    }
+
+    /// A steady point of `params` (G1 = n·G2 = G3 = the point's flow).
+    pub fn from_point(params: &Params, p: &CurvePoint) -> Result<SchematicScene, ChartError> {
+        let n = f64::from(params.n.max(1));
+        Ok(SchematicScene {
+            p1: p.p1,
+            p2: p.p2,
+            p0: p.p0,
+            h: p.h,
+            x: p.x,
+            g1: p.flow,
+            g2: p.flow / n,
+            g3: p.flow,
+            load: p.load,
+            ..SchematicScene::base(params)?
+        })
+    }
+
+    /// One sample of a transient of `params`: G1 from the sample, G2 and G3 from the
+    /// circuit at the sample's pressures and gap (they differ from G1 while the
+    /// chamber and the film fill or empty). The load is the external load.
+    pub fn from_sample(params: &Params, s: &Sample) -> Result<SchematicScene, ChartError> {
+        let c = Circuit::new(params).map_err(|e| ChartError::Model(e.to_string()))?;
+        let (g2, g3) = if s.h > 0.0 && s.h.is_finite() {
+            (c.g2(s.p1, s.p2, s.h).g, c.g3(s.p0, s.h))
+        } else {
+            (0.0, 0.0)
+        };
+        Ok(SchematicScene {
+            p1: s.p1,
+            p2: s.p2,
+            p0: s.p0,
+            h: s.h.max(0.0),
+            x: s.x,
+            g1: s.flow,
+            g2,
+            g3,
+            load: s.f_ext,
+            ..SchematicScene::base(params)?
+        })
+    }
+
+    fn validate(&self) -> Result<(), ChartError> {
+        self.view().check_scale()?;
+        let finite = [
+            ("ps", self.ps),
+            ("pa", self.pa),
+            ("p1", self.p1),
+            ("p2", self.p2),
+            ("p0", self.p0),
+            ("x", self.x),
+            ("xn", self.xn),
+            ("xbp", self.xbp),
+            ("g1", self.g1),
+            ("g2", self.g2),
+            ("g3", self.g3),
+            ("load", self.load),
+        ];
+        for (field, value) in finite {
+            if !value.is_finite() {
+                return Err(ChartError::BadValue {
+                    field,
+                    value,
+                    rule: "must be finite",
+                });
+            }
+        }
+        let positive = [
+            ("pa", self.pa),
+            ("membrane_diameter", self.membrane_diameter),
+            ("nozzle_diameter", self.nozzle_diameter),
+            ("pad_length", self.pad_length),
+            ("groove_length", self.groove_length),
+            ("orifice_diameter", self.orifice_diameter),
+            ("x_max", self.x_max),
+            ("h_max", self.h_max),
+            ("nl_min_per_kg_s", self.nl_min_per_kg_s),
+        ];
+        for (field, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(ChartError::BadValue {
+                    field,
+                    value,
+                    rule: "must be positive and finite",
+                });
+            }
+        }
+        if !(self.ps > self.pa) {
+            return Err(ChartError::BadValue {
+                field: "ps",
+                value: self.ps,
+                rule: "must exceed pa",
+            });
+        }
+        if !(self.h.is_finite() && self.h >= 0.0) {
+            return Err(ChartError::BadValue {
+                field: "h",
+                value: self.h,
+                rule: "must be ≥ 0 and finite",
+            });
+        }
+        if !(self.h_contact.is_finite() && self.h_contact >= 0.0) {
+            return Err(ChartError::BadValue {
+                field: "h_contact",
+                value: self.h_contact,
+                rule: "must be ≥ 0 and finite",
+            });
+        }
+        if !(self.x >= 0.0) {
+            return Err(ChartError::BadValue {
+                field: "x",
+                value: self.x,
+                rule: "must be ≥ 0",
+            });
+        }
+        if !(self.groove_length < self.pad_length) {
+            return Err(ChartError::BadValue {
+                field: "groove_length",
+                value: self.groove_length,
+                rule: "must be below pad_length",
+            });
+        }
+        if let Some(g) = self.flow_ref {
+            if !(g.is_finite() && g > 0.0) {
+                return Err(ChartError::BadValue {
+                    field: "flow_ref",
+                    value: g,
+                    rule: "must be positive and finite",
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The scales a drawn schematic used (what it printed on the drawing).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SchematicInfo {
+    /// x is drawn this many times larger than the valve's horizontal scale.
+    pub membrane_factor: f64,
+    /// h is drawn this many times larger than the pad's horizontal scale.
+    pub gap_factor: f64,
+    /// The gap did not fit (h > room): drawn at the limit, flagged "off scale".
+    pub gap_clipped: bool,
+}
+
+/// Draw the schematic of `scene` on `root` (the whole area is used and cleared).
+pub fn draw_schematic<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    scene: &SchematicScene,
+) -> Result<SchematicInfo, ChartError> {
+    draw_with(root, scene, 1.0)
+}
+
+/// Draw the schematic with font correction `font_factor` (1 on a canvas).
+pub(crate) fn draw_with<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    sc: &SchematicScene,
+    font_factor: f64,
+) -> Result<SchematicInfo, ChartError> {
+    sc.validate()?;
+    let s = sc.scale;
+    let (wp, hp) = root.dim_in_pixel();
+    let (w, h) = (wp as f64 / s, hp as f64 / s);
+    if w < 300.0 || h < 300.0 {
+        return Err(ChartError::AreaTooSmall {
+            width: wp,
+            height: hp,
+            scale: s,
+        });
+    }
+    let style = sc.view().style(font_factor);
+    let pen = Pen {
+        root,
+        style: &style,
+        unit: s,
+    };
+    let c = Ctx::new(pen, sc, w, h)?;
+    let valve = Valve::new(&c);
+    valve.draw(&c)?;
+    let pad = Pad::new(&c);
+    pad.draw(&c, &valve)?;
+    readout(&c, &valve)?;
+    Bar::new(&c).draw(&c)?;
+    root.present().map_err(backend_err)?;
+    Ok(SchematicInfo {
+        membrane_factor: valve.membrane_factor,
+        gap_factor: pad.gap_factor,
+        gap_clipped: pad.gap_clipped,
+    })
+}

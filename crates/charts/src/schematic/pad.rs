@@ -1,0 +1,539 @@
+//! The pad's section: the film coloured by its pressure profile, the hatched base,
+//! the pad body with manifold, bores and grooves, the pipe from the valve, the flows
+//! G2 and G3, the gap dimension (h exaggerated by a round factor), the load arrows and
+//! the foot line with the scales.
+
+use super::colors::text_on;
+use super::frame::{factor_text, nice_floor, Ctx, F_LABEL, F_SMALL};
+use super::valve::Valve;
+use crate::axis::num;
+use crate::pen::{text_width, DrawResult};
+use plotters::prelude::DrawingBackend;
+use plotters::style::text_anchor::{HPos, VPos};
+
+/// Where the pad's parts are \[CSS px\], and its gap scale.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Pad {
+    pub(crate) y_base: f64,
+    pub(crate) base_h: f64,
+    pub(crate) px0: f64,
+    pub(crate) px1: f64,
+    pub(crate) plen: f64,
+    pub(crate) pcx: f64,
+    pub(crate) gap_factor: f64,
+    pub(crate) gap_clipped: bool,
+    /// The gap as drawn (clipped to its room) \[CSS px\].
+    pub(crate) gap_px: f64,
+    pub(crate) pad_h: f64,
+    pub(crate) y_pb: f64,
+    pub(crate) y_pt: f64,
+    pub(crate) half_a: f64,
+    pub(crate) bx0: f64,
+    pub(crate) bx1: f64,
+    pub(crate) bore: f64,
+    pub(crate) y_man: f64,
+    pub(crate) man_h: f64,
+    pub(crate) xs_or: [f64; 2],
+    pub(crate) neck: f64,
+    pub(crate) notch_w: f64,
+    pub(crate) notch_d: f64,
+}
+
+impl Pad {
+    /// The pad's geometry in the lower section of `c`.
+    pub(crate) fn new<DB: DrawingBackend>(c: &Ctx<'_, DB>) -> Pad {
+        let (sc, w, m) = (c.sc, c.w, c.m);
+        let lower_bot = c.main_bot;
+        let lz = lower_bot - c.lower_top;
+        let foot = 16.0;
+        let base_h = 12.0;
+        let y_base = lower_bot - foot - base_h;
+        let px0 = m + 34.0;
+        let px1 = w - m - 34.0;
+        let plen = px1 - px0;
+        let pcx = (px0 + px1) / 2.0;
+        let pad_scale = plen / sc.pad_length; // px per m along the pad
+        let gap_room = (0.2 * lz).clamp(14.0, 50.0);
+        let gap_factor = nice_floor(gap_room / (sc.h_max * pad_scale));
+        let kh = gap_factor * pad_scale;
+        let gap_px_raw = sc.h * kh;
+        let gap_px = gap_px_raw.min(gap_room * 1.15);
+        let pad_h = (0.4 * lz).clamp(34.0, 80.0);
+        let y_pb = y_base - gap_px;
+        let y_pt = y_pb - pad_h;
+        let half_a = sc.groove_length / 2.0 * pad_scale;
+        Pad {
+            y_base,
+            base_h,
+            px0,
+            px1,
+            plen,
+            pcx,
+            gap_factor,
+            gap_clipped: gap_px_raw > gap_room * 1.15,
+            gap_px,
+            pad_h,
+            y_pb,
+            y_pt,
+            half_a,
+            bx0: px0 - 26.0,
+            bx1: px1 + 26.0,
+            bore: (sc.orifice_diameter * pad_scale).clamp(4.0, 10.0),
+            y_man: y_pt + 0.32 * pad_h,
+            man_h: 7.0,
+            xs_or: [pcx - half_a, pcx + half_a],
+            neck: 5.0,
+            notch_w: 12.0,
+            notch_d: 5.0_f64.min(pad_h * 0.15),
+        }
+    }
+
+    /// Draw the pad (and the pipe from valve `v` into it).
+    pub(crate) fn draw<DB: DrawingBackend>(&self, c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
+        pad_film(c, self)?;
+        pad_base(c, self)?;
+        pad_body(c, self)?;
+        pad_pipe(c, v, self)?;
+        pad_flows(c, self)?;
+        pad_gap(c, self)?;
+        pad_labels(c, self)?;
+        pad_load(c, self)?;
+        pad_foot(c, self)
+    }
+}
+
+fn pad_film<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
+    let pen = &c.pen;
+    let sc = c.sc;
+    let Pad {
+        y_base,
+        px0,
+        plen,
+        pcx,
+        y_pb,
+        half_a,
+        ..
+    } = *p;
+    // Film: the pressure profile along the section: P0 inside ±a/2, linear to Pa at
+    // the pad's ends (eq 13's distribution), P2 in the grooves at the orifices.
+    let strips = 96;
+    for i in 0..strips {
+        let u0 = px0 + plen * i as f64 / strips as f64;
+        let u1 = px0 + plen * (i + 1) as f64 / strips as f64;
+        let d = ((u0 + u1) / 2.0 - pcx).abs();
+        let p = if d <= half_a {
+            sc.p0
+        } else {
+            let f = ((d - half_a) / (plen / 2.0 - half_a)).clamp(0.0, 1.0);
+            sc.p0 + (sc.pa - sc.p0) * f
+        };
+        pen.block(u0, y_pb, u1 + 0.6, y_base.max(y_pb + 1.0), c.col(p))?;
+    }
+    Ok(())
+}
+
+fn pad_base<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
+    let pen = &c.pen;
+    let metal = &c.metal;
+    let Pad {
+        y_base,
+        base_h,
+        bx0,
+        bx1,
+        ..
+    } = *p;
+    // Base (guideway), hatched.
+    pen.block(bx0, y_base, bx1, y_base + base_h, metal.base)?;
+    let mut hx = bx0;
+    while hx < bx1 {
+        pen.stroke(
+            &[(hx, y_base + base_h), ((hx + base_h).min(bx1), y_base)],
+            metal.hatch,
+            0.8,
+        )?;
+        hx += 7.0;
+    }
+    pen.stroke(&[(bx0, y_base), (bx1, y_base)], metal.edge, 1.2)?;
+
+    Ok(())
+}
+
+fn pad_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
+    let pen = &c.pen;
+    let sc = c.sc;
+    let metal = &c.metal;
+    let Pad {
+        px0,
+        px1,
+        y_pb,
+        y_pt,
+        bore,
+        y_man,
+        man_h,
+        xs_or,
+        neck,
+        notch_w,
+        notch_d,
+        ..
+    } = *p;
+    // Pad body with manifold, orifice bores and groove notches.
+    pen.block(px0, y_pt, px1, y_pb, metal.body)?;
+    pen.block(
+        xs_or[0] - bore / 2.0,
+        y_man - man_h / 2.0,
+        xs_or[1] + bore / 2.0,
+        y_man + man_h / 2.0,
+        c.col(sc.p1),
+    )?;
+    for &xo in &xs_or {
+        pen.block(
+            xo - bore / 2.0,
+            y_man,
+            xo + bore / 2.0,
+            y_pb - neck - notch_d,
+            c.col(sc.p1),
+        )?;
+        // The orifice: a short narrow restriction into the groove.
+        pen.block(
+            xo - bore * 0.22,
+            y_pb - neck - notch_d - 0.5,
+            xo + bore * 0.22,
+            y_pb - notch_d + 0.5,
+            c.col(sc.p2),
+        )?;
+        pen.fill(
+            &[
+                (xo - notch_w / 2.0, y_pb),
+                (xo + notch_w / 2.0, y_pb),
+                (xo, y_pb - notch_d - 0.5),
+            ],
+            c.col(sc.p2),
+        )?;
+    }
+    pen.frame(px0, y_pt, px1, y_pb, metal.edge, 1.2)?;
+
+    Ok(())
+}
+
+fn pad_pipe<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve, p: &Pad) -> DrawResult<()> {
+    let pen = &c.pen;
+    let sc = c.sc;
+    let metal = &c.metal;
+    let Valve {
+        pipe_x,
+        vx1,
+        pipe_w,
+        y_pipe,
+        ..
+    } = *v;
+    let Pad { y_pt, y_man, .. } = *p;
+    // Pipe from the valve down into the manifold.
+    pen.block(
+        vx1 - 1.0,
+        y_pipe - pipe_w / 2.0,
+        pipe_x + pipe_w / 2.0,
+        y_pipe + pipe_w / 2.0,
+        c.col(sc.p1),
+    )?;
+    pen.block(
+        pipe_x - pipe_w / 2.0,
+        y_pipe - pipe_w / 2.0,
+        pipe_x + pipe_w / 2.0,
+        y_man,
+        c.col(sc.p1),
+    )?;
+    pen.stroke(
+        &[
+            (vx1, y_pipe - pipe_w / 2.0),
+            (pipe_x + pipe_w / 2.0, y_pipe - pipe_w / 2.0),
+            (pipe_x + pipe_w / 2.0, y_pt),
+        ],
+        metal.edge,
+        1.0,
+    )?;
+    pen.stroke(
+        &[
+            (vx1, y_pipe + pipe_w / 2.0),
+            (pipe_x - pipe_w / 2.0, y_pipe + pipe_w / 2.0),
+            (pipe_x - pipe_w / 2.0, y_pt),
+        ],
+        metal.edge,
+        1.0,
+    )?;
+
+    Ok(())
+}
+
+fn pad_flows<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
+    let pen = &c.pen;
+    let sc = c.sc;
+    let metal = &c.metal;
+    let text_c = c.theme.text;
+    let Pad {
+        y_base,
+        px0,
+        px1,
+        pcx,
+        y_pb,
+        bore,
+        y_man,
+        man_h,
+        xs_or,
+        neck,
+        notch_d,
+        ..
+    } = *p;
+    // G2 beside each bore, G3 out of both ends of the film (half of G3 each).
+    let g2_len = (y_pb - neck - notch_d - 2.0 - (y_man + man_h / 2.0 + 2.0)).max(6.0);
+    for &xo in &xs_or {
+        let ax = if xo < pcx {
+            xo + bore / 2.0 + 4.0 + c.thick(sc.g2) / 2.0
+        } else {
+            xo - bore / 2.0 - 4.0 - c.thick(sc.g2) / 2.0
+        };
+        let ay = y_man + man_h / 2.0 + 2.0;
+        c.flow_arrow((ax, ay), (ax, ay + g2_len), sc.g2)?;
+    }
+    pen.label(
+        "G2",
+        (
+            xs_or[0] + bore / 2.0 + 6.0 + c.thick(sc.g2),
+            y_man + man_h / 2.0 + 2.0,
+        ),
+        F_LABEL,
+        true,
+        metal.arrow,
+        HPos::Left,
+        VPos::Top,
+    )?;
+    let y_film = (y_pb + y_base) / 2.0;
+    let g3_each = sc.g3 / 2.0;
+    c.flow_arrow((px0 + 2.0, y_film), (px0 - 30.0, y_film), g3_each)?;
+    c.flow_arrow((px1 - 2.0, y_film), (px1 + 30.0, y_film), g3_each)?;
+    let t3 = c.thick(g3_each);
+    pen.label(
+        "G3/2",
+        (px1 + 4.0, y_film - t3 / 2.0 - 3.0),
+        F_LABEL,
+        true,
+        metal.arrow,
+        HPos::Left,
+        VPos::Bottom,
+    )?;
+    pen.label(
+        "Pa",
+        (px0 - 28.0, y_film - t3 / 2.0 - 3.0),
+        F_LABEL,
+        true,
+        text_c,
+        HPos::Left,
+        VPos::Bottom,
+    )?;
+
+    Ok(())
+}
+
+fn pad_gap<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
+    let (gap_px, y_film) = (p.gap_px, (p.y_pb + p.y_base) / 2.0);
+    let theme = &c.theme;
+    let pen = &c.pen;
+    let sc = c.sc;
+    let Pad {
+        y_base,
+        base_h,
+        plen,
+        pcx,
+        gap_clipped,
+        y_pb,
+        y_pt,
+        ..
+    } = *p;
+    // Gap dimension h at the pad centre, with P0 beside it.
+    let dim = pcx + 16.0;
+    let film_c = text_on(c.col(sc.p0));
+    if gap_px >= 3.0 {
+        pen.stroke(&[(dim, y_pb), (dim, y_base)], film_c, 1.0)?;
+        for yy in [y_pb, y_base] {
+            pen.stroke(&[(dim - 3.0, yy), (dim + 3.0, yy)], film_c, 1.0)?;
+        }
+    }
+    if gap_px >= 11.0 {
+        let bg = c.col(sc.p0);
+        pen.label(
+            "h",
+            (dim + 5.0, y_film),
+            F_SMALL,
+            true,
+            text_on(bg),
+            HPos::Left,
+            VPos::Center,
+        )?;
+        pen.label(
+            "P0",
+            (pcx - 40.0, y_film),
+            F_SMALL,
+            true,
+            text_on(bg),
+            HPos::Left,
+            VPos::Center,
+        )?;
+    }
+    if sc.h_contact > 0.0 && sc.h <= sc.h_contact * (1.0 + 1e-9) {
+        let msg = "touchdown: the pad sits on the guideway";
+        let (tx, tw) = (pcx - plen * 0.25, text_width(msg, F_SMALL) * 1.08);
+        pen.block(
+            tx - tw / 2.0 - 3.0,
+            y_base + 0.5,
+            tx + tw / 2.0 + 3.0,
+            y_base + base_h - 0.5,
+            theme.background,
+        )?;
+        pen.label(
+            msg,
+            (tx, y_base + 1.5),
+            F_SMALL,
+            true,
+            theme.unstable,
+            HPos::Center,
+            VPos::Top,
+        )?;
+    }
+    if gap_clipped {
+        pen.label(
+            "h off scale ↑",
+            (dim + 16.0, y_pt - 2.0),
+            F_SMALL,
+            true,
+            theme.unstable,
+            HPos::Left,
+            VPos::Bottom,
+        )?;
+    }
+    Ok(())
+}
+
+fn pad_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
+    let pen = &c.pen;
+    let sc = c.sc;
+    let metal = &c.metal;
+    let narrow = c.narrow;
+    let Pad {
+        px0,
+        pad_h,
+        y_pb,
+        y_pt,
+        bore,
+        xs_or,
+        neck,
+        notch_d,
+        ..
+    } = *p;
+    // Labels on the pad body.
+    if pad_h > 40.0 {
+        pen.label(
+            if narrow {
+                "pad"
+            } else {
+                "pad (section through 2 of the orifices)"
+            },
+            (px0 + 6.0, y_pt + 3.0),
+            F_SMALL,
+            false,
+            text_on(metal.body),
+            HPos::Left,
+            VPos::Top,
+        )?;
+        pen.label(
+            "orifice",
+            (
+                xs_or[1] - bore / 2.0 - 8.0 - c.thick(sc.g2),
+                y_pb - neck - notch_d - 1.0,
+            ),
+            F_SMALL,
+            false,
+            text_on(metal.body),
+            HPos::Right,
+            VPos::Bottom,
+        )?;
+    }
+
+    Ok(())
+}
+
+fn pad_load<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
+    let pen = &c.pen;
+    let sc = c.sc;
+    let metal = &c.metal;
+    let text_c = c.theme.text;
+    let lower_top = c.lower_top;
+    let Pad {
+        plen, pcx, y_pt, ..
+    } = *p;
+    // Load: two arrows pressing the pad down.
+    let f_len = (y_pt - lower_top - 6.0).clamp(10.0, 30.0);
+    for xf in [pcx - plen * 0.3, pcx + plen * 0.3] {
+        pen.arrow((xf, y_pt - 2.0 - f_len), (xf, y_pt - 2.0), 3.0, metal.load)?;
+    }
+    pen.label(
+        &format!("F = {} N", num(sc.load, 0)),
+        (pcx + plen * 0.3 + 8.0, y_pt - 2.0 - f_len / 2.0),
+        F_LABEL,
+        true,
+        text_c,
+        HPos::Left,
+        VPos::Center,
+    )?;
+
+    Ok(())
+}
+
+fn pad_foot<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
+    let pen = &c.pen;
+    let sc = c.sc;
+    let muted = c.theme.muted;
+    let (w, m) = (c.w, c.m);
+    let Pad {
+        y_base,
+        base_h,
+        gap_factor,
+        bx0,
+        bx1,
+        ..
+    } = *p;
+    // Foot: the scales.
+    let gap_note = format!(
+        "gap h {} (pad length {} mm to scale)",
+        factor_text(gap_factor),
+        num(sc.pad_length * 1e3, 0)
+    );
+    let gap_short = format!("gap h {}", factor_text(gap_factor));
+    let or_note = format!("{} orifices, 2 in this section", sc.orifices);
+    let or_short = format!("{} orifices (2 shown)", sc.orifices);
+    let y_foot = y_base + base_h + 3.0;
+    let full = text_width(&gap_note, F_SMALL) + text_width(&or_note, F_SMALL) + 20.0 <= w - 2.0 * m;
+    let (gn, on) = if full {
+        (gap_note.as_str(), or_note.as_str())
+    } else {
+        (gap_short.as_str(), or_short.as_str())
+    };
+    pen.label(
+        gn,
+        (bx0, y_foot),
+        F_SMALL,
+        false,
+        muted,
+        HPos::Left,
+        VPos::Top,
+    )?;
+    pen.label(
+        on,
+        (bx1, y_foot),
+        F_SMALL,
+        false,
+        muted,
+        HPos::Right,
+        VPos::Top,
+    )?;
+
+    Ok(())
+}

@@ -1,0 +1,257 @@
+//! The readout (P1, P0, x, h, Q, G2, G3) and the colour bar with its ticks and the
+//! marks of P0 and P1.
+
+use super::colors::pressure_color;
+use super::frame::{Ctx, F_LABEL, F_SMALL};
+use super::valve::Valve;
+use crate::axis::{nice_step, num};
+use crate::pen::{text_width, DrawResult};
+use plotters::prelude::DrawingBackend;
+use plotters::style::text_anchor::{HPos, VPos};
+
+/// Where the colour bar is \[CSS px\].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Bar {
+    pub(crate) bar_x0: f64,
+    pub(crate) bar_x1: f64,
+    pub(crate) y_cap: f64,
+    pub(crate) y_bar: f64,
+    pub(crate) bar_h: f64,
+}
+
+impl Bar {
+    /// The colour bar under the main drawing of `c`.
+    pub(crate) fn new<DB: DrawingBackend>(c: &Ctx<'_, DB>) -> Bar {
+        let y_cap = c.main_bot + 6.0;
+        Bar {
+            bar_x0: c.m + 4.0,
+            bar_x1: c.w - c.m - 4.0,
+            y_cap,
+            y_bar: y_cap + F_SMALL * 1.4 + 12.0,
+            bar_h: 9.0,
+        }
+    }
+
+    /// The x \[CSS px\] of pressure `p` \[Pa\] on the bar (clamped to it).
+    pub(crate) fn at<DB: DrawingBackend>(&self, c: &Ctx<'_, DB>, p: f64) -> f64 {
+        self.bar_x0 + (self.bar_x1 - self.bar_x0) * c.frac(p).clamp(0.0, 1.0)
+    }
+
+    /// Draw the bar, its ticks and the marks of P0 and P1.
+    pub(crate) fn draw<DB: DrawingBackend>(&self, c: &Ctx<'_, DB>) -> DrawResult<()> {
+        bar_scale(c, self)?;
+        bar_ticks(c, self)?;
+        bar_marks(c, self)
+    }
+}
+
+pub(crate) fn readout<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
+    let pen = &c.pen;
+    let sc = c.sc;
+    let text_c = c.theme.text;
+    let (main_top, upper_bot) = (c.main_top, c.upper_bot);
+    let Valve { pipe_x, pipe_w, .. } = *v;
+    // ------------------------------------------------------------------ readout
+    let n = f64::from(sc.orifices);
+    let rows: Vec<(&str, String)> = vec![
+        ("P1", format!("{} MPa", num(sc.p1 * 1e-6, 4))),
+        ("P0", format!("{} MPa", num(sc.p0 * 1e-6, 4))),
+        (
+            "x",
+            format!(
+                "{} µm{}",
+                num(sc.x * 1e6, 2),
+                if sc.x <= sc.xbp * (1.0 + 1e-9) {
+                    " by-pass"
+                } else {
+                    ""
+                }
+            ),
+        ),
+        ("h", format!("{} µm", num(sc.h * 1e6, 2))),
+        ("Q = G1", format!("{} Nl/min", num(c.nl(sc.g1), 3))),
+        (
+            "G2",
+            format!("{} Nl/min ×{}", num(c.nl(sc.g2), 3), num(n, 0)),
+        ),
+        ("G3", format!("{} Nl/min", num(c.nl(sc.g3), 3))),
+    ];
+    let rx = pipe_x + pipe_w / 2.0 + 14.0;
+    let name_w = rows
+        .iter()
+        .map(|r| text_width(r.0, F_LABEL))
+        .fold(0.0, f64::max);
+    let row_h = ((upper_bot - main_top - 8.0) / rows.len() as f64).min(F_LABEL * 1.55);
+    let mut ry = main_top + 6.0;
+    for (name, value) in &rows {
+        pen.label(
+            name,
+            (rx + name_w, ry),
+            F_LABEL,
+            true,
+            text_c,
+            HPos::Right,
+            VPos::Top,
+        )?;
+        pen.label(
+            value,
+            (rx + name_w + 8.0, ry),
+            F_LABEL,
+            false,
+            text_c,
+            HPos::Left,
+            VPos::Top,
+        )?;
+        ry += row_h;
+    }
+
+    Ok(())
+}
+
+fn bar_scale<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
+    let pen = &c.pen;
+    let metal = &c.metal;
+    let muted = c.theme.muted;
+    let Bar {
+        bar_x0,
+        bar_x1,
+        y_cap,
+        y_bar,
+        bar_h,
+    } = *bar;
+    // ------------------------------------------------------------------ colour bar
+    pen.label(
+        "pressure (absolute) [MPa]",
+        (bar_x0, y_cap),
+        F_SMALL,
+        false,
+        muted,
+        HPos::Left,
+        VPos::Top,
+    )?;
+    let cells = 120;
+    for i in 0..cells {
+        let u0 = bar_x0 + (bar_x1 - bar_x0) * i as f64 / cells as f64;
+        let u1 = bar_x0 + (bar_x1 - bar_x0) * (i + 1) as f64 / cells as f64;
+        pen.block(
+            u0,
+            y_bar,
+            u1 + 0.6,
+            y_bar + bar_h,
+            pressure_color((i as f64 + 0.5) / cells as f64),
+        )?;
+    }
+    pen.frame(bar_x0, y_bar, bar_x1, y_bar + bar_h, metal.edge, 0.8)?;
+    Ok(())
+}
+
+fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
+    let pen = &c.pen;
+    let sc = c.sc;
+    let metal = &c.metal;
+    let text_c = c.theme.text;
+    let narrow = c.narrow;
+    let Bar {
+        bar_x0,
+        bar_x1,
+        y_bar,
+        bar_h,
+        ..
+    } = *bar;
+    // Ticks: Pa, Ps and round values between.
+    let (lo, hi) = (sc.pa * 1e-6, sc.ps * 1e-6);
+    let step = nice_step(hi - lo, if narrow { 3 } else { 6 });
+    let mut ticks: Vec<(f64, String)> = vec![
+        (sc.pa, format!("{} Pa", num(lo, 3))),
+        (sc.ps, format!("{} Ps", num(hi, 3))),
+    ];
+    // Round ticks clear of the end labels.
+    let clear_lo = bar_x0 + text_width(&ticks[0].1, F_SMALL) + 14.0;
+    let clear_hi = bar_x1 - text_width(&ticks[1].1, F_SMALL) - 14.0;
+    let mut v = (lo / step).floor() * step + step;
+    while v < hi {
+        let x = bar.at(c, v * 1e6);
+        if x > clear_lo && x < clear_hi {
+            ticks.push((v * 1e6, num(v, 2)));
+        }
+        v += step;
+    }
+    for (p, label) in &ticks {
+        let x = bar.at(c, *p);
+        pen.stroke(
+            &[(x, y_bar + bar_h), (x, y_bar + bar_h + 3.0)],
+            metal.edge,
+            1.0,
+        )?;
+        let hpos = if (*p - sc.pa).abs() < 1e-9 {
+            HPos::Left
+        } else if (*p - sc.ps).abs() < 1e-9 {
+            HPos::Right
+        } else {
+            HPos::Center
+        };
+        let x = match hpos {
+            HPos::Left => bar_x0,
+            HPos::Right => bar_x1,
+            _ => x,
+        };
+        pen.label(
+            label,
+            (x, y_bar + bar_h + 4.0),
+            F_SMALL,
+            false,
+            text_c,
+            hpos,
+            VPos::Top,
+        )?;
+    }
+    Ok(())
+}
+
+fn bar_marks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
+    let pen = &c.pen;
+    let sc = c.sc;
+    let text_c = c.theme.text;
+    let Bar { bar_x1, y_bar, .. } = *bar;
+    // Where P0 and P1 sit on the scale; when they are close, P0's label goes left.
+    let (x0p, x1p) = (bar.at(c, sc.p0), bar.at(c, sc.p1));
+    let close = (x1p - x0p).abs() < text_width("P0", F_SMALL) + 14.0;
+    for (name, x, left) in [
+        ("P0", x0p, close && x0p <= x1p),
+        ("P1", x1p, close && x1p < x0p),
+    ] {
+        pen.fill(
+            &[
+                (x - 4.5, y_bar - 8.0),
+                (x + 4.5, y_bar - 8.0),
+                (x, y_bar - 1.0),
+            ],
+            text_c,
+        )?;
+        // Off the scale (a squeezed film can exceed Ps): say so, and keep it inside.
+        let p = if name == "P0" { sc.p0 } else { sc.p1 };
+        let label = if p > sc.ps {
+            format!("{name} > Ps")
+        } else if p < sc.pa {
+            format!("{name} < Pa")
+        } else {
+            name.to_string()
+        };
+        let tw = text_width(&label, F_SMALL);
+        let (tx, hpos) = if left || x + 6.0 + tw > bar_x1 {
+            (x - 6.0, HPos::Right)
+        } else {
+            (x + 6.0, HPos::Left)
+        };
+        pen.label(
+            &label,
+            (tx, y_bar - 5.0),
+            F_SMALL,
+            true,
+            text_c,
+            hpos,
+            VPos::Center,
+        )?;
+    }
+    Ok(())
+}

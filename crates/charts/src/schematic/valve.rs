@@ -1,0 +1,363 @@
+//! The valve's section: body, cap, chamber at P1, nozzle, membrane (x exaggerated by a
+//! round factor) with its x dimension, labels, and the supply inlet with G1.
+
+use super::colors::text_on;
+use super::frame::{factor_text, nice_floor, Ctx, F_LABEL, F_SMALL};
+use crate::pen::{text_width, DrawResult};
+use plotters::prelude::DrawingBackend;
+use plotters::style::text_anchor::{HPos, VPos};
+
+/// Where the valve's parts are \[CSS px\], and its membrane scale.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Valve {
+    pub(crate) pipe_x: f64,
+    pub(crate) vx0: f64,
+    pub(crate) vx1: f64,
+    pub(crate) vy0: f64,
+    pub(crate) vy1: f64,
+    pub(crate) cx0: f64,
+    pub(crate) cx1: f64,
+    pub(crate) cw: f64,
+    pub(crate) cc: f64,
+    pub(crate) y_ch0: f64,
+    pub(crate) y_ch1: f64,
+    pub(crate) y_floor: f64,
+    pub(crate) inner_top: f64,
+    pub(crate) membrane_factor: f64,
+    pub(crate) y_tip: f64,
+    pub(crate) y_rim: f64,
+    pub(crate) y_mem: f64,
+    pub(crate) nz_bore: f64,
+    pub(crate) nz_out: f64,
+    pub(crate) pipe_w: f64,
+    pub(crate) y_pipe: f64,
+}
+
+impl Valve {
+    /// The valve's geometry in the upper section of `c`.
+    pub(crate) fn new<DB: DrawingBackend>(c: &Ctx<'_, DB>) -> Valve {
+        let (sc, w, m) = (c.sc, c.w, c.m);
+        let pipe_x = (w / 2.0).round();
+        let inlet = if c.narrow { 52.0 } else { 72.0 };
+        let vx0 = m + inlet;
+        let vx1 = (vx0 + 230.0).min(pipe_x - 22.0);
+        let vy0 = c.main_top + 4.0;
+        let vy1 = c.upper_bot - 6.0;
+        let wall = 8.0;
+        let cx0 = vx0 + wall;
+        let cx1 = vx1 - wall;
+        let cw = cx1 - cx0;
+        let cc = (cx0 + cx1) / 2.0;
+        let ch_band = 9.0; // supply channel height
+        let y_ch1 = vy1 - wall * 0.7; // supply channel bottom
+        let y_ch0 = y_ch1 - ch_band;
+        let y_floor = y_ch0 - 7.0; // chamber floor
+        let inner_top = vy0 + wall; // top of the cap cavity
+                                    // Membrane travel: from min(x_n, 0) to x_max, in 70 % of the cap + chamber height.
+        let x_lo = sc.xn.min(0.0);
+        let x_hi = sc.x_max.max(sc.x).max(sc.xbp);
+        let span_px = 0.7 * (y_floor - inner_top - 26.0);
+        let valve_scale = cw / sc.membrane_diameter; // px per m, horizontal
+        let membrane_factor = nice_floor(span_px / ((x_hi - x_lo) * valve_scale));
+        let kx = membrane_factor * valve_scale;
+        let y_at = |xv: f64, y_tip: f64| y_tip - xv * kx;
+        let y_tip = inner_top + 6.0 + x_hi * kx;
+        let nz_bore = (sc.nozzle_diameter * valve_scale).max(4.0);
+        let nz_wall = 4.0;
+        // Outlet pipe: from the chamber's right wall to above the pad, then down.
+        let pipe_w = 8.0;
+        let y_pipe = (y_floor - 14.0)
+            .max(y_tip + 4.0)
+            .min(y_floor - pipe_w / 2.0 - 1.0);
+        Valve {
+            pipe_x,
+            vx0,
+            vx1,
+            vy0,
+            vy1,
+            cx0,
+            cx1,
+            cw,
+            cc,
+            y_ch0,
+            y_ch1,
+            y_floor,
+            inner_top,
+            membrane_factor,
+            y_tip,
+            y_rim: y_at(sc.xn, y_tip),
+            y_mem: y_at(sc.x, y_tip),
+            nz_bore,
+            nz_out: nz_bore / 2.0 + nz_wall,
+            pipe_w,
+            y_pipe,
+        }
+    }
+
+    /// The membrane's line: bulging from its rim (at x_n) to x at the centre.
+    pub(crate) fn membrane(&self) -> Vec<(f64, f64)> {
+        let (cx0, cw, y_rim, y_mem) = (self.cx0, self.cw, self.y_rim, self.y_mem);
+        (0..=40)
+            .map(|i| {
+                let u = i as f64 / 40.0;
+                let xi = 2.0 * u - 1.0;
+                let bulge = (1.0 - xi * xi).powi(2);
+                (cx0 + u * cw, y_rim + (y_mem - y_rim) * bulge)
+            })
+            .collect()
+    }
+
+    /// Draw the valve.
+    pub(crate) fn draw<DB: DrawingBackend>(&self, c: &Ctx<'_, DB>) -> DrawResult<()> {
+        valve_body(c, self)?;
+        valve_membrane(c, self)?;
+        valve_labels(c, self)?;
+        valve_supply(c, self)
+    }
+}
+
+fn valve_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
+    let pen = &c.pen;
+    let sc = c.sc;
+    let metal = &c.metal;
+    let Valve {
+        vx0,
+        vx1,
+        vy0,
+        vy1,
+        cx0,
+        cx1,
+        cw,
+        cc,
+        y_ch0,
+        y_ch1,
+        y_floor,
+        inner_top,
+        y_tip,
+        nz_bore,
+        nz_out,
+        pipe_w,
+        y_pipe,
+        ..
+    } = *v;
+    // Body.
+    pen.block(vx0, vy0, vx1, vy1, metal.body)?;
+    // Cap cavity above the membrane (vented: ambient) and chamber below it (P1).
+    let membrane = v.membrane();
+    let mut cap = vec![(cx0, inner_top), (cx1, inner_top)];
+    cap.extend(membrane.iter().rev().copied());
+    pen.fill(&cap, c.col(sc.pa))?;
+    let mut chamber = membrane.clone();
+    chamber.extend([(cx1, y_floor), (cx0, y_floor)]);
+    pen.fill(&chamber, c.col(sc.p1))?;
+    // Vent in the cap's top wall.
+    pen.block(
+        cc + cw * 0.28,
+        vy0,
+        cc + cw * 0.28 + 6.0,
+        inner_top,
+        c.col(sc.pa),
+    )?;
+    // Supply channel in the body: from the left face to under the nozzle.
+    pen.block(vx0, y_ch0, cc + nz_bore / 2.0, y_ch1, c.col(sc.ps))?;
+    // Nozzle: a tube from the floor up to its tip, with the bore at Ps.
+    pen.block(cc - nz_out, y_tip, cc + nz_out, y_floor + 1.0, metal.body)?;
+    pen.block(
+        cc - nz_bore / 2.0,
+        y_tip,
+        cc + nz_bore / 2.0,
+        y_ch1,
+        c.col(sc.ps),
+    )?;
+    pen.stroke(
+        &[
+            (cc - nz_out, y_floor),
+            (cc - nz_out, y_tip),
+            (cc - nz_bore / 2.0, y_tip),
+        ],
+        metal.edge,
+        1.0,
+    )?;
+    pen.stroke(
+        &[
+            (cc + nz_out, y_floor),
+            (cc + nz_out, y_tip),
+            (cc + nz_bore / 2.0, y_tip),
+        ],
+        metal.edge,
+        1.0,
+    )?;
+    // Outlet pipe: from the chamber's right wall to above the pad, then down (below).
+    pen.block(
+        cx1 - 1.0,
+        y_pipe - pipe_w / 2.0,
+        vx1,
+        y_pipe + pipe_w / 2.0,
+        c.col(sc.p1),
+    )?;
+    Ok(())
+}
+
+fn valve_membrane<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
+    let membrane = v.membrane();
+    let pen = &c.pen;
+    let sc = c.sc;
+    let metal = &c.metal;
+    let muted = c.theme.muted;
+    let Valve {
+        vx0,
+        vx1,
+        vy0,
+        vy1,
+        cx0,
+        cx1,
+        cc,
+        y_floor,
+        inner_top,
+        y_tip,
+        y_rim,
+        y_mem,
+        nz_out,
+        ..
+    } = *v;
+    // Body outline and membrane.
+    pen.frame(vx0, vy0, vx1, vy1, metal.edge, 1.2)?;
+    pen.frame(cx0, inner_top, cx1, y_floor, metal.edge, 0.8)?;
+    // Rest position of the membrane (no pressure, no nozzle): x = x_n.
+    pen.dashed((cx0 + 4.0, y_rim), (cx1 - 4.0, y_rim), muted, 1.0)?;
+    pen.stroke(&membrane, metal.membrane, 2.6)?;
+    // x: a dimension from the nozzle tip to the membrane, to the right of the nozzle.
+    let dim_x = cc + nz_out + 6.0;
+    let lbl_bg = c.col(sc.p1);
+    let dim_c = text_on(lbl_bg);
+    if (y_tip - y_mem) > 3.0 {
+        pen.stroke(&[(dim_x, y_tip), (dim_x, y_mem)], dim_c, 1.0)?;
+        for yy in [y_tip, y_mem] {
+            pen.stroke(&[(dim_x - 3.0, yy), (dim_x + 3.0, yy)], dim_c, 1.0)?;
+        }
+    }
+    let x_lbl = if sc.x <= sc.xbp * (1.0 + 1e-9) {
+        "x (by-pass)"
+    } else {
+        "x"
+    };
+    // The label sits in the chamber just below the tip level, on a patch of its colour
+    // (the membrane may pass behind it).
+    let (lx, ly) = (dim_x + 5.0, y_tip + 2.0);
+    pen.block(
+        lx - 1.5,
+        ly,
+        lx + text_width(x_lbl, F_SMALL) + 1.5,
+        ly + F_SMALL * 1.25,
+        lbl_bg,
+    )?;
+    pen.label(x_lbl, (lx, ly), F_SMALL, true, dim_c, HPos::Left, VPos::Top)?;
+    Ok(())
+}
+
+fn valve_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
+    let lbl_bg = c.col(c.sc.p1);
+    let pen = &c.pen;
+    let sc = c.sc;
+    let Valve {
+        cx0,
+        cw,
+        y_floor,
+        inner_top,
+        membrane_factor,
+        y_rim,
+        y_mem,
+        ..
+    } = *v;
+    // Labels inside the valve.
+    let v1_label = if cw > 130.0 { "chamber V1" } else { "V1" };
+    pen.label(
+        v1_label,
+        (cx0 + 4.0, y_floor - 3.0),
+        F_SMALL,
+        true,
+        text_on(lbl_bg),
+        HPos::Left,
+        VPos::Bottom,
+    )?;
+    let cap_room = y_rim.min(y_mem) - inner_top;
+    if cap_room > 14.0 {
+        let mem_label = if cw > 150.0 {
+            format!("membrane deflection {}", factor_text(membrane_factor))
+        } else {
+            format!("membrane {}", factor_text(membrane_factor))
+        };
+        pen.label(
+            &mem_label,
+            (cx0 + 4.0, inner_top + 2.0),
+            F_SMALL,
+            false,
+            text_on(c.col(sc.pa)),
+            HPos::Left,
+            VPos::Top,
+        )?;
+    }
+    pen.label(
+        "rest x_n",
+        (cx0 + 4.0, y_rim + 2.0),
+        F_SMALL * 0.95,
+        false,
+        text_on(lbl_bg),
+        HPos::Left,
+        VPos::Top,
+    )?;
+
+    Ok(())
+}
+
+fn valve_supply<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
+    let pen = &c.pen;
+    let sc = c.sc;
+    let metal = &c.metal;
+    let text_c = c.theme.text;
+    let muted = c.theme.muted;
+    let m = c.m;
+    let Valve {
+        vx0,
+        vy0,
+        y_ch0,
+        y_ch1,
+        ..
+    } = *v;
+    // Supply inlet and G1.
+    pen.block(m, y_ch0, vx0, y_ch1, c.col(sc.ps))?;
+    pen.stroke(&[(m, y_ch0), (vx0, y_ch0)], metal.edge, 1.0)?;
+    pen.stroke(&[(m, y_ch1), (vx0, y_ch1)], metal.edge, 1.0)?;
+    let g1_y = y_ch0 - 6.0 - c.thick(sc.g1) / 2.0;
+    c.flow_arrow((m + 2.0, g1_y), (vx0 - 4.0, g1_y), sc.g1)?;
+    pen.label(
+        "G1",
+        (m + 2.0, g1_y - c.thick(sc.g1) / 2.0 - 3.0),
+        F_LABEL,
+        true,
+        metal.arrow,
+        HPos::Left,
+        VPos::Bottom,
+    )?;
+    let y_sup = (g1_y - c.thick(sc.g1) / 2.0 - F_LABEL * 1.5).max(vy0 + F_LABEL * 1.2);
+    pen.label(
+        "supply",
+        (m, y_sup - F_LABEL * 1.15),
+        F_SMALL,
+        false,
+        muted,
+        HPos::Left,
+        VPos::Bottom,
+    )?;
+    pen.label(
+        "Ps",
+        (m, y_sup - 2.0),
+        F_LABEL,
+        true,
+        text_c,
+        HPos::Left,
+        VPos::Bottom,
+    )?;
+
+    Ok(())
+}
