@@ -14,6 +14,8 @@
 
 mod clip;
 mod layout;
+mod marks;
+mod notes;
 mod occupancy;
 mod paint;
 
