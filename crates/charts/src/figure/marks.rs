@@ -38,7 +38,7 @@ pub(crate) fn paint_markers<DB: DrawingBackend>(
             py = py.clamp(t + inset, b - inset);
             if m.edge_label {
                 let color = m.stroke.or(m.fill).unwrap_or(theme.marker).to_rgba();
-                edge_arrow(&pen, m, out, (px, py), (l, t, r, b), color)?;
+                edge_arrow(pen, m, out, (px, py), (l, t, r, b), color)?;
             }
         }
         if m.guides {

@@ -97,19 +97,22 @@ impl<'a, DB: DrawingBackend> Canvas<'a, DB> {
     }
 }
 
+/// The visible runs of one data line (backend px).
+type Runs = Vec<Vec<(f64, f64)>>;
+
 /// Clip all data lines first: they are drawn later, and they tell the label
 /// placement where the data are (with the markers and their guides).
 fn clip_and_occupy<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     w: u32,
     h: u32,
-) -> (Vec<Vec<Vec<(f64, f64)>>>, Occupancy) {
+) -> (Vec<Runs>, Occupancy) {
     let (fig, layout, s) = (c.fig, &c.plan.layout, c.s);
     let (l, t, r, b) = (c.l, c.t, c.r, c.b);
-    let runs: Vec<Vec<Vec<(f64, f64)>>> = fig
+    let runs: Vec<Runs> = fig
         .lines
         .iter()
-        .map(|line| clip_polyline(&layout, &line.points))
+        .map(|line| clip_polyline(layout, &line.points))
         .collect();
     let mut occupied = Occupancy::new(w, h, 3.0 * s, (l, t, r, b));
     for (line, line_runs) in fig.lines.iter().zip(&runs) {
@@ -289,7 +292,7 @@ fn paint_ref_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
 /// Data lines, clipped to the plot area.
 fn paint_lines<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
-    runs: &[Vec<Vec<(f64, f64)>>],
+    runs: &[Runs],
 ) -> DrawResult<()> {
     let pen = &c.pen;
     let fig = c.fig;
