@@ -290,10 +290,7 @@ fn paint_ref_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
 }
 
 /// Data lines, clipped to the plot area.
-fn paint_lines<DB: DrawingBackend>(
-    c: &Canvas<'_, DB>,
-    runs: &[Runs],
-) -> DrawResult<()> {
+fn paint_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>, runs: &[Runs]) -> DrawResult<()> {
     let pen = &c.pen;
     let fig = c.fig;
     let s = c.s;
