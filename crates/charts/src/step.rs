@@ -12,6 +12,7 @@ use crate::theme::Theme;
 use crate::ChartError;
 use aeropad_model::dynamics::{Outcome, Sample, Transient};
 use aeropad_model::CurvePoint;
+use plotters::style::RGBColor;
 
 /// The four step-response charts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -272,67 +273,133 @@ pub(crate) fn validate(scene: &StepScene) -> Result<(), ChartError> {
     }
     Ok(())
 }
+/// One step run as every part of its chart needs it: the clock, the event, the
+/// prediction and the values in display units.
+#[derive(Clone, Copy)]
+struct Run<'a> {
+    kind: StepKind,
+    scene: &'a StepScene<'a>,
+    theme: Theme,
+    samples: &'a [Sample],
+    outcome: Outcome,
+    last: &'a Sample,
+    t_end: f64,
+    t_event: Option<f64>,
+    x: AxisRange,
+    now: Option<f64>,
+    event_reached: bool,
+    at_end: bool,
+    contact_um: Option<f64>,
+    predicted: Option<f64>,
+    initial: f64,
+    touchdown: bool,
+    unit: &'static str,
+    dec: usize,
+    line_color: RGBColor,
+    step: f64,
+    load_before: f64,
+    load_after: f64,
+}
 
-/// The figure of step chart `kind`.
-pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
-    validate(scene)?;
-    let theme = Theme::new(scene.dark);
-    let samples = &scene.transient.samples;
-    let outcome = scene.transient.outcome;
-    let first = &samples[0];
-    let last = &samples[samples.len() - 1];
-    let t_end = last.t.max(first.t);
-    let t_event = event_time(&outcome);
+impl<'a> Run<'a> {
+    /// Whether the contact line joins the gap axis: when the pad touches down or comes
+    /// within 4 h_c of it (otherwise it would squash the response into the top).
+    fn contact_shown(&self) -> bool {
+        let min_gap_um = self
+            .samples
+            .iter()
+            .map(|s| s.h * 1e6)
+            .fold(f64::INFINITY, f64::min);
+        self.kind == StepKind::Gap
+            && self
+                .contact_um
+                .is_some_and(|hc| self.touchdown || min_gap_um <= 4.0 * hc)
+    }
 
-    // Time axis [ms]: the whole run, fixed while the animation plays.
-    let axis_end_s = match scene.duration_s {
-        Some(d) => d,
-        None if t_event.is_some() => t_end * 1.04,
-        None => t_end,
-    };
-    let (t0, t1) = widen_degenerate(0.0_f64.min(first.t) * 1e3, axis_end_s * 1e3);
-    let t1 = if t1 > t0 { t1 } else { t0 + 1.0 };
-    let x = AxisRange::new("x", t0, t1, AxisScale::Linear)?;
+    fn new(kind: StepKind, scene: &'a StepScene<'a>) -> Result<Run<'a>, ChartError> {
+        let theme = Theme::new(scene.dark);
+        let samples = &scene.transient.samples;
+        let outcome = scene.transient.outcome;
+        let first = &samples[0];
+        let last = &samples[samples.len() - 1];
+        let t_end = last.t.max(first.t);
+        let t_event = event_time(&outcome);
 
-    // Clock.
-    let now = scene.t_now_s.map(|t| t.clamp(first.t, t_end));
-    let event_reached = match (t_event, now) {
-        (Some(te), Some(tn)) => tn >= te,
-        (Some(_), None) => true,
-        _ => false,
-    };
-    let at_end = now.is_none_or(|tn| tn >= t_end);
+        // Time axis [ms]: the whole run, fixed while the animation plays.
+        let axis_end_s = match scene.duration_s {
+            Some(d) => d,
+            None if t_event.is_some() => t_end * 1.04,
+            None => t_end,
+        };
+        let (t0, t1) = widen_degenerate(0.0_f64.min(first.t) * 1e3, axis_end_s * 1e3);
+        let t1 = if t1 > t0 { t1 } else { t0 + 1.0 };
+        let x = AxisRange::new("x", t0, t1, AxisScale::Linear)?;
 
-    let contact_um = match (scene.h_contact_m, outcome) {
-        (Some(h), _) => Some(h * 1e6),
-        (None, Outcome::Touchdown { .. }) => Some(last.h * 1e6),
-        _ => None,
-    };
-    let predicted = match scene.prediction {
-        Prediction::Steady(p) => Some(kind.of_point(&p)).filter(|v| v.is_finite()),
-        _ => None,
-    };
-    let initial = kind.of_sample(first);
+        // Clock.
+        let now = scene.t_now_s.map(|t| t.clamp(first.t, t_end));
+        let event_reached = match (t_event, now) {
+            (Some(te), Some(tn)) => tn >= te,
+            (Some(_), None) => true,
+            _ => false,
+        };
+        let at_end = now.is_none_or(|tn| tn >= t_end);
 
-    // Value axis: every sample (not only the drawn ones: the axis must not move while
-    // the animation plays), the initial value, the prediction, the contact line.
+        let contact_um = match (scene.h_contact_m, outcome) {
+            (Some(h), _) => Some(h * 1e6),
+            (None, Outcome::Touchdown { .. }) => Some(last.h * 1e6),
+            _ => None,
+        };
+        let predicted = match scene.prediction {
+            Prediction::Steady(p) => Some(kind.of_point(&p)).filter(|v| v.is_finite()),
+            _ => None,
+        };
+        let initial = kind.of_sample(first);
+        let touchdown = matches!(outcome, Outcome::Touchdown { .. });
+        let (load_before, load_after) = (first.load, first.f_ext);
+        Ok(Run {
+            kind,
+            scene,
+            theme,
+            samples,
+            outcome,
+            last,
+            t_end,
+            t_event,
+            x,
+            now,
+            event_reached,
+            at_end,
+            contact_um,
+            predicted,
+            initial,
+            touchdown,
+            load_before,
+            load_after,
+            unit: kind.unit(),
+            dec: kind.decimals(),
+            line_color: theme.series(0),
+            step: load_after - load_before,
+        })
+    }
+}
+
+/// The value axis: every sample (not only the drawn ones: the axis must not move while
+/// the animation plays), the initial value, the prediction, the contact line.
+fn value_range(r: &Run<'_>) -> Result<AxisRange, ChartError> {
+    let Run {
+        kind,
+        samples,
+        contact_um,
+        predicted,
+        ..
+    } = *r;
     let mut values: Vec<f64> = samples
         .iter()
         .map(|s| kind.of_sample(s))
         .filter(|v| v.is_finite())
         .collect();
     values.extend(predicted);
-    // The contact line joins the gap axis when the pad touches down or comes within
-    // 4 h_c of it; otherwise it would squash the response into the top of the chart.
-    let min_gap_um = samples
-        .iter()
-        .map(|s| s.h * 1e6)
-        .fold(f64::INFINITY, f64::min);
-    let contact_shown = kind == StepKind::Gap
-        && contact_um.is_some_and(|hc| {
-            matches!(outcome, Outcome::Touchdown { .. }) || min_gap_um <= 4.0 * hc
-        });
-    if contact_shown {
+    if r.contact_shown() {
         values.extend(contact_um);
     }
     if values.is_empty() {
@@ -350,16 +417,37 @@ pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
         // A gap is never negative: do not show room below zero.
         y0 = y0.max(0.0);
     }
-    let y = AxisRange::new("y", y0, y1, AxisScale::Linear)?;
+    AxisRange::new("y", y0, y1, AxisScale::Linear)
+}
 
+/// The figure of step chart `kind`.
+pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
+    validate(scene)?;
+    let r = Run::new(kind, scene)?;
+    let y = value_range(&r)?;
     let (yl, ys) = kind.labels();
     let mut fig = Figure::new(
-        Axis::new(x, "time after the step t [ms]", Some("t [ms]")),
+        Axis::new(r.x.clone(), "time after the step t [ms]", Some("t [ms]")),
         Axis::new(y, yl, Some(ys)),
     );
-    let load_before = first.load;
-    let load_after = first.f_ext;
-    let step = load_after - load_before;
+    add_title(&r, &mut fig);
+    add_refs(&r, &mut fig);
+    add_trajectory(&r, &mut fig);
+    add_notes(&r, &mut fig);
+    add_legend(&r, &mut fig);
+    Ok(fig)
+}
+
+/// The title with the step, "… after a −20 N step (120 → 100 N)".
+fn add_title(r: &Run<'_>, fig: &mut Figure) {
+    let Run {
+        kind,
+        scene,
+        step,
+        load_before,
+        load_after,
+        ..
+    } = *r;
     if scene.title {
         let (long, short) = kind.title();
         fig.title = Some((
@@ -372,11 +460,23 @@ pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
             format!("{short} after {}", signed_n(step)),
         ));
     }
+}
 
-    let unit = kind.unit();
-    let dec = kind.decimals();
-    let line_color = theme.series(0);
-
+/// Reference lines: the value before the step (faint), the prediction (dashed), the
+/// contact height (gap chart), the event and the clock.
+fn add_refs(r: &Run<'_>, fig: &mut Figure) {
+    let Run {
+        kind,
+        outcome,
+        t_event,
+        now,
+        event_reached,
+        contact_um,
+        predicted,
+        initial,
+        ..
+    } = *r;
+    let theme = &r.theme;
     // Reference lines: the value before the step (faint), the prediction (dashed),
     // the contact height (gap chart).
     fig.ref_lines.push(RefLine {
@@ -428,7 +528,23 @@ pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
             dash: Dash::Dotted,
         });
     }
+}
 
+/// The trajectory up to the clock, the touchdown / lift-off point, the moving dot.
+fn add_trajectory(r: &Run<'_>, fig: &mut Figure) {
+    let Run {
+        kind,
+        samples,
+        last,
+        t_event,
+        now,
+        event_reached,
+        unit,
+        dec,
+        line_color,
+        ..
+    } = *r;
+    let theme = &r.theme;
     // The trajectory up to the clock.
     let mut pts: Vec<(f64, f64)> = samples
         .iter()
@@ -483,7 +599,24 @@ pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
             near: Some((tn * 1e3, v)),
         });
     }
+}
 
+/// Notes: instability and missing equilibrium always (they are properties of the
+/// set-up), events once the clock has reached them.
+fn add_notes(r: &Run<'_>, fig: &mut Figure) {
+    let Run {
+        kind,
+        scene,
+        outcome,
+        last,
+        t_end,
+        t_event,
+        event_reached,
+        at_end,
+        load_after,
+        ..
+    } = *r;
+    let theme = &r.theme;
     // Notes: instability and missing equilibrium always (they are properties of the
     // set-up), events once the clock has reached them.
     let warn = theme.unstable;
@@ -532,7 +665,25 @@ pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
             near: None,
         });
     }
+}
 
+/// Legend (a fixed set per chart kind, dimmed when absent, so the plot area does not
+/// jump when the operating point moves).
+fn add_legend(r: &Run<'_>, fig: &mut Figure) {
+    let Run {
+        kind,
+        scene,
+        contact_um,
+        predicted,
+        initial,
+        unit,
+        dec,
+        line_color,
+        load_before,
+        load_after,
+        ..
+    } = *r;
+    let theme = &r.theme;
     // Legend (a fixed set per chart kind, dimmed when absent, so the plot area does
     // not jump when the operating point moves).
     let sym = kind.symbol();
@@ -594,8 +745,7 @@ pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
                 width: 2.0,
                 dash: Dash::Solid,
             },
-            dimmed: !contact_shown,
+            dimmed: !r.contact_shown(),
         });
     }
-    Ok(fig)
 }
