@@ -105,8 +105,9 @@ fn unwrapped_phase(points: &[&DynStiffPoint]) -> Vec<f64> {
     out
 }
 
-/// The two panel figures (magnitude, phase).
-pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
+/// The sweep points that can be drawn (positive finite frequency, finite magnitude),
+/// after checking the reference values.
+fn drawable<'a>(scene: &DynStiffScene<'a>) -> Result<Vec<&'a DynStiffPoint>, ChartError> {
     scene.view().check_scale()?;
     for (field, v) in [("k_static", scene.k_static), ("k_film", scene.k_film)] {
         if let Some(v) = v {
@@ -127,9 +128,11 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
     if pts.is_empty() {
         return Err(ChartError::NoSamples);
     }
-    let theme = Theme::new(scene.dark);
+    Ok(pts)
+}
 
-    // Frequency axis: the sweep's span (log).
+/// Frequency axis: the sweep's span (log).
+fn freq_axis(pts: &[&DynStiffPoint]) -> Result<AxisRange, ChartError> {
     let (f0, f1) = pts.iter().fold((f64::INFINITY, 0.0_f64), |(a, b), p| {
         (a.min(p.freq_hz), b.max(p.freq_hz))
     });
@@ -138,10 +141,22 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
     } else {
         (f0 / 2.0, f0 * 2.0)
     };
-    let fx = AxisRange::new("x", f0, f1, AxisScale::Log10)?;
+    AxisRange::new("x", f0, f1, AxisScale::Log10)
+}
 
-    // Magnitude axis [N/µm]: the sweep and the finite reference values; log when it
-    // spans more than a factor 4 (and nothing is zero), else linear.
+/// The magnitude panel's data in N/µm: the sweep, |k_static| and K∞ when finite.
+struct Magnitudes {
+    mags: Vec<f64>,
+    k_static: Option<f64>,
+    k_film: Option<f64>,
+}
+
+/// Magnitude axis \[N/µm\]: the sweep and the finite reference values; log when it
+/// spans more than a factor 4 (and nothing is zero), else linear.
+fn magnitude_axis(
+    scene: &DynStiffScene,
+    pts: &[&DynStiffPoint],
+) -> Result<(AxisRange, Magnitudes), ChartError> {
     let k_static = scene
         .k_static
         .filter(|k| k.is_finite())
@@ -170,8 +185,19 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
         AxisRange::new("y", lo, hi + 0.1 * (hi - lo), AxisScale::Linear)?
     };
 
-    // Phase axis [deg]: multiples of 45°.
-    let phase = unwrapped_phase(&pts);
+    Ok((
+        my,
+        Magnitudes {
+            mags,
+            k_static,
+            k_film,
+        },
+    ))
+}
+
+/// Phase axis \[deg\]: multiples of 45°; with the unwrapped phase.
+fn phase_axis(pts: &[&DynStiffPoint]) -> Result<(AxisRange, Vec<f64>), ChartError> {
+    let phase = unwrapped_phase(pts);
     let (plo, phi) = phase
         .iter()
         .filter(|v| v.is_finite())
@@ -183,12 +209,19 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
     }
     let py0 = ((plo - 8.0) / 45.0).floor() * 45.0;
     let py1 = ((phi + 8.0) / 45.0).ceil() * 45.0;
-    let py = AxisRange::new("y", py0, py1, AxisScale::Linear)?;
+    Ok((AxisRange::new("y", py0, py1, AxisScale::Linear)?, phase))
+}
 
-    let freq_label = "frequency f [Hz]";
+/// The upper panel: |K| with the static and film references.
+fn magnitude_figure(
+    scene: &DynStiffScene,
+    pts: &[&DynStiffPoint],
+    (fx, my): (AxisRange, AxisRange),
+    m: &Magnitudes,
+) -> Figure {
+    let theme = Theme::new(scene.dark);
+    let (mags, k_static, k_film) = (&m.mags, m.k_static, m.k_film);
     let mag_color = theme.series(0);
-    let phase_color = theme.series(2);
-
     let mut mag = Figure::new(
         Axis::new(fx, "", None),
         Axis::new(my, "dynamic stiffness |K| [N/µm]", Some("|K| [N/µm]")),
@@ -220,11 +253,7 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
         });
     }
     mag.lines.push(Line {
-        points: pts
-            .iter()
-            .zip(&mags)
-            .map(|(p, &m)| (p.freq_hz, m))
-            .collect(),
+        points: pts.iter().zip(mags).map(|(p, &m)| (p.freq_hz, m)).collect(),
         color: mag_color,
         alpha: 1.0,
         width: 2.2,
@@ -239,6 +268,19 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
         });
     }
 
+    mag
+}
+
+/// The lower panel: the phase with 0 and ±180° references.
+fn phase_figure(
+    scene: &DynStiffScene,
+    pts: &[&DynStiffPoint],
+    (fx, py): (AxisRange, AxisRange),
+    phase: &[f64],
+) -> Figure {
+    let theme = Theme::new(scene.dark);
+    let freq_label = "frequency f [Hz]";
+    let phase_color = theme.series(2);
     let mut ph = Figure::new(
         Axis::new(fx, freq_label, Some("f [Hz]")),
         Axis {
@@ -267,7 +309,7 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
     ph.lines.push(Line {
         points: pts
             .iter()
-            .zip(&phase)
+            .zip(phase)
             .map(|(p, &v)| (p.freq_hz, v))
             .collect(),
         color: phase_color,
@@ -275,8 +317,13 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
         width: 2.2,
         dash: Dash::Solid,
     });
+    ph
+}
 
-    // Legend under the lower panel, for both.
+/// Legend under the lower panel, for both.
+fn add_legend(scene: &DynStiffScene, k_film: Option<f64>, ph: &mut Figure) {
+    let theme = Theme::new(scene.dark);
+    let (mag_color, phase_color) = (theme.series(0), theme.series(2));
     let line = |color, width, dash| Swatch::Line { color, width, dash };
     ph.legend.push(LegendEntry {
         label: LEGEND_MAGNITUDE.into(),
@@ -322,6 +369,17 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
             dimmed: false,
         });
     }
+}
+
+/// The two panel figures (magnitude, phase).
+pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
+    let pts = drawable(scene)?;
+    let fx = freq_axis(&pts)?;
+    let (my, mags) = magnitude_axis(scene, &pts)?;
+    let (py, phase) = phase_axis(&pts)?;
+    let mag = magnitude_figure(scene, &pts, (fx, my), &mags);
+    let mut ph = phase_figure(scene, &pts, (fx, py), &phase);
+    add_legend(scene, mags.k_film, &mut ph);
     Ok((mag, ph))
 }
 
