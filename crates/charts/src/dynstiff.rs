@@ -233,24 +233,12 @@ fn magnitude_figure(
         ));
     }
     if let Some(k) = k_static {
-        mag.ref_lines.push(RefLine {
-            at: k,
-            vertical: false,
-            color: theme.text,
-            alpha: 0.8,
-            width: 1.4,
-            dash: Dash::Dashed,
-        });
+        mag.ref_lines
+            .push(RefLine::horizontal(k, theme.text, 0.8, 1.4, Dash::Dashed));
     }
     if let Some(k) = k_film {
-        mag.ref_lines.push(RefLine {
-            at: k,
-            vertical: false,
-            color: theme.text,
-            alpha: 0.8,
-            width: 1.6,
-            dash: Dash::Dotted,
-        });
+        mag.ref_lines
+            .push(RefLine::horizontal(k, theme.text, 0.8, 1.6, Dash::Dotted));
     }
     mag.lines.push(Line {
         points: pts.iter().zip(mags).map(|(p, &m)| (p.freq_hz, m)).collect(),
@@ -288,23 +276,11 @@ fn phase_figure(
             ..Axis::new(py, "phase of K [deg]", Some("phase [deg]"))
         },
     );
-    ph.ref_lines.push(RefLine {
-        at: 0.0,
-        vertical: false,
-        color: theme.axis,
-        alpha: 0.8,
-        width: 1.0,
-        dash: Dash::Solid,
-    });
+    ph.ref_lines
+        .push(RefLine::horizontal(0.0, theme.axis, 0.8, 1.0, Dash::Solid));
     for at in [-180.0, 180.0] {
-        ph.ref_lines.push(RefLine {
-            at,
-            vertical: false,
-            color: theme.axis,
-            alpha: 0.5,
-            width: 1.0,
-            dash: Dash::Dotted,
-        });
+        ph.ref_lines
+            .push(RefLine::horizontal(at, theme.axis, 0.5, 1.0, Dash::Dotted));
     }
     ph.lines.push(Line {
         points: pts

@@ -1,6 +1,7 @@
 //! Aeropad's charts: the steady characteristic of the valve-fed pad drawn with plotters,
 //! generic over [`DrawingBackend`], so the page draws to a canvas (plotters-canvas) and
-//! native tests draw the very same charts to SVG (feature `svg`).
+//! the very same charts go to SVG ([`render_svg`] and friends, native and wasm: the
+//! page's SVG download, the tests, the previews).
 //!
 //! # Contract with the page
 //!
@@ -19,6 +20,27 @@
 //!   error text centred on the canvas instead of leaving it blank.
 //! - Text is never measured through the backend (plotters' web font code would add a
 //!   DOM span per label): the layout estimates widths from character counts.
+//! - Gap window: [`gap_window_um`] picks [`Scene::h_range_um`] from the curves (the
+//!   paper's 0–40 µm when the regulation region lies inside it, else a nice range
+//!   covering the characteristic); the load, flow and stiffness axes follow the data.
+//! - Out of range: a marker beyond an axis sits at the plot edge with an arrow
+//!   pointing out and its true value ("−97"); a curve beyond an axis leaves the plot
+//!   (clipped at the frame, never squashed).
+//! - SVG export: [`render_svg`]`(kind, &scene, w, h)`, [`render_step_svg`],
+//!   [`render_dynamic_stiffness_svg`], [`render_schematic_svg`] → `Result<String, _>`
+//!   (the `*_layout` / `*_info` variants also return the layout).
+//! - Accessibility: [`describe`]`(kind, &scene)` is a sentence from the data, e.g.
+//!   "Load capacity: by-pass above 10.9 µm, regulation from 10.9 to 8.2 µm with
+//!   negative stiffness between 10.2 and 9.1 µm, saturation below 8.2 µm; maximum
+//!   load 528 N at 0.5 µm"; [`table`]`(kind, &scene)` the plotted numbers
+//!   ([`Table`]: caption, headers, rows, display units).
+//!
+//! # Files
+//!
+//! `render` (the shared [`View`]: dark, scale, title; SVG output), `pen` (the one
+//! pen), `figure/` (the generic chart: description, layout, paint, marks, notes,
+//! clip, occupancy), `steady/`, `step/`, `dynstiff`, `schematic/` (frame, colours,
+//! valve, pad, readout), `describe`, `window`, `axis`, `theme`.
 //!
 //! ```ignore
 //! // In the page (wasm32), per chart, after the worker answered:

@@ -126,6 +126,28 @@ pub struct RefLine {
     pub dash: Dash,
 }
 
+impl RefLine {
+    /// A horizontal line at y = `at`.
+    pub fn horizontal(at: f64, color: RGBColor, alpha: f64, width: f64, dash: Dash) -> RefLine {
+        RefLine {
+            at,
+            vertical: false,
+            color,
+            alpha,
+            width,
+            dash,
+        }
+    }
+
+    /// A vertical line at x = `at`.
+    pub fn vertical(at: f64, color: RGBColor, alpha: f64, width: f64, dash: Dash) -> RefLine {
+        RefLine {
+            vertical: true,
+            ..RefLine::horizontal(at, color, alpha, width, dash)
+        }
+    }
+}
+
 /// Marker symbols.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Shape {

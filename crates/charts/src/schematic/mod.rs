@@ -194,13 +194,7 @@ impl SchematicScene {
             ("load", self.load),
         ];
         for (field, value) in finite {
-            if !value.is_finite() {
-                return Err(ChartError::BadValue {
-                    field,
-                    value,
-                    rule: "must be finite",
-                });
-            }
+            check(value.is_finite(), field, value, "must be finite")?;
         }
         let positive = [
             ("pa", self.pa),
@@ -214,59 +208,43 @@ impl SchematicScene {
             ("nl_min_per_kg_s", self.nl_min_per_kg_s),
         ];
         for (field, value) in positive {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(ChartError::BadValue {
-                    field,
-                    value,
-                    rule: "must be positive and finite",
-                });
-            }
+            check(
+                value.is_finite() && value > 0.0,
+                field,
+                value,
+                "must be positive and finite",
+            )?;
         }
-        if !(self.ps > self.pa) {
-            return Err(ChartError::BadValue {
-                field: "ps",
-                value: self.ps,
-                rule: "must exceed pa",
-            });
+        check(self.ps > self.pa, "ps", self.ps, "must exceed pa")?;
+        for (field, value) in [("h", self.h), ("h_contact", self.h_contact)] {
+            check(
+                value.is_finite() && value >= 0.0,
+                field,
+                value,
+                "must be ≥ 0 and finite",
+            )?;
         }
-        if !(self.h.is_finite() && self.h >= 0.0) {
-            return Err(ChartError::BadValue {
-                field: "h",
-                value: self.h,
-                rule: "must be ≥ 0 and finite",
-            });
-        }
-        if !(self.h_contact.is_finite() && self.h_contact >= 0.0) {
-            return Err(ChartError::BadValue {
-                field: "h_contact",
-                value: self.h_contact,
-                rule: "must be ≥ 0 and finite",
-            });
-        }
-        if !(self.x >= 0.0) {
-            return Err(ChartError::BadValue {
-                field: "x",
-                value: self.x,
-                rule: "must be ≥ 0",
-            });
-        }
-        if !(self.groove_length < self.pad_length) {
-            return Err(ChartError::BadValue {
-                field: "groove_length",
-                value: self.groove_length,
-                rule: "must be below pad_length",
-            });
-        }
+        check(self.x >= 0.0, "x", self.x, "must be ≥ 0")?;
+        let (a, len) = (self.groove_length, self.pad_length);
+        check(a < len, "groove_length", a, "must be below pad_length")?;
         if let Some(g) = self.flow_ref {
-            if !(g.is_finite() && g > 0.0) {
-                return Err(ChartError::BadValue {
-                    field: "flow_ref",
-                    value: g,
-                    rule: "must be positive and finite",
-                });
-            }
+            check(
+                g.is_finite() && g > 0.0,
+                "flow_ref",
+                g,
+                "must be positive and finite",
+            )?;
         }
         Ok(())
+    }
+}
+
+/// [`ChartError::BadValue`] naming `field` unless `ok`.
+fn check(ok: bool, field: &'static str, value: f64, rule: &'static str) -> Result<(), ChartError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(ChartError::BadValue { field, value, rule })
     }
 }
 

@@ -39,25 +39,7 @@ pub(crate) fn line_points(kind: ChartKind, c: &SteadyCurve, y_span: f64) -> Vec<
 /// more point on both sides so the highlight joins the line where k changes sign
 /// (not on the stiffness chart itself, where k jumps at B).
 pub(crate) fn negative_runs(c: &SteadyCurve, widen: bool) -> Vec<(usize, usize)> {
-    let n = c.points.len();
-    let mut runs = Vec::new();
-    let mut i = 0;
-    while i < n {
-        if c.points[i].stiffness < 0.0 {
-            let start = i;
-            while i < n && c.points[i].stiffness < 0.0 {
-                i += 1;
-            }
-            if widen {
-                runs.push((start.saturating_sub(1), i.min(n - 1)));
-            } else {
-                runs.push((start, i - 1));
-            }
-        } else {
-            i += 1;
-        }
-    }
-    runs
+    runs_where(c.points.len(), |i| c.points[i].stiffness < 0.0, widen)
 }
 
 /// Fold indices of a curve: the solver's list plus any point flagged `fold`.
@@ -292,14 +274,8 @@ pub(crate) fn add_folds(b: &Build<'_>, fig: &mut Figure) -> bool {
             any_fold = true;
             let at = chart_xy(kind, p);
             if kind == ChartKind::Stiffness {
-                fig.ref_lines.push(RefLine {
-                    at: at.0,
-                    vertical: true,
-                    color: theme.fold,
-                    alpha: 0.45,
-                    width: 1.0,
-                    dash: Dash::Dotted,
-                });
+                fig.ref_lines
+                    .push(RefLine::vertical(at.0, theme.fold, 0.45, 1.0, Dash::Dotted));
             }
             fig.markers.push(Marker {
                 at,

@@ -98,13 +98,22 @@ pub(crate) fn validate(scene: &Scene) -> Result<(), ChartError> {
 /// Index runs of `false` (unstable) flags; with `widen`, one more point on both sides
 /// so the overlay joins the curve where stability changes.
 pub(crate) fn unstable_runs(flags: &[bool], widen: bool) -> Vec<(usize, usize)> {
-    let n = flags.len();
+    runs_where(flags.len(), |i| !flags[i], widen)
+}
+
+/// Index runs (first, last) of the indices in 0..n where `hit` holds; with `widen`,
+/// one more index on both sides (within 0..n).
+pub(crate) fn runs_where(
+    n: usize,
+    hit: impl Fn(usize) -> bool,
+    widen: bool,
+) -> Vec<(usize, usize)> {
     let mut runs = Vec::new();
     let mut i = 0;
     while i < n {
-        if !flags[i] {
+        if hit(i) {
             let start = i;
-            while i < n && !flags[i] {
+            while i < n && hit(i) {
                 i += 1;
             }
             if widen {
@@ -261,15 +270,7 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
         title: scene
             .title
             .then(|| (title(kind).0.to_string(), title(kind).1.to_string())),
-        x: Axis::new(xr, xl, Some(xs)),
-        y: Axis::new(yr, yl, Some(ys)),
-        bands: Vec::new(),
-        ref_lines: Vec::new(),
-        lines: Vec::new(),
-        markers: Vec::new(),
-        legend: Vec::new(),
-        notes: Vec::new(),
-        min_left: 0.0,
+        ..Figure::new(Axis::new(xr, xl, Some(xs)), Axis::new(yr, yl, Some(ys)))
     };
 
     let pcurve = &scene.series[primary].curve;
@@ -277,14 +278,8 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
         fig.bands = b;
     }
     if kind == ChartKind::Stiffness {
-        fig.ref_lines.push(RefLine {
-            at: 0.0,
-            vertical: false,
-            color: theme.axis,
-            alpha: 0.8,
-            width: 1.0,
-            dash: Dash::Solid,
-        });
+        fig.ref_lines
+            .push(RefLine::horizontal(0.0, theme.axis, 0.8, 1.0, Dash::Solid));
     }
 
     add_passive(&b, &mut fig);

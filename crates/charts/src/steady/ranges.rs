@@ -29,14 +29,18 @@ pub(crate) fn ranges(kind: ChartKind, scene: &Scene) -> Result<(AxisRange, AxisR
                 (a.min(v), b.max(v))
             })
     };
+    // The gap window on x (all but the membrane chart).
+    let gap_x = || {
+        AxisRange::new(
+            xa,
+            scene.h_range_um.0,
+            scene.h_range_um.1,
+            AxisScale::Linear,
+        )
+    };
     match kind {
         ChartKind::Load | ChartKind::Flow => {
-            let x = AxisRange::new(
-                xa,
-                scene.h_range_um.0,
-                scene.h_range_um.1,
-                AxisScale::Linear,
-            )?;
+            let x = gap_x()?;
             let (lo, hi) = min_max(&|p| p.1);
             // A zero baseline when the data allow it, 6 % head room.
             let lo = lo.min(0.0);
@@ -54,12 +58,7 @@ pub(crate) fn ranges(kind: ChartKind, scene: &Scene) -> Result<(AxisRange, AxisR
             ))
         }
         ChartKind::Stiffness => {
-            let x = AxisRange::new(
-                xa,
-                scene.h_range_um.0,
-                scene.h_range_um.1,
-                AxisScale::Linear,
-            )?;
+            let x = gap_x()?;
             let folds = scene.series.iter().any(|s| {
                 fold_indices(&s.curve)
                     .iter()

@@ -44,54 +44,44 @@ pub(super) fn add_refs(r: &Run<'_>, fig: &mut Figure) {
     let theme = &r.theme;
     // Reference lines: the value before the step (faint), the prediction (dashed),
     // the contact height (gap chart).
-    fig.ref_lines.push(RefLine {
-        at: initial,
-        vertical: false,
-        color: theme.muted,
-        alpha: 0.55,
-        width: 1.4,
-        dash: Dash::Solid,
-    });
+    fig.ref_lines.push(RefLine::horizontal(
+        initial,
+        theme.muted,
+        0.55,
+        1.4,
+        Dash::Solid,
+    ));
     if let Some(v) = predicted {
-        fig.ref_lines.push(RefLine {
-            at: v,
-            vertical: false,
-            color: theme.text,
-            alpha: 0.85,
-            width: 1.5,
-            dash: Dash::Dashed,
-        });
+        fig.ref_lines
+            .push(RefLine::horizontal(v, theme.text, 0.85, 1.5, Dash::Dashed));
     }
     let touchdown = matches!(outcome, Outcome::Touchdown { .. });
     if let (StepKind::Gap, Some(hc)) = (kind, contact_um) {
-        fig.ref_lines.push(RefLine {
-            at: hc,
-            vertical: false,
-            color: theme.unstable,
-            alpha: if touchdown { 0.95 } else { 0.55 },
-            width: if touchdown { 2.0 } else { 1.2 },
-            dash: Dash::Solid,
-        });
+        fig.ref_lines.push(RefLine::horizontal(
+            hc,
+            theme.unstable,
+            if touchdown { 0.95 } else { 0.55 },
+            if touchdown { 2.0 } else { 1.2 },
+            Dash::Solid,
+        ));
     }
     if let (Some(te), true) = (t_event, event_reached) {
-        fig.ref_lines.push(RefLine {
-            at: te * 1e3,
-            vertical: true,
-            color: theme.unstable,
-            alpha: 0.8,
-            width: 1.2,
-            dash: Dash::Dotted,
-        });
+        fig.ref_lines.push(RefLine::vertical(
+            te * 1e3,
+            theme.unstable,
+            0.8,
+            1.2,
+            Dash::Dotted,
+        ));
     }
     if let Some(tn) = now {
-        fig.ref_lines.push(RefLine {
-            at: tn * 1e3,
-            vertical: true,
-            color: theme.muted,
-            alpha: 0.45,
-            width: 1.0,
-            dash: Dash::Dotted,
-        });
+        fig.ref_lines.push(RefLine::vertical(
+            tn * 1e3,
+            theme.muted,
+            0.45,
+            1.0,
+            Dash::Dotted,
+        ));
     }
 }
 
