@@ -169,3 +169,18 @@ pub(crate) fn edge_value(v: f64) -> String {
     let d = (1.0 - v.abs().log10().floor()).clamp(0.0, 3.0) as usize;
     crate::axis::num(v, d)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::edge_value;
+
+    #[test]
+    fn issue12_edge_values_keep_two_significant_digits_and_a_true_minus() {
+        assert_eq!(edge_value(-97.3), "\u{2212}97");
+        assert_eq!(edge_value(52.4), "52");
+        assert_eq!(edge_value(3.44), "3.4");
+        assert_eq!(edge_value(0.523), "0.52");
+        assert_eq!(edge_value(1234.0), "1234");
+        assert_eq!(edge_value(f64::NEG_INFINITY), "\u{2212}∞");
+    }
+}
