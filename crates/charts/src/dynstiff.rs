@@ -3,11 +3,13 @@
 //! axis, with the static stiffness (low-frequency limit) and the film's air spring
 //! (high-frequency limit) as reference lines.
 
+use crate::axis::num;
 use crate::axis::{widen_degenerate, AxisRange, AxisScale, Layout, PixelRect};
 use crate::figure::{
     backend_err, paint_figure, plan_layout, Axis, Dash, Figure, LegendEntry, Line, Note, RefLine,
     Style, Swatch,
 };
+use crate::render::Render;
 use crate::theme::Theme;
 use crate::ChartError;
 use aeropad_model::dynamics::{DynStiffPoint, DynamicStiffness};
@@ -67,10 +69,6 @@ pub const LEGEND_MAGNITUDE: &str = "|K(f)|";
 /// Legend text of the phase line.
 pub const LEGEND_PHASE: &str = "phase of K(f)";
 
-fn num(v: f64, d: usize) -> String {
-    format!("{v:.d$}").replace('-', "\u{2212}")
-}
-
 /// A stiffness in N/µm with 3 significant digits.
 fn stiff(v: f64) -> String {
     let a = v.abs();
@@ -107,11 +105,10 @@ fn unwrapped_phase(points: &[&DynStiffPoint]) -> Vec<f64> {
     out
 }
 
-/// The two panel figures (magnitude, phase).
-pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
-    if !(scene.scale.is_finite() && scene.scale > 0.0 && scene.scale <= 16.0) {
-        return Err(ChartError::BadScale(scene.scale));
-    }
+/// The sweep points that can be drawn (positive finite frequency, finite magnitude),
+/// after checking the reference values.
+fn drawable<'a>(scene: &DynStiffScene<'a>) -> Result<Vec<&'a DynStiffPoint>, ChartError> {
+    scene.view().check_scale()?;
     for (field, v) in [("k_static", scene.k_static), ("k_film", scene.k_film)] {
         if let Some(v) = v {
             if v.is_nan() {
@@ -131,9 +128,11 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
     if pts.is_empty() {
         return Err(ChartError::NoSamples);
     }
-    let theme = Theme::new(scene.dark);
+    Ok(pts)
+}
 
-    // Frequency axis: the sweep's span (log).
+/// Frequency axis: the sweep's span (log).
+fn freq_axis(pts: &[&DynStiffPoint]) -> Result<AxisRange, ChartError> {
     let (f0, f1) = pts.iter().fold((f64::INFINITY, 0.0_f64), |(a, b), p| {
         (a.min(p.freq_hz), b.max(p.freq_hz))
     });
@@ -142,10 +141,22 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
     } else {
         (f0 / 2.0, f0 * 2.0)
     };
-    let fx = AxisRange::new("x", f0, f1, AxisScale::Log10)?;
+    AxisRange::new("x", f0, f1, AxisScale::Log10)
+}
 
-    // Magnitude axis [N/µm]: the sweep and the finite reference values; log when it
-    // spans more than a factor 4 (and nothing is zero), else linear.
+/// The magnitude panel's data in N/µm: the sweep, |k_static| and K∞ when finite.
+struct Magnitudes {
+    mags: Vec<f64>,
+    k_static: Option<f64>,
+    k_film: Option<f64>,
+}
+
+/// Magnitude axis \[N/µm\]: the sweep and the finite reference values; log when it
+/// spans more than a factor 4 (and nothing is zero), else linear.
+fn magnitude_axis(
+    scene: &DynStiffScene,
+    pts: &[&DynStiffPoint],
+) -> Result<(AxisRange, Magnitudes), ChartError> {
     let k_static = scene
         .k_static
         .filter(|k| k.is_finite())
@@ -174,8 +185,19 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
         AxisRange::new("y", lo, hi + 0.1 * (hi - lo), AxisScale::Linear)?
     };
 
-    // Phase axis [deg]: multiples of 45°.
-    let phase = unwrapped_phase(&pts);
+    Ok((
+        my,
+        Magnitudes {
+            mags,
+            k_static,
+            k_film,
+        },
+    ))
+}
+
+/// Phase axis \[deg\]: multiples of 45°; with the unwrapped phase.
+fn phase_axis(pts: &[&DynStiffPoint]) -> Result<(AxisRange, Vec<f64>), ChartError> {
+    let phase = unwrapped_phase(pts);
     let (plo, phi) = phase
         .iter()
         .filter(|v| v.is_finite())
@@ -187,12 +209,19 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
     }
     let py0 = ((plo - 8.0) / 45.0).floor() * 45.0;
     let py1 = ((phi + 8.0) / 45.0).ceil() * 45.0;
-    let py = AxisRange::new("y", py0, py1, AxisScale::Linear)?;
+    Ok((AxisRange::new("y", py0, py1, AxisScale::Linear)?, phase))
+}
 
-    let freq_label = "frequency f [Hz]";
+/// The upper panel: |K| with the static and film references.
+fn magnitude_figure(
+    scene: &DynStiffScene,
+    pts: &[&DynStiffPoint],
+    (fx, my): (AxisRange, AxisRange),
+    m: &Magnitudes,
+) -> Figure {
+    let theme = Theme::new(scene.dark);
+    let (mags, k_static, k_film) = (&m.mags, m.k_static, m.k_film);
     let mag_color = theme.series(0);
-    let phase_color = theme.series(2);
-
     let mut mag = Figure::new(
         Axis::new(fx, "", None),
         Axis::new(my, "dynamic stiffness |K| [N/µm]", Some("|K| [N/µm]")),
@@ -204,31 +233,15 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
         ));
     }
     if let Some(k) = k_static {
-        mag.ref_lines.push(RefLine {
-            at: k,
-            vertical: false,
-            color: theme.text,
-            alpha: 0.8,
-            width: 1.4,
-            dash: Dash::Dashed,
-        });
+        mag.ref_lines
+            .push(RefLine::horizontal(k, theme.text, 0.8, 1.4, Dash::Dashed));
     }
     if let Some(k) = k_film {
-        mag.ref_lines.push(RefLine {
-            at: k,
-            vertical: false,
-            color: theme.text,
-            alpha: 0.8,
-            width: 1.6,
-            dash: Dash::Dotted,
-        });
+        mag.ref_lines
+            .push(RefLine::horizontal(k, theme.text, 0.8, 1.6, Dash::Dotted));
     }
     mag.lines.push(Line {
-        points: pts
-            .iter()
-            .zip(&mags)
-            .map(|(p, &m)| (p.freq_hz, m))
-            .collect(),
+        points: pts.iter().zip(mags).map(|(p, &m)| (p.freq_hz, m)).collect(),
         color: mag_color,
         alpha: 1.0,
         width: 2.2,
@@ -243,6 +256,19 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
         });
     }
 
+    mag
+}
+
+/// The lower panel: the phase with 0 and ±180° references.
+fn phase_figure(
+    scene: &DynStiffScene,
+    pts: &[&DynStiffPoint],
+    (fx, py): (AxisRange, AxisRange),
+    phase: &[f64],
+) -> Figure {
+    let theme = Theme::new(scene.dark);
+    let freq_label = "frequency f [Hz]";
+    let phase_color = theme.series(2);
     let mut ph = Figure::new(
         Axis::new(fx, freq_label, Some("f [Hz]")),
         Axis {
@@ -250,28 +276,16 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
             ..Axis::new(py, "phase of K [deg]", Some("phase [deg]"))
         },
     );
-    ph.ref_lines.push(RefLine {
-        at: 0.0,
-        vertical: false,
-        color: theme.axis,
-        alpha: 0.8,
-        width: 1.0,
-        dash: Dash::Solid,
-    });
+    ph.ref_lines
+        .push(RefLine::horizontal(0.0, theme.axis, 0.8, 1.0, Dash::Solid));
     for at in [-180.0, 180.0] {
-        ph.ref_lines.push(RefLine {
-            at,
-            vertical: false,
-            color: theme.axis,
-            alpha: 0.5,
-            width: 1.0,
-            dash: Dash::Dotted,
-        });
+        ph.ref_lines
+            .push(RefLine::horizontal(at, theme.axis, 0.5, 1.0, Dash::Dotted));
     }
     ph.lines.push(Line {
         points: pts
             .iter()
-            .zip(&phase)
+            .zip(phase)
             .map(|(p, &v)| (p.freq_hz, v))
             .collect(),
         color: phase_color,
@@ -279,8 +293,13 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
         width: 2.2,
         dash: Dash::Solid,
     });
+    ph
+}
 
-    // Legend under the lower panel, for both.
+/// Legend under the lower panel, for both.
+fn add_legend(scene: &DynStiffScene, k_film: Option<f64>, ph: &mut Figure) {
+    let theme = Theme::new(scene.dark);
+    let (mag_color, phase_color) = (theme.series(0), theme.series(2));
     let line = |color, width, dash| Swatch::Line { color, width, dash };
     ph.legend.push(LegendEntry {
         label: LEGEND_MAGNITUDE.into(),
@@ -326,6 +345,17 @@ pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
             dimmed: false,
         });
     }
+}
+
+/// The two panel figures (magnitude, phase).
+pub fn figures(scene: &DynStiffScene) -> Result<(Figure, Figure), ChartError> {
+    let pts = drawable(scene)?;
+    let fx = freq_axis(&pts)?;
+    let (my, mags) = magnitude_axis(scene, &pts)?;
+    let (py, phase) = phase_axis(&pts)?;
+    let mag = magnitude_figure(scene, &pts, (fx, my), &mags);
+    let mut ph = phase_figure(scene, &pts, (fx, py), &phase);
+    add_legend(scene, mags.k_film, &mut ph);
     Ok((mag, ph))
 }
 
@@ -346,12 +376,7 @@ pub fn draw_dynamic_stiffness<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     scene: &DynStiffScene,
 ) -> Result<DynStiffLayout, ChartError> {
-    let style = Style {
-        scale: scene.scale,
-        theme: Theme::new(scene.dark),
-        font_factor: 1.0,
-    };
-    draw_styled(root, scene, &style)
+    draw_styled(root, scene, &scene.view().style(1.0))
 }
 
 pub(crate) fn draw_styled<DB: DrawingBackend>(

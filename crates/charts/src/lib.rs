@@ -1,6 +1,7 @@
 //! Aeropad's charts: the steady characteristic of the valve-fed pad drawn with plotters,
 //! generic over [`DrawingBackend`], so the page draws to a canvas (plotters-canvas) and
-//! native tests draw the very same charts to SVG (feature `svg`).
+//! the very same charts go to SVG ([`render_svg`] and friends, native and wasm: the
+//! page's SVG download, the tests, the previews).
 //!
 //! # Contract with the page
 //!
@@ -19,6 +20,27 @@
 //!   error text centred on the canvas instead of leaving it blank.
 //! - Text is never measured through the backend (plotters' web font code would add a
 //!   DOM span per label): the layout estimates widths from character counts.
+//! - Gap window: [`gap_window_um`] picks [`Scene::h_range_um`] from the curves (the
+//!   paper's 0–40 µm when the regulation region lies inside it, else a nice range
+//!   covering the characteristic); the load, flow and stiffness axes follow the data.
+//! - Out of range: a marker beyond an axis sits at the plot edge with an arrow
+//!   pointing out and its true value ("−97"); a curve beyond an axis leaves the plot
+//!   (clipped at the frame, never squashed).
+//! - SVG export: [`render_svg`]`(kind, &scene, w, h)`, [`render_step_svg`],
+//!   [`render_dynamic_stiffness_svg`], [`render_schematic_svg`] → `Result<String, _>`
+//!   (the `*_layout` / `*_info` variants also return the layout).
+//! - Accessibility: [`describe`]`(kind, &scene)` is a sentence from the data, e.g.
+//!   "Load capacity: by-pass above 10.9 µm, regulation from 10.9 to 8.2 µm with
+//!   negative stiffness between 10.2 and 9.1 µm, saturation below 8.2 µm; maximum
+//!   load 528 N at 0.5 µm"; [`table`]`(kind, &scene)` the plotted numbers
+//!   ([`Table`]: caption, headers, rows, display units).
+//!
+//! # Files
+//!
+//! `render` (the shared [`View`]: dark, scale, title; SVG output), `pen` (the one
+//! pen), `figure/` (the generic chart: description, layout, paint, marks, notes,
+//! clip, occupancy), `steady/`, `step/`, `dynstiff`, `schematic/` (frame, colours,
+//! valve, pad, readout), `describe`, `window`, `axis`, `theme`.
 //!
 //! ```ignore
 //! // In the page (wasm32), per chart, after the worker answered:
@@ -85,19 +107,31 @@
 //! `Figure`s and gets the same look, clipping and layout.
 
 pub mod axis;
+pub mod describe;
 pub mod dynstiff;
 pub mod figure;
+mod pen;
+pub mod render;
 pub mod schematic;
 pub mod steady;
 pub mod step;
+#[cfg(test)]
+mod test_util;
 pub mod theme;
+pub mod window;
 
 pub use aeropad_model::{CurvePoint, SteadyCurve};
 pub use axis::{AxisRange, AxisScale, Layout, PixelRect};
+pub use describe::{describe, table, Table};
 pub use dynstiff::{
     draw_dynamic_stiffness, DynStiffLayout, DynStiffScene, LEGEND_MAGNITUDE, LEGEND_PHASE,
 };
 pub use figure::{draw_figure, Figure, Style};
+pub use render::{
+    render_dynamic_stiffness_svg, render_dynamic_stiffness_svg_layout, render_figure_svg,
+    render_schematic_svg, render_schematic_svg_info, render_step_svg, render_step_svg_layout,
+    render_svg, render_svg_layout, Render, View,
+};
 pub use schematic::{draw_schematic, pressure_color, SchematicInfo, SchematicScene};
 pub use steady::{
     chart_xy, legend_unstable, nearest, Hit, LEGEND_FOLD, LEGEND_NEGATIVE, LEGEND_OPERATING,
@@ -105,6 +139,7 @@ pub use steady::{
 };
 pub use step::{Prediction, StepKind, StepScene, LEGEND_RESPONSE, NOTE_UNSTABLE};
 pub use theme::Theme;
+pub use window::{gap_window_um, PAPER_GAP_WINDOW_UM};
 
 use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
@@ -194,17 +229,21 @@ pub struct Scene {
     /// The passive pad (no valve), drawn dashed grey; not on the membrane chart.
     pub passive: Option<SteadyCurve>,
     /// Hovered (or picked) point, marked on every chart as a filled disc with dashed
-    /// guides to the axes (clamped to the plot edge when outside, e.g. at a fold on the
-    /// stiffness chart).
+    /// guides to the axes. Outside the axes (e.g. near a fold on the stiffness chart)
+    /// it is drawn at the plot edge with an arrow pointing out and its true value.
     pub marker: Option<CurvePoint>,
     /// The operating point (the load the lab is set to), marked on every chart as a
-    /// large ring with a crosshair, distinct from [`Scene::marker`]; clamped likewise.
+    /// large ring with a crosshair, distinct from [`Scene::marker`]; outside the axes
+    /// it gets the edge arrow and its true value likewise (k = −97 N/µm on an axis
+    /// that stops at −35: an arrow on the bottom edge labelled "−97").
     pub operating: Option<CurvePoint>,
     /// Dynamic stability along the curves at one moving mass: the unstable stretches
     /// are overdrawn thick, dashed in [`Theme::unstable`], on every chart.
     pub stability: Option<StabilityMarks>,
-    /// Gap window \[µm\]: the h axis range, and the points that set the other ranges.
-    /// Default (0, 40). Must satisfy 0 ≤ min < max.
+    /// Gap window \[µm\]: the h axis range, and the points that set the other ranges
+    /// (the load, flow and stiffness axes follow the data inside it). Default (0, 40),
+    /// the paper's; [`gap_window_um`] picks it from the curves. Must satisfy
+    /// 0 ≤ min < max.
     pub h_range_um: (f64, f64),
     /// Dark theme.
     pub dark: bool,
@@ -317,14 +356,6 @@ pub enum ChartError {
     Backend(String),
 }
 
-fn style_of(scene: &Scene, font_factor: f64) -> Style {
-    Style {
-        scale: scene.scale,
-        theme: Theme::new(scene.dark),
-        font_factor,
-    }
-}
-
 /// Draw chart `kind` of `scene` on `root` (the whole area is used and cleared).
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -332,7 +363,7 @@ pub fn draw<DB: DrawingBackend>(
     scene: &Scene,
 ) -> Result<Layout, ChartError> {
     let fig = steady::figure(kind, scene)?;
-    draw_figure(root, &fig, &style_of(scene, 1.0))
+    draw_figure(root, &fig, &scene.view().style(1.0))
 }
 
 /// Draw step-response chart `kind` of `scene` on `root` (the whole area is used).
@@ -342,24 +373,7 @@ pub fn draw_step<DB: DrawingBackend>(
     scene: &StepScene,
 ) -> Result<Layout, ChartError> {
     let fig = step::figure(kind, scene)?;
-    draw_figure(root, &fig, &step_style(scene, 1.0))
-}
-
-fn step_style(scene: &StepScene, font_factor: f64) -> Style {
-    Style {
-        scale: scene.scale,
-        theme: Theme::new(scene.dark),
-        font_factor,
-    }
-}
-
-#[cfg(feature = "svg")]
-fn dyn_style(scene: &DynStiffScene, font_factor: f64) -> Style {
-    Style {
-        scale: scene.scale,
-        theme: Theme::new(scene.dark),
-        font_factor,
-    }
+    draw_figure(root, &fig, &scene.view().style(1.0))
 }
 
 /// Clear `root` and write `message` centred on it, in the scene's theme and scale.
@@ -368,98 +382,5 @@ pub fn draw_message<DB: DrawingBackend>(
     message: &str,
     scene: &Scene,
 ) -> Result<(), ChartError> {
-    figure::draw_message(root, message, &style_of(scene, 1.0))
-}
-
-/// plotters-svg writes `font-size = size / 1.24`; this undoes it so SVG text has the
-/// size the canvas gets.
-#[cfg(feature = "svg")]
-const SVG_FONT_FACTOR: f64 = 1.24;
-
-/// Chart `kind` of `scene` as an SVG document of `width` × `height` px, with its layout.
-#[cfg(feature = "svg")]
-pub fn render_svg_layout(
-    kind: ChartKind,
-    scene: &Scene,
-    width: u32,
-    height: u32,
-) -> Result<(String, Layout), ChartError> {
-    let fig = steady::figure(kind, scene)?;
-    render_figure_svg(&fig, &style_of(scene, SVG_FONT_FACTOR), width, height)
-}
-
-/// Chart `kind` of `scene` as an SVG document of `width` × `height` px.
-#[cfg(feature = "svg")]
-pub fn render_svg(
-    kind: ChartKind,
-    scene: &Scene,
-    width: u32,
-    height: u32,
-) -> Result<String, ChartError> {
-    render_svg_layout(kind, scene, width, height).map(|(svg, _)| svg)
-}
-
-/// Any [`Figure`] as an SVG document (`style.font_factor` is set for SVG here).
-#[cfg(feature = "svg")]
-pub fn render_figure_svg(
-    fig: &Figure,
-    style: &Style,
-    width: u32,
-    height: u32,
-) -> Result<(String, Layout), ChartError> {
-    use plotters::prelude::{IntoDrawingArea, SVGBackend};
-    let style = Style {
-        font_factor: SVG_FONT_FACTOR,
-        ..*style
-    };
-    let mut buf = String::new();
-    let layout = {
-        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
-        draw_figure(&root, fig, &style)?
-    };
-    Ok((buf, layout))
-}
-
-/// Step chart `kind` of `scene` as an SVG document of `width` × `height` px, with its layout.
-#[cfg(feature = "svg")]
-pub fn render_step_svg(
-    kind: StepKind,
-    scene: &StepScene,
-    width: u32,
-    height: u32,
-) -> Result<(String, Layout), ChartError> {
-    let fig = step::figure(kind, scene)?;
-    render_figure_svg(&fig, &step_style(scene, SVG_FONT_FACTOR), width, height)
-}
-
-/// The dynamic stiffness chart as an SVG document, with its panel layouts.
-#[cfg(feature = "svg")]
-pub fn render_dynamic_stiffness_svg(
-    scene: &DynStiffScene,
-    width: u32,
-    height: u32,
-) -> Result<(String, DynStiffLayout), ChartError> {
-    use plotters::prelude::{IntoDrawingArea, SVGBackend};
-    let mut buf = String::new();
-    let layout = {
-        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
-        dynstiff::draw_styled(&root, scene, &dyn_style(scene, SVG_FONT_FACTOR))?
-    };
-    Ok((buf, layout))
-}
-
-/// The schematic as an SVG document, with the scales it used.
-#[cfg(feature = "svg")]
-pub fn render_schematic_svg(
-    scene: &SchematicScene,
-    width: u32,
-    height: u32,
-) -> Result<(String, SchematicInfo), ChartError> {
-    use plotters::prelude::{IntoDrawingArea, SVGBackend};
-    let mut buf = String::new();
-    let info = {
-        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
-        schematic::draw_with(&root, scene, SVG_FONT_FACTOR)?
-    };
-    Ok((buf, info))
+    figure::draw_message(root, message, &scene.view().style(1.0))
 }

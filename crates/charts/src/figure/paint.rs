@@ -1,0 +1,408 @@
+//! Painting a planned [`Figure`]: bands, grid, axes, lines, markers (with the edge
+//! arrow of an out-of-range value), notes, title and legend.
+
+use super::layout::*;
+use super::marks::paint_markers;
+pub use super::notes::draw_message;
+use super::notes::{paint_legend, paint_notes, paint_title};
+use super::occupancy::Occupancy;
+use super::{clip_polyline, BandAxis, Figure, Style};
+use crate::axis::Layout;
+use crate::pen::{backend_err, px_width, text_width, DrawResult, Pen};
+use crate::theme::Theme;
+use plotters::coord::Shift;
+use plotters::drawing::DrawingArea;
+use plotters::prelude::DrawingBackend;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::{Color, FontStyle, RGBAColor, ShapeStyle};
+
+/// Draw `fig` on `root` and return where the plot area ended up.
+///
+/// Fails with [`ChartError::AreaTooSmall`] if the area cannot hold a plot at this
+/// scale, or [`ChartError::Backend`] if the backend fails; nothing panics on odd data
+/// (non-finite points break lines, out-of-range ones are clipped).
+pub fn draw_figure<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    fig: &Figure,
+    style: &Style,
+) -> DrawResult<Layout> {
+    let layout = paint_figure(root, fig, style)?;
+    root.present().map_err(backend_err)?;
+    Ok(layout)
+}
+
+/// [`draw_figure`] without presenting the result: for one of several panels drawn on
+/// parts of one area (the caller presents the whole area once at the end).
+pub fn paint_figure<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    fig: &Figure,
+    style: &Style,
+) -> DrawResult<Layout> {
+    let (w, h) = root.dim_in_pixel();
+    let c = Canvas::new(root, fig, style, plan(fig, style, w, h)?);
+    let (runs, occupied) = clip_and_occupy(&c, w, h);
+    root.fill(&style.theme.background).map_err(backend_err)?;
+    let band_px = band_rects(&c);
+    paint_bands(&c, &band_px)?;
+    paint_grid(&c)?;
+    paint_band_labels(&c, &band_px, &occupied)?;
+    paint_ref_lines(&c)?;
+    paint_lines(&c, &runs)?;
+    paint_axes(&c)?;
+    paint_axis_labels(&c)?;
+    paint_markers(&c, &occupied)?;
+    paint_notes(&c, &occupied)?;
+    paint_title(&c)?;
+    paint_legend(&c)?;
+    Ok(c.plan.layout)
+}
+
+/// What every painting step shares: the pen, the figure, its plan, the plot edges
+/// (l, t, r, b) in backend px.
+pub(crate) struct Canvas<'a, DB: DrawingBackend> {
+    pub(crate) pen: Pen<'a, DB>,
+    pub(crate) fig: &'a Figure,
+    pub(crate) plan: Plan,
+    pub(crate) theme: &'a Theme,
+    pub(crate) text_c: RGBAColor,
+    pub(crate) s: f64,
+    pub(crate) wf: f64,
+    pub(crate) l: f64,
+    pub(crate) t: f64,
+    pub(crate) r: f64,
+    pub(crate) b: f64,
+}
+
+impl<'a, DB: DrawingBackend> Canvas<'a, DB> {
+    fn new(
+        root: &'a DrawingArea<DB, Shift>,
+        fig: &'a Figure,
+        style: &'a Style,
+        plan: Plan,
+    ) -> Self {
+        let plot = plan.layout.plot;
+        Canvas {
+            pen: Pen::new(root, style),
+            fig,
+            theme: &style.theme,
+            text_c: style.theme.text.to_rgba(),
+            s: style.scale,
+            wf: root.dim_in_pixel().0 as f64,
+            l: plot.left as f64,
+            t: plot.top as f64,
+            r: plot.right as f64,
+            b: plot.bottom as f64,
+            plan,
+        }
+    }
+}
+
+/// The visible runs of one data line (backend px).
+type Runs = Vec<Vec<(f64, f64)>>;
+
+/// Clip all data lines first: they are drawn later, and they tell the label
+/// placement where the data are (with the markers and their guides).
+fn clip_and_occupy<DB: DrawingBackend>(
+    c: &Canvas<'_, DB>,
+    w: u32,
+    h: u32,
+) -> (Vec<Runs>, Occupancy) {
+    let (fig, layout, s) = (c.fig, &c.plan.layout, c.s);
+    let (l, t, r, b) = (c.l, c.t, c.r, c.b);
+    let runs: Vec<Runs> = fig
+        .lines
+        .iter()
+        .map(|line| clip_polyline(layout, &line.points))
+        .collect();
+    let mut occupied = Occupancy::new(w, h, 3.0 * s, (l, t, r, b));
+    for (line, line_runs) in fig.lines.iter().zip(&runs) {
+        for run in line_runs {
+            occupied.mark_polyline(run, line.width * s * 0.5);
+        }
+    }
+    for m in &fig.markers {
+        let (px, py) = layout.to_px_f(m.at.0, m.at.1);
+        if px.is_finite() && py.is_finite() {
+            let (px, py) = (px.clamp(l, r), py.clamp(t, b));
+            let rad = (m.size + 2.0) * s;
+            occupied.mark_box((px - rad, py - rad, px + rad, py + rad));
+            if m.guides {
+                occupied.mark_polyline(&[(l, py), (px, py), (px, b)], 0.0);
+            }
+        }
+    }
+
+    (runs, occupied)
+}
+
+/// The bands' pixel rectangles, clipped to the plot (None: not visible).
+fn band_rects<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> Vec<Option<(f64, f64, f64, f64)>> {
+    let (fig, layout) = (c.fig, &c.plan.layout);
+    let (l, t, r, b) = (c.l, c.t, c.r, c.b);
+    fig.bands
+        .iter()
+        .map(|band| {
+            let range = match band.axis {
+                BandAxis::X => &layout.x,
+                BandAxis::Y => &layout.y,
+            };
+            let (fa, fb) = (range.fraction(band.from), range.fraction(band.to));
+            if !(fa.is_finite() && fb.is_finite()) {
+                return None;
+            }
+            let (fa, fb) = (fa.min(fb).clamp(0.0, 1.0), fa.max(fb).clamp(0.0, 1.0));
+            let rect = match band.axis {
+                BandAxis::X => (l + fa * (r - l), t, l + fb * (r - l), b),
+                BandAxis::Y => (l, b - fb * (b - t), r, b - fa * (b - t)),
+            };
+            (rect.2 - rect.0 >= 0.5 && rect.3 - rect.1 >= 0.5).then_some(rect)
+        })
+        .collect()
+}
+
+/// Shaded bands, clipped to the plot.
+fn paint_bands<DB: DrawingBackend>(
+    c: &Canvas<'_, DB>,
+    band_px: &[Option<(f64, f64, f64, f64)>],
+) -> DrawResult<()> {
+    let pen = &c.pen;
+    let fig = c.fig;
+    for (band, rect) in fig.bands.iter().zip(band_px) {
+        if let Some((x0, y0, x1, y1)) = *rect {
+            pen.rect((x0, y0), (x1, y1), band.color.mix(band.alpha))?;
+        }
+    }
+    Ok(())
+}
+
+/// Grid lines at the ticks.
+fn paint_grid<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
+    let pen = &c.pen;
+    let fig = c.fig;
+    let theme = c.theme;
+    let layout = &c.plan.layout;
+    let (s, l, t, r, b) = (c.s, c.l, c.t, c.r, c.b);
+    let y_ticks = &c.plan.y_ticks;
+    let x_ticks = &c.plan.x_ticks;
+    // --- Grid.
+    let grid = ShapeStyle {
+        color: theme.grid.to_rgba(),
+        filled: false,
+        stroke_width: px_width(1.0, s),
+    };
+    for (v, _) in y_ticks {
+        let (_, py) = layout.to_px_f(fig.x.range.min, *v);
+        pen.segment((l, py), (r, py), grid)?;
+    }
+    for (v, _) in x_ticks {
+        let (px, _) = layout.to_px_f(*v, fig.y.range.min);
+        pen.segment((px, t), (px, b), grid)?;
+    }
+    Ok(())
+}
+
+/// Band labels (over the grid, under the data), where they cover the least data.
+fn paint_band_labels<DB: DrawingBackend>(
+    c: &Canvas<'_, DB>,
+    band_px: &[Option<(f64, f64, f64, f64)>],
+    occupied: &Occupancy,
+) -> DrawResult<()> {
+    let pen = &c.pen;
+    let fig = c.fig;
+    let theme = c.theme;
+    let s = c.s;
+    // --- Band labels (over the grid, under the data), where they cover the least data.
+    let note = FONT_NOTE * s;
+    for (band, rect) in fig.bands.iter().zip(band_px) {
+        let Some((x0, y0, x1, y1)) = *rect else {
+            continue;
+        };
+        let inset = 3.0 * s;
+        let Some(label) = band
+            .labels
+            .iter()
+            .find(|lb| text_width(lb, note) <= x1 - x0 - 2.0 * inset)
+        else {
+            continue;
+        };
+        if y1 - y0 < note * 1.3 {
+            continue;
+        }
+        let tw = text_width(label, note);
+        let th = note * 1.1;
+        let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+        // Candidate top-left corners of the label box.
+        let candidates: Vec<(f64, f64)> = match band.axis {
+            BandAxis::X => vec![
+                (cx - tw / 2.0, y0 + inset),
+                (cx - tw / 2.0, y1 - inset - th),
+                (cx - tw / 2.0, cy - th / 2.0),
+            ],
+            BandAxis::Y => vec![
+                (x0 + inset + 2.0 * s, cy - th / 2.0),
+                (x1 - inset - 2.0 * s - tw, cy - th / 2.0),
+                (cx - tw / 2.0, cy - th / 2.0),
+            ],
+        };
+        let (bx, by) = occupied.best(&candidates, tw, th);
+        pen.text(
+            label,
+            (bx, by + th / 2.0),
+            note,
+            FontStyle::Normal,
+            theme.muted.to_rgba(),
+            Pos::new(HPos::Left, VPos::Center),
+            false,
+        )?;
+    }
+    Ok(())
+}
+
+/// Reference lines.
+fn paint_ref_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
+    let pen = &c.pen;
+    let fig = c.fig;
+    let layout = &c.plan.layout;
+    let (s, l, t, r, b) = (c.s, c.l, c.t, c.r, c.b);
+    // --- Reference lines.
+    for rl in &fig.ref_lines {
+        let st = ShapeStyle {
+            color: rl.color.mix(rl.alpha),
+            filled: false,
+            stroke_width: px_width(rl.width, s),
+        };
+        let pts = if rl.vertical {
+            if !fig.x.range.contains(rl.at) {
+                continue;
+            }
+            let (px, _) = layout.to_px_f(rl.at, fig.y.range.min);
+            vec![(px, t), (px, b)]
+        } else {
+            if !fig.y.range.contains(rl.at) {
+                continue;
+            }
+            let (_, py) = layout.to_px_f(fig.x.range.min, rl.at);
+            vec![(l, py), (r, py)]
+        };
+        pen.polyline(&pts, st, rl.dash)?;
+    }
+    Ok(())
+}
+
+/// Data lines, clipped to the plot area.
+fn paint_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>, runs: &[Runs]) -> DrawResult<()> {
+    let pen = &c.pen;
+    let fig = c.fig;
+    let s = c.s;
+    // --- Data lines, clipped to the plot area.
+    for (line, line_runs) in fig.lines.iter().zip(runs) {
+        let st = ShapeStyle {
+            color: line.color.mix(line.alpha),
+            filled: false,
+            stroke_width: px_width(line.width, s),
+        };
+        for run in line_runs {
+            pen.polyline(run, st, line.dash)?;
+        }
+    }
+    Ok(())
+}
+
+/// Axis frame, ticks and tick labels.
+fn paint_axes<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
+    let pen = &c.pen;
+    let fig = c.fig;
+    let theme = c.theme;
+    let layout = &c.plan.layout;
+    let (s, l, t, r, b, text_c) = (c.s, c.l, c.t, c.r, c.b, c.text_c);
+    let y_ticks = &c.plan.y_ticks;
+    let x_ticks = &c.plan.x_ticks;
+    // --- Axis frame, ticks and tick labels.
+    let axis_st = ShapeStyle {
+        color: theme.axis.to_rgba(),
+        filled: false,
+        stroke_width: px_width(1.0, s),
+    };
+    pen.segment((l, b), (r, b), axis_st)?;
+    pen.segment((l, t), (l, b), axis_st)?;
+    let frame = ShapeStyle {
+        color: theme.grid.to_rgba(),
+        filled: false,
+        stroke_width: px_width(1.0, s),
+    };
+    pen.segment((l, t), (r, t), frame)?;
+    pen.segment((r, t), (r, b), frame)?;
+    for (v, label) in y_ticks {
+        let (_, py) = layout.to_px_f(fig.x.range.min, *v);
+        pen.segment((l - TICK_LEN * s, py), (l, py), axis_st)?;
+        pen.text(
+            label,
+            (l - TICK_LEN * s - 3.0 * s, py),
+            FONT_TICK * s,
+            FontStyle::Normal,
+            text_c,
+            Pos::new(HPos::Right, VPos::Center),
+            false,
+        )?;
+    }
+    for (v, label) in x_ticks {
+        let (px, _) = layout.to_px_f(*v, fig.y.range.min);
+        pen.segment((px, b), (px, b + TICK_LEN * s), axis_st)?;
+        pen.text(
+            label,
+            (px, b + TICK_LEN * s + 2.0 * s),
+            FONT_TICK * s,
+            FontStyle::Normal,
+            text_c,
+            Pos::new(HPos::Center, VPos::Top),
+            false,
+        )?;
+    }
+
+    Ok(())
+}
+
+/// Axis labels.
+fn paint_axis_labels<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
+    let pen = &c.pen;
+    let fig = c.fig;
+    let (s, l, t, r, b, pad, plot_w, plot_h, text_c) = (
+        c.s,
+        c.l,
+        c.t,
+        c.r,
+        c.b,
+        c.plan.pad,
+        c.plan.plot_w,
+        c.plan.plot_h,
+        c.text_c,
+    );
+    // --- Axis labels.
+    if !fig.x.label.is_empty() {
+        let x_label = fit_label(&fig.x, plot_w, FONT_AXIS * s);
+        pen.text(
+            x_label,
+            (
+                (l + r) / 2.0,
+                b + TICK_LEN * s + 2.0 * s + FONT_TICK * s * 1.25 + 2.0 * s,
+            ),
+            FONT_AXIS * s,
+            FontStyle::Normal,
+            text_c,
+            Pos::new(HPos::Center, VPos::Top),
+            false,
+        )?;
+    }
+    let y_label = fit_label(&fig.y, plot_h, FONT_AXIS * s);
+    pen.text(
+        y_label,
+        (pad, (t + b) / 2.0),
+        FONT_AXIS * s,
+        FontStyle::Normal,
+        text_c,
+        Pos::new(HPos::Center, VPos::Top),
+        true,
+    )?;
+
+    Ok(())
+}
