@@ -191,7 +191,7 @@ fn finish(
             points,
             b,
             c: cc,
-            folds: Vec::new(),
+            ..SteadyCurve::default()
         },
         stats,
     )

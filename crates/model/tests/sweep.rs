@@ -1,7 +1,8 @@
 //! Parameter sweep (issue 6): random valid parameter sets, every key log-uniform over its
 //! allowed range (uniform for x_n, which changes sign), through the steady solver.
 //! Checks: no panic, no NaN/∞ except flagged fold stiffness, mass balance at every point,
-//! and every failure a typed, non-parameter error. Reports the slowest curve.
+//! and (issue 12) no refusal at all: every valid set gives a curve, degenerate ones with
+//! a [`CurveNote`]. Reports refusals and notes by kind, and the slowest curve.
 //!
 //! The default run takes a few thousand sets; the full sweep is
 //! `AEROPAD_SWEEP_N=100000 cargo test --release -p aeropad-model --test sweep -- --nocapture`.
@@ -52,7 +53,9 @@ fn random_valid_parameters_never_break_the_steady_solver() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(3000);
     let mut rng = Rng(0x5EED_AE20_0000_0001);
-    let mut errors: BTreeMap<String, usize> = BTreeMap::new();
+    // Refusals by kind: count and the first parameter set that gave it.
+    let mut errors: BTreeMap<String, (usize, Params)> = BTreeMap::new();
+    let mut notes: BTreeMap<String, usize> = BTreeMap::new();
     let (mut ok, mut points, mut worst_balance) = (0usize, 0usize, 0f64);
     let mut slowest = (0f64, Params::default());
     for _ in 0..n {
@@ -66,6 +69,9 @@ fn random_valid_parameters_never_break_the_steady_solver() {
         match result {
             Ok(curve) => {
                 ok += 1;
+                if let Some(note) = &curve.note {
+                    *notes.entry(note.kind().to_string()).or_default() += 1;
+                }
                 let c = Circuit::new(&p).unwrap();
                 for pt in &curve.points {
                     points += 1;
@@ -84,7 +90,7 @@ fn random_valid_parameters_never_break_the_steady_solver() {
             Err(e) => {
                 let kind = format!("{e}");
                 let kind = kind.split(':').next().unwrap_or("").to_string();
-                *errors.entry(kind).or_default() += 1;
+                errors.entry(kind).or_insert((0, p)).0 += 1;
             }
         }
     }
@@ -92,9 +98,14 @@ fn random_valid_parameters_never_break_the_steady_solver() {
         "sweep: {n} parameter sets, {ok} curves ({points} points), worst well-conditioned balance {worst_balance:.2e}, slowest curve {:.2} ms",
         slowest.0 * 1e3
     );
-    for (kind, count) in &errors {
-        println!("  typed error ({count}×): {kind}");
+    for (kind, count) in &notes {
+        println!("  curve with a note ({count}×): {kind}");
+    }
+    for (kind, (count, example)) in &errors {
+        println!("  refused ({count}×): {kind}\n    e.g. {example:?}");
     }
     println!("  slowest: {:?}", slowest.1);
-    assert!(ok * 10 >= n * 5, "most random designs must solve: {ok}/{n}");
+    let refused: usize = errors.values().map(|(c, _)| c).sum();
+    assert_eq!(refused, 0, "issue 12: every valid set gives a curve");
+    assert_eq!(ok, n);
 }

@@ -10,6 +10,12 @@ use crate::params::Params;
 use crate::roots::{brent, brent_with};
 use serde::{Deserialize, Serialize};
 
+mod refine;
+mod window;
+
+pub use window::{CurveNote, GapWindow};
+use window::note_for;
+
 /// Which part of the characteristic a point belongs to (MODEL.md §4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -70,7 +76,7 @@ pub struct CurvePoint {
 }
 
 /// A traced characteristic, ordered by P1 (load mostly rising, gap mostly falling).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct SteadyCurve {
     /// The points, ordered by P1.
     pub points: Vec<CurvePoint>,
@@ -80,6 +86,14 @@ pub struct SteadyCurve {
     pub c: Option<usize>,
     /// Indices of the folds (infinite stiffness), in order.
     pub folds: Vec<usize>,
+    /// The gap window the curve is resolved over (the requested one, or one chosen
+    /// from the curve when the characteristic lies elsewhere: see [`CurveNote::WindowMoved`]).
+    #[serde(default)]
+    pub window: GapWindow,
+    /// What is degenerate or unusual about this curve, as one physical sentence
+    /// (`None` for an ordinary characteristic such as the presets').
+    #[serde(default)]
+    pub note: Option<CurveNote>,
 }
 
 /// Resolution of a traced curve.
@@ -280,7 +294,10 @@ impl Tracer {
         })
     }
 
-    /// Trace the valve-fed characteristic.
+    /// Trace the valve-fed characteristic. Every valid parameter set gives a curve
+    /// (issue 12): over the window of `opts` where the characteristic passes through it,
+    /// otherwise over a window chosen from the curve; degenerate curves carry a
+    /// [`CurveNote`] saying which zone the valve stays in and why.
     pub fn curve(&self, opts: &CurveOptions) -> Result<SteadyCurve, SolveError> {
         let p1_b = self.c.p1_bypass_end();
         let u_b = if p1_b > self.c.p.pa && p1_b < self.c.p.ps {
@@ -288,8 +305,47 @@ impl Tracer {
         } else {
             None
         };
-        // Initial grid, from low load (u ≈ 0) to high load (u = U_MIN); nodes whose gap
-        // is above H_CAP (almost no load) are simply not part of the curve.
+        let runs = self.initial_runs(u_b)?;
+        let requested = GapWindow::of(opts);
+        let Some(pick) = pick_run(&runs, &requested) else {
+            return Ok(SteadyCurve {
+                window: requested,
+                note: Some(CurveNote::PadNeverLifts),
+                ..SteadyCurve::default()
+            });
+        };
+        let dropped_bypass = runs[..pick]
+            .iter()
+            .flatten()
+            .any(|n| n.pt.zone == Zone::Bypass);
+        let run = &runs[pick];
+        let mut curve = self.resolve(run.clone(), opts, u_b.map(|_| p1_b))?;
+        let mut moved = None;
+        if curve.count_in_window(opts) < opts.min_points.min(opts.max_points / 2) {
+            // The characteristic lies elsewhere: resolve it over its own gap range.
+            if let Some(window) = GapWindow::around(run) {
+                let o = CurveOptions {
+                    h_min: window.h_min,
+                    h_max: window.h_max,
+                    ..*opts
+                };
+                curve = self.resolve(run.clone(), &o, u_b.map(|_| p1_b))?;
+                curve.window = window;
+                moved = Some((window, requested));
+            }
+        }
+        let zones = (
+            curve.points.first().map(|p| p.zone),
+            curve.points.last().map(|p| p.zone),
+        );
+        curve.note = note_for(&self.c.p, p1_b, zones, dropped_bypass, moved);
+        Ok(curve)
+    }
+
+    /// The initial grid from low load (u ≈ 0) to high load (u = U_MIN), split into the
+    /// contiguous runs of nodes that resolve: nodes whose gap is above H_CAP (almost no
+    /// load), below H_FLOOR or past the resolution of f64 separate the runs.
+    fn initial_runs(&self, u_b: Option<f64>) -> Result<Vec<Vec<Node>>, SolveError> {
         let mut us: Vec<f64> = (0..INITIAL_NODES)
             .map(|i| U_MAX + (U_MIN - U_MAX) * i as f64 / (INITIAL_NODES - 1) as f64)
             .collect();
@@ -298,206 +354,76 @@ impl Tracer {
         }
         us.sort_by(|a, b| b.total_cmp(a));
         us.dedup();
-        let mut nodes: Vec<Node> = Vec::with_capacity(opts.max_points + 16);
+        let mut runs: Vec<Vec<Node>> = vec![Vec::with_capacity(INITIAL_NODES + 1)];
         let mut guess = 1e-4;
         for u in us {
             let reg = (Some(u) == u_b).then_some(true);
             match self.node(u, guess, reg) {
                 Ok(n) => {
                     guess = n.pt.h;
-                    nodes.push(n);
+                    runs.last_mut().expect("one run at least").push(n);
                 }
-                // Almost no load (gap above 1 mm): not yet part of the curve.
-                Err(SolveError::OutOfDomain { .. }) if nodes.is_empty() => continue,
-                // Past the resolution of f64 towards P1 → Ps: the curve ends here.
-                Err(SolveError::OutOfDomain { .. }) => break,
+                Err(SolveError::OutOfDomain { .. }) => {
+                    if runs.last().is_some_and(|r| !r.is_empty()) {
+                        runs.push(Vec::new());
+                    }
+                }
                 Err(e) => return Err(e),
             }
         }
+        runs.retain(|r| !r.is_empty());
+        Ok(runs)
+    }
+
+    /// Refine one run over the window of `opts` into a classified curve.
+    fn resolve(
+        &self,
+        mut nodes: Vec<Node>,
+        opts: &CurveOptions,
+        p1_b: Option<f64>,
+    ) -> Result<SteadyCurve, SolveError> {
+        nodes.reserve(opts.max_points + 16);
         self.trim(&mut nodes, opts);
         self.refine(&mut nodes, opts)?;
         self.insert_folds(&mut nodes)?;
         self.trim(&mut nodes, opts);
         let mut points: Vec<CurvePoint> = nodes.into_iter().map(|n| n.pt).collect();
-        if u_b.is_some()
-            && points.first().is_some_and(|p| p.zone == Zone::Bypass)
-            && points.last().is_some_and(|p| p.p1 < p1_b)
-        {
-            return Err(SolveError::Unresolved {
-                what: "point B fell outside the traced range",
-            });
-        }
-        let (b, c) = classify_zones(&mut points, u_b.map(|_| p1_b));
+        // A run that ends before B is the valve's by-pass zone alone: no B on it.
+        let p1_b = p1_b.filter(|&pb| points.last().is_some_and(|p| p.p1 >= pb));
+        let (b, c) = classify_zones(&mut points, p1_b);
         let folds = points
             .iter()
             .enumerate()
             .filter(|(_, p)| p.fold)
             .map(|(i, _)| i)
             .collect();
-        let curve = SteadyCurve {
+        Ok(SteadyCurve {
             points,
             b,
             c,
             folds,
-        };
-        if curve.count_in_window(opts) < opts.min_points.min(opts.max_points / 2) {
-            return Err(SolveError::Unresolved {
-                what: "too few points in the gap window",
-            });
-        }
-        Ok(curve)
+            window: GapWindow::of(opts),
+            note: None,
+        })
     }
 
-    /// Keep the contiguous stretch that reaches just past the gap window at both ends.
-    fn trim(&self, nodes: &mut Vec<Node>, opts: &CurveOptions) {
-        let top = 1.5 * opts.h_max;
-        let bottom = 0.8 * opts.h_min;
-        // Low-load end: drop leading nodes while the next one is still above `top`.
-        let first = nodes.windows(2).take_while(|w| w[1].pt.h > top).count();
-        nodes.drain(..first);
-        // High-load end: drop trailing nodes while the previous one is already below `bottom`.
-        let keep = nodes.len()
-            - nodes
-                .windows(2)
-                .rev()
-                .take_while(|w| w[0].pt.h < bottom)
-                .count();
-        nodes.truncate(keep);
-    }
+}
 
-    fn refine(&self, nodes: &mut Vec<Node>, opts: &CurveOptions) -> Result<(), SolveError> {
-        let in_window = |h: f64| h >= opts.h_min && h <= opts.h_max;
-        let mut spacing_factor = 1.0;
-        for _pass in 0..40 {
-            let mut f_scale: f64 = 1.0;
-            let mut g_scale: f64 = 1e-12;
-            for n in nodes.iter().filter(|n| in_window(n.pt.h)) {
-                f_scale = f_scale.max(n.pt.load);
-                g_scale = g_scale.max(n.pt.flow);
-            }
-            let h_scale = opts.h_max;
-            let coords: Vec<[f64; 3]> = nodes
-                .iter()
-                .map(|n| [n.pt.h / h_scale, n.pt.load / f_scale, n.pt.flow / g_scale])
-                .collect();
-            let seg_len = |i: usize| {
-                let (a, b) = (coords[i], coords[i + 1]);
-                ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
-            };
-            let seg_in = |i: usize| in_window(nodes[i].pt.h) || in_window(nodes[i + 1].pt.h);
-            let nseg = nodes.len().saturating_sub(1);
-            let total: f64 = (0..nseg).filter(|&i| seg_in(i)).map(seg_len).sum();
-            let count = nodes.iter().filter(|n| in_window(n.pt.h)).count();
-            let delta = total / (spacing_factor * opts.min_points as f64);
-            let mut split = vec![false; nseg];
-            for (i, s) in split.iter_mut().enumerate() {
-                *s = seg_in(i) && seg_len(i) > delta;
-            }
-            // Corners: split both sides where the (h, F) direction turns by more than 6°.
-            for j in 1..nseg {
-                if !seg_in(j) {
-                    continue;
-                }
-                let d1 = [
-                    coords[j][0] - coords[j - 1][0],
-                    coords[j][1] - coords[j - 1][1],
-                ];
-                let d2 = [
-                    coords[j + 1][0] - coords[j][0],
-                    coords[j + 1][1] - coords[j][1],
-                ];
-                let (l1, l2) = (d1[0].hypot(d1[1]), d2[0].hypot(d2[1]));
-                if l1 * l2 == 0.0 || l1.min(l2) < delta / 32.0 {
-                    continue;
-                }
-                let cos = (d1[0] * d2[0] + d1[1] * d2[1]) / (l1 * l2);
-                if cos < 6f64.to_radians().cos() {
-                    split[j - 1] = true;
-                    split[j] = true;
-                }
-            }
-            // Never split below a resolvable step in u.
-            for (i, s) in split.iter_mut().enumerate() {
-                if (nodes[i].u - nodes[i + 1].u).abs() < 1e-9 {
-                    *s = false;
-                }
-            }
-            let wanted = split.iter().filter(|s| **s).count();
-            if wanted == 0 {
-                if count >= opts.min_points {
-                    return Ok(());
-                }
-                spacing_factor *= 1.3;
-                continue;
-            }
-            let budget = opts.max_points.saturating_sub(nodes.len());
-            if budget == 0 {
-                return Ok(());
-            }
-            if wanted > budget {
-                // Keep the longest segments.
-                let mut order: Vec<usize> = (0..nseg).filter(|&i| split[i]).collect();
-                order.sort_by(|&a, &b| seg_len(b).total_cmp(&seg_len(a)));
-                for &i in &order[budget..] {
-                    split[i] = false;
-                }
-            }
-            let mut next = Vec::with_capacity(nodes.len() + wanted.min(budget));
-            for i in 0..nodes.len() {
-                next.push(nodes[i]);
-                if i < nseg && split[i] {
-                    let (a, b) = (nodes[i], nodes[i + 1]);
-                    let u = 0.5 * (a.u + b.u);
-                    match self.node(u, (a.pt.h * b.pt.h).sqrt(), None) {
-                        Ok(n) => next.push(n),
-                        // Unresolvable in f64 (only at the extreme ends): leave the gap.
-                        Err(SolveError::OutOfDomain { .. }) => {}
-                        Err(e) => return Err(e),
-                    }
-                }
-            }
-            *nodes = next;
+/// The run the curve is made of: the one with the most nodes in `window`, then the
+/// most nodes; the earliest (lowest P1) among equals. `None` when there is no run.
+fn pick_run(runs: &[Vec<Node>], window: &GapWindow) -> Option<usize> {
+    let score = |r: &Vec<Node>| {
+        let inside = r.iter().filter(|n| window.contains(n.pt.h)).count();
+        (inside, r.len())
+    };
+    let mut best: Option<(usize, (usize, usize))> = None;
+    for (i, r) in runs.iter().enumerate() {
+        let s = score(r);
+        if best.is_none_or(|(_, b)| s > b) {
+            best = Some((i, s));
         }
-        Ok(())
     }
-
-    /// Locate each sign change of D inside the regulation zone and insert the fold there.
-    fn insert_folds(&self, nodes: &mut Vec<Node>) -> Result<(), SolveError> {
-        let mut out = Vec::with_capacity(nodes.len() + 4);
-        for i in 0..nodes.len() {
-            out.push(nodes[i]);
-            let Some(b) = nodes.get(i + 1) else { break };
-            let a = nodes[i];
-            let both_regulating = a.pt.zone == Zone::Regulation && b.pt.zone == Zone::Regulation;
-            if !both_regulating || a.pt.denominator.signum() == b.pt.denominator.signum() {
-                continue;
-            }
-            let guess = (a.pt.h * b.pt.h).sqrt();
-            let d_at = |u: f64| {
-                self.node(u, guess, Some(true))
-                    .map(|n| n.pt.denominator)
-                    .unwrap_or(f64::NAN)
-            };
-            let Ok(u) = brent(d_at, a.u, b.u, 1e-13) else {
-                continue;
-            };
-            let mut n = self.node(u, guess, Some(true))?;
-            n.pt.stiffness = f64::INFINITY;
-            n.pt.k_valve = f64::INFINITY;
-            n.pt.fold = true;
-            out.push(n);
-        }
-        // A fold found exactly on a node replaces that node.
-        out.dedup_by(|later, earlier| {
-            let same = later.pt.p1 == earlier.pt.p1;
-            if same && later.pt.fold {
-                *earlier = *later;
-            }
-            same
-        });
-        *nodes = out;
-        Ok(())
-    }
+    best.map(|(i, _)| i)
 }
 
 /// Set the zones of points ordered by P1 and return the indices of B and C.
@@ -658,9 +584,8 @@ pub fn solve_passive(params: &Params, opts: &CurveOptions) -> Result<SteadyCurve
     }
     Ok(SteadyCurve {
         points,
-        b: None,
-        c: None,
-        folds: Vec::new(),
+        window: GapWindow::of(opts),
+        ..SteadyCurve::default()
     })
 }
 
