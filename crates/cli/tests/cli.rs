@@ -259,7 +259,7 @@ fn partials_match_the_worked_example() {
     let v = json(&[
         "partials", "--h-um", "12", "--p1-mpa", "0.45", "--x-um", "30",
     ]);
-    let lib = partials(&Params::default(), 12e-6, 0.45e6, 30e-6).unwrap();
+    let lib = partials(&Params::default(), 0.45e6, 12e-6, 30e-6).unwrap();
     let f = |k: &str| {
         v[k].as_f64()
             .unwrap_or_else(|| panic!("{k} missing in {v}"))

@@ -2,6 +2,8 @@
 //! discharge coefficient of eq 4/7 solved as a scalar fixed point. Pure functions of
 //! pressures (Pa) and areas (m²); results in kg/s.
 
+use crate::error::SolveError;
+
 /// Discharge coefficient Cd(Re) = 1.05 (1 − 0.3 e^(−0.005 Re)) \[-\].
 pub fn cd(re: f64) -> f64 {
     1.05 * (1.0 - 0.3 * (-0.005 * re).exp())
@@ -61,6 +63,26 @@ pub struct Flow {
     pub phi: f64,
     /// dφ/dr at Pd/Pu.
     pub dphi: f64,
+    /// Whether the Cd(Re(G)) fixed point met its tolerance within [`CD_MAX_STEPS`]
+    /// Newton steps (always, in every test and sweep so far; see [`Flow::checked`]).
+    pub converged: bool,
+}
+
+/// Most Newton steps of the Cd(Re(G)) fixed point. f(G) = G − Ψ Cd(G/c) is increasing
+/// with Ψ Cd'/c < 1, so Newton from Cd = 1.05 converges in a handful of steps.
+pub const CD_MAX_STEPS: usize = 50;
+
+impl Flow {
+    /// This flow, or the typed error that its Cd fixed point did not converge.
+    pub fn checked(self) -> Result<Flow, SolveError> {
+        if self.converged {
+            Ok(self)
+        } else {
+            Err(SolveError::NoConvergence {
+                what: "discharge coefficient Cd(Re) fixed point",
+            })
+        }
+    }
 }
 
 impl Iso {
@@ -78,18 +100,21 @@ impl Iso {
                 m: cd(0.0),
                 phi,
                 dphi,
+                converged: true,
             };
         }
         // f(g) = g − Ψ Cd(g/c) is increasing (Ψ Cd'/c < 1 for every Re), so Newton
         // from the Cd = 1.05 guess converges monotonically in a few steps.
         let mut g = psi * cd(psi / re_den);
-        for _ in 0..50 {
+        let mut converged = false;
+        for _ in 0..CD_MAX_STEPS {
             let re = g / re_den;
             let f = g - psi * cd(re);
             let fp = 1.0 - psi * cd_prime(re) / re_den;
             let step = f / fp;
             g -= step;
             if step.abs() <= 1e-14 * g.abs() {
+                converged = true;
                 break;
             }
         }
@@ -101,6 +126,7 @@ impl Iso {
             m,
             phi,
             dphi,
+            converged,
         }
     }
 }
@@ -143,7 +169,7 @@ mod tests {
             (5.25e5, 1e5, 1e-9),
             (2e5, 1.99e5, 1e-7),
         ] {
-            let f = iso.flow(pu, pd, area, c);
+            let f = iso.flow(pu, pd, area, c).checked().expect("converged");
             let cd_at = cd(f.g / c);
             assert!((f.g - f.psi * cd_at).abs() <= 1e-13 * f.g, "{pu} {pd}");
             // m is dG/dΨ: check by perturbing the area.
@@ -161,5 +187,20 @@ mod tests {
         };
         assert_eq!(iso.flow(1e5, 2e5, 1e-8, 1e-8).g, 0.0);
         assert_eq!(iso.flow(1e5, 1e5, 1e-8, 1e-8).g, 0.0);
+    }
+
+    #[test]
+    fn issue9_unconverged_cd_is_a_typed_error() {
+        let iso = Iso {
+            kc: 1e-3,
+            bc: 0.528,
+        };
+        let mut f = iso.flow(2e5, 1e5, 1e-8, 1e-8);
+        assert!(f.converged && f.checked().is_ok());
+        f.converged = false;
+        assert!(matches!(
+            f.checked(),
+            Err(SolveError::NoConvergence { what }) if what.contains("Cd")
+        ));
     }
 }

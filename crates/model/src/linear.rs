@@ -112,9 +112,10 @@ pub(crate) fn partials_with_valve(
     }
 }
 
-/// Partials at an arbitrary (h, P1, x): solves the pad's inner balance first.
+/// Partials at an arbitrary (P1, h, x), in the order of [`partials_at_state`]: solves
+/// the pad's inner balance first.
 /// The valve counts as regulating when x > x_bp (the paper's worked example has x = 30 µm).
-pub fn partials(params: &Params, h: f64, p1: f64, x: f64) -> Result<Partials, SolveError> {
+pub fn partials(params: &Params, p1: f64, h: f64, x: f64) -> Result<Partials, SolveError> {
     let c = Circuit::new(params)?;
     if !(p1 > params.pa && p1 < params.ps) {
         return Err(SolveError::OutOfDomain {

@@ -2,7 +2,7 @@
 //! initial static solution at fixed gap, then force stepping. Slow on purpose: it is
 //! the reference the fast P1 sweep is checked and timed against.
 
-use crate::circuit::Circuit;
+use crate::circuit::{Circuit, PadState};
 use crate::error::SolveError;
 use crate::linear::partials_at_state;
 use crate::ode::{rates, State};
@@ -171,7 +171,15 @@ fn settled_point(c: &Circuit, s: &State) -> CurvePoint {
     } else {
         Zone::Bypass
     };
-    make_point(c, s.p1, r.p2, s.p0, s.h, x, r.g1, &lin, zone)
+    let state = PadState {
+        p1: s.p1,
+        p2: r.p2,
+        p0: s.p0,
+        h: s.h,
+        g: r.g1,
+        load: c.load(s.p0),
+    };
+    make_point(c, &state, x, &lin, zone)
 }
 
 fn finish(

@@ -15,6 +15,10 @@ const TUNE_CURVE: CurveOptions = CurveOptions {
     max_points: 1200,
 };
 
+/// Membrane opening \[m\] whose choked nozzle flow sets the scale of D in [`rel_d`]
+/// (a physical reference length, not a unit conversion).
+const REF_OPENING: f64 = 1e-6;
+
 /// The least D of eq 24 over the regulation part of the curve, relative to ∂G/∂P1
 /// there (dimensionless; negative = S-bend). `+∞` when the valve never regulates.
 pub fn min_denominator(params: &Params) -> Result<f64, SolveError> {
@@ -75,7 +79,7 @@ pub fn min_denominator(params: &Params) -> Result<f64, SolveError> {
 fn rel_d(d: f64, _p1: f64, tracer: &Tracer) -> f64 {
     let p = &tracer.c.p;
     // Typical nozzle-flow sensitivity: choked flow of a 1 µm opening over the supply span.
-    let scale = tracer.c.iso.kc * std::f64::consts::PI * p.dn * 1e-6 * p.ps / (p.ps - p.pa);
+    let scale = tracer.c.iso.kc * std::f64::consts::PI * p.dn * REF_OPENING * p.ps / (p.ps - p.pa);
     d / scale
 }
 
@@ -147,7 +151,7 @@ pub fn xn_for_infinite_stiffness(params: &Params) -> Result<f64, SolveError> {
     let k = params::key("xn").ok_or(SolveError::OutOfDomain { what: "xn key" })?;
     // From the open end (x_n = max) towards strong preload, 2 µm apart.
     let n = ((k.max - k.min) / 2.0) as usize + 1;
-    let grid: Vec<f64> = (0..n).map(|i| (k.max - 2.0 * i as f64) * 1e-6).collect();
+    let grid: Vec<f64> = (0..n).map(|i| k.to_si(k.max - 2.0 * i as f64)).collect();
     let f = |xn: f64| min_denominator(&Params { xn, ..*params });
     threshold(&grid, f, "preload x_n")
 }

@@ -122,6 +122,6 @@ fn issue6_micro_gaps_near_the_largest_load() {
         point_at_load(&p, fmax),
         Err(SolveError::LoadOutOfRange { .. })
     ));
-    let l = partials(&p, 0.1e-6, 0.5e6, 30e-6).unwrap();
+    let l = partials(&p, 0.5e6, 0.1e-6, 30e-6).unwrap();
     assert!(l.k.is_finite() && l.k > 0.0, "{l:?}");
 }

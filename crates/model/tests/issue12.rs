@@ -93,7 +93,11 @@ fn issue12_soft_large_membrane() {
         h_contact: 1.0216958588651572e-6,
     };
     let c = check(&p);
-    assert!(matches!(c.note, Some(CurveNote::BypassOffCurve { .. })), "{:?}", c.note);
+    assert!(
+        matches!(c.note, Some(CurveNote::BypassOffCurve { .. })),
+        "{:?}",
+        c.note
+    );
     assert!(c.points.iter().all(|q| q.zone != Zone::Bypass));
     assert!(c.note.unwrap().to_string().contains("no by-pass zone"));
     // The same kind of set on paper defaults: the softest, largest membrane allowed.
@@ -135,7 +139,9 @@ fn issue12_tiny_orifices() {
     };
     check(&p);
     // The smallest orifices the key table allows, on paper defaults.
-    let c = check(&refused_before(0.525e6, 1e4, 50e-3, 0.05e-3, 1, 0.01e-3, 0.001e-3));
+    let c = check(&refused_before(
+        0.525e6, 1e4, 50e-3, 0.05e-3, 1, 0.01e-3, 0.001e-3,
+    ));
     assert!(!c.points.is_empty() || c.note.is_some());
 }
 
@@ -170,7 +176,9 @@ fn issue12_tiny_grooves() {
     };
     let c = check(&p);
     assert!(c.points.iter().any(|q| q.zone == Zone::Regulation));
-    check(&refused_before(1.5e6, 1e4, 50e-3, 0.05e-3, 1, 0.01e-3, 0.001e-3));
+    check(&refused_before(
+        1.5e6, 1e4, 50e-3, 0.05e-3, 1, 0.01e-3, 0.001e-3,
+    ));
 }
 
 #[test]
@@ -182,7 +190,10 @@ fn issue12_valve_that_never_regulates_is_a_fixed_restrictor() {
     let note = c.note.expect("a note");
     assert_eq!(note.only_zone(), Some(Zone::Bypass));
     let s = note.to_string();
-    assert!(s.contains("by-pass") && s.contains("fixed restrictor"), "{s}");
+    assert!(
+        s.contains("by-pass") && s.contains("fixed restrictor"),
+        "{s}"
+    );
 }
 
 #[test]

@@ -43,7 +43,7 @@ fn worked_example_eq24_with_the_papers_partials_gives_41_1() {
 /// within 5 % of the paper's, and its stiffness within 2 % of 41.1 N/µm.
 #[test]
 fn worked_example_model_partials_match_the_paper() {
-    let l = partials(&Params::default(), 12e-6, 0.45e6, 30e-6).unwrap();
+    let l = partials(&Params::default(), 0.45e6, 12e-6, 30e-6).unwrap();
     let checks = [
         ("-dF/dh [N/um]", -l.df_dh * 1e-6, 15.8),
         ("dF/dP1 [N/Pa]", l.df_dp1, 6.61e-4),
@@ -72,7 +72,7 @@ fn partials_match_finite_differences() {
         (5e-6, 0.5e6, 40e-6),
         (25e-6, 0.2e6, 12e-6),
     ] {
-        let l = partials(&p, h, p1, x).unwrap();
+        let l = partials(&p, p1, h, x).unwrap();
         let st = |p1: f64, h: f64| c.pad_state(p1, h).unwrap();
         let (dh, dp) = (h * 1e-5, p1 * 1e-6);
         let fd_f_h = (st(p1, h + dh).load - st(p1, h - dh).load) / (2.0 * dh);

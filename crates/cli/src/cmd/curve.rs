@@ -1,7 +1,9 @@
 //! `aeropad curve`: the steady load–gap characteristic as CSV (valve-fed by the fast
 //! P1 sweep or the paper's procedure, or the passive pad), optionally for every member
 //! of a preset's family. Its last column, `stable`, is each point's linear dynamic
-//! stability at the moving mass `--mass`.
+//! stability at the moving mass `--mass`. A curve that is degenerate or lies outside
+//! the paper's gap window (issue 12) gets its one-sentence note on stderr; the CSV of
+//! ordinary curves is unchanged.
 
 use crate::args::ParamFlags;
 use crate::error::CliError;
@@ -56,6 +58,9 @@ impl CurveArgs {
                 .into_iter()
                 .map(|(label, p)| {
                     let curve = self.trace(&p)?;
+                    if let Some(note) = &curve.note {
+                        eprintln!("note ({label}): {note}");
+                    }
                     let stable = stable_flags(&p, &curve)?;
                     Ok((label, curve, stable))
                 })
@@ -64,6 +69,9 @@ impl CurveArgs {
         } else {
             let params = self.params.resolve()?;
             let curve = self.trace(&params)?;
+            if let Some(note) = &curve.note {
+                eprintln!("note: {note}");
+            }
             write_curve_csv(out, &curve, &stable_flags(&params, &curve)?)
         }
     }

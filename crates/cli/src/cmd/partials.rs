@@ -90,7 +90,7 @@ impl PartialsArgs {
             });
         }
         let x = self.x_um * 1e-6;
-        let d = partials(&params, self.h_um * 1e-6, p1, x)?;
+        let d = partials(&params, p1, self.h_um * 1e-6, x)?;
         let k = not_nan("k_n_per_um", d.k)? * 1e-6;
         let record = PartialsRecord {
             kpas_n_per_um: finite("kpas_n_per_um", d.k_passive)? * 1e-6,

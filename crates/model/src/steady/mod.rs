@@ -2,7 +2,7 @@
 //! nozzle flow G1 is known, and one gap carries it; sweeping P1 traces the whole
 //! load–gap characteristic, folds included. Adaptive in P1, with folds located exactly.
 
-use crate::circuit::Circuit;
+use crate::circuit::{Circuit, PadState};
 use crate::error::SolveError;
 use crate::flow::cd;
 use crate::linear::{partials_at_state, partials_with_valve, Partials};
@@ -13,8 +13,8 @@ use serde::{Deserialize, Serialize};
 mod refine;
 mod window;
 
-pub use window::{CurveNote, GapWindow};
 use window::note_for;
+pub use window::{CurveNote, GapWindow};
 
 /// Which part of the characteristic a point belongs to (MODEL.md §4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -164,13 +164,8 @@ impl Tracer {
 
     /// The gap that carries total flow `g` \[kg/s\] from feed pressure `p1`: with G3 = g,
     /// P0 and P2 follow explicitly from h, and with n G2 = g so does Cd, leaving one
-    /// increasing residual in ln h. Returns (h, P2, P0).
-    pub fn gap_for_flow(
-        &self,
-        p1: f64,
-        g: f64,
-        h_guess: f64,
-    ) -> Result<(f64, f64, f64), SolveError> {
+    /// increasing residual in ln h. Returns the pad's state at that gap (flow `g`).
+    pub fn gap_for_flow(&self, p1: f64, g: f64, h_guess: f64) -> Result<PadState, SolveError> {
         let c = &self.c;
         let pa = c.p.pa;
         if !(g > 0.0) || !(p1 > pa) {
@@ -248,7 +243,15 @@ impl Tracer {
                 what: "orifice pressure drop below double precision (P2 rounds to P1)",
             });
         }
-        Ok((h, p2, pa + p0g))
+        let p0 = pa + p0g;
+        Ok(PadState {
+            p1,
+            p2,
+            p0,
+            h,
+            g,
+            load: c.load(p0),
+        })
     }
 
     /// The equilibrium at valve pressure `p1`. `regulating` overrides eq 2's test
@@ -262,10 +265,9 @@ impl Tracer {
         let c = &self.c;
         let (x, reg) = c.x_of_p1(p1);
         let reg = regulating.unwrap_or(reg);
-        let f1 = c.g1(p1, x);
-        let g1 = f1.g;
-        let (h, p2, p0) = self.gap_for_flow(p1, g1, h_guess)?;
-        let lin = partials_with_valve(c, p1, p2, h, x, reg, &f1);
+        let f1 = c.g1(p1, x).checked()?;
+        let s = self.gap_for_flow(p1, f1.g, h_guess)?;
+        let lin = partials_with_valve(c, p1, s.p2, s.h, x, reg, &f1);
         if [lin.k, lin.denominator, lin.k_passive]
             .iter()
             .any(|v| v.is_nan())
@@ -274,17 +276,8 @@ impl Tracer {
                 what: "linearisation not resolvable in double precision",
             });
         }
-        Ok(make_point(
-            c,
-            p1,
-            p2,
-            p0,
-            h,
-            x,
-            g1,
-            &lin,
-            if reg { Zone::Regulation } else { Zone::Bypass },
-        ))
+        let zone = if reg { Zone::Regulation } else { Zone::Bypass };
+        Ok(make_point(c, &s, x, &lin, zone))
     }
 
     fn node(&self, u: f64, h_guess: f64, regulating: Option<bool>) -> Result<Node, SolveError> {
@@ -406,7 +399,6 @@ impl Tracer {
             note: None,
         })
     }
-
 }
 
 /// The run the curve is made of: the one with the most nodes in `window`, then the
@@ -455,27 +447,24 @@ pub(crate) fn classify_zones(
     (b, c)
 }
 
-#[allow(clippy::too_many_arguments)]
+/// The curve point of a solved pad state with membrane position `x`, its linearisation
+/// and zone (not a fold; the caller marks folds).
 pub(crate) fn make_point(
     c: &Circuit,
-    p1: f64,
-    p2: f64,
-    p0: f64,
-    h: f64,
+    s: &PadState,
     x: f64,
-    g: f64,
     lin: &Partials,
     zone: Zone,
 ) -> CurvePoint {
     CurvePoint {
-        p1,
-        p2,
-        p0,
-        h,
+        p1: s.p1,
+        p2: s.p2,
+        p0: s.p0,
+        h: s.h,
         x,
-        load: c.load(p0),
-        flow: g,
-        flow_nl_min: c.nl_min(g),
+        load: s.load,
+        flow: s.g,
+        flow_nl_min: c.nl_min(s.g),
         stiffness: lin.k,
         k_passive: lin.k_passive,
         k_valve: lin.k_valve,
@@ -575,7 +564,7 @@ pub fn solve_passive(params: &Params, opts: &CurveOptions) -> Result<SteadyCurve
         let h = (hi + (lo - hi) * i as f64 / (n - 1) as f64).exp();
         let s = c.pad_state(params.ps, h)?;
         let lin = partials_at_state(&c, params.ps, s.p2, h, params.xbp, false);
-        let mut pt = make_point(&c, params.ps, s.p2, s.p0, h, 0.0, s.g, &lin, Zone::Passive);
+        let mut pt = make_point(&c, &s, 0.0, &lin, Zone::Passive);
         // No valve: the stiffness is the pad's own.
         pt.stiffness = lin.k_passive;
         pt.k_valve = 0.0;

@@ -43,7 +43,11 @@ impl Tracer {
         nodes.truncate(keep);
     }
 
-    pub(super) fn refine(&self, nodes: &mut Vec<Node>, opts: &CurveOptions) -> Result<(), SolveError> {
+    pub(super) fn refine(
+        &self,
+        nodes: &mut Vec<Node>,
+        opts: &CurveOptions,
+    ) -> Result<(), SolveError> {
         let in_window = |h: f64| h >= opts.h_min && h <= opts.h_max;
         let mut spacing_factor = 1.0;
         for _pass in 0..REFINE_PASSES {
@@ -177,4 +181,3 @@ impl Tracer {
         Ok(())
     }
 }
-

@@ -56,7 +56,11 @@ fn nice(v: f64, up: bool) -> f64 {
         let m = steps.iter().find(|&&m| m * decade >= v).unwrap_or(&10.0);
         m * decade
     } else {
-        let m = steps.iter().rev().find(|&&m| m * decade <= v).unwrap_or(&1.0);
+        let m = steps
+            .iter()
+            .rev()
+            .find(|&&m| m * decade <= v)
+            .unwrap_or(&1.0);
         m * decade
     }
 }
