@@ -9,6 +9,7 @@ use aeropad_cli::args::ParamFlags;
 use aeropad_cli::cmd::curve::Method;
 use aeropad_cli::error::EXIT_BAD_INPUT;
 use aeropad_cli::{clap_error_line, Cli, CliError, Command};
+use aeropad_model::export::CURVE_COLUMNS;
 use aeropad_model::params::{Params, KEYS};
 use aeropad_model::query::{parse_query, percent_encode};
 use aeropad_model::SolveError;
@@ -317,19 +318,9 @@ fn check_output(c: &Command, out: &[u8]) -> Result<(), String> {
     }
 }
 
-/// The first CSV columns, in order (the output contract of issue 2).
-const CONTRACT_COLUMNS: &[&str] = &[
-    "p1_pa",
-    "p2_pa",
-    "p0_pa",
-    "h_um",
-    "x_um",
-    "load_n",
-    "flow_kg_s",
-    "flow_nl_min",
-    "stiffness_n_per_um",
-    "zone",
-];
+/// The first CSV columns, in order (the output contract of issue 2): the first ten of
+/// the one list the CLI writes.
+const CONTRACT_COLUMNS: &[&str] = CURVE_COLUMNS.split_at(10).0;
 
 /// The values each text column may hold; every other column is a number.
 const TEXT_COLUMNS: &[(&str, &[&str])] = &[

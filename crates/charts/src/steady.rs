@@ -595,6 +595,7 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
                     b: None,
                     c: None,
                     folds: Vec::new(),
+                    ..SteadyCurve::default()
                 };
                 let pts = line_points(kind, &piece, y_span);
                 if pts.iter().any(|p| p.0.is_finite()) {

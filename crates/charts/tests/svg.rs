@@ -402,6 +402,7 @@ fn scene_of(points: Vec<CurvePoint>) -> Scene {
         b: None,
         c: None,
         folds: Vec::new(),
+        ..SteadyCurve::default()
     };
     Scene {
         series: vec![Series::new("odd", 0, curve)],

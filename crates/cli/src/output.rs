@@ -209,6 +209,7 @@ mod tests {
             b: None,
             c: None,
             folds: vec![0],
+            ..SteadyCurve::default()
         };
         let f = curve_row(&curve, 0);
         assert_eq!(f[8], "inf");
@@ -244,6 +245,7 @@ mod tests {
             b: None,
             c: None,
             folds: vec![],
+            ..SteadyCurve::default()
         };
         let mut out = Vec::new();
         assert!(write_curve_csv(&mut out, &curve, &[true, true]).is_err());
@@ -257,6 +259,7 @@ mod tests {
             b: Some(0),
             c: Some(1),
             folds: vec![],
+            ..SteadyCurve::default()
         };
         let mut out = Vec::new();
         write_family_csv(

@@ -2,6 +2,7 @@
 //! preset, output formats (exact header, order by P1, full precision checked against the
 //! library), and every kind of bad input (exit 2, one stderr line naming the key).
 
+use aeropad_model::export::CURVE_COLUMNS;
 use aeropad_model::params::KEYS;
 use aeropad_model::{
     partials, point_at_load, presets, solve_curve, solve_passive, CurveOptions, Params,
@@ -68,18 +69,15 @@ fn check_curve_csv(text: &str) -> Csv {
         "rows not ordered by P1"
     );
     let fold = csv.text("fold");
-    for name in [
-        "p1_pa",
-        "p2_pa",
-        "p0_pa",
-        "h_um",
-        "x_um",
-        "load_n",
-        "flow_kg_s",
-        "flow_nl_min",
-        "k_passive_n_per_um",
-        "denominator",
-    ] {
+    // Every numeric column is finite, except the stiffness parts at a fold.
+    let text = [
+        "zone",
+        "fold",
+        "mark",
+        "stiffness_n_per_um",
+        "k_valve_n_per_um",
+    ];
+    for name in CURVE_COLUMNS.iter().filter(|c| !text.contains(c)) {
         assert!(
             csv.num(name).iter().all(|v| v.is_finite()),
             "{name} not finite"

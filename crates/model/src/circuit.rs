@@ -145,7 +145,7 @@ impl Circuit {
 
     /// Air consumption in Nl/min (ANR) for a mass flow in kg/s.
     pub fn nl_min(&self, g: f64) -> f64 {
-        g / rho_anr(self.p.gas_r) * 1e3 * 60.0
+        crate::params::flow_nl_min(&self.p, g)
     }
 
     /// The pad alone fed at P1 with gap h: solves the inner balance n G2 = G3 for P2.

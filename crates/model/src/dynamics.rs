@@ -33,6 +33,33 @@ pub use transient::{
 use crate::error::SolveError;
 use thiserror::Error;
 
+/// The one check of a positive, finite setting: `Ok`, or the [`DynamicsError::Config`]
+/// naming `field` (shared by every dynamics config's `validate`).
+pub(crate) fn positive_finite(field: &'static str, v: f64) -> Result<(), DynamicsError> {
+    if v > 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(DynamicsError::Config {
+            field,
+            rule: "must be positive and finite",
+        })
+    }
+}
+
+/// A finite setting `v` strictly above `lo`, or the config error naming `field` with `rule`.
+pub(crate) fn finite_above(
+    field: &'static str,
+    v: f64,
+    lo: f64,
+    rule: &'static str,
+) -> Result<(), DynamicsError> {
+    if v > lo && v.is_finite() {
+        Ok(())
+    } else {
+        Err(DynamicsError::Config { field, rule })
+    }
+}
+
 /// Why a dynamics computation could not produce a result. (Touchdown is not an error:
 /// it is [`Outcome::Touchdown`].)
 #[derive(Debug, Clone, PartialEq, Error)]

@@ -374,6 +374,13 @@ pub fn key(key: &str) -> Option<&'static Key> {
     KEYS.iter().find(|k| k.key == key)
 }
 
+/// Air consumption in the display unit Nl/min (ANR: 20 °C, 100 kPa) of a mass flow
+/// `g` \[kg/s\] of the gas of `params` (its gas constant `r`): the one conversion of a
+/// flow for the edges (CLI, page, charts), next to the keys' own units.
+pub fn flow_nl_min(params: &Params, g: f64) -> f64 {
+    g / crate::circuit::rho_anr(params.gas_r) * 1e3 * 60.0
+}
+
 /// Comma-separated list of all keys (for error messages).
 pub fn known_keys() -> String {
     KEYS.iter().map(|k| k.key).collect::<Vec<_>>().join(", ")

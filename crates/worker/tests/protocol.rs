@@ -100,6 +100,7 @@ fn every_message_round_trips() {
         b: Some(0),
         c: None,
         folds: vec![1, 2],
+        ..SteadyCurve::default()
     };
     let done = FromWorker::Done {
         id: 42,

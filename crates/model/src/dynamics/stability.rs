@@ -6,7 +6,7 @@
 
 use super::eigen::{eigenvalues, Complex};
 use super::jacobian::{jacobian, passive_jacobian, Jacobian};
-use super::DynamicsError;
+use super::{finite_above, positive_finite, DynamicsError};
 use crate::circuit::Circuit;
 use crate::ode::State;
 use crate::params::Params;
@@ -44,12 +44,13 @@ impl MassScan {
     pub fn validate(&self) -> Result<(), DynamicsError> {
         let bad =
             |field: &'static str, rule: &'static str| Err(DynamicsError::Config { field, rule });
-        if !(self.lo_kg > 0.0 && self.lo_kg.is_finite()) {
-            return bad("lo_kg", "must be positive and finite");
-        }
-        if !(self.hi_kg > self.lo_kg && self.hi_kg.is_finite()) {
-            return bad("hi_kg", "must be finite and above lo_kg");
-        }
+        positive_finite("lo_kg", self.lo_kg)?;
+        finite_above(
+            "hi_kg",
+            self.hi_kg,
+            self.lo_kg,
+            "must be finite and above lo_kg",
+        )?;
         if self.points < 2 {
             return bad("points", "must be at least 2");
         }

@@ -10,7 +10,7 @@
 
 use super::eigen::{solve, Complex};
 use super::jacobian::jacobian;
-use super::DynamicsError;
+use super::{finite_above, positive_finite, DynamicsError};
 use crate::circuit::Circuit;
 use crate::ode::State;
 use crate::params::Params;
@@ -45,12 +45,13 @@ impl DynStiffConfig {
     pub fn validate(&self) -> Result<(), DynamicsError> {
         let bad =
             |field: &'static str, rule: &'static str| Err(DynamicsError::Config { field, rule });
-        if !(self.f_min_hz > 0.0 && self.f_min_hz.is_finite()) {
-            return bad("f_min_hz", "must be positive and finite");
-        }
-        if !(self.f_max_hz > self.f_min_hz && self.f_max_hz.is_finite()) {
-            return bad("f_max_hz", "must be finite and above f_min_hz");
-        }
+        positive_finite("f_min_hz", self.f_min_hz)?;
+        finite_above(
+            "f_max_hz",
+            self.f_max_hz,
+            self.f_min_hz,
+            "must be finite and above f_min_hz",
+        )?;
         if !(1..=1000).contains(&self.points_per_decade) {
             return bad("points_per_decade", "must be in 1 … 1000");
         }

@@ -7,7 +7,7 @@ use super::integrator::{
     integrate, integrate_rosenbrock, Control, Dense, Failure, Limits, Stats, Tolerances,
 };
 use super::jacobian::{from_array, jacobian, to_array, STATE_SCALE};
-use super::DynamicsError;
+use super::{positive_finite, DynamicsError};
 use crate::circuit::Circuit;
 use crate::ode::{rates, State};
 use crate::params::Params;
@@ -78,9 +78,7 @@ impl TransientConfig {
     pub fn validate(&self) -> Result<(), DynamicsError> {
         let bad =
             |field: &'static str, rule: &'static str| Err(DynamicsError::Config { field, rule });
-        if !(self.duration > 0.0 && self.duration.is_finite()) {
-            return bad("duration", "must be positive and finite");
-        }
+        positive_finite("duration", self.duration)?;
         if !(2..=1_000_000).contains(&self.samples) {
             return bad("samples", "must be in 2 … 1 000 000");
         }
@@ -88,9 +86,9 @@ impl TransientConfig {
             return bad("rtol", "must lie in (0, 0.1)");
         }
         let a = self.atol;
-        if ![a.p1, a.p0, a.h, a.v]
+        if [a.p1, a.p0, a.h, a.v]
             .iter()
-            .all(|v| *v > 0.0 && v.is_finite())
+            .any(|&v| positive_finite("atol", v).is_err())
         {
             return bad("atol", "every component must be positive and finite");
         }
@@ -100,12 +98,8 @@ impl TransientConfig {
         if self.max_steps == 0 {
             return bad("max_steps", "must be positive");
         }
-        if !(self.settle_rel > 0.0 && self.settle_rel.is_finite()) {
-            return bad("settle_rel", "must be positive and finite");
-        }
-        if !(self.lift_off_gap > 0.0 && self.lift_off_gap.is_finite()) {
-            return bad("lift_off_gap", "must be positive and finite");
-        }
+        positive_finite("settle_rel", self.settle_rel)?;
+        positive_finite("lift_off_gap", self.lift_off_gap)?;
         Ok(())
     }
 }
