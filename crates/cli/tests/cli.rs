@@ -10,7 +10,7 @@ use aeropad_model::{
 use serde_json::Value;
 mod common;
 
-use common::{bad, ok, run, Csv};
+use common::{bad, ok, ok_out, run, Csv};
 
 const HEADER: &str =
     "p1_pa,p2_pa,p0_pa,h_um,x_um,load_n,flow_kg_s,flow_nl_min,stiffness_n_per_um,zone";
@@ -479,4 +479,24 @@ fn keys_prints_every_key_with_unit_default_and_range() {
         assert!(row.contains(&aeropad_model::query::format_number(k.default_display())));
     }
     assert_eq!(text.lines().count(), KEYS.len() + 2);
+}
+
+/// Issue 12: a degenerate curve still prints its CSV, with the model's sentence on
+/// stderr; an ordinary curve (the default) prints nothing there.
+#[test]
+fn issue12_curve_note_goes_to_stderr() {
+    let (csv, err) = ok_out(&["curve", "--xn", "-200"]);
+    assert!(
+        csv.starts_with(HEADER),
+        "{}",
+        csv.lines().next().unwrap_or("")
+    );
+    assert!(csv.lines().count() > 400);
+    assert!(csv.lines().skip(1).all(|l| l.contains(",bypass,")));
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("note: the valve stays in by-pass") && err.contains("fixed restrictor"),
+        "{err}"
+    );
+    ok(&["curve"]);
 }
