@@ -32,5 +32,6 @@ pub fn curve(points: Vec<CurvePoint>) -> SteadyCurve {
         b,
         c,
         folds: Vec::new(),
+        ..SteadyCurve::default()
     }
 }

@@ -111,6 +111,7 @@ fn spiky() -> Scene {
         b: None,
         c: None,
         folds: Vec::new(),
+        ..SteadyCurve::default()
     };
     scene(c, None)
 }

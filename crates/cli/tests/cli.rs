@@ -2,6 +2,7 @@
 //! preset, output formats (exact header, order by P1, full precision checked against the
 //! library), and every kind of bad input (exit 2, one stderr line naming the key).
 
+use aeropad_model::export::CURVE_COLUMNS;
 use aeropad_model::params::KEYS;
 use aeropad_model::{
     partials, point_at_load, presets, solve_curve, solve_passive, CurveOptions, Params,
@@ -9,7 +10,7 @@ use aeropad_model::{
 use serde_json::Value;
 mod common;
 
-use common::{bad, ok, run, Csv};
+use common::{bad, ok, ok_out, run, Csv};
 
 const HEADER: &str =
     "p1_pa,p2_pa,p0_pa,h_um,x_um,load_n,flow_kg_s,flow_nl_min,stiffness_n_per_um,zone";
@@ -68,18 +69,15 @@ fn check_curve_csv(text: &str) -> Csv {
         "rows not ordered by P1"
     );
     let fold = csv.text("fold");
-    for name in [
-        "p1_pa",
-        "p2_pa",
-        "p0_pa",
-        "h_um",
-        "x_um",
-        "load_n",
-        "flow_kg_s",
-        "flow_nl_min",
-        "k_passive_n_per_um",
-        "denominator",
-    ] {
+    // Every numeric column is finite, except the stiffness parts at a fold.
+    let text = [
+        "zone",
+        "fold",
+        "mark",
+        "stiffness_n_per_um",
+        "k_valve_n_per_um",
+    ];
+    for name in CURVE_COLUMNS.iter().filter(|c| !text.contains(c)) {
         assert!(
             csv.num(name).iter().all(|v| v.is_finite()),
             "{name} not finite"
@@ -259,7 +257,7 @@ fn partials_match_the_worked_example() {
     let v = json(&[
         "partials", "--h-um", "12", "--p1-mpa", "0.45", "--x-um", "30",
     ]);
-    let lib = partials(&Params::default(), 12e-6, 0.45e6, 30e-6).unwrap();
+    let lib = partials(&Params::default(), 0.45e6, 12e-6, 30e-6).unwrap();
     let f = |k: &str| {
         v[k].as_f64()
             .unwrap_or_else(|| panic!("{k} missing in {v}"))
@@ -481,4 +479,24 @@ fn keys_prints_every_key_with_unit_default_and_range() {
         assert!(row.contains(&aeropad_model::query::format_number(k.default_display())));
     }
     assert_eq!(text.lines().count(), KEYS.len() + 2);
+}
+
+/// Issue 12: a degenerate curve still prints its CSV, with the model's sentence on
+/// stderr; an ordinary curve (the default) prints nothing there.
+#[test]
+fn issue12_curve_note_goes_to_stderr() {
+    let (csv, err) = ok_out(&["curve", "--xn", "-200"]);
+    assert!(
+        csv.starts_with(HEADER),
+        "{}",
+        csv.lines().next().unwrap_or("")
+    );
+    assert!(csv.lines().count() > 400);
+    assert!(csv.lines().skip(1).all(|l| l.contains(",bypass,")));
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("note: the valve stays in by-pass") && err.contains("fixed restrictor"),
+        "{err}"
+    );
+    ok(&["curve"]);
 }

@@ -237,6 +237,7 @@ pub(crate) fn add_unstable(b: &Build<'_>, fig: &mut Figure) -> bool {
                     b: None,
                     c: None,
                     folds: Vec::new(),
+                    ..SteadyCurve::default()
                 };
                 let pts = line_points(kind, &piece, y_span);
                 if pts.iter().any(|p| p.0.is_finite()) {
