@@ -7,6 +7,7 @@
 //! - [`circuit`], [`flow`]: the algebraic relations of the circuit
 //! - [`steady`]: the load–gap characteristic by the P1 sweep; [`linear`]: eq 17–24
 //! - [`paper`]: the paper's slow time-stepping procedure (reference for tests, benches)
+//! - [`film2d`]: the distributed (2-D Reynolds) film and the steady curve with it
 //! - [`tune`]: settings for quasi-static infinite stiffness; [`presets`]: the figures
 
 #![warn(missing_docs)]
@@ -15,6 +16,7 @@ pub mod circuit;
 pub mod dynamics;
 pub mod error;
 pub mod export;
+pub mod film2d;
 pub mod flow;
 pub mod linear;
 pub mod ode;
