@@ -16,7 +16,7 @@ use crate::params::Params;
 use crate::steady::{solve_curve, CurveOptions, CurvePoint, SteadyCurve, Tracer, Zone};
 
 /// Spacing of the cached factorisations in ln h.
-pub const LN_H_STEP: f64 = 0.1;
+pub const LN_H_STEP: f64 = 0.15;
 
 /// The steady curve of `params` with the chosen film. `Film::Reynolds` uses the 2-D
 /// film on the default 0.25 mm grid; the dynamics of either stay lumped.
@@ -135,29 +135,52 @@ impl FilmCurve {
     /// (G_pad, F) at (P1, h) \[kg/s, N\].
     fn flow_load(&mut self, p1: f64, h: f64) -> Result<(f64, f64), SolveError> {
         let r = self.responses(h)?;
-        let s = super::response::orifice_flows(&self.film.c, p1, h, &r.pocket_matrix(&self.film.grid))?;
-        Ok((Film2d::pad_flow(&s), self.film.load(&r, &s)))
+        self.flow_load_with(&r, p1)
+    }
+
+    /// (G_pad, F) at P1 with the responses `r` at their gap \[kg/s, N\].
+    fn flow_load_with(&self, r: &Responses, p1: f64) -> Result<(f64, f64), SolveError> {
+        let m = r.pocket_matrix(&self.film.grid);
+        let s = super::response::orifice_flows(&self.film.c, p1, r.h, &m)?;
+        Ok((Film2d::pad_flow(&s), self.film.load(r, &s)))
     }
 
     /// The gap that carries flow `g` from feed pressure `p1`, bracketed around `guess`.
     fn gap_for_flow(&mut self, p1: f64, g: f64, guess: f64) -> Result<f64, SolveError> {
+        // The cached range of ln h (the stencil needs a sample either side).
+        let lim_lo = self.t0 + LN_H_STEP * (1.0 + 1e-9);
+        let lim_hi = self.t0 + LN_H_STEP * ((self.samples.len() - 3) as f64 + 1.0 - 1e-9);
+        let outside = SolveError::OutOfDomain {
+            what: "the gap for this flow is outside the 2-D film's cached range",
+        };
         let mut resid = |t: f64| -> Result<f64, SolveError> {
             Ok(Film2d::pad_flow(&self.state(p1, t.exp())?) / g - 1.0)
         };
-        let t = if guess.is_finite() && guess > 0.0 { guess.ln() } else { (1e-5f64).ln() };
+        let t = if guess.is_finite() && guess > 0.0 {
+            guess.ln()
+        } else {
+            (1e-5f64).ln()
+        };
+        let t = t.clamp(lim_lo + 0.05, lim_hi - 0.05);
         let (mut lo, mut hi) = (t - 0.05, t + 0.05);
         let (mut rlo, mut rhi) = (resid(lo)?, resid(hi)?);
         let mut widen = 0.1;
         while rlo > 0.0 {
+            if lo <= lim_lo {
+                return Err(outside);
+            }
             (hi, rhi) = (lo, rlo);
-            lo -= widen;
+            lo = (lo - widen).max(lim_lo);
             widen *= 2.0;
             rlo = resid(lo)?;
         }
         widen = 0.1;
         while rhi < 0.0 {
+            if hi >= lim_hi {
+                return Err(outside);
+            }
             (lo, rlo) = (hi, rhi);
-            hi += widen;
+            hi = (hi + widen).min(lim_hi);
             widen *= 2.0;
             rhi = resid(hi)?;
         }
@@ -209,8 +232,8 @@ impl FilmCurve {
         let (gm, fm) = self.flow_load(p1, h * (-eh).exp())?;
         let dh = h * (eh.exp() - (-eh).exp());
         let dp = 1e-6 * p1;
-        let (gpp, fpp) = self.flow_load(p1 + dp, h)?;
-        let (gpm, fpm) = self.flow_load(p1 - dp, h)?;
+        let (gpp, fpp) = self.flow_load_with(&r, p1 + dp)?;
+        let (gpm, fpm) = self.flow_load_with(&r, p1 - dp)?;
         let (dg_dh, df_dh) = ((gp - gm) / dh, (fp - fm) / dh);
         let (dg_dp1, df_dp1) = ((gpp - gpm) / (2.0 * dp), (fpp - fpm) / (2.0 * dp));
         let valve = crate::linear::partials_at_state(&c, p1, p2.min(p1), h, x, reg);

@@ -19,7 +19,7 @@ pub mod grid;
 pub mod response;
 mod sweep;
 
-pub use curve::{curve_with_film, FilmCurve};
+pub use curve::{curve_with_film, FilmCurve, LN_H_STEP};
 
 use crate::circuit::Circuit;
 use crate::error::SolveError;

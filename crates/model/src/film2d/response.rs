@@ -149,9 +149,8 @@ pub fn orifice_flows(
 ) -> Result<OrificeState, SolveError> {
     let pa = c.p.pa;
     let area = c.orifice_area(h);
-    let pressures = |g: [f64; 2]| {
-        [0, 1].map(|i| (pa * pa + r[i][0] * g[0] + r[i][1] * g[1]).sqrt())
-    };
+    let pressures =
+        |g: [f64; 2]| [0, 1].map(|i| (pa * pa + r[i][0] * g[0] + r[i][1] * g[1]).sqrt());
     let resid = |g: [f64; 2]| {
         let p = pressures(g);
         let f = [0, 1].map(|i| c.iso.flow(p1, p[i], area, c.re_orifice));
@@ -191,9 +190,8 @@ pub fn orifice_flows(
                 0.0
             }
         });
-        let j = [0, 1].map(|i| {
-            [0, 1].map(|k| f64::from(u8::from(i == k)) - d[i] * r[i][k] / (2.0 * p[i]))
-        });
+        let j = [0, 1]
+            .map(|i| [0, 1].map(|k| f64::from(u8::from(i == k)) - d[i] * r[i][k] / (2.0 * p[i])));
         let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
         let step = [
             (j[1][1] * f[0] - j[0][1] * f[1]) / det,

@@ -185,6 +185,10 @@ fn trim(nodes: &mut Vec<Node>, opts: &CurveOptions) {
     let (top, bottom) = (1.5 * opts.h_max, 0.8 * opts.h_min);
     let first = nodes.windows(2).take_while(|w| w[1].1.h > top).count();
     nodes.drain(..first);
-    let tail = nodes.windows(2).rev().take_while(|w| w[0].1.h < bottom).count();
+    let tail = nodes
+        .windows(2)
+        .rev()
+        .take_while(|w| w[0].1.h < bottom)
+        .count();
     nodes.truncate(nodes.len() - tail);
 }
