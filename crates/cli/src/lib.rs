@@ -53,6 +53,8 @@ pub enum Command {
     Stability(cmd::stability::StabilityArgs),
     /// Dynamic stiffness K(jω) = −ΔF/Δh at one load, as CSV over frequency
     Dynstiff(cmd::dynstiff::DynstiffArgs),
+    /// The 2-D Reynolds film at one (P1, h): load, flow, orifice pressures, L, as JSON (--grid: the field as CSV)
+    Field(cmd::field::FieldArgs),
 }
 
 impl Command {
@@ -67,6 +69,7 @@ impl Command {
             Command::Step(a) => a.run(out),
             Command::Stability(a) => a.run(out),
             Command::Dynstiff(a) => a.run(out),
+            Command::Field(a) => a.run(out),
         }
     }
 }

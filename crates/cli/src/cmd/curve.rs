@@ -7,6 +7,7 @@ use crate::args::ParamFlags;
 use crate::error::CliError;
 use crate::output::{write_curve_csv, write_family_csv};
 use aeropad_model::dynamics::stability_along;
+use aeropad_model::film2d::{curve_with_film, Film};
 use aeropad_model::paper::{solve_curve_paper, PaperOptions};
 use aeropad_model::{solve_curve, solve_passive, CurveOptions, Params, SteadyCurve};
 use clap::{Args, ValueEnum};
@@ -34,6 +35,9 @@ pub struct CurveArgs {
     /// (explicit parameter flags apply to every member).
     #[arg(long, requires = "preset")]
     pub family: bool,
+    /// Film model of the valve-fed curve: lumped (the paper's eq 9–10) or reynolds (2-D film).
+    #[arg(long, value_name = "FILM", default_value = "lumped", value_parser = crate::cmd::field::parse_film)]
+    pub film: aeropad_model::film2d::Film,
     /// Model parameters.
     #[command(flatten)]
     pub params: ParamFlags,
@@ -47,6 +51,12 @@ impl CurveArgs {
                 flag: "--method",
                 rule: "the paper's procedure traces the valve-fed pad only; drop --passive or use --method fast"
                     .into(),
+            });
+        }
+        if self.film == Film::Reynolds && (self.passive || self.method == Method::Paper) {
+            return Err(CliError::Input {
+                flag: "--film",
+                rule: "the 2-D film traces the valve-fed curve by the fast sweep only; drop --passive and --method paper".into(),
             });
         }
         if self.family {
@@ -72,6 +82,10 @@ impl CurveArgs {
     pub fn trace(&self, params: &Params) -> Result<SteadyCurve, CliError> {
         let curve = match (self.passive, self.method) {
             (true, _) => solve_passive(params, &CurveOptions::default())?,
+            (false, Method::Fast) if self.film == Film::Reynolds => {
+                curve_with_film(params, &CurveOptions::default(), self.film)
+                    .map_err(crate::cmd::field::film_error)?
+            }
             (false, Method::Fast) => solve_curve(params, &CurveOptions::default())?,
             (false, Method::Paper) => solve_curve_paper(params, &PaperOptions::default())?,
         };

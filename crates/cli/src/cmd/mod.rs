@@ -4,6 +4,7 @@
 
 pub mod curve;
 pub mod dynstiff;
+pub mod field;
 pub mod keys;
 pub mod partials;
 pub mod point;
