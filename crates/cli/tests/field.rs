@@ -23,27 +23,52 @@ fn field_json_has_every_column_and_matches_the_model() {
         ("l_factor_paper", s.l_paper),
     ] {
         let got = v[k].as_f64().unwrap_or_else(|| panic!("{k} missing"));
-        assert!((got - want).abs() <= 1e-12 * want.abs(), "{k}: {got} vs {want}");
+        assert!(
+            (got - want).abs() <= 1e-12 * want.abs(),
+            "{k}: {got} vs {want}"
+        );
     }
     let nl = v["flow_nl_min"].as_f64().expect("flow_nl_min");
     let rho_anr = 1e5 / (287.0 * 293.15);
     assert!((nl - s.flow / rho_anr * 6e4).abs() < 1e-9 * nl);
     // 120 × 60 cells on the quarter pad at 0.25 mm.
     assert_eq!(v["cells"].as_u64(), Some(7200));
-    let coarse = json(&["field", "--h-um", "12", "--p1-mpa", "0.45", "--cell-mm", "0.5"]);
+    let coarse = json(&[
+        "field",
+        "--h-um",
+        "12",
+        "--p1-mpa",
+        "0.45",
+        "--cell-mm",
+        "0.5",
+    ]);
     assert_eq!(coarse["cells"].as_u64(), Some(1800));
 }
 
 #[test]
 fn field_takes_model_keys() {
-    let deep = json(&["field", "--h-um", "12", "--p1-mpa", "0.45", "--hg", "1", "--wg", "2"]);
+    let deep = json(&[
+        "field", "--h-um", "12", "--p1-mpa", "0.45", "--hg", "1", "--wg", "2",
+    ]);
     let l = deep["l_factor_2d"].as_f64().expect("L");
-    assert!(l > 0.999, "a deep groove keeps the loop at one pressure: {l}");
+    assert!(
+        l > 0.999,
+        "a deep groove keeps the loop at one pressure: {l}"
+    );
 }
 
 #[test]
 fn field_grid_is_the_whole_pad_as_csv() {
-    let text = ok(&["field", "--h-um", "12", "--p1-mpa", "0.45", "--cell-mm", "0.5", "--grid"]);
+    let text = ok(&[
+        "field",
+        "--h-um",
+        "12",
+        "--p1-mpa",
+        "0.45",
+        "--cell-mm",
+        "0.5",
+        "--grid",
+    ]);
     let csv = Csv::parse(&text);
     assert_eq!(csv.cols, ["x_mm", "y_mm", "p_pa"]);
     assert_eq!(csv.rows.len(), 121 * 61);
@@ -69,14 +94,42 @@ fn field_grid_is_the_whole_pad_as_csv() {
 
 #[test]
 fn field_bad_inputs_exit_2_naming_the_flag() {
-    bad(&["field", "--h-um", "12", "--p1-mpa", "0.45", "--cell-mm", "0.3"], "--cell-mm");
-    bad(&["field", "--h-um", "12", "--p1-mpa", "0.45", "--cell-mm", "0"], "--cell-mm");
+    bad(
+        &[
+            "field",
+            "--h-um",
+            "12",
+            "--p1-mpa",
+            "0.45",
+            "--cell-mm",
+            "0.3",
+        ],
+        "--cell-mm",
+    );
+    bad(
+        &[
+            "field",
+            "--h-um",
+            "12",
+            "--p1-mpa",
+            "0.45",
+            "--cell-mm",
+            "0",
+        ],
+        "--cell-mm",
+    );
     bad(&["field", "--h-um", "0", "--p1-mpa", "0.45"], "--h-um");
     bad(&["field", "--h-um", "-3", "--p1-mpa", "0.45"], "--h-um");
-    bad(&["field", "--h-um", "12", "--p1-mpa", "0.45", "--n", "6"], "--n");
+    bad(
+        &["field", "--h-um", "12", "--p1-mpa", "0.45", "--n", "6"],
+        "--n",
+    );
     bad(&["field", "--h-um", "12", "--p1-mpa", "0.05"], "--p1-mpa");
     bad(&["field", "--p1-mpa", "0.45"], "--h-um");
-    bad(&["field", "--h-um", "12", "--p1-mpa", "0.45", "--sup-a", "70"], "sup_a");
+    bad(
+        &["field", "--h-um", "12", "--p1-mpa", "0.45", "--sup-a", "70"],
+        "sup_a",
+    );
 }
 
 #[test]

@@ -1,0 +1,355 @@
+//! The pressure map of the 2-D film: a heat map of p(x, y) over the whole pad (the
+//! solved quarter mirrored), the groove loop and the orifices outlined, and a colour
+//! bar in MPa. Generic over [`DrawingBackend`]; [`pressure_at`] is the pure hover
+//! helper and [`PressureLayout::to_xy`] turns a pointer position into pad coordinates.
+//!
+//! The input [`PressureMap`] is this crate's own type (grid dimensions, spacing, values
+//! in Pa, geometry in m): the page converts the model's field into it.
+
+use crate::schematic::pressure_color;
+use plotters::coord::Shift;
+use plotters::prelude::{Circle, DrawingArea, DrawingBackend, PathElement, Rectangle};
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::{Color, FontDesc, FontFamily, FontStyle, RGBColor, TextStyle};
+use thiserror::Error;
+
+/// The field on the quarter pad x ≥ 0, y ≥ 0 (node (0, 0) at the pad's centre).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PressureMap {
+    /// Nodes along x (0 … A/2).
+    pub nx: usize,
+    /// Nodes along y (0 … B/2).
+    pub ny: usize,
+    /// Node spacing \[m\].
+    pub cell_m: f64,
+    /// Pressure per node, index i·ny + j (y fastest) \[Pa\].
+    pub p_pa: Vec<f64>,
+    /// Ambient pressure (bottom of the colour bar) \[Pa\].
+    pub pa_pa: f64,
+    /// Top of the colour bar \[Pa\] (e.g. P1 or Ps); `None`: the field's maximum.
+    pub p_top_pa: Option<f64>,
+    /// Groove loop a × b \[m\].
+    pub loop_m: (f64, f64),
+    /// Orifice (pocket) diameter \[m\].
+    pub orifice_d_m: f64,
+    /// Backend pixels per CSS pixel.
+    pub scale: f64,
+    /// Dark theme.
+    pub dark: bool,
+}
+
+/// Why the map cannot be drawn.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PressureError {
+    /// `p_pa` does not hold nx · ny values, or the grid has fewer than 2 × 2 nodes.
+    #[error("pressure map: {len} values for a {nx} × {ny} grid")]
+    Shape {
+        /// Values given.
+        len: usize,
+        /// Nodes along x.
+        nx: usize,
+        /// Nodes along y.
+        ny: usize,
+    },
+    /// A value, the spacing or the scale is not finite and positive.
+    #[error("pressure map: `{field}` must be finite and positive")]
+    NotFinite {
+        /// Which input.
+        field: &'static str,
+    },
+    /// The area is too small (needs 200 × 120 CSS px).
+    #[error("pressure map: drawing area {width}×{height} px is too small")]
+    AreaTooSmall {
+        /// Width \[px\].
+        width: u32,
+        /// Height \[px\].
+        height: u32,
+    },
+    /// The backend failed.
+    #[error("drawing failed: {0}")]
+    Backend(String),
+}
+
+/// Where the pad was drawn: its rectangle in backend pixels.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PressureLayout {
+    /// Left, top, right, bottom of the pad \[px\].
+    pub pad_px: (f64, f64, f64, f64),
+    /// Pad half-lengths A/2, B/2 \[m\].
+    pub half_m: (f64, f64),
+    /// Colour bar range \[Pa\].
+    pub range_pa: (f64, f64),
+}
+
+impl PressureLayout {
+    /// Pad coordinates (x, y) \[m\] under the pixel (px, py), or `None` off the pad.
+    pub fn to_xy(&self, px: f64, py: f64) -> Option<(f64, f64)> {
+        let (l, t, r, b) = self.pad_px;
+        if !(px >= l && px <= r && py >= t && py <= b) {
+            return None;
+        }
+        let x = -self.half_m.0 + (px - l) / (r - l) * 2.0 * self.half_m.0;
+        let y = self.half_m.1 - (py - t) / (b - t) * 2.0 * self.half_m.1;
+        Some((x, y))
+    }
+}
+
+impl PressureMap {
+    /// Pad half-lengths A/2, B/2 \[m\].
+    pub fn half(&self) -> (f64, f64) {
+        (
+            (self.nx - 1) as f64 * self.cell_m,
+            (self.ny - 1) as f64 * self.cell_m,
+        )
+    }
+
+    fn validate(&self) -> Result<(), PressureError> {
+        if self.nx < 2 || self.ny < 2 || self.p_pa.len() != self.nx * self.ny {
+            return Err(PressureError::Shape {
+                len: self.p_pa.len(),
+                nx: self.nx,
+                ny: self.ny,
+            });
+        }
+        let pos = |v: f64| v.is_finite() && v > 0.0;
+        for (field, ok) in [
+            ("cell_m", pos(self.cell_m)),
+            ("pa_pa", pos(self.pa_pa)),
+            ("scale", pos(self.scale) && self.scale <= 16.0),
+            ("p_pa", self.p_pa.iter().all(|&v| pos(v))),
+            ("p_top_pa", self.p_top_pa.is_none_or(pos)),
+        ] {
+            if !ok {
+                return Err(PressureError::NotFinite { field });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Pressure at pad point (x, y) \[m\] by bilinear interpolation (mirrored quarter);
+/// `None` off the pad or for a malformed map.
+pub fn pressure_at(map: &PressureMap, x: f64, y: f64) -> Option<f64> {
+    if map.validate().is_err() {
+        return None;
+    }
+    let (ax, ay) = (x.abs() / map.cell_m, y.abs() / map.cell_m);
+    let (mx, my) = ((map.nx - 1) as f64, (map.ny - 1) as f64);
+    if !(ax <= mx * (1.0 + 1e-12) && ay <= my * (1.0 + 1e-12)) {
+        return None;
+    }
+    let (ax, ay) = (ax.min(mx), ay.min(my));
+    let (i, j) = (
+        (ax.floor() as usize).min(map.nx - 2),
+        (ay.floor() as usize).min(map.ny - 2),
+    );
+    let (fx, fy) = (ax - i as f64, ay - j as f64);
+    let v = |i: usize, j: usize| map.p_pa[i * map.ny + j];
+    Some(
+        (1.0 - fx) * (1.0 - fy) * v(i, j)
+            + fx * (1.0 - fy) * v(i + 1, j)
+            + (1.0 - fx) * fy * v(i, j + 1)
+            + fx * fy * v(i + 1, j + 1),
+    )
+}
+
+fn backend<E: std::fmt::Debug>(e: E) -> PressureError {
+    PressureError::Backend(format!("{e:?}"))
+}
+
+/// Colour-bar tick values \[MPa\]: 3–6 round steps across (lo, hi).
+pub fn ticks_mpa(lo: f64, hi: f64) -> Vec<f64> {
+    let span = (hi - lo).max(1e-9);
+    let raw = span / 4.0;
+    let mag = 10f64.powf(raw.log10().floor());
+    let m = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .find(|m| span / (m * mag) <= 5.0)
+        .unwrap_or(10.0);
+    // n·m·10^e written as n·m / 10^−e for e < 0, so 0.3 prints and compares as 0.3.
+    let value = |n: f64| {
+        if mag < 1.0 {
+            n * m / (1.0 / mag).round()
+        } else {
+            n * m * mag
+        }
+    };
+    let first = (lo / (m * mag)).ceil();
+    (0..)
+        .map(|k| value(first + f64::from(k)))
+        .take_while(|&v| v <= hi * (1.0 + 1e-12))
+        .take(12)
+        .collect()
+}
+
+/// Draw the pressure map on `root` (the whole area is cleared).
+pub fn draw_pressure<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    map: &PressureMap,
+) -> Result<PressureLayout, PressureError> {
+    map.validate()?;
+    let s = map.scale;
+    let (wp, hp) = root.dim_in_pixel();
+    let (w, h) = (f64::from(wp), f64::from(hp));
+    if w < 200.0 * s || h < 120.0 * s {
+        return Err(PressureError::AreaTooSmall {
+            width: wp,
+            height: hp,
+        });
+    }
+    let (bg, fg) = if map.dark {
+        (RGBColor(17, 24, 39), RGBColor(229, 231, 235))
+    } else {
+        (RGBColor(255, 255, 255), RGBColor(17, 24, 39))
+    };
+    root.fill(&bg).map_err(backend)?;
+    let lo = map.pa_pa;
+    let hi = map
+        .p_top_pa
+        .unwrap_or_else(|| map.p_pa.iter().copied().fold(lo, f64::max))
+        .max(lo * (1.0 + 1e-9));
+    let font = |px: f64| {
+        TextStyle::from(FontDesc::new(
+            FontFamily::SansSerif,
+            px * s,
+            FontStyle::Normal,
+        ))
+        .color(&fg)
+    };
+    // Layout: title on top, colour bar on the right, the pad keeps its aspect.
+    let (top, bottom, left, bar_w) = (22.0 * s, 8.0 * s, 8.0 * s, 64.0 * s);
+    let (aw, ah) = (w - left - bar_w - 8.0 * s, h - top - bottom);
+    let (hx, hy) = map.half();
+    let k = (aw / (2.0 * hx)).min(ah / (2.0 * hy));
+    let (pw, ph) = (2.0 * hx * k, 2.0 * hy * k);
+    let (l, t) = (left + (aw - pw) / 2.0, top + (ah - ph) / 2.0);
+    let layout = PressureLayout {
+        pad_px: (l, t, l + pw, t + ph),
+        half_m: (hx, hy),
+        range_pa: (lo, hi),
+    };
+    root.draw_text(
+        "pressure p(x, y), whole pad",
+        &font(13.0).pos(Pos::new(HPos::Left, VPos::Top)),
+        (left as i32, (4.0 * s) as i32),
+    )
+    .map_err(backend)?;
+    // Heat map: blocks of at least 3 CSS px, at most ~160 across.
+    let block = (pw / 160.0).max(3.0 * s);
+    let (cols, rows) = ((pw / block).ceil() as usize, (ph / block).ceil() as usize);
+    for r in 0..rows {
+        for c in 0..cols {
+            let (x0, y0) = (l + c as f64 * block, t + r as f64 * block);
+            let (x1, y1) = ((x0 + block).min(l + pw), (y0 + block).min(t + ph));
+            let Some((x, y)) = layout.to_xy(0.5 * (x0 + x1), 0.5 * (y0 + y1)) else {
+                continue;
+            };
+            let p = pressure_at(map, x, y).unwrap_or(lo);
+            let col = pressure_color((p - lo) / (hi - lo));
+            root.draw(&Rectangle::new(
+                [(x0 as i32, y0 as i32), (x1.ceil() as i32, y1.ceil() as i32)],
+                col.filled(),
+            ))
+            .map_err(backend)?;
+        }
+    }
+    let px = |x: f64, y: f64| {
+        (
+            (l + (x + hx) / (2.0 * hx) * pw) as i32,
+            (t + (hy - y) / (2.0 * hy) * ph) as i32,
+        )
+    };
+    let outline = fg.stroke_width((1.5 * s).max(1.0) as u32);
+    let rect = |a: f64, b: f64| vec![px(-a, -b), px(a, -b), px(a, b), px(-a, b), px(-a, -b)];
+    root.draw(&PathElement::new(rect(hx, hy), outline))
+        .map_err(backend)?;
+    let (la, lb) = (map.loop_m.0 / 2.0, map.loop_m.1 / 2.0);
+    root.draw(&PathElement::new(rect(la, lb), outline))
+        .map_err(backend)?;
+    let rad = ((map.orifice_d_m / 2.0 * k) as i32).max((3.0 * s) as i32);
+    for (x, y) in [(la, 0.0), (-la, 0.0), (0.0, lb), (0.0, -lb)] {
+        root.draw(&Circle::new(px(x, y), rad, outline))
+            .map_err(backend)?;
+    }
+    draw_bar(
+        root,
+        map,
+        (l + pw + 16.0 * s, t, 14.0 * s, ph),
+        (lo, hi),
+        &fg,
+    )?;
+    Ok(layout)
+}
+
+/// The colour bar at (x, y, width, height) px with MPa ticks.
+fn draw_bar<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    map: &PressureMap,
+    (x, y, bw, bh): (f64, f64, f64, f64),
+    (lo, hi): (f64, f64),
+    fg: &RGBColor,
+) -> Result<(), PressureError> {
+    let s = map.scale;
+    let steps = 48;
+    for i in 0..steps {
+        let f0 = i as f64 / steps as f64;
+        let (y1, y0) = (
+            y + bh * (1.0 - f0),
+            y + bh * (1.0 - f0 - 1.0 / steps as f64),
+        );
+        let col = pressure_color(f0 + 0.5 / steps as f64);
+        root.draw(&Rectangle::new(
+            [(x as i32, y0 as i32), ((x + bw) as i32, y1.ceil() as i32)],
+            col.filled(),
+        ))
+        .map_err(backend)?;
+    }
+    let font = TextStyle::from(FontDesc::new(
+        FontFamily::SansSerif,
+        11.0 * s,
+        FontStyle::Normal,
+    ))
+    .color(fg);
+    for t in ticks_mpa(lo * 1e-6, hi * 1e-6) {
+        let py = y + bh * (1.0 - (t * 1e6 - lo) / (hi - lo));
+        root.draw(&PathElement::new(
+            vec![
+                ((x + bw) as i32, py as i32),
+                ((x + bw + 4.0 * s) as i32, py as i32),
+            ],
+            fg.stroke_width(1),
+        ))
+        .map_err(backend)?;
+        root.draw_text(
+            &format!("{t:.2}"),
+            &font.pos(Pos::new(HPos::Left, VPos::Center)),
+            ((x + bw + 6.0 * s) as i32, py as i32),
+        )
+        .map_err(backend)?;
+    }
+    root.draw_text(
+        "p [MPa]",
+        &font.pos(Pos::new(HPos::Left, VPos::Bottom)),
+        ((x - 4.0 * s) as i32, (y - 3.0 * s) as i32),
+    )
+    .map_err(backend)?;
+    Ok(())
+}
+
+/// The map as an SVG document of `width` × `height` px.
+#[cfg(feature = "svg")]
+pub fn render_pressure_svg(
+    map: &PressureMap,
+    width: u32,
+    height: u32,
+) -> Result<(String, PressureLayout), PressureError> {
+    use plotters::prelude::{IntoDrawingArea, SVGBackend};
+    let mut buf = String::new();
+    let layout = {
+        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
+        let l = draw_pressure(&root, map)?;
+        root.present().map_err(backend)?;
+        l
+    };
+    Ok((buf, layout))
+}
