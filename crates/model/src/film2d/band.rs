@@ -72,12 +72,12 @@ impl Envelope {
                 let mut s = self.vals[sk + j - fk];
                 let rk = &self.vals[sk + m0 - fk..sk + j - fk];
                 let rj = &self.vals[sj + m0 - fj..sj + j - fj];
-                s -= rk.iter().zip(rj).map(|(a, b)| a * b).sum::<f64>();
+                s -= dot(rk, rj);
                 let djj = self.vals[sj + j - fj];
                 self.vals[sk + j - fk] = s / djj;
             }
             let row = &self.vals[sk..sk + k - fk];
-            let d = self.vals[sk + k - fk] - row.iter().map(|a| a * a).sum::<f64>();
+            let d = self.vals[sk + k - fk] - dot(row, row);
             if !(d > 0.0) {
                 return Err(k);
             }
@@ -85,6 +85,23 @@ impl Envelope {
         }
         Ok(Cholesky { m: self })
     }
+}
+
+/// Dot product with four independent partial sums: a single running sum is bound by
+/// the latency of floating-point addition (the factorisation ran ~3× slower with it).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for ((s, xv), yv) in acc.iter_mut().zip(x).zip(y) {
+            *s += xv * yv;
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// The factor L of [`Envelope::factor`].
@@ -102,7 +119,7 @@ impl Cholesky {
         for k in 0..n {
             let (fk, sk) = (m.first[k], m.start[k]);
             let row = &m.vals[sk..sk + k - fk];
-            let s: f64 = row.iter().zip(&b[fk..k]).map(|(a, x)| a * x).sum();
+            let s = dot(row, &b[fk..k]);
             b[k] = (b[k] - s) / m.vals[sk + k - fk];
         }
         // Lᵀ x = y (columns of Lᵀ are rows of L).

@@ -118,8 +118,9 @@ fn solve_small(a: &mut [Vec<f64>], b: &mut [f64]) {
         b.swap(col, piv);
         for row in col + 1..n {
             let f = a[row][col] / a[col][col];
-            for k in col..n {
-                a[row][k] -= f * a[col][k];
+            let pivot_row = a[col].clone();
+            for (v, pv) in a[row][col..].iter_mut().zip(&pivot_row[col..]) {
+                *v -= f * pv;
             }
             b[row] -= f * b[col];
         }
