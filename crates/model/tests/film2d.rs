@@ -1,4 +1,4 @@
-//! The 2-D Reynolds film (FILM2D.md): grid convergence, the deep-groove limit, mass
+//! The 2-D Reynolds film (docs/MODEL.md, distributed film): grid convergence, the deep-groove limit, mass
 //! balance, quarter = whole pad, a 1-D closed form, and the 2-D steady curves.
 
 use aeropad_model::circuit::Circuit;

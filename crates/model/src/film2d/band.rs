@@ -4,8 +4,9 @@
 //! Why our own and not a crate: with the nodes numbered column by column (y fastest,
 //! the pad's short side), the film matrix at the default 0.25 mm cell has 7 200
 //! unknowns and an envelope of 60 below the diagonal; the dense band costs
-//! n·b²/2 ≈ 13 M multiply–adds, which is a few milliseconds natively (see the
-//! `film2d` bench), and the whole solver is ~100 lines with no dependency. `faer`
+//! n·b²/2 ≈ 13 M multiply–adds: one whole solve (factorisation, pocket responses,
+//! orifice Newton) measured 9.3 ms median natively (`cargo bench -p aeropad-model
+//! --bench film2d`, on a loaded 2-core machine), and the whole solver is ~100 lines with no dependency. `faer`
 //! (the well-kept sparse Cholesky in Rust) brings its SIMD/gemm stack (`faer`,
 //! `gemm-*`, `pulp`, `dyn-stack`, `reborrow`, …) into the worker's wasm bundle, where
 //! it could not use its SIMD paths anyway; at this size its supernodal ordering would

@@ -220,7 +220,7 @@ pub struct Conductance {
 }
 
 impl Conductance {
-    /// At gap `h` \[m\] for cell `cell` \[m\] (FILM2D.md: K_g of the triangular groove).
+    /// At gap `h` \[m\] for cell `cell` \[m\] (docs/MODEL.md, distributed film: K_g of the triangular groove).
     pub fn at(p: &Params, h: f64, cell: f64) -> Self {
         let den = 24.0 * p.mu * p.gas_r * p.temp;
         let (hg, wg) = (p.hg, p.wg);
