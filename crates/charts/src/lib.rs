@@ -111,6 +111,7 @@ pub mod describe;
 pub mod dynstiff;
 pub mod figure;
 mod pen;
+pub mod pressure;
 pub mod render;
 pub mod schematic;
 pub mod steady;
