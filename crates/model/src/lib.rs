@@ -8,10 +8,12 @@
 //! - [`steady`]: the load–gap characteristic by the P1 sweep; [`linear`]: eq 17–24
 //! - [`paper`]: the paper's slow time-stepping procedure (reference for tests, benches)
 //! - [`tune`]: settings for quasi-static infinite stiffness; [`presets`]: the figures
+//! - [`design`]: the k_m × x_n design map (classes, flat band) and design for a load range
 
 #![warn(missing_docs)]
 
 pub mod circuit;
+pub mod design;
 pub mod dynamics;
 pub mod error;
 pub mod export;
