@@ -45,6 +45,10 @@ pub enum Command {
     Partials(cmd::partials::PartialsArgs),
     /// k_m for a given x_n (--xn), or x_n for a given k_m (--km), at which the S-bend just vanishes
     Tune(cmd::tune::TuneArgs),
+    /// The (k_m, x_n) minimising the gap spread over a load range, as JSON
+    Design(cmd::design::DesignArgs),
+    /// The k_m × x_n design map (class and flat band per cell), as CSV
+    Map(cmd::map::MapArgs),
     /// The parameter table: keys, units, defaults and allowed ranges (Markdown)
     Keys(cmd::keys::KeysArgs),
     /// Response to a step of the external load (adaptive integration), as CSV over time
@@ -63,6 +67,8 @@ impl Command {
             Command::Point(a) => a.run(out),
             Command::Partials(a) => a.run(out),
             Command::Tune(a) => a.run(out),
+            Command::Design(a) => a.run(out),
+            Command::Map(a) => a.run(out),
             Command::Keys(a) => a.run(out),
             Command::Step(a) => a.run(out),
             Command::Stability(a) => a.run(out),

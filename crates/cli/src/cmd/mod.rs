@@ -3,8 +3,10 @@
 //! computes everything first and writes only when all of it succeeded.
 
 pub mod curve;
+pub mod design;
 pub mod dynstiff;
 pub mod keys;
+pub mod map;
 pub mod partials;
 pub mod point;
 pub mod stability;

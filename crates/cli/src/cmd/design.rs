@@ -1,0 +1,120 @@
+//! `aeropad design`: the (k_m, x_n) within the slider ranges that minimises the spread of
+//! all equilibrium gaps over a load range, as JSON. `--km` / `--xn`, if given, are
+//! searched over and do not matter; every other `--KEY` sets the pad and valve.
+
+use crate::args::{finite_f64, ParamFlags};
+use crate::error::{finite, CliError};
+use crate::output::{finite_or_null, write_json};
+use aeropad_model::design::{design, Design, DesignError, DesignRequest};
+use clap::Args;
+use serde::Serialize;
+use std::io::Write;
+
+/// Flags of `aeropad design`.
+#[derive(Debug, Clone, Args)]
+pub struct DesignArgs {
+    /// Lower end of the load range F_lo [N].
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = finite_f64)]
+    pub load_min: f64,
+    /// Upper end of the load range F_hi [N].
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = finite_f64)]
+    pub load_max: f64,
+    /// Gap tolerance the spread should meet [µm].
+    #[arg(long, value_name = "µm", default_value_t = 0.2, allow_negative_numbers = true, value_parser = finite_f64)]
+    pub tol_um: f64,
+    /// Model parameters (k_m and x_n are the design's unknowns).
+    #[command(flatten)]
+    pub params: ParamFlags,
+}
+
+/// The JSON record of `aeropad design` (display units).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DesignRecord {
+    /// Membrane stiffness [N/m].
+    pub km_n_per_m: f64,
+    /// Nozzle preload [µm].
+    pub xn_um: f64,
+    /// Spread of all equilibrium gaps over the range [µm].
+    pub gap_spread_um: f64,
+    /// Gap at F_lo [µm].
+    pub h_at_min_um: f64,
+    /// Gap at F_hi [µm].
+    pub h_at_max_um: f64,
+    /// Secant stiffness over the range [N/µm] (`null` if both gaps are equal).
+    #[serde(serialize_with = "finite_or_null")]
+    pub mean_stiffness_n_per_um: f64,
+    /// Air consumption at F_lo [Nl/min].
+    pub flow_nl_min_at_min: f64,
+    /// Air consumption at F_hi [Nl/min].
+    pub flow_nl_min_at_max: f64,
+    /// Whether the spread is within `--tol-um`.
+    pub meets_tolerance: bool,
+    /// The range designed for [N].
+    pub load_min_n: f64,
+    /// [N].
+    pub load_max_n: f64,
+    /// The tolerance [µm].
+    pub tol_um: f64,
+    /// Curves traced by the search.
+    pub curves: usize,
+}
+
+impl DesignRecord {
+    /// The record of a design for `req`, refusing NaN or infinite fields (but the secant).
+    pub fn new(d: &Design, req: &DesignRequest) -> Result<DesignRecord, CliError> {
+        if d.mean_stiffness.is_nan() {
+            return Err(CliError::NonFinite {
+                field: "mean_stiffness_n_per_um",
+            });
+        }
+        Ok(DesignRecord {
+            km_n_per_m: finite("km_n_per_m", d.km)?,
+            xn_um: finite("xn_um", d.xn * 1e6)?,
+            gap_spread_um: finite("gap_spread_um", d.spread * 1e6)?,
+            h_at_min_um: finite("h_at_min_um", d.h_at_min * 1e6)?,
+            h_at_max_um: finite("h_at_max_um", d.h_at_max * 1e6)?,
+            mean_stiffness_n_per_um: d.mean_stiffness * 1e-6,
+            flow_nl_min_at_min: finite("flow_nl_min_at_min", d.flow_nl_min_at_min)?,
+            flow_nl_min_at_max: finite("flow_nl_min_at_max", d.flow_nl_min_at_max)?,
+            meets_tolerance: d.meets_tolerance,
+            load_min_n: req.load_min,
+            load_max_n: req.load_max,
+            tol_um: req.tol * 1e6,
+            curves: d.curves,
+        })
+    }
+}
+
+/// The flag of a design input named by [`DesignError::field`].
+fn flag_of(field: &str) -> Option<&'static str> {
+    match field {
+        "load_min" => Some("--load-min"),
+        "load_max" => Some("--load-max"),
+        "tol" => Some("--tol-um"),
+        _ => None,
+    }
+}
+
+impl DesignArgs {
+    /// Design and write the JSON record.
+    pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
+        let params = self.params.resolve()?;
+        let req = DesignRequest {
+            load_min: self.load_min,
+            load_max: self.load_max,
+            tol: self.tol_um * 1e-6,
+        };
+        let d = design(&params, &req).map_err(|e| match (flag_of(e.field()), e) {
+            (_, DesignError::Solve(s)) => CliError::Solve(s),
+            (Some(flag), e) => CliError::Input {
+                flag,
+                rule: e.to_string(),
+            },
+            (None, e) => CliError::Input {
+                flag: "--load-max",
+                rule: e.to_string(),
+            },
+        })?;
+        write_json(out, &DesignRecord::new(&d, &req)?)
+    }
+}
