@@ -87,6 +87,7 @@
 pub mod axis;
 pub mod dynstiff;
 pub mod figure;
+pub mod map;
 pub mod schematic;
 pub mod steady;
 pub mod step;
