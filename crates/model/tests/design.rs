@@ -329,3 +329,34 @@ fn impossible_requests_name_the_field() {
     assert_eq!(e.field(), "load_max");
     assert!(e.to_string().contains("largest load"), "{e}");
 }
+
+#[test]
+fn issue10_threshold_line_separates_the_classes_along_each_row() {
+    let spec = MapSpec::new(6);
+    let p = Params::default();
+    let line = spec.threshold(&p);
+    assert_eq!(line.len(), 6);
+    let mut checked = 0;
+    for (j, &(xn, km_t)) in line.iter().enumerate() {
+        assert_eq!(xn, spec.xn(j));
+        let Some(km_t) = km_t else { continue };
+        for i in 0..6 {
+            let c = spec.cell(&p, i, j).unwrap();
+            if c.class == Class::Unregulated || (c.km / km_t - 1.0).abs() < 0.05 {
+                continue;
+            }
+            let want = if c.km < km_t {
+                Class::Overcompensated
+            } else {
+                Class::Compensated
+            };
+            assert_eq!(
+                c.class, want,
+                "cell ({i}, {j}): k_m {} vs threshold {km_t}",
+                c.km
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 12, "only {checked} cells checked");
+}

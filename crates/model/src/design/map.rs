@@ -111,6 +111,15 @@ impl MapSpec {
         cell(params, self.km(i), self.xn(j), self.delta, &self.curve)
     }
 
+    /// The threshold line: for each row's x_n, tune's k_m ([`threshold_km`]), as
+    /// (x_n \[m\], k_m \[N/m\]) — the input of the map chart's line. About 50 tuning
+    /// curves per row: compute it apart from the cells (e.g. after the first levels).
+    pub fn threshold(&self, params: &Params) -> Vec<(f64, Option<f64>)> {
+        (0..self.n)
+            .map(|j| (self.xn(j), threshold_km(params, self.xn(j))))
+            .collect()
+    }
+
     /// Every cell, row by row (x_n outer, k_m inner), computed in coarse-to-fine order;
     /// `keep_going(done, total)` is asked before each cell and stops the map (returning
     /// `None`) when false.
