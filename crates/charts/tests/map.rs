@@ -22,7 +22,7 @@ fn scene() -> MapScene {
             } else {
                 Class::Compensated
             };
-            let band = (j < 7).then(|| FlatBand {
+            let band = (j < 7).then_some(FlatBand {
                 load_lo: 100.0,
                 load_hi: 100.0 + 10.0 * i as f64,
                 gaps: GapRange {

@@ -360,3 +360,40 @@ fn issue10_threshold_line_separates_the_classes_along_each_row() {
     }
     assert!(checked >= 12, "only {checked} cells checked");
 }
+
+#[test]
+fn band_of_traced_curves_is_at_least_a_brute_force_scan() {
+    let delta = 0.2 * UM;
+    for (km, xn) in [(2.5e5, -20.0 * UM), (1.2e5, 0.0), (5e4, -40.0 * UM)] {
+        let c = solve_curve(&with(km, xn), &MAP_CURVE).unwrap();
+        let b = flat_band(&c, delta).expect("a band");
+        assert!(b.gaps.spread() <= delta * (1.0 + 1e-9), "{b:?}");
+        // For each F1 on a fine grid, the largest F2 with spread ≤ δ (the spread only
+        // grows with F2, so bisect); the band is at least as wide as every such interval.
+        let (fmin, fmax) = c.load_span();
+        let mut brute: f64 = 0.0;
+        for k in 0..=2000 {
+            let f1 = fmin + (fmax - fmin) * k as f64 / 2000.0;
+            let fits = |f2: f64| gap_range(&c, f1, f2).is_some_and(|g| g.spread() <= delta);
+            let (mut ok, mut no) = (f1, fmax);
+            if fits(fmax) {
+                ok = fmax;
+            } else {
+                for _ in 0..50 {
+                    let mid = 0.5 * (ok + no);
+                    if fits(mid) {
+                        ok = mid;
+                    } else {
+                        no = mid;
+                    }
+                }
+            }
+            brute = brute.max(ok - f1);
+        }
+        assert!(
+            b.width() >= brute * (1.0 - 1e-9),
+            "k_m {km}, x_n {xn}: band {} N < scan {brute} N",
+            b.width()
+        );
+    }
+}

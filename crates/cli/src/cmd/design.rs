@@ -60,8 +60,9 @@ pub struct DesignRecord {
 }
 
 impl DesignRecord {
-    /// The record of a design for `req`, refusing NaN or infinite fields (but the secant).
-    pub fn new(d: &Design, req: &DesignRequest) -> Result<DesignRecord, CliError> {
+    /// The record of a design for `req` (tolerance as given, in µm), refusing NaN or
+    /// infinite fields (but the secant).
+    pub fn new(d: &Design, req: &DesignRequest, tol_um: f64) -> Result<DesignRecord, CliError> {
         if d.mean_stiffness.is_nan() {
             return Err(CliError::NonFinite {
                 field: "mean_stiffness_n_per_um",
@@ -79,7 +80,7 @@ impl DesignRecord {
             meets_tolerance: d.meets_tolerance,
             load_min_n: req.load_min,
             load_max_n: req.load_max,
-            tol_um: req.tol * 1e6,
+            tol_um,
             curves: d.curves,
         })
     }
@@ -115,6 +116,6 @@ impl DesignArgs {
                 rule: e.to_string(),
             },
         })?;
-        write_json(out, &DesignRecord::new(&d, &req)?)
+        write_json(out, &DesignRecord::new(&d, &req, self.tol_um)?)
     }
 }

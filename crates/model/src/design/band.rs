@@ -109,46 +109,41 @@ fn in_window(a: (f64, f64), b: (f64, f64), w0: f64, w1: f64) -> Option<(f64, f64
     (t0 <= t1).then_some((t0, t1))
 }
 
-/// The widest interval of loads whose equilibria all lie in \[w0, w1\], for a curve
-/// whose load never decreases along it: one sweep, the good stretches are runs.
-fn widest_monotone(curve: &SteadyCurve, w0: f64, w1: f64) -> Option<(f64, f64)> {
-    let mut best: Option<(f64, f64)> = None;
-    let mut run: Option<(f64, f64)> = None;
-    let mut keep = |r: (f64, f64)| {
-        if best.is_none_or(|b| r.1 - r.0 > b.1 - b.0) {
-            best = Some(r);
+/// For a curve whose load never decreases along it: the stretch of loads around node
+/// `k` (inside the window \[w0, w1\]) over which the curve stays in the window, walking
+/// out from `k` to the first crossings of the window's edges.
+fn run_through(curve: &SteadyCurve, k: usize, w0: f64, w1: f64) -> (f64, f64) {
+    let pts = &curve.points;
+    let inside = |i: usize| pts[i].h >= w0 && pts[i].h <= w1;
+    let fh = |i: usize| (pts[i].load, pts[i].h);
+    let edge = |a: (f64, f64), b: (f64, f64)| {
+        // a inside, b outside: the load where the segment leaves the window.
+        let w = if b.1 > w1 { w1 } else { w0 };
+        if b.1 == a.1 {
+            a.0
+        } else {
+            a.0 + (w - a.1) / (b.1 - a.1) * (b.0 - a.0)
         }
     };
-    for (a, b) in segments(curve) {
-        let f = |t: f64| a.0 + t * (b.0 - a.0);
-        match in_window(a, b, w0, w1) {
-            None => {
-                if let Some(r) = run.take() {
-                    keep(r);
-                }
-            }
-            Some((t0, t1)) => {
-                run = match run {
-                    Some((s, _)) if t0 == 0.0 => Some((s, f(t1))),
-                    other => {
-                        if let Some(r) = other {
-                            keep(r);
-                        }
-                        Some((f(t0), f(t1)))
-                    }
-                };
-                if t1 < 1.0 {
-                    if let Some(r) = run.take() {
-                        keep(r);
-                    }
-                }
-            }
-        }
+    let mut lo = k;
+    while lo > 0 && inside(lo - 1) {
+        lo -= 1;
     }
-    if let Some(r) = run {
-        keep(r);
+    let left = if lo > 0 {
+        edge(fh(lo), fh(lo - 1))
+    } else {
+        pts[0].load
+    };
+    let mut hi = k;
+    while hi + 1 < pts.len() && inside(hi + 1) {
+        hi += 1;
     }
-    best
+    let right = if hi + 1 < pts.len() {
+        edge(fh(hi), fh(hi + 1))
+    } else {
+        pts[hi].load
+    };
+    (left, right)
 }
 
 /// The same for any curve: the loads of every segment part outside the window are
@@ -208,25 +203,30 @@ pub fn flat_band(curve: &SteadyCurve, delta: f64) -> Option<FlatBand> {
     let monotone = curve.points.windows(2).all(|w| w[1].load >= w[0].load);
     // Nodes exactly on the window's edge must count as inside.
     let slack = 1e-12 * delta;
-    let mut levels: Vec<f64> = curve
-        .points
-        .iter()
-        .flat_map(|p| [p.h, p.h - delta])
-        .collect();
-    if !monotone {
-        levels.extend(branch_levels(curve, delta));
-    }
     let mut best: Option<(f64, f64)> = None;
-    for w0 in levels {
-        let (lo, hi) = (w0 - slack, w0 + delta + slack);
-        let found = if monotone {
-            widest_monotone(curve, lo, hi)
-        } else {
-            widest_general(curve, lo, hi)
-        };
-        if let Some(r) = found {
-            if best.is_none_or(|b| r.1 - r.0 > b.1 - b.0) {
-                best = Some(r);
+    let mut keep = |r: (f64, f64)| {
+        if best.is_none_or(|b| r.1 - r.0 > b.1 - b.0) {
+            best = Some(r);
+        }
+    };
+    if monotone {
+        // The node that puts the window at a candidate lies in the closure of the run
+        // that changes there: walking out from it finds that run.
+        for (k, p) in curve.points.iter().enumerate() {
+            for w0 in [p.h, p.h - delta] {
+                keep(run_through(curve, k, w0 - slack, w0 + delta + slack));
+            }
+        }
+    } else {
+        let mut levels: Vec<f64> = curve
+            .points
+            .iter()
+            .flat_map(|p| [p.h, p.h - delta])
+            .collect();
+        levels.extend(branch_levels(curve, delta));
+        for w0 in levels {
+            if let Some(r) = widest_general(curve, w0 - slack, w0 + delta + slack) {
+                keep(r);
             }
         }
     }
