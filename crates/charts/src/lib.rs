@@ -110,6 +110,7 @@ pub mod axis;
 pub mod describe;
 pub mod dynstiff;
 pub mod figure;
+pub mod map;
 mod pen;
 pub mod pressure;
 pub mod render;

@@ -9,10 +9,12 @@
 //! - [`paper`]: the paper's slow time-stepping procedure (reference for tests, benches)
 //! - [`film2d`]: the distributed (2-D Reynolds) film and the steady curve with it
 //! - [`tune`]: settings for quasi-static infinite stiffness; [`presets`]: the figures
+//! - [`design`]: the k_m × x_n design map (classes, flat band) and design for a load range
 
 #![warn(missing_docs)]
 
 pub mod circuit;
+pub mod design;
 pub mod dynamics;
 pub mod error;
 pub mod export;
