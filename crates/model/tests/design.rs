@@ -46,6 +46,7 @@ fn hand_curve(pts: &[(f64, f64)]) -> SteadyCurve {
         b: Some(0),
         c: None,
         folds: Vec::new(),
+        ..SteadyCurve::default()
     }
 }
 
