@@ -1,0 +1,130 @@
+//! The canvases: the four steady charts ([`draw`]), and the helpers every chart uses
+//! (sizing the backing store, a message instead of a blank chart). A canvas that is not
+//! laid out (hidden, zero size) is skipped until its next resize.
+
+use crate::dom::{self, log_error, now_ms, set_text};
+use crate::draw_lab;
+use crate::effects::Draw;
+use crate::fmt::sig;
+use crate::model::Model;
+use crate::ui::{Ui, CHARTS};
+use aeropad_charts::{ChartKind, Layout, Scene};
+use plotters::coord::Shift;
+use plotters::drawing::DrawingArea;
+use plotters::prelude::IntoDrawingArea;
+use plotters_canvas::CanvasBackend;
+use wasm_bindgen::JsValue;
+use web_sys::HtmlCanvasElement;
+
+/// A canvas's drawing area at the device's pixel ratio.
+pub type Root = DrawingArea<CanvasBackend, Shift>;
+
+/// Draw what `what` asks for.
+pub fn draw(ui: &Ui, m: &mut Model, what: Draw) {
+    let dpr = device_pixel_ratio();
+    if what.steady {
+        steady(ui, m, dpr);
+    }
+    if what.dynstiff {
+        draw_lab::dynstiff(ui, m, dpr);
+    }
+    if what.lab_frame {
+        draw_lab::frame(ui, m, dpr);
+    }
+}
+
+/// The four charts of the current scene at the canvases' current size, the status line
+/// and the test hooks `data-render-seq` and `data-curves-seq`.
+fn steady(ui: &Ui, m: &mut Model, dpr: f64) {
+    let marker = m.picked_point();
+    let Some(scene) = m.scene.as_mut() else {
+        return;
+    };
+    let t0 = now_ms();
+    scene.scale = dpr;
+    scene.dark = m.dark;
+    scene.marker = marker;
+    for (i, (kind, _, _)) in CHARTS.iter().enumerate() {
+        m.layouts[i] = draw_chart(&ui.canvases[i], *kind, scene, dpr);
+    }
+    let _ = ui
+        .body
+        .set_attribute("data-render-seq", &m.render_seq.to_string());
+    let _ = ui
+        .body
+        .set_attribute("data-curves-seq", &m.curves_seq.to_string());
+    let draw_ms = now_ms() - t0;
+    set_text(
+        &ui.status,
+        &format!(
+            "Model worker: {} ms for {} points (lab {} ms) · charts drawn in {} ms",
+            sig(m.last_worker_ms, 3),
+            m.last_points,
+            sig(m.last_lab_ms, 3),
+            sig(draw_ms, 3)
+        ),
+    );
+}
+
+/// Draw `kind` on `canvas` (`None`: not laid out, or it could not be drawn).
+fn draw_chart(
+    canvas: &HtmlCanvasElement,
+    kind: ChartKind,
+    scene: &Scene,
+    dpr: f64,
+) -> Option<Layout> {
+    let root = canvas_root(canvas, dpr)?;
+    match aeropad_charts::draw(&root, kind, scene) {
+        Ok(layout) => Some(layout),
+        Err(e) => {
+            if let Err(e2) = aeropad_charts::draw_message(&root, &e.to_string(), scene) {
+                log_error(
+                    "cannot draw a chart",
+                    &JsValue::from_str(&format!("{e}; {e2}")),
+                );
+            }
+            None
+        }
+    }
+}
+
+/// Size `canvas`'s backing store to its CSS size × `dpr` and give its drawing area
+/// (`None`: the canvas is not laid out, e.g. hidden).
+pub fn canvas_root(canvas: &HtmlCanvasElement, dpr: f64) -> Option<Root> {
+    let rect = canvas.get_bounding_client_rect();
+    let (w, h) = (
+        (rect.width() * dpr).round() as u32,
+        (rect.height() * dpr).round() as u32,
+    );
+    if w == 0 || h == 0 {
+        return None;
+    }
+    if canvas.width() != w {
+        canvas.set_width(w);
+    }
+    if canvas.height() != h {
+        canvas.set_height(h);
+    }
+    Some(CanvasBackend::with_canvas_object(canvas.clone())?.into_drawing_area())
+}
+
+/// Write `message` on the canvas (a chart that cannot be drawn says why, never blank).
+pub fn canvas_message(canvas: &HtmlCanvasElement, message: &str, dark: bool, dpr: f64) {
+    let Some(root) = canvas_root(canvas, dpr) else {
+        return;
+    };
+    let style = Scene {
+        dark,
+        scale: dpr,
+        ..Scene::default()
+    };
+    if let Err(e) = aeropad_charts::draw_message(&root, message, &style) {
+        log_error("cannot draw a message", &JsValue::from_str(&e.to_string()));
+    }
+}
+
+fn device_pixel_ratio() -> f64 {
+    dom::window()
+        .map_or(1.0, |w| w.device_pixel_ratio())
+        .clamp(0.5, 8.0)
+}

@@ -1,0 +1,173 @@
+//! The lab's canvases: the dynamic stiffness chart, and one animation frame (the four
+//! step charts, the schematic and the step readouts at the clock's time).
+
+use crate::dom::set_text;
+use crate::draw::{canvas_message, canvas_root};
+use crate::fmt::sig;
+use crate::lab;
+use crate::model::Model;
+use crate::ui::Ui;
+use aeropad_charts::{ChartError, DynStiffScene, Prediction, SchematicScene, StepKind, StepScene};
+use aeropad_model::dynamics::Transient;
+use aeropad_model::query::format_number;
+use aeropad_worker::protocol::{LabResult, Predicted};
+
+/// The dynamic stiffness chart of the drawn lab.
+pub fn dynstiff(ui: &Ui, m: &Model, dpr: f64) {
+    let canvas = &ui.lab.dynstiff;
+    let Some(l) = &m.lab else { return };
+    match &l.dynamic_stiffness {
+        Some(Ok(sweep)) => {
+            let Some(root) = canvas_root(canvas, dpr) else {
+                return;
+            };
+            let scene = DynStiffScene {
+                dark: m.dark,
+                scale: dpr,
+                ..DynStiffScene::new(sweep)
+            };
+            if let Err(e) = aeropad_charts::draw_dynamic_stiffness(&root, &scene) {
+                canvas_message(canvas, &e.to_string(), m.dark, dpr);
+            }
+        }
+        Some(Err(e)) => {
+            let text = format!("Dynamic stiffness: {}", e.message);
+            canvas_message(canvas, &text, m.dark, dpr);
+        }
+        None => {}
+    }
+}
+
+/// The step charts and the schematic at the animation clock, and the lab's readouts
+/// and test hooks (`data-step-state`, `data-step-t` on `#lab`).
+pub fn frame(ui: &Ui, m: &Model, dpr: f64) {
+    let Some(l) = &m.lab else { return };
+    let lab_ui = &ui.lab;
+    let t = m.clock.t_s;
+    let [time, gap_now, final_gap, predicted, outcome] = &lab_ui.step_ro;
+    let _ = lab_ui
+        .lab
+        .set_attribute("data-step-state", m.clock.play.as_str());
+    let _ = lab_ui
+        .lab
+        .set_attribute("data-step-t", &format_number((t * 1e6).round() / 1e3));
+    set_text(predicted, &prediction_text(l));
+    let run = match &l.transient {
+        Ok(run) => run,
+        Err(e) => {
+            for canvas in &lab_ui.step_canvases {
+                let text = format!("Step response: {}", e.message);
+                canvas_message(canvas, &text, m.dark, dpr);
+            }
+            for el in [time, gap_now, final_gap] {
+                set_text(el, "—");
+            }
+            set_text(outcome, &format!("not computed: {}", e.message));
+            let scene = SchematicScene::from_point(&m.lab_params, &l.operating);
+            schematic(ui, m, scene, dpr);
+            return;
+        }
+    };
+    let unstable = l.stability.as_ref().is_ok_and(|s| !s.stable);
+    step_charts(ui, m, l, run, unstable, dpr);
+    set_text(time, &format!("{} ms", sig(t * 1e3, 3)));
+    set_text(
+        gap_now,
+        &lab::value_at(&run.samples, t, |s| s.h)
+            .map_or("—".into(), |h| format!("{} µm", sig(h * 1e6, 4))),
+    );
+    set_text(
+        final_gap,
+        &run.samples
+            .last()
+            .map_or("—".into(), |s| format!("{} µm", sig(s.h * 1e6, 4))),
+    );
+    let mut text = lab::outcome_text(&run.outcome);
+    if unstable {
+        text.push_str("; the operating point is dynamically unstable");
+    }
+    set_text(outcome, &text);
+    schematic(ui, m, schematic_scene(m, l, run), dpr);
+}
+
+fn prediction_text(l: &LabResult) -> String {
+    match l.prediction {
+        Predicted::Steady(p) => {
+            format!("{} µm at F + ΔF = {} N", sig(p.h * 1e6, 4), sig(p.load, 4))
+        }
+        Predicted::NoEquilibrium => format!(
+            "no equilibrium at F + ΔF = {} N",
+            sig(l.load_n + l.step_n, 4)
+        ),
+    }
+}
+
+fn step_charts(ui: &Ui, m: &Model, l: &LabResult, run: &Transient, unstable: bool, dpr: f64) {
+    let prediction = match l.prediction {
+        Predicted::Steady(p) => Prediction::Steady(p),
+        Predicted::NoEquilibrium => Prediction::NoEquilibrium,
+    };
+    for (canvas, kind) in ui.lab.step_canvases.iter().zip(StepKind::ALL) {
+        let scene = StepScene {
+            t_now_s: Some(m.clock.t_s),
+            prediction,
+            unstable,
+            dark: m.dark,
+            scale: dpr,
+            ..StepScene::new(run)
+        };
+        let Some(root) = canvas_root(canvas, dpr) else {
+            continue;
+        };
+        if let Err(e) = aeropad_charts::draw_step(&root, kind, &scene) {
+            canvas_message(canvas, &e.to_string(), m.dark, dpr);
+        }
+    }
+}
+
+/// The schematic at the clock's sample, with fixed scales over the whole run, so the
+/// drawing does not jump while it plays.
+fn schematic_scene(
+    m: &Model,
+    l: &LabResult,
+    run: &Transient,
+) -> Result<SchematicScene, ChartError> {
+    let scene = match lab::sample_at(&run.samples, m.clock.t_s) {
+        Some(s) => SchematicScene::from_sample(&m.lab_params, s),
+        None => SchematicScene::from_point(&m.lab_params, &l.operating),
+    };
+    let flow_ref = run
+        .samples
+        .iter()
+        .map(|s| s.flow)
+        .fold(l.operating.flow, f64::max);
+    let h_top = run
+        .samples
+        .iter()
+        .map(|s| s.h)
+        .fold(l.operating.h, f64::max);
+    scene.map(|sc| SchematicScene {
+        flow_ref: (flow_ref > 0.0 && flow_ref.is_finite()).then_some(flow_ref),
+        h_max: sc.h_max.max(1.25 * h_top),
+        ..sc
+    })
+}
+
+/// Draw the schematic; a canvas that is not laid out is skipped (not an error).
+fn schematic(ui: &Ui, m: &Model, scene: Result<SchematicScene, ChartError>, dpr: f64) {
+    let canvas = &ui.lab.schematic;
+    let Some(root) = canvas_root(canvas, dpr) else {
+        return;
+    };
+    let result = scene.and_then(|sc| {
+        let sc = SchematicScene {
+            dark: m.dark,
+            scale: dpr,
+            ..sc
+        };
+        aeropad_charts::draw_schematic(&root, &sc).map(|_| ())
+    });
+    if let Err(e) = result {
+        canvas_message(canvas, &format!("Schematic: {e}"), m.dark, dpr);
+    }
+}

@@ -1,0 +1,113 @@
+//! What [`crate::update::update`] asks the page to do: plain data, applied by
+//! [`crate::app`] after the model has been updated (so every panel reads the final state).
+
+use crate::msg::Msg;
+use aeropad_worker::protocol::ToWorker;
+
+/// The effects of one message, applied in field order.
+#[derive(Debug, Default, Clone, PartialEq)]
+pub struct Effects {
+    /// Terminate the current worker.
+    pub terminate_worker: bool,
+    /// Start worker number `gen` (after terminating the old one).
+    pub spawn_worker: Option<u32>,
+    /// Messages to post to the worker, in order.
+    pub post: Vec<ToWorker>,
+    /// Timers to start: after this many ms, send this message.
+    pub timers: Vec<(f64, Msg)>,
+    /// Write this query string (no `?`) into the address bar now.
+    pub write_url: Option<String>,
+    /// Panels to re-render, in order.
+    pub render: Vec<Render>,
+    /// Canvases to draw now.
+    pub draw: Draw,
+    /// Request an animation frame (coalesced: at most one is pending).
+    pub frame: bool,
+    /// Copy the page URL to the clipboard (after `write_url`).
+    pub copy_link: bool,
+    /// Download the drawn curves as CSV.
+    pub export_csv: bool,
+    /// Download steady chart number `n` as PNG.
+    pub export_png: Option<usize>,
+}
+
+impl Effects {
+    /// Re-render `r` (once: a second identical request is dropped).
+    pub fn render(&mut self, r: Render) {
+        if !self.render.contains(&r) {
+            self.render.push(r);
+        }
+    }
+
+    /// Whether a posted message is a solve request.
+    pub fn solves(&self) -> impl Iterator<Item = &aeropad_worker::protocol::SolveRequest> {
+        self.post.iter().filter_map(|m| match m {
+            ToWorker::Solve(r) => Some(r),
+            _ => None,
+        })
+    }
+}
+
+/// Which canvases to draw.
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub struct Draw {
+    /// The four steady charts (and the status line, `data-render-seq`, `data-curves-seq`).
+    pub steady: bool,
+    /// The dynamic stiffness chart.
+    pub dynstiff: bool,
+    /// The step charts and the schematic at the animation clock, with the lab readouts.
+    pub lab_frame: bool,
+}
+
+/// One panel's DOM writes (each reads the model when applied).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Render {
+    /// Every control shows the state (`typing`: the number field left alone).
+    Controls {
+        /// The field being typed in.
+        typing: Option<usize>,
+    },
+    /// Show or clear key `key`'s field error.
+    ControlError {
+        /// Key index.
+        key: usize,
+        /// The message (`None`: clear).
+        message: Option<String>,
+    },
+    /// Clear every field error.
+    ClearControlErrors,
+    /// Key `key`'s number field shows the value in force.
+    ControlValue(usize),
+    /// The lab's load number field shows this load \[N\].
+    LoadField(f64),
+    /// The lab's step slider (`to_range`) or number field shows this step \[N\].
+    StepField {
+        /// The value \[N\].
+        value: f64,
+        /// Write the slider (else the number field).
+        to_range: bool,
+    },
+    /// The lab's panel (load span, eq-24 terms, stability) from the model's lab.
+    LabPanel,
+    /// The readout of the picked point.
+    Readout,
+    /// The pins' list.
+    Pins,
+    /// `aria-busy` on the charts.
+    Busy,
+    /// The status line.
+    Status(String),
+    /// The worker alert (`None`: hidden).
+    WorkerAlert(Option<String>),
+    /// The tuning / pin status line.
+    TuneStatus(String),
+    /// `data-folds` and `data-unstable-points` on the charts.
+    ChartHooks {
+        /// Folds of the primary curve.
+        folds: usize,
+        /// Dynamically unstable points of it.
+        unstable: usize,
+    },
+    /// `data-worker-gen` on `<body>`.
+    WorkerGen(u32),
+}

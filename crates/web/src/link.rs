@@ -1,0 +1,100 @@
+//! The worker link's DOM side: spawn worker number `gen` (under the test-fault name
+//! when asked), turn its events into [`Msg`]s tagged with `gen`, post, terminate.
+//! What to send and when (Ready before work, newest only, watchdog, restart) is
+//! decided in [`crate::update`].
+
+use crate::app::Dispatcher;
+use crate::dom::{listen, JsResult};
+use crate::msg::{Loss, Msg};
+use aeropad_worker::js::{from_js, to_js};
+use aeropad_worker::protocol::{FromWorker, ToWorker, TEST_FAULTS_WORKER_NAME, WORKER_NAME};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{ErrorEvent, MessageEvent, Worker, WorkerOptions, WorkerType};
+
+/// The worker script Trunk writes for the `data-type="worker"` link (`<bin>_loader.js`).
+const WORKER_URL: &str = "./aeropad-worker_loader.js";
+
+/// The running worker, if any.
+#[derive(Debug)]
+pub struct Link {
+    worker: Option<Worker>,
+    /// Start workers under the name that makes them honour test faults.
+    faults: bool,
+}
+
+impl Link {
+    /// No worker yet; `faults`: the test hook asked for fault injection.
+    pub fn new(faults: bool) -> Self {
+        Link {
+            worker: None,
+            faults,
+        }
+    }
+
+    /// Start worker number `gen` and listen to it.
+    pub fn spawn(&mut self, gen: u32, d: &Dispatcher) -> JsResult<()> {
+        let opts = WorkerOptions::new();
+        opts.set_type(WorkerType::Module);
+        opts.set_name(if self.faults {
+            TEST_FAULTS_WORKER_NAME
+        } else {
+            WORKER_NAME
+        });
+        let worker = Worker::new_with_options(WORKER_URL, &opts)?;
+        wire(&worker, gen, d)?;
+        self.worker = Some(worker);
+        Ok(())
+    }
+
+    /// Terminate the worker (its pending events are ignored by their `gen`).
+    pub fn terminate(&mut self) {
+        if let Some(w) = self.worker.take() {
+            w.terminate();
+        }
+    }
+
+    /// Post a message to the worker.
+    pub fn send(&self, msg: &ToWorker) -> JsResult<()> {
+        let worker = self
+            .worker
+            .as_ref()
+            .ok_or_else(|| JsValue::from_str("no model worker is running"))?;
+        let value = to_js(msg).map_err(|e| JsValue::from_str(&e.to_string()))?;
+        worker.post_message(&value)
+    }
+}
+
+/// Worker `gen`'s events as messages.
+fn wire(worker: &Worker, gen: u32, d: &Dispatcher) -> JsResult<()> {
+    let d1 = d.clone();
+    listen(worker, "message", move |ev: MessageEvent| {
+        d1.send(match from_js::<FromWorker>(ev.data()) {
+            Ok(msg) => Msg::Worker { gen, msg },
+            Err(e) => Msg::WorkerUnreadable {
+                gen,
+                what: e.to_string(),
+            },
+        });
+    })?;
+    let d2 = d.clone();
+    listen(worker, "messageerror", move |_: MessageEvent| {
+        d2.send(Msg::WorkerUnreadable {
+            gen,
+            what: "a message from the model worker could not be received".into(),
+        });
+    })?;
+    let d3 = d.clone();
+    // An uncaught exception in the worker (a wasm trap after a panic) is an ErrorEvent;
+    // a worker script that cannot be loaded fires a plain Event.
+    listen(worker, "error", move |ev: web_sys::Event| {
+        ev.prevent_default();
+        let message = ev
+            .dyn_ref::<ErrorEvent>()
+            .map(|e| e.message())
+            .filter(|m| !m.is_empty());
+        let loss = message.map_or(Loss::NotLoaded, Loss::Error);
+        d3.send(Msg::WorkerFailed { gen, loss });
+    })?;
+    Ok(())
+}

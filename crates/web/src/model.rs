@@ -1,0 +1,205 @@
+//! The page's state as plain data ([`Model`]): what the user set ([`PageState`]), the
+//! worker link's bookkeeping, the drawn answer and the step animation. No DOM handle:
+//! [`crate::update`] changes it, the panels in [`crate::view`] read it.
+
+use crate::lab::{Clock, Play};
+use crate::schedule::{Scheduler, Watchdog};
+use crate::state::PageState;
+use crate::ui::CHARTS;
+use aeropad_charts::{Layout, Scene};
+use aeropad_model::params::Params;
+use aeropad_model::query::format_number;
+use aeropad_model::steady::CurvePoint;
+use aeropad_worker::protocol::{FamilyMember, LabResult, TuneTarget, MAX_STEP_DURATION_S};
+
+/// Default slow-motion factor of the step animation (simulated s per real s).
+pub const DEFAULT_SPEED: f64 = 0.005;
+/// Default simulated duration of the step response \[s\].
+pub const DEFAULT_DURATION_S: f64 = 0.06;
+/// Shortest interval between two `history.replaceState` calls \[ms\] (browsers throttle
+/// more than ~100 per 10 s); the last state is always written.
+pub const URL_INTERVAL_MS: f64 = 150.0;
+/// Least time between two drawn frames of the step animation \[ms\].
+pub const ANIM_FRAME_MS: f64 = 30.0;
+/// Longest distance from the pointer to a picked point \[CSS px\].
+pub const PICK_RADIUS_CSS: f64 = 48.0;
+
+/// Which point the readout and the markers show: a series of the scene (`None`: the
+/// passive pad) and a point index in it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Picked {
+    /// Series index (`None`: the passive pad).
+    pub series: Option<usize>,
+    /// Point index.
+    pub index: usize,
+}
+
+/// What a set of curves was computed for: parameters and family.
+pub type CurvesKey = (Params, Vec<FamilyMember>);
+
+/// The page's whole state.
+#[derive(Debug)]
+pub struct Model {
+    /// Time of the message being handled \[ms, `performance.now()`\] (set by the dispatcher).
+    pub now_ms: f64,
+    /// What the user set (mirrored in the URL).
+    pub state: PageState,
+    /// Request coalescing.
+    pub scheduler: Scheduler,
+    /// Deadlines of the worker.
+    pub watchdog: Watchdog,
+    /// When the armed watchdog timer fires \[ms\] (`None`: none armed).
+    pub watchdog_timer_at: Option<f64>,
+    /// Number of workers started so far; events of older workers are ignored.
+    pub worker_gen: u32,
+    /// Whether worker `worker_gen` is running (false between a loss and its replacement).
+    pub worker_alive: bool,
+    /// What happened to the last lost worker, shown until an answer to a request made
+    /// after the loss is drawn; with the newest request id at the time of the loss.
+    pub loss_notice: Option<(String, u64)>,
+    /// The last drawn answer (curves as chart series), with the marker.
+    pub scene: Option<Scene>,
+    /// The steady charts' layouts as last drawn (`None`: not drawn).
+    pub layouts: Vec<Option<Layout>>,
+    /// The picked point.
+    pub picked: Option<Picked>,
+    /// Dark colour scheme.
+    pub dark: bool,
+    /// Steady redraws so far (`data-render-seq`).
+    pub render_seq: u64,
+    /// Steady redraws that showed a new worker answer (`data-curves-seq`).
+    pub curves_seq: u64,
+    /// When the URL was last written \[ms\].
+    pub url_written_at: f64,
+    /// A URL timer is running.
+    pub url_timer: bool,
+    /// Worker time, point count and lab time of the drawn answer, for the status line.
+    pub last_worker_ms: f64,
+    /// Points of the drawn answer.
+    pub last_points: usize,
+    /// Lab time of the drawn answer \[ms\].
+    pub last_lab_ms: f64,
+    /// The lab's charts need redrawing at the next steady redraw.
+    pub lab_dirty: bool,
+    /// The drawn curves came without their lab; a complete request follows when idle.
+    pub lab_missing: bool,
+    /// What the newest request's curves were computed for.
+    pub requested_curves: Option<CurvesKey>,
+    /// What the drawn curves were computed for.
+    pub drawn_curves: Option<CurvesKey>,
+    /// The parameters (valve keys at their defaults) of the drawn passive-pad curve.
+    pub drawn_passive: Option<Params>,
+    /// The lab of the drawn answer.
+    pub lab: Option<LabResult>,
+    /// The parameters the lab belongs to.
+    pub lab_params: Params,
+    /// The step animation's clock.
+    pub clock: Clock,
+    /// The animation wants the next frame.
+    pub anim_pending: bool,
+    /// Time stamp of the animation's previous frame \[ms\].
+    pub anim_last_ms: Option<f64>,
+    /// Time stamp of the last drawn animation frame \[ms\].
+    pub anim_drawn_ms: Option<f64>,
+    /// The steady charts want the next frame.
+    pub frame_wanted: bool,
+    /// Tuning to send with the next request.
+    pub tune_next: Option<TuneTarget>,
+    /// Simulated duration of the step response \[s\].
+    pub duration_s: f64,
+}
+
+impl Model {
+    /// The model at start: `state` from the link, the colour scheme, the watchdog.
+    pub fn new(state: PageState, dark: bool, watchdog: Watchdog) -> Self {
+        Model {
+            now_ms: 0.0,
+            state,
+            scheduler: Scheduler::new(),
+            watchdog,
+            watchdog_timer_at: None,
+            worker_gen: 0,
+            worker_alive: false,
+            loss_notice: None,
+            scene: None,
+            layouts: vec![None; CHARTS.len()],
+            picked: None,
+            dark,
+            render_seq: 0,
+            curves_seq: 0,
+            url_written_at: f64::NEG_INFINITY,
+            url_timer: false,
+            last_worker_ms: 0.0,
+            last_points: 0,
+            last_lab_ms: 0.0,
+            lab_dirty: true,
+            lab_missing: false,
+            requested_curves: None,
+            drawn_curves: None,
+            drawn_passive: None,
+            lab: None,
+            lab_params: Params::default(),
+            clock: Clock {
+                play: Play::Paused,
+                t_s: 0.0,
+                end_s: 0.0,
+                speed: DEFAULT_SPEED,
+            },
+            anim_pending: false,
+            anim_last_ms: None,
+            anim_drawn_ms: None,
+            frame_wanted: false,
+            tune_next: None,
+            duration_s: DEFAULT_DURATION_S,
+        }
+    }
+
+    /// Whether a request is in flight or waiting.
+    pub fn busy(&self) -> bool {
+        self.scheduler.in_flight().is_some() || self.scheduler.has_pending()
+    }
+
+    /// The picked point of the drawn scene.
+    pub fn picked_point(&self) -> Option<CurvePoint> {
+        let (scene, p) = (self.scene.as_ref()?, self.picked?);
+        let curve = match p.series {
+            Some(i) => &scene.series.get(i)?.curve,
+            None => scene.passive.as_ref()?,
+        };
+        curve.points.get(p.index).copied()
+    }
+}
+
+/// The run duration a select's value asks for \[s\] (else [`DEFAULT_DURATION_S`]).
+pub fn duration_s(text: &str) -> f64 {
+    crate::msg::finite_number(text)
+        .filter(|d| *d > 0.0 && *d <= MAX_STEP_DURATION_S)
+        .unwrap_or(DEFAULT_DURATION_S)
+}
+
+/// Legend label of a single curve: the two main parameters.
+pub fn primary_label(p: &Params) -> String {
+    format!(
+        "k_m = {} N/m, x_n = {} µm",
+        format_number(p.km),
+        format_number(p.xn * 1e6)
+    )
+}
+
+/// `p` with every valve-only parameter at its default: two configurations with equal
+/// results have the same passive pad (orifices fed straight from Ps).
+pub fn passive_pad_params(p: &Params) -> Params {
+    let d = Params::default();
+    Params {
+        km: d.km,
+        xn: d.xn,
+        xbp: d.xbp,
+        dn: d.dn,
+        dm: d.dm,
+        s: d.s,
+        v1: d.v1,
+        mass: d.mass,
+        h_contact: d.h_contact,
+        ..*p
+    }
+}

@@ -1,0 +1,139 @@
+//! The steady charts' picking and keyboard navigation, redraw frames, and the step
+//! animation's clock.
+
+use super::{controls::set_load, draw_steady, schedule_anim, schedule_frame};
+use crate::effects::{Effects, Render};
+use crate::lab::Play;
+use crate::model::{Model, Picked, ANIM_FRAME_MS, PICK_RADIUS_CSS};
+use crate::msg::{finite_number, Msg, Nav, PlayAction};
+use crate::pick;
+use crate::ui::CHARTS;
+
+/// Pointer, keyboard, theme, size and frame messages.
+pub(super) fn charts(m: &mut Model, msg: Msg, fx: &mut Effects) {
+    match msg {
+        Msg::Pointer { chart, x, y } => {
+            pick_at(m, fx, chart, x, y);
+            schedule_frame(m, fx);
+        }
+        // Clicking (tapping) the load chart moves the operating point to the nearest
+        // point's load.
+        Msg::LoadChartClick { x, y } => {
+            pick_at(m, fx, 0, x, y);
+            picked_to_load(m, fx);
+        }
+        Msg::Navigate(nav) => {
+            navigate(m, nav);
+            fx.render(Render::Readout);
+            schedule_frame(m, fx);
+        }
+        Msg::PickedToLoad => picked_to_load(m, fx),
+        Msg::Play(action) => {
+            match action {
+                PlayAction::Play => m.clock.play(),
+                PlayAction::Pause => m.clock.pause(),
+                PlayAction::Restart => m.clock.restart(),
+            }
+            m.anim_last_ms = None;
+            fx.draw.lab_frame = true;
+            schedule_anim(m, fx);
+        }
+        Msg::Speed(text) => {
+            if let Some(v) = finite_number(&text).filter(|v| *v > 0.0) {
+                m.clock.speed = v;
+            }
+        }
+        Msg::Resized => {
+            m.lab_dirty = true;
+            schedule_frame(m, fx);
+        }
+        Msg::Theme(dark) => {
+            m.dark = dark;
+            m.lab_dirty = true;
+            fx.render(Render::Pins);
+            schedule_frame(m, fx);
+        }
+        Msg::Frame(ts) => frame(m, fx, ts),
+        _ => {}
+    }
+}
+
+/// The readout's point becomes the operating point.
+fn picked_to_load(m: &mut Model, fx: &mut Effects) {
+    if let Some(p) = m.picked_point() {
+        set_load(m, fx, p.load, false);
+    }
+}
+
+/// One animation frame: the steady redraw it was asked for, and the animation's step.
+fn frame(m: &mut Model, fx: &mut Effects, ts: f64) {
+    if std::mem::take(&mut m.frame_wanted) {
+        draw_steady(m, fx, false);
+    }
+    if !std::mem::take(&mut m.anim_pending) {
+        return;
+    }
+    if let Some(last) = m.anim_last_ms {
+        m.clock.advance(ts - last);
+    }
+    m.anim_last_ms = Some(ts);
+    // Slow motion needs no 60 fps: draw at most every 30 ms, and not at all while the
+    // worker is busy with a newer state (its answer will replace this lab), so that
+    // the animation never delays a slider's redraw. The last frame is always drawn.
+    let due = m.anim_drawn_ms.is_none_or(|d| ts - d >= ANIM_FRAME_MS);
+    let playing = m.clock.play == Play::Playing;
+    if !playing || (due && !m.busy()) {
+        fx.draw.lab_frame = true;
+        m.anim_drawn_ms = Some(ts);
+    }
+    if playing {
+        schedule_anim(m, fx);
+    } else {
+        m.anim_last_ms = None;
+    }
+}
+
+/// Pick the point nearest to backend pixel (`x`, `y`) of steady chart `chart`.
+fn pick_at(m: &mut Model, fx: &mut Effects, chart: usize, x: f64, y: f64) {
+    let (Some(scene), Some(Some(layout))) = (m.scene.as_ref(), m.layouts.get(chart)) else {
+        return;
+    };
+    let radius = PICK_RADIUS_CSS * scene.scale;
+    if let Some(hit) = aeropad_charts::nearest(CHARTS[chart].0, scene, layout, x, y) {
+        if hit.distance_px <= radius {
+            m.picked = Some(Picked {
+                series: hit.series,
+                index: hit.index,
+            });
+            fx.render(Render::Readout);
+        }
+    }
+}
+
+/// Move the picked point along its curve (the primary curve when none is picked).
+fn navigate(m: &mut Model, nav: Nav) {
+    let Some(scene) = m.scene.as_ref() else {
+        return;
+    };
+    let primary = scene.series.iter().position(|s| s.primary).unwrap_or(0);
+    let series = m.picked.map_or(Some(primary), |p| p.series);
+    let len = match series {
+        Some(i) => scene.series.get(i).map_or(0, |s| s.curve.points.len()),
+        None => scene.passive.as_ref().map_or(0, |c| c.points.len()),
+    };
+    if len == 0 || nav == Nav::Clear {
+        m.picked = None;
+        return;
+    }
+    let index = match nav {
+        Nav::First | Nav::Clear => 0,
+        Nav::Last => len - 1,
+        Nav::By(by) => match m.picked {
+            Some(p) => pick::step(p.index, by, len),
+            // Nothing picked yet: start at the end the step points away from.
+            None if by > 0 => 0,
+            None => len - 1,
+        },
+    };
+    m.picked = Some(Picked { series, index });
+}

@@ -1,0 +1,202 @@
+//! `update` without a browser: each test sends messages and checks the effects a
+//! page would apply, and the worker's answers come from the real worker code.
+
+use super::update;
+use crate::effects::{Effects, Render};
+use crate::model::{Model, URL_INTERVAL_MS};
+use crate::msg::{Loss, Msg};
+use crate::schedule::Watchdog;
+use crate::state::PageState;
+use aeropad_model::params::KEYS;
+use aeropad_worker::protocol::{FromWorker, SolveRequest, ToWorker, PROTOCOL_VERSION};
+use aeropad_worker::{handle, Config};
+
+fn key_index(name: &str) -> usize {
+    KEYS.iter().position(|k| k.key == name).unwrap()
+}
+
+/// A page whose worker has started and said `Ready`, with the first request posted.
+fn started() -> (Model, SolveRequest) {
+    let mut m = Model::new(PageState::default(), false, Watchdog::default());
+    m.now_ms = 1000.0;
+    let fx = update(&mut m, Msg::Start);
+    assert_eq!(fx.spawn_worker, Some(1), "the first worker is number 1");
+    assert!(fx.post.is_empty(), "nothing is posted before Ready");
+    let fx = ready(&mut m);
+    let req = only_solve(&fx);
+    (m, req)
+}
+
+fn ready(m: &mut Model) -> Effects {
+    let msg = FromWorker::Ready {
+        protocol: PROTOCOL_VERSION,
+    };
+    update(
+        m,
+        Msg::Worker {
+            gen: m.worker_gen,
+            msg,
+        },
+    )
+}
+
+fn only_solve(fx: &Effects) -> SolveRequest {
+    let solves: Vec<_> = fx.solves().cloned().collect();
+    assert_eq!(solves.len(), 1, "one request posted: {fx:?}");
+    solves[0].clone()
+}
+
+/// The worker's real answer to `req` (from worker `gen`).
+fn answer_from(gen: u32, req: &SolveRequest) -> Msg {
+    let clock = || 0.0;
+    let msg = handle(&ToWorker::Solve(req.clone()), Config::default(), &clock).unwrap();
+    Msg::Worker { gen, msg }
+}
+
+/// Answer every request the page posts until it is idle (the curves, then their lab).
+fn settle(m: &mut Model, req: &SolveRequest) {
+    let mut fx = answer(m, req);
+    loop {
+        let Some(next) = fx.solves().next().cloned() else {
+            break;
+        };
+        fx = answer(m, &next);
+    }
+    assert!(!m.busy());
+}
+
+/// The current worker answers `req`.
+fn answer(m: &mut Model, req: &SolveRequest) -> Effects {
+    let msg = answer_from(m.worker_gen, req);
+    update(m, msg)
+}
+
+#[test]
+fn issue9_slider_move_posts_a_request_and_writes_the_url() {
+    let (mut m, first) = started();
+    // The first answers arrive, so the worker is idle again.
+    settle(&mut m, &first);
+    m.now_ms += 10.0 * URL_INTERVAL_MS;
+    let km = key_index("km");
+    let value = KEYS[km].default_display() * 1.5;
+    let fx = update(&mut m, Msg::Range { key: km, value });
+    let req = only_solve(&fx);
+    assert!(req.id > first.id);
+    assert!((req.params.km - m.state.params.km).abs() == 0.0);
+    let query = fx.write_url.expect("the URL is written");
+    assert!(query.contains("km="), "{query}");
+    assert!(fx.render.contains(&Render::Busy));
+    // A second move inside the URL interval: a request, and a timer instead of a write.
+    m.now_ms += 1.0;
+    let fx = update(
+        &mut m,
+        Msg::Range {
+            key: km,
+            value: value * 1.1,
+        },
+    );
+    assert!(fx.write_url.is_none());
+    assert!(fx.timers.iter().any(|(_, msg)| *msg == Msg::UrlDue));
+    assert!(fx.post.is_empty(), "one in flight: the newer request waits");
+    assert!(m.scheduler.has_pending());
+}
+
+#[test]
+fn issue9_an_answer_that_is_not_the_newest_is_ignored() {
+    let (mut m, first) = started();
+    let km = key_index("km");
+    let value = KEYS[km].default_display() * 1.5;
+    // A newer request while the first is in flight.
+    update(&mut m, Msg::Range { key: km, value });
+    let fx = answer(&mut m, &first);
+    assert!(m.scene.is_none(), "the stale answer is not drawn");
+    assert!(!fx.draw.steady);
+    assert_eq!(m.curves_seq, 0);
+    // The pending (newest) request goes out instead, and its answer is drawn.
+    let newest = only_solve(&fx);
+    let fx = answer(&mut m, &newest);
+    assert!(fx.draw.steady);
+    assert_eq!(m.curves_seq, 1);
+    assert_eq!(m.scene.as_ref().unwrap().series.len(), 1);
+}
+
+#[test]
+fn issue9_a_lost_worker_is_restarted_and_the_newest_request_resent() {
+    let (mut m, first) = started();
+    let fx = update(
+        &mut m,
+        Msg::WorkerFailed {
+            gen: 1,
+            loss: Loss::Error("trap".into()),
+        },
+    );
+    assert!(fx.terminate_worker);
+    assert_eq!(fx.spawn_worker, Some(2));
+    assert!(fx.render.contains(&Render::WorkerGen(2)));
+    assert!(fx.post.is_empty(), "the new worker must say Ready first");
+    // The old worker's late answer is ignored.
+    let late = update(&mut m, answer_from(1, &first));
+    assert_eq!(late, Effects::default());
+    let resent = only_solve(&ready(&mut m));
+    assert_eq!(resent.id, first.id, "the newest request keeps its id");
+    let fx = answer(&mut m, &resent);
+    assert!(fx.draw.steady);
+    assert_eq!(m.curves_seq, 1);
+}
+
+#[test]
+fn issue9_a_hung_worker_is_lost_at_the_watchdog_deadline() {
+    let (mut m, first) = started();
+    let (at, _) = m.watchdog.deadline().unwrap();
+    let fire_at = m.watchdog_timer_at.unwrap();
+    assert!(fire_at >= at);
+    m.now_ms = fire_at;
+    let fx = update(&mut m, Msg::WatchdogDue { fire_at });
+    assert!(fx.terminate_worker && fx.spawn_worker.is_some());
+    let resent = only_solve(&ready(&mut m));
+    assert!(resent.id >= first.id);
+}
+
+#[test]
+fn issue9_a_pin_is_added_and_removed() {
+    let (mut m, first) = started();
+    settle(&mut m, &first);
+    let fx = update(&mut m, Msg::Pin);
+    assert_eq!(m.state.pins.len(), 1);
+    assert!(fx.render.contains(&Render::Pins));
+    let req = only_solve(&fx);
+    assert_eq!(req.family.len(), 1, "the pin is traced with the request");
+    assert!(fx.write_url.unwrap().contains("pin="));
+    // The same configuration cannot be pinned twice.
+    let fx = update(&mut m, Msg::Pin);
+    assert_eq!(m.state.pins.len(), 1);
+    assert!(matches!(fx.render[..], [Render::TuneStatus(_)]));
+    settle(&mut m, &req);
+    m.now_ms += 10.0 * URL_INTERVAL_MS;
+    let fx = update(&mut m, Msg::Unpin(0));
+    assert!(m.state.pins.is_empty());
+    assert!(fx.render.contains(&Render::Pins));
+    assert!(only_solve(&fx).family.is_empty());
+    assert!(!fx.write_url.unwrap().contains("pin="));
+}
+
+#[test]
+fn issue13_curves_seq_counts_only_new_answers() {
+    let (mut m, first) = started();
+    answer(&mut m, &first);
+    assert_eq!((m.render_seq, m.curves_seq), (1, 1));
+    // Hover and resize redraw the charts at the next frame but show no new answer.
+    let fx = update(
+        &mut m,
+        Msg::Pointer {
+            chart: 0,
+            x: 1.0,
+            y: 1.0,
+        },
+    );
+    assert!(fx.frame && !fx.draw.steady);
+    update(&mut m, Msg::Resized);
+    let fx = update(&mut m, Msg::Frame(16.0));
+    assert!(fx.draw.steady && fx.draw.lab_frame);
+    assert_eq!((m.render_seq, m.curves_seq), (2, 1));
+}

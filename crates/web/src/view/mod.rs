@@ -1,0 +1,97 @@
+//! Each panel's DOM writes: [`render`] applies one [`Render`] effect by reading the
+//! model. Text only (nothing is inserted as HTML).
+
+pub mod controls;
+mod lab;
+mod pins;
+mod readout;
+
+use crate::app::Dispatcher;
+use crate::dom::{self, listen, set_text, JsResult};
+use crate::effects::Render;
+use crate::model::Model;
+use crate::state::LinkProblem;
+use crate::ui::Ui;
+
+/// Apply one panel effect.
+pub fn render(ui: &Ui, m: &Model, r: &Render, d: &Dispatcher) {
+    match r {
+        Render::Controls { typing } => controls::show_state(ui, m, *typing),
+        Render::ControlError { key, message } => ui.controls[*key].set_error(message.as_deref()),
+        Render::ClearControlErrors => ui.controls.iter().for_each(|c| c.set_error(None)),
+        Render::ControlValue(key) => ui.controls[*key].show(&m.state.params, false),
+        Render::LoadField(v) => controls::show_load(ui, *v),
+        Render::StepField { value, to_range } => controls::show_step(ui, *value, *to_range),
+        Render::LabPanel => lab::show(ui, m),
+        Render::Readout => readout::show(&ui.readout, m),
+        Render::Pins => pins::show(ui, m, d),
+        Render::Busy => {
+            let busy = if m.busy() { "true" } else { "false" };
+            let _ = ui.charts.set_attribute("aria-busy", busy);
+        }
+        Render::Status(text) => set_text(&ui.status, text),
+        Render::WorkerAlert(text) => worker_alert(ui, text.as_deref()),
+        Render::TuneStatus(text) => set_text(&ui.lab.tune_status, text),
+        Render::ChartHooks { folds, unstable } => {
+            let _ = ui.charts.set_attribute("data-folds", &folds.to_string());
+            let _ = ui
+                .charts
+                .set_attribute("data-unstable-points", &unstable.to_string());
+        }
+        Render::WorkerGen(gen) => {
+            let _ = ui.body.set_attribute("data-worker-gen", &gen.to_string());
+        }
+    }
+}
+
+fn worker_alert(ui: &Ui, text: Option<&str>) {
+    let el = &ui.worker_alert;
+    match text {
+        Some(t) => {
+            set_text(el, t);
+            el.set_hidden(false);
+        }
+        None => {
+            if !el.hidden() {
+                el.set_text_content(None);
+                el.set_hidden(true);
+            }
+        }
+    }
+}
+
+/// One dismissable `role="alert"` paragraph per problem of the link (text only),
+/// and one more saying how many were not listed (`unlisted` > 0).
+pub fn show_link_problems(ui: &Ui, problems: &[LinkProblem], unlisted: usize) -> JsResult<()> {
+    for p in problems {
+        add_link_alert(ui, &p.message, Some(&p.key))?;
+    }
+    if unlisted > 0 {
+        let noun = if unlisted == 1 { "problem" } else { "problems" };
+        let text =
+            format!("Link: and {unlisted} more {noun}, not listed; defaults are used for them.");
+        add_link_alert(ui, &text, None)?;
+    }
+    Ok(())
+}
+
+fn add_link_alert(ui: &Ui, message: &str, key: Option<&str>) -> JsResult<()> {
+    let doc = &ui.doc;
+    let el: web_sys::HtmlElement = dom::create(doc, "p", "alert")?;
+    el.set_attribute("role", "alert")?;
+    if let Some(key) = key {
+        el.set_attribute("data-key", key)?;
+    }
+    dom::append_text(doc, &el, message)?;
+    let close: web_sys::HtmlButtonElement = dom::create(doc, "button", "alert-close")?;
+    close.set_type("button");
+    close.set_attribute("aria-label", "Dismiss this message")?;
+    dom::append_text(doc, &close, "×")?;
+    // The one listener that sends no message: it only removes its own paragraph,
+    // which no state remembers.
+    let target = el.clone();
+    listen(&close, "click", move |_: web_sys::Event| target.remove())?;
+    el.append_child(&close)?;
+    ui.link_alerts.append_child(&el)?;
+    Ok(())
+}

@@ -1,0 +1,186 @@
+//! Every long-lived DOM listener of the page: each turns its event into one [`Msg`]
+//! (reading only what the event or its own element says) and sends it.
+
+use crate::app::Dispatcher;
+use crate::dom::{self, listen, JsResult};
+use crate::msg::{chart_key, Msg, PlayAction};
+use crate::ui::{Ui, CHARTS};
+use aeropad_charts::ChartKind;
+use aeropad_worker::protocol::TuneTarget;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{Event, EventTarget, HtmlCanvasElement, KeyboardEvent, MouseEvent, PointerEvent};
+
+/// Wire every control, chart, button and the environment (size, colour scheme).
+pub fn all(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
+    controls(ui, d)?;
+    charts(ui, d)?;
+    actions(ui, d)?;
+    lab(ui, d)?;
+    environment(ui, d)
+}
+
+/// Send `make(event)` on each `event` at `target` (no message: `None`).
+fn on<E: JsCast + 'static>(
+    target: &EventTarget,
+    event: &str,
+    d: &Dispatcher,
+    make: impl Fn(&E) -> Option<Msg> + 'static,
+) -> JsResult<()> {
+    let d = d.clone();
+    listen(target, event, move |ev: E| {
+        if let Some(msg) = make(&ev) {
+            d.send(msg);
+        }
+    })
+}
+
+/// Send `msg` on each `event` at `target`.
+fn on_msg(target: &EventTarget, event: &str, d: &Dispatcher, msg: Msg) -> JsResult<()> {
+    on(target, event, d, move |_: &Event| Some(msg.clone()))
+}
+
+fn controls(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
+    for (key, c) in ui.controls.iter().enumerate() {
+        let range = c.range.clone();
+        on(&c.range, "input", d, move |_: &Event| {
+            let value = range.value_as_number();
+            Some(Msg::Range { key, value })
+        })?;
+        let number = c.number.clone();
+        on(&c.number, "input", d, move |_: &Event| {
+            let text = number.value();
+            Some(Msg::Typed { key, text })
+        })?;
+        on_msg(&c.number, "change", d, Msg::TypingDone(key))?;
+        on_msg(&c.reset, "click", d, Msg::ResetKey(key))?;
+    }
+    for (name, button) in &ui.presets {
+        on_msg(button, "click", d, Msg::Preset(name))?;
+    }
+    on_msg(&ui.reset_all, "click", d, Msg::ResetAll)
+}
+
+fn charts(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
+    for (chart, canvas) in ui.canvases.iter().enumerate() {
+        for event in ["pointermove", "pointerdown"] {
+            let c = canvas.clone();
+            on(canvas, event, d, move |ev: &PointerEvent| {
+                let (x, y) = backend_px(&c, ev.offset_x() as f64, ev.offset_y() as f64);
+                Some(Msg::Pointer { chart, x, y })
+            })?;
+        }
+        // Points are ordered by P1 (load rising, gap falling): on the gap charts "right"
+        // (towards larger gaps) is backwards along the curve.
+        let sign: isize = if CHARTS[chart].0 == ChartKind::Membrane {
+            1
+        } else {
+            -1
+        };
+        on(canvas, "keydown", d, move |ev: &KeyboardEvent| {
+            let msg = chart_key(&ev.key(), ev.shift_key(), sign)?;
+            ev.prevent_default();
+            Some(msg)
+        })?;
+    }
+    let c = ui.canvases[0].clone();
+    on(&ui.canvases[0], "click", d, move |ev: &MouseEvent| {
+        let (x, y) = backend_px(&c, ev.offset_x() as f64, ev.offset_y() as f64);
+        Some(Msg::LoadChartClick { x, y })
+    })
+}
+
+fn actions(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
+    on_msg(&ui.copy_link, "click", d, Msg::CopyLink)?;
+    on_msg(&ui.export_csv, "click", d, Msg::ExportCsv)?;
+    for (n, button) in ui.png_buttons.iter().enumerate() {
+        on_msg(button, "click", d, Msg::ExportPng(n))?;
+    }
+    Ok(())
+}
+
+fn lab(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
+    let lab = &ui.lab;
+    let load = lab.load.clone();
+    on(&lab.load, "input", d, move |_: &Event| {
+        Some(Msg::LoadRange(load.value_as_number()))
+    })?;
+    let load_num = lab.load_num.clone();
+    on(&lab.load_num, "input", d, move |_: &Event| {
+        Some(Msg::LoadTyped(load_num.value()))
+    })?;
+    let step = lab.step.clone();
+    on(&lab.step, "input", d, move |_: &Event| {
+        Some(Msg::StepRange(step.value_as_number()))
+    })?;
+    let step_num = lab.step_num.clone();
+    on(&lab.step_num, "input", d, move |_: &Event| {
+        Some(Msg::StepTyped(step_num.value()))
+    })?;
+    on_msg(&lab.play, "click", d, Msg::Play(PlayAction::Play))?;
+    on_msg(&lab.pause, "click", d, Msg::Play(PlayAction::Pause))?;
+    on_msg(&lab.restart, "click", d, Msg::Play(PlayAction::Restart))?;
+    let speed = lab.speed.clone();
+    on(&lab.speed, "change", d, move |_: &Event| {
+        Some(Msg::Speed(speed.value()))
+    })?;
+    let duration = lab.duration.clone();
+    on(&lab.duration, "change", d, move |_: &Event| {
+        Some(Msg::Duration(duration.value()))
+    })?;
+    let target = lab.tune_target.clone();
+    on(&lab.find_infinite, "click", d, move |_: &Event| {
+        let t = if target.value() == "xn" {
+            TuneTarget::Xn
+        } else {
+            TuneTarget::Km
+        };
+        Some(Msg::FindInfinite(t))
+    })?;
+    on_msg(&lab.pin, "click", d, Msg::Pin)
+}
+
+fn environment(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
+    let window = dom::window()?;
+    // Size changes of any chart (layout, rotation, zoom) → redraw at the new size.
+    let d1 = d.clone();
+    let on_resize = Closure::<dyn FnMut()>::new(move || d1.send(Msg::Resized));
+    let observer = web_sys::ResizeObserver::new(on_resize.as_ref().unchecked_ref())?;
+    on_resize.forget();
+    let lab = &ui.lab;
+    let all = ui
+        .canvases
+        .iter()
+        .chain(lab.step_canvases.iter())
+        .chain([&lab.dynstiff, &lab.schematic]);
+    for canvas in all {
+        if let Some(parent) = canvas.parent_element() {
+            observer.observe(&parent);
+        }
+    }
+    // devicePixelRatio changes (zoom, moving to another screen) fire `resize`.
+    on_msg(&window, "resize", d, Msg::Resized)?;
+    if let Some(mq) = window.match_media("(prefers-color-scheme: dark)")? {
+        let m = mq.clone();
+        on(&mq, "change", d, move |_: &Event| {
+            Some(Msg::Theme(m.matches()))
+        })?;
+    }
+    Ok(())
+}
+
+/// Pointer position (CSS px inside the canvas) → backend pixels of its backing store.
+fn backend_px(canvas: &HtmlCanvasElement, x: f64, y: f64) -> (f64, f64) {
+    let rect = canvas.get_bounding_client_rect();
+    let scale = |backing: u32, css: f64| {
+        if css > 0.0 {
+            f64::from(backing) / css
+        } else {
+            1.0
+        }
+    };
+    (
+        x * scale(canvas.width(), rect.width()),
+        y * scale(canvas.height(), rect.height()),
+    )
+}
