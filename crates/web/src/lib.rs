@@ -1,5 +1,56 @@
-//! Aeropad's page (main thread, compiled to wasm by Trunk).
-//! PLACEHOLDER
+//! Aeropad's page (main thread, compiled to wasm by Trunk): parameter controls from the
+//! model's key table, the shareable URL, the link to the model worker, the four steady
+//! charts and the teaching lab (operating point, step-force lab, stability, schematic,
+//! tuning, pins).
+//!
+//! # Map
+//!
+//! Pure (no DOM; tested natively with `cargo test -p aeropad-web`):
+//! - [`msg`]: [`msg::Msg`], everything that can happen (controls, charts, worker, timers).
+//! - [`model`]: [`model::Model`], the page's whole state as plain data.
+//! - [`update`]: [`update::update`]`(&mut Model, Msg) -> Effects`, the one place logic
+//!   runs (`controls`, `charts`, `worker`, `accept` inside it).
+//! - [`effects`]: [`effects::Effects`], what the page must do afterwards.
+//! - [`state`] (URL state, pins), [`schedule`] (request coalescing, watchdog),
+//!   [`lab`] (lab texts, animation clock), [`pick`], [`fmt`], [`csv`].
+//!
+//! DOM side (thin; each turns events into messages or effects into DOM writes):
+//! - [`app`]: `start()`, the [`app::Dispatcher`] (borrows the page once per message,
+//!   queues re-entrant sends) and `apply` of the effects.
+//! - [`wire`]: every long-lived listener → one `Msg`. [`link`]: the worker (spawn,
+//!   post, terminate; its events → `Msg` tagged with the worker's number).
+//! - [`timing`]: the one requestAnimationFrame helper (at most one pending frame →
+//!   `Msg::Frame`) and the one timer helper (timeout → a `Msg`).
+//! - [`view`]: each panel's DOM writes (controls, readout, lab panel, pins, alerts).
+//! - [`draw`] (steady charts, canvas sizing), [`draw_lab`] (step charts, schematic,
+//!   dynamic stiffness), [`export`] (address bar, clipboard, CSV, PNG).
+//! - [`ui`] (the elements, controls generated from `KEYS`), [`dom`], [`test_hook`].
+//!
+//! # The one direction
+//!
+//! ```text
+//! DOM event / worker message / timer ─▶ Msg ─▶ Dispatcher::send ─▶ update(&mut Model, Msg)
+//!        ▲                                                              │ Effects
+//!        └── wire / link / timing ◀── worker, timers, URL, view, draw ◀─┘ (apply)
+//! ```
+//!
+//! # How to add …
+//!
+//! - **a control**: an element in `index.html` and [`ui::Ui`]; a `Msg` variant; one
+//!   line in [`wire`]; its case in `update` (change the model, call `state_changed`
+//!   when the request or URL must follow); a `Render` variant if it needs DOM writes.
+//! - **a chart**: a canvas in `index.html`/[`ui`]; a `Draw` flag in [`effects`] set by
+//!   `update`; its drawing in [`draw`] or [`draw_lab`] through `draw::canvas_root`
+//!   (which skips a canvas that is not laid out).
+//! - **a worker message**: a variant in `aeropad_worker::protocol`; its case in
+//!   `update::worker::on_message` (requests are posted only through `worker::post`,
+//!   which arms the watchdog).
+//!
+//! Test hooks on `<body>`: `data-render-seq` (steady redraws), `data-curves-seq` (steady
+//! redraws that show a new worker answer, not hover/resize/lab redraws),
+//! `data-worker-gen` (workers started); `aria-busy` on `#charts` (a request in flight
+//! or waiting).
+
 #![warn(missing_docs)]
 
 pub mod app;

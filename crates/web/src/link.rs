@@ -70,7 +70,10 @@ fn wire(worker: &Worker, gen: u32, d: &Dispatcher) -> JsResult<()> {
     let d1 = d.clone();
     listen(worker, "message", move |ev: MessageEvent| {
         d1.send(match from_js::<FromWorker>(ev.data()) {
-            Ok(msg) => Msg::Worker { gen, msg },
+            Ok(msg) => Msg::Worker {
+                gen,
+                msg: Box::new(msg),
+            },
             Err(e) => Msg::WorkerUnreadable {
                 gen,
                 what: e.to_string(),

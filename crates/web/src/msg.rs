@@ -97,7 +97,7 @@ pub enum Msg {
         /// The worker's number.
         gen: u32,
         /// The message.
-        msg: FromWorker,
+        msg: Box<FromWorker>,
     },
     /// Something from worker `gen` that is not a protocol message (what was wrong).
     WorkerUnreadable {

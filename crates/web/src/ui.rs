@@ -288,16 +288,7 @@ fn build_control(doc: &Document, parent: &Element, key: &'static Key) -> JsResul
     let row: Element = create(doc, "div", "param")?;
     row.set_attribute("data-key", id)?;
 
-    let label: Element = create(doc, "label", "param-label")?;
-    label.set_attribute("for", id)?;
-    label.set_id(&format!("{id}-label"));
-    append_symbol(doc, &label, key.symbol)?;
-    append_text(doc, &label, &format!(" {}", key.label))?;
-    if !key.unit.is_empty() {
-        let unit: Element = create(doc, "span", "unit")?;
-        append_text(doc, &unit, &format!(" [{}]", key.unit))?;
-        label.append_child(&unit)?;
-    }
+    let label = control_label(doc, key)?;
     row.append_child(&label)?;
 
     let inputs: Element = create(doc, "div", "param-inputs")?;
@@ -310,42 +301,10 @@ fn build_control(doc: &Document, parent: &Element, key: &'static Key) -> JsResul
     range.set_attribute("aria-describedby", &format!("{id}-err"))?;
     inputs.append_child(&range)?;
 
-    let number: HtmlInputElement = create(doc, "input", "param-number")?;
-    number.set_type("number");
-    number.set_id(&format!("{id}-num"));
-    number.set_min(&format_number(key.min));
-    number.set_max(&format_number(key.max));
-    number.set_step(if key.integer { "1" } else { "any" });
-    number.set_attribute("inputmode", if key.integer { "numeric" } else { "decimal" })?;
-    number.set_attribute(
-        "aria-label",
-        &format!(
-            "{} {}{}, exact value",
-            spoken_symbol(key.symbol),
-            key.label,
-            unit_suffix(key.unit)
-        ),
-    )?;
-    number.set_attribute("aria-describedby", &format!("{id}-err {id}-range"))?;
+    let number = number_field(doc, key)?;
     inputs.append_child(&number)?;
 
-    let reset: HtmlButtonElement = create(doc, "button", "param-reset")?;
-    reset.set_type("button");
-    reset.set_id(&format!("{id}-reset"));
-    let default_text = format!(
-        "{}{}",
-        format_number(key.default_display()),
-        unit_suffix(key.unit)
-    );
-    reset.set_attribute(
-        "aria-label",
-        &format!(
-            "Reset {} to its default, {default_text}",
-            spoken_symbol(key.symbol)
-        ),
-    )?;
-    reset.set_title(&format!("Reset to {default_text}"));
-    append_text(doc, &reset, "↺")?;
+    let reset = reset_button(doc, key)?;
     inputs.append_child(&reset)?;
     row.append_child(&inputs)?;
 
@@ -377,6 +336,68 @@ fn build_control(doc: &Document, parent: &Element, key: &'static Key) -> JsResul
         reset,
         error,
     })
+}
+
+/// The control's label: symbol, name and unit.
+fn control_label(doc: &Document, key: &Key) -> JsResult<Element> {
+    let id = key.key;
+    let label: Element = create(doc, "label", "param-label")?;
+    label.set_attribute("for", id)?;
+    label.set_id(&format!("{id}-label"));
+    append_symbol(doc, &label, key.symbol)?;
+    append_text(doc, &label, &format!(" {}", key.label))?;
+    if !key.unit.is_empty() {
+        let unit: Element = create(doc, "span", "unit")?;
+        append_text(doc, &unit, &format!(" [{}]", key.unit))?;
+        label.append_child(&unit)?;
+    }
+    Ok(label)
+}
+
+/// The control's number field (the exact value, inside the allowed range).
+fn number_field(doc: &Document, key: &Key) -> JsResult<HtmlInputElement> {
+    let id = key.key;
+    let number: HtmlInputElement = create(doc, "input", "param-number")?;
+    number.set_type("number");
+    number.set_id(&format!("{id}-num"));
+    number.set_min(&format_number(key.min));
+    number.set_max(&format_number(key.max));
+    number.set_step(if key.integer { "1" } else { "any" });
+    number.set_attribute("inputmode", if key.integer { "numeric" } else { "decimal" })?;
+    number.set_attribute(
+        "aria-label",
+        &format!(
+            "{} {}{}, exact value",
+            spoken_symbol(key.symbol),
+            key.label,
+            unit_suffix(key.unit)
+        ),
+    )?;
+    number.set_attribute("aria-describedby", &format!("{id}-err {id}-range"))?;
+    Ok(number)
+}
+
+/// The control's reset button (to the key's default).
+fn reset_button(doc: &Document, key: &Key) -> JsResult<HtmlButtonElement> {
+    let id = key.key;
+    let reset: HtmlButtonElement = create(doc, "button", "param-reset")?;
+    reset.set_type("button");
+    reset.set_id(&format!("{id}-reset"));
+    let default_text = format!(
+        "{}{}",
+        format_number(key.default_display()),
+        unit_suffix(key.unit)
+    );
+    reset.set_attribute(
+        "aria-label",
+        &format!(
+            "Reset {} to its default, {default_text}",
+            spoken_symbol(key.symbol)
+        ),
+    )?;
+    reset.set_title(&format!("Reset to {default_text}"));
+    append_text(doc, &reset, "↺")?;
+    Ok(reset)
 }
 
 impl Control {

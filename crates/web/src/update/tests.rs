@@ -35,7 +35,7 @@ fn ready(m: &mut Model) -> Effects {
         m,
         Msg::Worker {
             gen: m.worker_gen,
-            msg,
+            msg: Box::new(msg),
         },
     )
 }
@@ -50,7 +50,10 @@ fn only_solve(fx: &Effects) -> SolveRequest {
 fn answer_from(gen: u32, req: &SolveRequest) -> Msg {
     let clock = || 0.0;
     let msg = handle(&ToWorker::Solve(req.clone()), Config::default(), &clock).unwrap();
-    Msg::Worker { gen, msg }
+    Msg::Worker {
+        gen,
+        msg: Box::new(msg),
+    }
 }
 
 /// Answer every request the page posts until it is idle (the curves, then their lab).

@@ -23,7 +23,7 @@ pub(super) fn start(m: &mut Model, fx: &mut Effects) {
 pub(super) fn worker(m: &mut Model, msg: Msg, fx: &mut Effects) {
     let current = |gen: u32, m: &Model| gen == m.worker_gen && m.worker_alive;
     match msg {
-        Msg::Worker { gen, msg } if current(gen, m) => on_message(m, fx, msg),
+        Msg::Worker { gen, msg } if current(gen, m) => on_message(m, fx, *msg),
         Msg::WorkerUnreadable { gen, what } if current(gen, m) => unreadable(m, fx, &what),
         Msg::WorkerFailed { gen, loss } if current(gen, m) => lost(m, fx, loss),
         Msg::WatchdogDue { fire_at } => {
