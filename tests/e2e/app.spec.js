@@ -257,3 +257,23 @@ test('PNG export of each chart', async ({ page }) => {
     expect(bytes.length).toBeGreaterThan(10_000);
   }
 });
+
+test('issue13: data-curves-seq moves only when the steady charts show a new answer', async ({ page }) => {
+  await openApp(page);
+  await waitIdle(page);
+  const curvesSeq = () => page.evaluate(() => Number(document.body.dataset.curvesSeq || 0));
+  const first = await curvesSeq();
+  expect(first).toBeGreaterThan(0);
+  // Hover redraws the charts (data-render-seq) but shows no new answer.
+  const chart = page.locator('#chart-load');
+  const box = await chart.boundingBox();
+  const seq = await renderSeq(page);
+  await chart.hover({ position: { x: box.width * 0.3, y: box.height * 0.5 } });
+  await waitForRender(page, seq);
+  expect(await curvesSeq()).toBe(first);
+  // A parameter change brings a new answer.
+  await page.locator('#km').focus();
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction((n) => Number(document.body.dataset.curvesSeq || 0) > n, first);
+  await waitIdle(page);
+});

@@ -72,12 +72,6 @@ impl Dispatcher {
             page.handle(msg, self);
         }
     }
-
-    /// Read the page (`None` while it is being built or borrowed).
-    pub fn with_page<R>(&self, f: impl FnOnce(&Page) -> R) -> Option<R> {
-        let page = self.0.page.try_borrow().ok()?;
-        page.as_ref().map(f)
-    }
 }
 
 /// Build the page and start the worker. Called once from `main`.

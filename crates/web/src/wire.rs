@@ -35,6 +35,17 @@ fn on<E: JsCast + 'static>(
     })
 }
 
+/// Send `make(el)` on each `event` at `el` (a message from the element's own value).
+fn on_el<T: AsRef<EventTarget> + Clone + 'static>(
+    el: &T,
+    event: &str,
+    d: &Dispatcher,
+    make: impl Fn(&T) -> Msg + 'static,
+) -> JsResult<()> {
+    let own = el.clone();
+    on(el.as_ref(), event, d, move |_: &Event| Some(make(&own)))
+}
+
 /// Send `msg` on each `event` at `target`.
 fn on_msg(target: &EventTarget, event: &str, d: &Dispatcher, msg: Msg) -> JsResult<()> {
     on(target, event, d, move |_: &Event| Some(msg.clone()))
@@ -42,15 +53,13 @@ fn on_msg(target: &EventTarget, event: &str, d: &Dispatcher, msg: Msg) -> JsResu
 
 fn controls(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
     for (key, c) in ui.controls.iter().enumerate() {
-        let range = c.range.clone();
-        on(&c.range, "input", d, move |_: &Event| {
-            let value = range.value_as_number();
-            Some(Msg::Range { key, value })
+        on_el(&c.range, "input", d, move |e| Msg::Range {
+            key,
+            value: e.value_as_number(),
         })?;
-        let number = c.number.clone();
-        on(&c.number, "input", d, move |_: &Event| {
-            let text = number.value();
-            Some(Msg::Typed { key, text })
+        on_el(&c.number, "input", d, move |e| Msg::Typed {
+            key,
+            text: e.value(),
         })?;
         on_msg(&c.number, "change", d, Msg::TypingDone(key))?;
         on_msg(&c.reset, "click", d, Msg::ResetKey(key))?;
@@ -101,33 +110,19 @@ fn actions(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
 
 fn lab(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
     let lab = &ui.lab;
-    let load = lab.load.clone();
-    on(&lab.load, "input", d, move |_: &Event| {
-        Some(Msg::LoadRange(load.value_as_number()))
+    on_el(&lab.load, "input", d, |e| {
+        Msg::LoadRange(e.value_as_number())
     })?;
-    let load_num = lab.load_num.clone();
-    on(&lab.load_num, "input", d, move |_: &Event| {
-        Some(Msg::LoadTyped(load_num.value()))
+    on_el(&lab.load_num, "input", d, |e| Msg::LoadTyped(e.value()))?;
+    on_el(&lab.step, "input", d, |e| {
+        Msg::StepRange(e.value_as_number())
     })?;
-    let step = lab.step.clone();
-    on(&lab.step, "input", d, move |_: &Event| {
-        Some(Msg::StepRange(step.value_as_number()))
-    })?;
-    let step_num = lab.step_num.clone();
-    on(&lab.step_num, "input", d, move |_: &Event| {
-        Some(Msg::StepTyped(step_num.value()))
-    })?;
+    on_el(&lab.step_num, "input", d, |e| Msg::StepTyped(e.value()))?;
     on_msg(&lab.play, "click", d, Msg::Play(PlayAction::Play))?;
     on_msg(&lab.pause, "click", d, Msg::Play(PlayAction::Pause))?;
     on_msg(&lab.restart, "click", d, Msg::Play(PlayAction::Restart))?;
-    let speed = lab.speed.clone();
-    on(&lab.speed, "change", d, move |_: &Event| {
-        Some(Msg::Speed(speed.value()))
-    })?;
-    let duration = lab.duration.clone();
-    on(&lab.duration, "change", d, move |_: &Event| {
-        Some(Msg::Duration(duration.value()))
-    })?;
+    on_el(&lab.speed, "change", d, |e| Msg::Speed(e.value()))?;
+    on_el(&lab.duration, "change", d, |e| Msg::Duration(e.value()))?;
     let target = lab.tune_target.clone();
     on(&lab.find_infinite, "click", d, move |_: &Event| {
         let t = if target.value() == "xn" {
