@@ -200,24 +200,7 @@ impl PageState {
         let codec_listed = q.errors.len();
         let codec_total = q.total_errors;
         let (load_n, step_n, pins, lab_problems) = restore_lab(&q.extras);
-        let mut problems: Vec<LinkProblem> = q
-            .errors
-            .iter()
-            .map(|e| {
-                let fallback = match params::key(e.key()) {
-                    Some(k) => format!(
-                        "using the default {}{}",
-                        aeropad_model::query::format_number(k.default_display()),
-                        unit_suffix(k.unit)
-                    ),
-                    None => "ignored".to_string(),
-                };
-                LinkProblem {
-                    key: e.key().to_string(),
-                    message: format!("Link: {e}; {fallback}."),
-                }
-            })
-            .collect();
+        let mut problems: Vec<LinkProblem> = q.errors.iter().map(codec_problem).collect();
         let mut preset = None;
         for (i, (_, name)) in q.extras.iter().filter(|(k, _)| k == "preset").enumerate() {
             if i > 0 {
@@ -276,6 +259,22 @@ impl PageState {
             pins,
         };
         (state, problems, codec_listed, codec_total)
+    }
+}
+
+/// A problem the query codec found, with what the page does instead.
+fn codec_problem(e: &ParamError) -> LinkProblem {
+    let fallback = match params::key(e.key()) {
+        Some(k) => format!(
+            "using the default {}{}",
+            aeropad_model::query::format_number(k.default_display()),
+            unit_suffix(k.unit)
+        ),
+        None => "ignored".to_string(),
+    };
+    LinkProblem {
+        key: e.key().to_string(),
+        message: format!("Link: {e}; {fallback}."),
     }
 }
 
