@@ -21,6 +21,9 @@ export default defineConfig({
     baseURL: `http://127.0.0.1:${PORT}`,
     headless: true,
     acceptDownloads: true,
+    // Only tests/e2e/offline.spec.js's service-worker test allows them (test.use): a
+    // service worker that serves from its cache would hide page.route() faults elsewhere.
+    serviceWorkers: 'block',
     viewport: { width: 1280, height: 900 },
     launchOptions: {
       executablePath: process.env.CHROMIUM || '/usr/bin/chromium',

@@ -27,7 +27,10 @@ cargo test --workspace
 step "model builds for wasm32"
 cargo build -p aeropad-model --target wasm32-unknown-unknown
 
-step "browser tests: trunk build (when stale), worker wasm tests, Playwright e2e"
+step "build-script tests (node --test scripts/offline/)"
+node --test scripts/offline/
+
+step "browser tests: trunk build (when stale), postbuild (offline file, sw.js), worker wasm tests, Playwright e2e"
 bash scripts/e2e.sh
 
 step "all checks passed"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Browser tests of Aeropad: builds dist/ when a source is newer than it, runs the
 # worker-protocol wasm tests (wasm-bindgen-test in headless chromium) and the
-# Playwright end-to-end tests (tests/e2e) against dist/ served on 127.0.0.1:8080.
+# Playwright end-to-end tests (tests/e2e) against dist/ served on 127.0.0.1:8080
+# (AEROPAD_E2E_PORT to change); scripts/postbuild.mjs adds the offline file and sw.js.
 #   scripts/e2e.sh                 everything
 #   scripts/e2e.sh -g presets      extra arguments go to `playwright test`
 #   AEROPAD_SKIP_WASM_TESTS=1 …    only the Playwright tests
@@ -25,6 +26,9 @@ if [ "$stale" = 1 ]; then
   echo "[e2e] trunk build --release"
   trunk build --release
 fi
+# Always (a second or two): dist/aeropad-offline.html and the stamped dist/sw.js.
+echo "[e2e] node scripts/postbuild.mjs"
+node scripts/postbuild.mjs
 
 if [ "${AEROPAD_SKIP_WASM_TESTS:-0}" != 1 ]; then
   echo "[e2e] worker protocol tests (wasm-bindgen-test, headless chromium)"

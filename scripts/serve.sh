@@ -4,6 +4,7 @@
 # wasm-bindgen-cli, npm packages incl. binaryen's wasm-opt 132); later runs skip it.
 #   scripts/serve.sh            build (release) and serve
 #   PORT=9000 scripts/serve.sh  another port
+# The build alone (no server): `trunk build --release && node scripts/postbuild.mjs`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -16,6 +17,8 @@ if ! wasm-opt --version 2>/dev/null | grep -q 'version 132'; then
   exit 1
 fi
 trunk build --release
+# The single file dist/aeropad-offline.html and the stamped service worker dist/sw.js.
+node scripts/postbuild.mjs
 
 PORT="${PORT:-8080}"
 echo "Aeropad: http://127.0.0.1:${PORT}/  (Ctrl-C to stop)"

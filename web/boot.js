@@ -1,12 +1,53 @@
 // Aeropad's boot module: starts the page's wasm. It replaces the inline script Trunk
 // would inject, which the page's Content-Security-Policy (script-src 'self') forbids.
 // Trunk.toml's pattern_script writes the hashed file names into this script tag.
+// web/watchdog.js (classic, runs first) defines window.aeropadBoot: this module tells
+// it that it started, and whether the wasm started; a failure shows the page's plain
+// "could not start" message. On http(s) it then registers the service worker (sw.js,
+// stamped with the build hash by scripts/postbuild.mjs) and offers a reload when a new
+// build is waiting.
+const boot = window.aeropadBoot || { started() {}, ok() {}, fail() {} };
+boot.started();
 const tag = document.querySelector('script[data-aeropad-js][data-aeropad-wasm]');
 
 function fail(reason) {
   const status = document.getElementById('status');
   if (status) status.textContent = `The page could not start its WebAssembly: ${reason}`;
   console.error('aeropad: the page could not start', reason);
+  boot.fail(`its WebAssembly could not be loaded or started (${reason}).`);
+}
+
+/** Show the "new version" offer; the button activates the waiting worker. */
+function offerUpdate(waiting) {
+  const banner = document.getElementById('update-banner');
+  const button = document.getElementById('update-reload');
+  if (!banner || !button || !navigator.serviceWorker.controller) return;
+  banner.hidden = false;
+  button.addEventListener('click', () => {
+    button.disabled = true;
+    navigator.serviceWorker.addEventListener('controllerchange', () => location.reload());
+    waiting.postMessage({ type: 'skip-waiting' });
+  }, { once: true });
+}
+
+/** Precache for offline use (hosted copy only; file:// has no service workers). */
+async function registerServiceWorker() {
+  if (!('serviceWorker' in navigator) || !/^https?:$/.test(location.protocol)) return;
+  let reg;
+  try {
+    reg = await navigator.serviceWorker.register('sw.js');
+  } catch (err) {
+    console.warn('aeropad: no offline copy (service worker not registered)', err);
+    return;
+  }
+  if (reg.waiting) offerUpdate(reg.waiting);
+  reg.addEventListener('updatefound', () => {
+    const incoming = reg.installing;
+    if (!incoming) return;
+    incoming.addEventListener('statechange', () => {
+      if (incoming.state === 'installed') offerUpdate(incoming);
+    });
+  });
 }
 
 if (!tag) {
@@ -15,6 +56,8 @@ if (!tag) {
   try {
     const glue = await import(tag.dataset.aeropadJs);
     await glue.default({ module_or_path: tag.dataset.aeropadWasm });
+    boot.ok();
+    registerServiceWorker();
   } catch (err) {
     fail(err && err.message ? err.message : String(err));
   }

@@ -1,0 +1,46 @@
+// Issue 15: axe-core (through @axe-core/playwright, pinned in package.json) finds no
+// violation of any impact on the default page and on a teaching link, at desktop and
+// phone sizes. The wrapper injects axe past the page's strict CSP itself.
+import { test, expect } from '@playwright/test';
+import AxeBuilder from '@axe-core/playwright';
+import { waitForRender, waitIdle } from './helpers.js';
+
+/** Violations as short lines (rule, impact, first target): readable test failures. */
+function summary(violations) {
+  return violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+}
+
+async function axe(page, path) {
+  await page.goto(path);
+  await waitForRender(page, 0);
+  await waitIdle(page);
+  const results = await new AxeBuilder({ page }).analyze();
+  return summary(results.violations);
+}
+
+const PAGES = [
+  ['default page', '/'],
+  ['teaching link (fig11, overcompensation)', '/?preset=fig11&load=120&step=-20'],
+];
+
+for (const [name, path] of PAGES) {
+  test(`issue15 axe: zero violations on the ${name}`, async ({ page }) => {
+    expect(await axe(page, path)).toEqual([]);
+  });
+}
+
+test.describe('phone', () => {
+  test.use({ viewport: { width: 390, height: 844 } });
+  test('issue15 axe: zero violations on the default page at 390x844', async ({ page }) => {
+    expect(await axe(page, '/')).toEqual([]);
+  });
+});
+
+test('issue15 the PNG buttons\' names contain their visible text (label-content-name-mismatch)', async ({ page }) => {
+  await page.goto('/');
+  for (const button of await page.locator('.png-actions button').all()) {
+    const visible = (await button.innerText()).trim();
+    const name = await button.getAttribute('aria-label');
+    expect(name.toLowerCase()).toContain(visible.toLowerCase());
+  }
+});

@@ -1,0 +1,68 @@
+// Boot script of the single-file copy (aeropad-offline.html), the classic-script
+// counterpart of web/boot.js: scripts/offline/bundle.mjs appends it to the page's glue
+// (global `aeropadPageGlue`) in one inline script allowed by its hash.
+// - The page's wasm comes from the data block #aeropad-page-wasm (base64).
+// - The worker is a classic worker from a Blob URL: its glue (#aeropad-worker-glue, global
+//   `aeropadWorkerGlue`) plus a starter that instantiates #aeropad-worker-wasm's bytes.
+//   The page's Rust code creates `new Worker('./aeropad-worker_loader.js', { type:
+//   'module' })`; window.Worker is wrapped so that this one URL gets the Blob URL, as a
+//   classic worker (module workers are not needed and not what file:// allows).
+(function () {
+  'use strict';
+  var boot = window.aeropadBoot || { started: function () {}, ok: function () {}, fail: function () {} };
+  boot.started();
+  var LOADER = 'aeropad-worker_loader.js';
+
+  function block(id) {
+    var el = document.getElementById(id);
+    if (!el) throw new Error('the data block #' + id + ' is missing');
+    return el.textContent.trim();
+  }
+
+  function decode(b64) {
+    var bin = atob(b64);
+    var out = new Uint8Array(bin.length);
+    for (var i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
+    return out;
+  }
+
+  // Runs inside the worker, after its glue: instantiate the inlined wasm. A failure is
+  // rethrown outside the promise so that the page sees the worker's `error` event.
+  function workerStarter(b64) {
+    var bin = atob(b64);
+    var bytes = new Uint8Array(bin.length);
+    for (var i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+    aeropadWorkerGlue.default({ module_or_path: bytes }).catch(function (err) {
+      setTimeout(function () { throw err; });
+    });
+  }
+
+  function workerUrl() {
+    var source = block('aeropad-worker-glue') + '\n;(' + workerStarter.toString() + ')(' +
+      JSON.stringify(block('aeropad-worker-wasm')) + ');\n';
+    return URL.createObjectURL(new Blob([source], { type: 'text/javascript' }));
+  }
+
+  try {
+    var NativeWorker = window.Worker;
+    var blobUrl = workerUrl();
+    var OfflineWorker = class extends NativeWorker {
+      constructor(url, options) {
+        var wanted = String(url);
+        if (wanted.slice(-LOADER.length) === LOADER) {
+          var opts = Object.assign({}, options || {}, { type: 'classic' });
+          super(blobUrl, opts);
+        } else {
+          super(url, options);
+        }
+      }
+    };
+    window.Worker = OfflineWorker;
+    aeropadPageGlue.default({ module_or_path: decode(block('aeropad-page-wasm')) }).then(
+      function () { boot.ok(); },
+      function (err) { boot.fail('its WebAssembly could not be started (' + (err && err.message || err) + ').'); },
+    );
+  } catch (err) {
+    boot.fail('its WebAssembly could not be started (' + (err && err.message || err) + ').');
+  }
+})();
