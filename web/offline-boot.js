@@ -43,7 +43,17 @@
     return URL.createObjectURL(new Blob([source], { type: 'text/javascript' }));
   }
 
-  try {
+  // The inline script runs while <head> is parsed; the page's Rust code needs the whole
+  // DOM, as a (deferred) module script would have it.
+  function start() {
+    try {
+      run();
+    } catch (err) {
+      boot.fail('its WebAssembly could not be started (' + (err && err.message || err) + ').');
+    }
+  }
+
+  function run() {
     var NativeWorker = window.Worker;
     var blobUrl = workerUrl();
     var OfflineWorker = class extends NativeWorker {
@@ -62,7 +72,11 @@
       function () { boot.ok(); },
       function (err) { boot.fail('its WebAssembly could not be started (' + (err && err.message || err) + ').'); },
     );
-  } catch (err) {
-    boot.fail('its WebAssembly could not be started (' + (err && err.message || err) + ').');
+  }
+
+  if (document.readyState === 'loading') {
+    document.addEventListener('DOMContentLoaded', start);
+  } else {
+    start();
   }
 })();
