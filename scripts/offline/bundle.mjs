@@ -100,8 +100,8 @@ export async function buildOfflineHtml(dist) {
   html = replaceOnce(html, icon[0],
     `<link rel="icon" type="image/svg+xml" href="data:image/svg+xml;base64,${iconData}">`, 'favicon link');
 
-  html = replaceOnce(html, '<script src="./watchdog.js"></script>', `<script>${watchdog}</script>`,
-    'watchdog script tag');
+  const watchdogTag = need(html, /<script src="(?:\.\/)?watchdog\.js"><\/script>/, 'the watchdog script tag')[0];
+  html = replaceOnce(html, watchdogTag, `<script>${watchdog}</script>`, 'watchdog script tag');
   const blocks = [
     ['aeropad-page-wasm', (await read(names.wasm)).toString('base64')],
     ['aeropad-worker-wasm', (await read(WORKER_WASM)).toString('base64')],
