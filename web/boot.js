@@ -40,6 +40,8 @@ async function registerServiceWorker() {
     console.warn('aeropad: no offline copy (service worker not registered)', err);
     return;
   }
+  // Playwright's `serviceWorkers: 'block'` makes register() resolve to nothing.
+  if (!reg) return;
   if (reg.waiting) offerUpdate(reg.waiting);
   reg.addEventListener('updatefound', () => {
     const incoming = reg.installing;

@@ -214,7 +214,7 @@ test.describe('hostile links', () => {
       xss: window.__xss === undefined,
     }));
     expect(dom.img).toBe(true);
-    expect(dom.scripts).toEqual(['./boot.js']);
+    expect(dom.scripts).toEqual(['watchdog.js', './boot.js']);
     expect(dom.alertElements, 'alerts hold text and a close button only').toEqual([]);
     expect(dom.xss).toBe(true);
     await expectChartsDrawn(page);
