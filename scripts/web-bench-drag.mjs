@@ -12,7 +12,7 @@
 // steady answers), else by `data-render-seq` (every redraw, lab redraws included): the
 // report says which.
 // Needs a release build in dist/ (trunk build --release) and Debian's chromium.
-//   node scripts/web-bench-drag.mjs [--port 8108] [--moves 40] [--throttle 1,4]
+//   node scripts/web-bench-drag.mjs [--port 8108] [--moves 40] [--throttle 1,4] [--dist dist]
 //        [--compressed] [--json bench-results/web-bench-drag.json]
 import { chromium } from '@playwright/test';
 import { spawn } from 'node:child_process';
@@ -21,11 +21,12 @@ import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const dist = join(root, 'dist');
 const arg = (name, dflt) => {
   const i = process.argv.indexOf(`--${name}`);
   return i > 0 && process.argv[i + 1] !== undefined ? process.argv[i + 1] : dflt;
 };
+// --dist: bench another build (e.g. the old main's dist, for before/after in one run).
+const dist = arg('dist', join(root, 'dist'));
 const port = Number(arg('port', 8108));
 const moves = Number(arg('moves', 40));
 const throttles = String(arg('throttle', '1,4')).split(',').map(Number);

@@ -45,3 +45,29 @@ pub fn encode_answer(answer: &FromWorker) -> JsValue {
             .unwrap_or_else(|_| JsValue::from_str("aeropad-worker: could not encode the answer"))
     })
 }
+
+/// The buffers of the packed point blocks of an encoded [`FromWorker::Done`] (see
+/// [`crate::packed`]), for `postMessage`'s transfer list: each block is its own fresh
+/// `ArrayBuffer`, so the page receives it without a structured-clone copy. Empty for
+/// every other message.
+pub fn transferables(answer: &JsValue) -> js_sys::Array {
+    use js_sys::{Reflect, Uint8Array};
+    use wasm_bindgen::JsCast;
+    let get = |v: &JsValue, k: &str| Reflect::get(v, &JsValue::from_str(k)).ok();
+    let list = js_sys::Array::new();
+    let Some(curves) = get(answer, "Done").and_then(|d| get(&d, "curves")) else {
+        return list;
+    };
+    let push = |curve: Option<JsValue>| {
+        let block = curve.and_then(|c| get(&c, "points"));
+        if let Some(b) = block.and_then(|b| b.dyn_into::<Uint8Array>().ok()) {
+            list.push(&b.buffer());
+        }
+    };
+    push(get(&curves, "primary"));
+    push(get(&curves, "passive"));
+    if let Some(family) = get(&curves, "family").and_then(|f| f.dyn_into::<js_sys::Array>().ok()) {
+        family.iter().for_each(|m| push(get(&m, "curve")));
+    }
+    list
+}

@@ -6,7 +6,7 @@
 #[cfg(target_arch = "wasm32")]
 fn main() {
     use aeropad_worker::compute::Config;
-    use aeropad_worker::js::{encode_answer, handle_js};
+    use aeropad_worker::js::{encode_answer, handle_js, transferables};
     use aeropad_worker::protocol::{FromWorker, PROTOCOL_VERSION};
     use wasm_bindgen::prelude::*;
     use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
@@ -29,7 +29,9 @@ fn main() {
         let Some(answer) = handle_js(ev.data(), config, &clock) else {
             return;
         };
-        if let Err(e) = reply_scope.post_message(&answer) {
+        // The packed curve blocks are moved, not copied (protocol version 4).
+        let transfer = transferables(&answer);
+        if let Err(e) = reply_scope.post_message_with_transfer(&answer, &transfer) {
             web_sys::console::error_2(&"aeropad-worker: postMessage failed".into(), &e);
         }
     });

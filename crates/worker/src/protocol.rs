@@ -16,6 +16,10 @@
 //! stiffness), and a [`TuneTarget`] answered in [`Curves::tuned`] (the primary
 //! configuration is tuned for infinite stiffness before anything is traced).
 //!
+//! Version 4 packs every traced curve's points into one byte block (a `Uint8Array` in
+//! JS, see [`crate::packed`]) instead of one JS object per point; the Rust types are
+//! unchanged.
+//!
 //! Failure: a panic in the worker posts [`FromWorker::Panicked`] just before the wasm
 //! traps; the page then restarts the worker. [`ToWorker::Fault`] provokes a panic or a
 //! hang for the end-to-end tests and is honoured only by a worker started under the name
@@ -31,7 +35,7 @@ use thiserror::Error;
 
 /// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
 /// worker that speaks another one (a stale cached worker after a deploy).
-pub const PROTOCOL_VERSION: u32 = 3;
+pub const PROTOCOL_VERSION: u32 = 4;
 
 /// Most family members one request may carry (a preset family, later pinned configurations).
 pub const MAX_FAMILY: usize = 12;
@@ -207,10 +211,12 @@ pub const MAX_PANIC_MESSAGE: usize = 500;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Curves {
     /// The characteristic of the primary configuration.
+    #[serde(with = "crate::packed::curve")]
     pub primary: SteadyCurve,
     /// One curve per requested family member, in request order.
     pub family: Vec<MemberCurve>,
     /// The passive pad of the primary configuration, if requested.
+    #[serde(with = "crate::packed::opt_curve")]
     pub passive: Option<SteadyCurve>,
     /// The lab at the operating point, if requested.
     pub lab: Option<LabResult>,
@@ -301,6 +307,7 @@ pub struct MemberCurve {
     /// True when the member's parameters are the primary configuration (its curve is a copy of it).
     pub primary: bool,
     /// Its characteristic.
+    #[serde(with = "crate::packed::curve")]
     pub curve: SteadyCurve,
 }
 

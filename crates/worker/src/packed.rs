@@ -1,0 +1,228 @@
+//! Packed transport of traced curves across the worker boundary (protocol version 4,
+//! issue 13). A curve's points cross as ONE byte block — [`FIELDS`] little-endian `f64`
+//! per point, row after row — which serde-wasm-bindgen turns into a single `Uint8Array`
+//! instead of ~570 JS objects of 14 properties each; the page decodes it back into
+//! [`CurvePoint`]s with one copy. Raw `f64` bits keep ±∞ (folds) and NaN exactly.
+//!
+//! Only the encoding changes: the protocol types keep [`SteadyCurve`] (used through
+//! `#[serde(with = "crate::packed::curve")]` and [`opt_curve`]), so page and worker code
+//! stay as they were. A non-wasm serialiser (serde_json in the native tests) sees the block
+//! as an array of bytes and reads it back the same way.
+
+use aeropad_model::steady::{CurveNote, CurvePoint, GapWindow, SteadyCurve, Zone};
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
+use serde::ser::Serializer;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use thiserror::Error;
+
+/// Numbers per packed point: the 12 `f64` fields of [`CurvePoint`] in declaration order,
+/// then the zone (0 bypass, 1 regulation, 2 saturation, 3 passive) and the fold flag (0/1).
+pub const FIELDS: usize = 14;
+
+/// Bytes per packed point.
+pub const POINT_BYTES: usize = FIELDS * 8;
+
+/// A byte block that is not a sequence of packed points.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PackError {
+    /// The length is not a multiple of [`POINT_BYTES`].
+    #[error("packed points: {0} bytes is not a whole number of {POINT_BYTES}-byte points")]
+    Length(usize),
+    /// A zone code outside 0 … 3.
+    #[error("packed point {index}: zone code {code} is not 0 … 3")]
+    Zone {
+        /// Index of the point.
+        index: usize,
+        /// The code found.
+        code: f64,
+    },
+}
+
+fn zone_code(z: Zone) -> f64 {
+    match z {
+        Zone::Bypass => 0.0,
+        Zone::Regulation => 1.0,
+        Zone::Saturation => 2.0,
+        Zone::Passive => 3.0,
+    }
+}
+
+fn zone_of(code: f64) -> Option<Zone> {
+    [
+        Zone::Bypass,
+        Zone::Regulation,
+        Zone::Saturation,
+        Zone::Passive,
+    ]
+    .into_iter()
+    .find(|&z| zone_code(z) == code)
+}
+
+/// The points as one byte block ([`FIELDS`] little-endian `f64` per point).
+pub fn pack(points: &[CurvePoint]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(points.len() * POINT_BYTES);
+    for p in points {
+        let row = [
+            p.p1,
+            p.p2,
+            p.p0,
+            p.h,
+            p.x,
+            p.load,
+            p.flow,
+            p.flow_nl_min,
+            p.stiffness,
+            p.k_passive,
+            p.k_valve,
+            p.denominator,
+            zone_code(p.zone),
+            if p.fold { 1.0 } else { 0.0 },
+        ];
+        for v in row {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+    }
+    out
+}
+
+/// The points of a block made by [`pack`].
+pub fn unpack(bytes: &[u8]) -> Result<Vec<CurvePoint>, PackError> {
+    if bytes.len() % POINT_BYTES != 0 {
+        return Err(PackError::Length(bytes.len()));
+    }
+    let mut points = Vec::with_capacity(bytes.len() / POINT_BYTES);
+    for (index, chunk) in bytes.chunks_exact(POINT_BYTES).enumerate() {
+        let mut v = [0.0; FIELDS];
+        for (slot, b) in v.iter_mut().zip(chunk.chunks_exact(8)) {
+            // chunks_exact(8) yields 8-byte slices, so the conversion cannot fail.
+            *slot = f64::from_le_bytes(b.try_into().unwrap_or([0; 8]));
+        }
+        let zone = zone_of(v[12]).ok_or(PackError::Zone { index, code: v[12] })?;
+        points.push(CurvePoint {
+            p1: v[0],
+            p2: v[1],
+            p0: v[2],
+            h: v[3],
+            x: v[4],
+            load: v[5],
+            flow: v[6],
+            flow_nl_min: v[7],
+            stiffness: v[8],
+            k_passive: v[9],
+            k_valve: v[10],
+            denominator: v[11],
+            zone,
+            fold: v[13] != 0.0,
+        });
+    }
+    Ok(points)
+}
+
+/// A byte block that serialises with `serialize_bytes` (a `Uint8Array` in JS).
+struct Block(Vec<u8>);
+
+impl Serialize for Block {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_bytes(&self.0)
+    }
+}
+
+struct BlockVisitor;
+
+impl<'de> Visitor<'de> for BlockVisitor {
+    type Value = Block;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a block of packed curve points (bytes)")
+    }
+
+    fn visit_bytes<E: de::Error>(self, v: &[u8]) -> Result<Block, E> {
+        Ok(Block(v.to_vec()))
+    }
+
+    fn visit_byte_buf<E: de::Error>(self, v: Vec<u8>) -> Result<Block, E> {
+        Ok(Block(v))
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Block, A::Error> {
+        let mut v = Vec::with_capacity(seq.size_hint().unwrap_or(0));
+        while let Some(b) = seq.next_element::<u8>()? {
+            v.push(b);
+        }
+        Ok(Block(v))
+    }
+}
+
+impl<'de> Deserialize<'de> for Block {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_byte_buf(BlockVisitor)
+    }
+}
+
+/// [`SteadyCurve`] on the wire: the points packed, everything else as it is.
+#[derive(Serialize, Deserialize)]
+struct Wire {
+    points: Block,
+    b: Option<usize>,
+    c: Option<usize>,
+    folds: Vec<usize>,
+    window: GapWindow,
+    note: Option<CurveNote>,
+}
+
+impl Wire {
+    fn of(curve: &SteadyCurve) -> Self {
+        Wire {
+            points: Block(pack(&curve.points)),
+            b: curve.b,
+            c: curve.c,
+            folds: curve.folds.clone(),
+            window: curve.window,
+            note: curve.note.clone(),
+        }
+    }
+
+    fn into_curve<E: de::Error>(self) -> Result<SteadyCurve, E> {
+        Ok(SteadyCurve {
+            points: unpack(&self.points.0).map_err(E::custom)?,
+            b: self.b,
+            c: self.c,
+            folds: self.folds,
+            window: self.window,
+            note: self.note,
+        })
+    }
+}
+
+/// `#[serde(with = "crate::packed::curve")]` for a [`SteadyCurve`] field.
+pub mod curve {
+    use super::*;
+
+    /// Serialise a curve with its points packed.
+    pub fn serialize<S: Serializer>(c: &SteadyCurve, s: S) -> Result<S::Ok, S::Error> {
+        Wire::of(c).serialize(s)
+    }
+
+    /// Read a curve written by [`serialize`].
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<SteadyCurve, D::Error> {
+        Wire::deserialize(d)?.into_curve()
+    }
+}
+
+/// `#[serde(with = "crate::packed::opt_curve")]` for an `Option<SteadyCurve>` field.
+pub mod opt_curve {
+    use super::*;
+
+    /// Serialise an optional curve with its points packed.
+    pub fn serialize<S: Serializer>(c: &Option<SteadyCurve>, s: S) -> Result<S::Ok, S::Error> {
+        c.as_ref().map(Wire::of).serialize(s)
+    }
+
+    /// Read an optional curve written by [`serialize`].
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<SteadyCurve>, D::Error> {
+        Option::<Wire>::deserialize(d)?
+            .map(Wire::into_curve)
+            .transpose()
+    }
+}
