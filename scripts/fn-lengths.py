@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""Lists Rust functions longer than a limit, by matching braces.
+
+Usage: python3 scripts/fn-lengths.py DIR [DIR ...] [--max 80]
+
+A function's length is counted from its `fn` line to the line of the brace
+that closes its body, both included. Strings, chars and comments are skipped
+while matching braces. Closures are part of the function that holds them.
+Prints one line per offender (`path:line name length`), longest first, then a
+summary line. Always exits 0: it reports, it does not judge.
+"""
+
+import os
+import re
+import sys
+
+FN = re.compile(r"^\s*(?:pub(?:\([^)]*\))?\s+)?(?:const\s+|async\s+|unsafe\s+|extern\s+\"[^\"]*\"\s+)*fn\s+(\w+)")
+
+
+def strip(text):
+    """Returns `text` with comments, strings and char literals blanked, newlines kept."""
+    out, i, n = [], 0, len(text)
+    while i < n:
+        c = text[i]
+        if text.startswith("//", i):
+            j = text.find("\n", i)
+            j = n if j < 0 else j
+            out.append(" " * (j - i))
+            i = j
+        elif text.startswith("/*", i):
+            j = text.find("*/", i + 2)
+            j = n if j < 0 else j + 2
+            out.append(re.sub(r"[^\n]", " ", text[i:j]))
+            i = j
+        elif c == "r" and re.match(r'r#*"', text[i:i + 10]) and (i == 0 or not text[i - 1].isalnum()):
+            hashes = re.match(r"r(#*)\"", text[i:]).group(1)
+            end = '"' + hashes
+            j = text.find(end, i + len(hashes) + 2)
+            j = n if j < 0 else j + len(end)
+            out.append(re.sub(r"[^\n]", " ", text[i:j]))
+            i = j
+        elif c == '"':
+            j = i + 1
+            while j < n and text[j] != '"':
+                j += 2 if text[j] == "\\" else 1
+            j = min(n, j + 1)
+            out.append(re.sub(r"[^\n]", " ", text[i:j]))
+            i = j
+        elif c == "'":
+            m = re.match(r"'(\\.[^']*|[^\\'])'", text[i:])
+            if m:
+                out.append(" " * len(m.group(0)))
+                i += len(m.group(0))
+            else:  # a lifetime
+                out.append(c)
+                i += 1
+        else:
+            out.append(c)
+            i += 1
+    return "".join(out)
+
+
+def functions(path):
+    """Yields (line, name, length) for every fn with a body in the file at `path`."""
+    with open(path, encoding="utf-8") as f:
+        lines = strip(f.read()).split("\n")
+    for start, line in enumerate(lines):
+        m = FN.match(line)
+        if not m:
+            continue
+        depth, opened = 0, False
+        for k in range(start, len(lines)):
+            for ch in lines[k]:
+                if ch == ";" and not opened and depth == 0:
+                    break  # a declaration without a body (trait item)
+                if ch == "{":
+                    depth, opened = depth + 1, True
+                elif ch == "}":
+                    depth -= 1
+                if opened and depth == 0:
+                    yield start + 1, m.group(1), k - start + 1
+                    break
+            else:
+                continue
+            break
+
+
+def rust_files(root):
+    """Yields every .rs file below `root` (or `root` itself), skipping target/."""
+    if os.path.isfile(root):
+        yield root
+        return
+    for d, dirs, files in os.walk(root):
+        dirs[:] = sorted(x for x in dirs if x not in ("target", ".git"))
+        for name in sorted(files):
+            if name.endswith(".rs"):
+                yield os.path.join(d, name)
+
+
+def main(argv):
+    limit, roots, i = 80, [], 0
+    while i < len(argv):
+        if argv[i] == "--max" and i + 1 < len(argv):
+            limit, i = int(argv[i + 1]), i + 2
+        else:
+            roots.append(argv[i])
+            i += 1
+    found, count = [], 0
+    for root in roots or ["."]:
+        for path in rust_files(root):
+            for line, name, length in functions(path):
+                count += 1
+                if length > limit:
+                    found.append((length, path, line, name))
+    for length, path, line, name in sorted(found, reverse=True):
+        print(f"{path}:{line} {name} {length}")
+    print(f"{len(found)} of {count} functions over {limit} lines")
+    return 0
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
+    sys.exit(0)
