@@ -14,11 +14,13 @@ use aeropad_charts::{
 };
 use aeropad_model::dynamics::{
     dynamic_stiffness, stability_along, stability_at, step_response, DynStiffConfig, MassScan,
-    TransientConfig,
+    Transient, TransientConfig,
 };
-use aeropad_model::{point_at_load, presets, solve_curve, solve_passive, CurveOptions, Params};
+use aeropad_model::{
+    point_at_load, presets, solve_curve, solve_passive, CurveOptions, CurvePoint, Params,
+};
 use std::error::Error;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 fn scene_of(name: &str) -> Result<Scene, Box<dyn Error>> {
     let opts = CurveOptions::default();
@@ -113,7 +115,7 @@ fn main() -> Result<(), Box<dyn Error>> {
 }
 
 /// Converts every SVG in `out` to PNG with `rsvg-convert` when it is installed.
-fn png_previews(out: &std::path::Path) {
+fn png_previews(out: &Path) {
     let Ok(entries) = std::fs::read_dir(out) else {
         return;
     };
@@ -138,21 +140,81 @@ fn png_previews(out: &std::path::Path) {
     println!("{n} PNG previews");
 }
 
+/// Writes `svg` to `out/name`.
+fn save(out: &Path, name: &str, svg: String) -> Result<(), Box<dyn Error>> {
+    std::fs::write(out.join(name), svg)?;
+    Ok(())
+}
+
+/// The prediction the step charts show for a load of `load` N.
+fn prediction_at(p: &Params, load: f64) -> Prediction {
+    match point_at_load(p, load) {
+        Ok(q) => Prediction::Steady(q),
+        Err(_) => Prediction::NoEquilibrium,
+    }
+}
+
 /// The issue-5 drawings on fig11: operating point 120 N, step −20 N.
-fn teaching(out: &std::path::Path) -> Result<(), Box<dyn Error>> {
+fn teaching(out: &Path) -> Result<(), Box<dyn Error>> {
     let preset = presets::preset("fig11").ok_or("no fig11")?;
     let p = preset.params;
-    let opts = CurveOptions::default();
-    let curve = solve_curve(&p, &opts)?;
     let (load, step) = (120.0, preset.step_n.unwrap_or(-20.0));
     let cfg = TransientConfig {
         duration: 0.06,
         ..TransientConfig::default()
     };
     let (start, run) = step_response(&p, load, step, &cfg)?;
-    let unstable_now = !stability_at(&p, &start, &MassScan::default())?.stable;
+    teach_steady(out, &preset, &start)?;
+    teach_steps(out, &p, &start, &run, load, step)?;
+    // A heavy moving mass: unstable, touchdown.
+    let heavy = Params { mass: 50.0, ..p };
+    let (hstart, hrun) = step_response(&heavy, load, step, &cfg)?;
+    let td = StepScene {
+        prediction: prediction_at(&p, load + step),
+        unstable: !stability_at(&heavy, &hstart, &MassScan::default())?.stable,
+        h_contact_m: Some(p.h_contact),
+        ..StepScene::new(&hrun)
+    };
+    save(
+        out,
+        "step-gap-touchdown.svg",
+        render_step_svg(StepKind::Gap, &td, 640, 360)?,
+    )?;
+    save(
+        out,
+        "step-p1-touchdown.svg",
+        render_step_svg(StepKind::P1, &td, 640, 360)?,
+    )?;
+    // A step no equilibrium carries.
+    let big = 1200.0;
+    let (_, brun) = step_response(&p, load, big, &cfg)?;
+    let none = StepScene {
+        prediction: prediction_at(&p, load + big),
+        h_contact_m: Some(p.h_contact),
+        ..StepScene::new(&brun)
+    };
+    save(
+        out,
+        "step-gap-noeq.svg",
+        render_step_svg(StepKind::Gap, &none, 640, 360)?,
+    )?;
+    teach_dynstiff(out, &p, &start)?;
+    let touchdown = SchematicScene {
+        flow_ref: Some(start.flow * 1.6),
+        ..SchematicScene::from_sample(&heavy, hrun.samples.last().ok_or("empty")?)?
+    };
+    teach_schematic(out, &p, &start, &run, touchdown)
+}
 
-    // Steady charts with the operating point and the stability at two masses.
+/// Steady charts of `preset` with the operating point and the stability at two masses.
+fn teach_steady(
+    out: &Path,
+    preset: &presets::Preset,
+    start: &CurvePoint,
+) -> Result<(), Box<dyn Error>> {
+    let p = preset.params;
+    let opts = CurveOptions::default();
+    let curve = solve_curve(&p, &opts)?;
     for mass in [0.5, 2.0] {
         let pm = Params { mass, ..p };
         let flags = stability_along(&pm, &curve)?;
@@ -164,7 +226,7 @@ fn teaching(out: &std::path::Path) -> Result<(), Box<dyn Error>> {
                 primary: true,
             }],
             passive: Some(solve_passive(&p, &opts)?),
-            operating: Some(start),
+            operating: Some(*start),
             stability: Some(StabilityMarks {
                 mass_kg: mass,
                 series: vec![Some(flags)],
@@ -174,20 +236,26 @@ fn teaching(out: &std::path::Path) -> Result<(), Box<dyn Error>> {
         };
         for kind in ChartKind::ALL {
             let name = format!("teach-steady-m{mass}-{}.svg", kind.name());
-            std::fs::write(out.join(name), render_svg(kind, &scene, 640, 420)?)?;
+            save(out, &name, render_svg(kind, &scene, 640, 420)?)?;
         }
     }
+    Ok(())
+}
 
-    // Step charts.
-    let prediction = match point_at_load(&p, load + step) {
-        Ok(q) => Prediction::Steady(q),
-        Err(_) => Prediction::NoEquilibrium,
-    };
+/// The step charts of `run`: whole, mid-animation, phone and dark.
+fn teach_steps(
+    out: &Path,
+    p: &Params,
+    start: &CurvePoint,
+    run: &Transient,
+    load: f64,
+    step: f64,
+) -> Result<(), Box<dyn Error>> {
     let whole = StepScene {
-        prediction,
-        unstable: unstable_now,
+        prediction: prediction_at(p, load + step),
+        unstable: !stability_at(p, start, &MassScan::default())?.stable,
         h_contact_m: Some(p.h_contact),
-        ..StepScene::new(&run)
+        ..StepScene::new(run)
     };
     let mid = StepScene {
         t_now_s: Some(0.012),
@@ -201,128 +269,90 @@ fn teaching(out: &std::path::Path) -> Result<(), Box<dyn Error>> {
         dark: true,
         ..mid.clone()
     };
+    let shots = [
+        ("whole", &whole, 640, 360),
+        ("mid", &mid, 640, 360),
+        ("phone", &phone, 780, 600),
+        ("dark", &dark, 640, 360),
+    ];
     for kind in StepKind::ALL {
         let k = kind.name();
-        let write = |name: String, sc: &StepScene, w: u32, h: u32| -> Result<(), Box<dyn Error>> {
-            std::fs::write(out.join(name), render_step_svg(kind, sc, w, h)?)?;
-            Ok(())
-        };
-        write(format!("step-{k}-whole.svg"), &whole, 640, 360)?;
-        write(format!("step-{k}-mid.svg"), &mid, 640, 360)?;
-        write(format!("step-{k}-phone.svg"), &phone, 780, 600)?;
-        write(format!("step-{k}-dark.svg"), &dark, 640, 360)?;
+        for (tag, sc, w, h) in shots {
+            save(
+                out,
+                &format!("step-{k}-{tag}.svg"),
+                render_step_svg(kind, sc, w, h)?,
+            )?;
+        }
     }
-    // A heavy moving mass: unstable, touchdown.
-    let heavy = Params { mass: 50.0, ..p };
-    let (hstart, hrun) = step_response(&heavy, load, step, &cfg)?;
-    let h_unstable = !stability_at(&heavy, &hstart, &MassScan::default())?.stable;
-    let td = StepScene {
-        prediction,
-        unstable: h_unstable,
-        h_contact_m: Some(p.h_contact),
-        ..StepScene::new(&hrun)
-    };
-    std::fs::write(
-        out.join("step-gap-touchdown.svg"),
-        render_step_svg(StepKind::Gap, &td, 640, 360)?,
-    )?;
-    std::fs::write(
-        out.join("step-p1-touchdown.svg"),
-        render_step_svg(StepKind::P1, &td, 640, 360)?,
-    )?;
-    // A step no equilibrium carries.
-    let big = 1200.0;
-    let (_, brun) = step_response(&p, load, big, &cfg)?;
-    let none = StepScene {
-        prediction: match point_at_load(&p, load + big) {
-            Ok(q) => Prediction::Steady(q),
-            Err(_) => Prediction::NoEquilibrium,
-        },
-        h_contact_m: Some(p.h_contact),
-        ..StepScene::new(&brun)
-    };
-    std::fs::write(
-        out.join("step-gap-noeq.svg"),
-        render_step_svg(StepKind::Gap, &none, 640, 360)?,
-    )?;
+    Ok(())
+}
 
-    // Dynamic stiffness.
-    let ds = dynamic_stiffness(&p, &start, &DynStiffConfig::default())?;
+/// The dynamic stiffness at `start`: desktop, phone and dark.
+fn teach_dynstiff(out: &Path, p: &Params, start: &CurvePoint) -> Result<(), Box<dyn Error>> {
+    let ds = dynamic_stiffness(p, start, &DynStiffConfig::default())?;
     let dsc = DynStiffScene::new(&ds);
-    std::fs::write(
-        out.join("dynstiff.svg"),
+    let phone = DynStiffScene {
+        scale: 2.0,
+        ..dsc.clone()
+    };
+    let dark = DynStiffScene {
+        dark: true,
+        ..dsc.clone()
+    };
+    save(
+        out,
+        "dynstiff.svg",
         render_dynamic_stiffness_svg(&dsc, 640, 520)?,
     )?;
-    std::fs::write(
-        out.join("dynstiff-phone.svg"),
-        render_dynamic_stiffness_svg(
-            &DynStiffScene {
-                scale: 2.0,
-                ..dsc.clone()
-            },
-            780,
-            900,
-        )?,
+    save(
+        out,
+        "dynstiff-phone.svg",
+        render_dynamic_stiffness_svg(&phone, 780, 900)?,
     )?;
-    std::fs::write(
-        out.join("dynstiff-dark.svg"),
-        render_dynamic_stiffness_svg(
-            &DynStiffScene {
-                dark: true,
-                ..dsc.clone()
-            },
-            640,
-            520,
-        )?,
-    )?;
+    save(
+        out,
+        "dynstiff-dark.svg",
+        render_dynamic_stiffness_svg(&dark, 640, 520)?,
+    )
+}
 
-    // Schematic: the operating point, and a transient sample mid-step.
-    let steady = SchematicScene::from_point(&p, &start)?;
-    let flow_ref = Some(start.flow * 1.6);
-    let at = |t: f64| {
-        run.samples
-            .iter()
-            .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
-            .copied()
-    };
-    let sample = at(0.002).ok_or("no sample")?;
+/// Schematic: the operating point, a transient sample mid-step, phone, dark, touchdown.
+fn teach_schematic(
+    out: &Path,
+    p: &Params,
+    start: &CurvePoint,
+    run: &Transient,
+    touchdown: SchematicScene,
+) -> Result<(), Box<dyn Error>> {
+    let steady = SchematicScene::from_point(p, start)?;
+    let sample = run
+        .samples
+        .iter()
+        .min_by(|a, b| (a.t - 0.002).abs().total_cmp(&(b.t - 0.002).abs()))
+        .copied()
+        .ok_or("no sample")?;
     let moving = SchematicScene {
-        flow_ref,
-        ..SchematicScene::from_sample(&p, &sample)?
+        flow_ref: Some(start.flow * 1.6),
+        ..SchematicScene::from_sample(p, &sample)?
+    };
+    let phone = SchematicScene {
+        scale: 2.0,
+        ..steady
+    };
+    let dark = SchematicScene {
+        dark: true,
+        ..steady
     };
     let shots: [(&str, SchematicScene, u32, u32); 5] = [
         ("schematic.svg", steady, 760, 460),
         ("schematic-sample.svg", moving, 760, 460),
-        (
-            "schematic-phone.svg",
-            SchematicScene {
-                scale: 2.0,
-                ..steady
-            },
-            780,
-            920,
-        ),
-        (
-            "schematic-dark.svg",
-            SchematicScene {
-                dark: true,
-                ..steady
-            },
-            760,
-            460,
-        ),
-        (
-            "schematic-touchdown.svg",
-            SchematicScene {
-                flow_ref,
-                ..SchematicScene::from_sample(&heavy, hrun.samples.last().ok_or("empty")?)?
-            },
-            760,
-            460,
-        ),
+        ("schematic-phone.svg", phone, 780, 920),
+        ("schematic-dark.svg", dark, 760, 460),
+        ("schematic-touchdown.svg", touchdown, 760, 460),
     ];
     for (name, sc, w, h) in shots {
-        std::fs::write(out.join(name), render_schematic_svg(&sc, w, h)?)?;
+        save(out, name, render_schematic_svg(&sc, w, h)?)?;
     }
     Ok(())
 }

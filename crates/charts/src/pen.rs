@@ -185,95 +185,116 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
             filled: false,
             stroke_width: px_width(1.5, s),
         };
-        let ic = self.px(c);
+        let outline = stroke.map(|_| outline);
         match shape {
-            Shape::Target => {
-                let color = stroke.or(fill).unwrap_or(self.style.theme.marker);
-                let ring = r.round().max(2.0) as u32;
-                let ticks = [
-                    ((r * 0.45, 0.0), (r * 1.65, 0.0)),
-                    ((-r * 0.45, 0.0), (-r * 1.65, 0.0)),
-                    ((0.0, r * 0.45), (0.0, r * 1.65)),
-                    ((0.0, -r * 0.45), (0.0, -r * 1.65)),
-                ];
-                // A halo of the background colour under ring and ticks, then the symbol.
-                for (col, width) in [(halo, 4.5), (color, 2.0)] {
-                    let st = ShapeStyle {
-                        color: col.to_rgba(),
-                        filled: false,
-                        stroke_width: px_width(width, s),
-                    };
-                    self.root
-                        .draw(&Circle::new(ic, ring, st))
-                        .map_err(backend_err)?;
-                    for (a, b) in ticks {
-                        self.segment((c.0 + a.0, c.1 + a.1), (c.0 + b.0, c.1 + b.1), st)?;
-                    }
-                }
-                self.root
-                    .draw(&Circle::new(ic, px_width(1.6, s), color.filled()))
-                    .map_err(backend_err)
-            }
-            Shape::Circle => {
-                // A ring of the background colour keeps markers readable on lines.
-                let ring = (r + 1.5 * s).round() as u32;
-                self.root
-                    .draw(&Circle::new(ic, ring, halo.filled()))
-                    .map_err(backend_err)?;
-                if let Some(f) = fill {
-                    self.root
-                        .draw(&Circle::new(ic, r.round().max(1.0) as u32, f.filled()))
-                        .map_err(backend_err)?;
-                }
-                if stroke.is_some() {
-                    self.root
-                        .draw(&Circle::new(ic, r.round().max(1.0) as u32, outline))
-                        .map_err(backend_err)?;
-                }
-                Ok(())
-            }
-            _ => {
-                let poly = |r: f64| -> Vec<(i32, i32)> {
-                    let pts: Vec<(f64, f64)> = match shape {
-                        Shape::Diamond => vec![
-                            (0.0, -r * 1.25),
-                            (r * 1.25, 0.0),
-                            (0.0, r * 1.25),
-                            (-r * 1.25, 0.0),
-                        ],
-                        Shape::Square => vec![(-r, -r), (r, -r), (r, r), (-r, r)],
-                        Shape::TriangleUp => {
-                            vec![(0.0, -r * 1.2), (r * 1.1, r * 0.8), (-r * 1.1, r * 0.8)]
-                        }
-                        Shape::TriangleDown => {
-                            vec![(0.0, r * 1.2), (r * 1.1, -r * 0.8), (-r * 1.1, -r * 0.8)]
-                        }
-                        Shape::Circle | Shape::Target => Vec::new(),
-                    };
-                    pts.into_iter()
-                        .map(|(dx, dy)| self.px((c.0 + dx, c.1 + dy)))
-                        .collect()
-                };
-                self.root
-                    .draw(&Polygon::new(poly(r + 1.5 * s), halo.filled()))
-                    .map_err(backend_err)?;
-                if let Some(f) = fill {
-                    self.root
-                        .draw(&Polygon::new(poly(r), f.filled()))
-                        .map_err(backend_err)?;
-                }
-                if stroke.is_some() {
-                    let mut p = poly(r);
-                    if let Some(&first) = p.first() {
-                        p.push(first);
-                    }
-                    self.root
-                        .draw(&PathElement::new(p, outline))
-                        .map_err(backend_err)?;
-                }
-                Ok(())
+            Shape::Target => self.target_marker(c, r, stroke.or(fill), halo),
+            Shape::Circle => self.circle_marker(c, r, fill, outline, halo),
+            _ => self.polygon_marker(c, shape, r, fill, outline, halo),
+        }
+    }
+
+    /// A ring with four ticks over a halo, and a dot in the middle.
+    fn target_marker(
+        &self,
+        c: (f64, f64),
+        r: f64,
+        color: Option<RGBColor>,
+        halo: RGBColor,
+    ) -> DrawResult<()> {
+        let s = self.style.scale;
+        let ic = self.px(c);
+        let color = color.unwrap_or(self.style.theme.marker);
+        let ring = r.round().max(2.0) as u32;
+        let ticks = [
+            ((r * 0.45, 0.0), (r * 1.65, 0.0)),
+            ((-r * 0.45, 0.0), (-r * 1.65, 0.0)),
+            ((0.0, r * 0.45), (0.0, r * 1.65)),
+            ((0.0, -r * 0.45), (0.0, -r * 1.65)),
+        ];
+        // A halo of the background colour under ring and ticks, then the symbol.
+        for (col, width) in [(halo, 4.5), (color, 2.0)] {
+            let st = ShapeStyle {
+                color: col.to_rgba(),
+                filled: false,
+                stroke_width: px_width(width, s),
+            };
+            self.root
+                .draw(&Circle::new(ic, ring, st))
+                .map_err(backend_err)?;
+            for (a, b) in ticks {
+                self.segment((c.0 + a.0, c.1 + a.1), (c.0 + b.0, c.1 + b.1), st)?;
             }
         }
+        self.root
+            .draw(&Circle::new(ic, px_width(1.6, s), color.filled()))
+            .map_err(backend_err)
+    }
+
+    /// A disc over a ring of the background colour, which keeps it readable on lines.
+    fn circle_marker(
+        &self,
+        c: (f64, f64),
+        r: f64,
+        fill: Option<RGBColor>,
+        outline: Option<ShapeStyle>,
+        halo: RGBColor,
+    ) -> DrawResult<()> {
+        let ic = self.px(c);
+        let ring = (r + 1.5 * self.style.scale).round() as u32;
+        self.root
+            .draw(&Circle::new(ic, ring, halo.filled()))
+            .map_err(backend_err)?;
+        let inner = r.round().max(1.0) as u32;
+        if let Some(f) = fill {
+            self.root
+                .draw(&Circle::new(ic, inner, f.filled()))
+                .map_err(backend_err)?;
+        }
+        if let Some(st) = outline {
+            self.root
+                .draw(&Circle::new(ic, inner, st))
+                .map_err(backend_err)?;
+        }
+        Ok(())
+    }
+
+    /// A diamond, square or triangle over a halo of the background colour.
+    fn polygon_marker(
+        &self,
+        c: (f64, f64),
+        shape: Shape,
+        r: f64,
+        fill: Option<RGBColor>,
+        outline: Option<ShapeStyle>,
+        halo: RGBColor,
+    ) -> DrawResult<()> {
+        let poly = |r: f64| -> Vec<(i32, i32)> {
+            polygon_corners(shape, r)
+                .into_iter()
+                .map(|(dx, dy)| self.px((c.0 + dx, c.1 + dy)))
+                .collect()
+        };
+        self.root
+            .draw(&Polygon::new(
+                poly(r + 1.5 * self.style.scale),
+                halo.filled(),
+            ))
+            .map_err(backend_err)?;
+        if let Some(f) = fill {
+            self.root
+                .draw(&Polygon::new(poly(r), f.filled()))
+                .map_err(backend_err)?;
+        }
+        if let Some(st) = outline {
+            let mut p = poly(r);
+            if let Some(&first) = p.first() {
+                p.push(first);
+            }
+            self.root
+                .draw(&PathElement::new(p, st))
+                .map_err(backend_err)?;
+        }
+        Ok(())
     }
 
     pub(crate) fn swatch(
@@ -509,6 +530,22 @@ pub(crate) fn dashes(pts: &[(f64, f64)], on: f64, off: f64) -> Vec<Vec<(f64, f64
     // Gap-phase points are only anchors for the next dash: keep dashes only.
     out.retain(|d| d.len() >= 2);
     out
+}
+
+/// The corners of a polygon marker of size `r` around the origin (none for round ones).
+fn polygon_corners(shape: Shape, r: f64) -> Vec<(f64, f64)> {
+    match shape {
+        Shape::Diamond => vec![
+            (0.0, -r * 1.25),
+            (r * 1.25, 0.0),
+            (0.0, r * 1.25),
+            (-r * 1.25, 0.0),
+        ],
+        Shape::Square => vec![(-r, -r), (r, -r), (r, r), (-r, r)],
+        Shape::TriangleUp => vec![(0.0, -r * 1.2), (r * 1.1, r * 0.8), (-r * 1.1, r * 0.8)],
+        Shape::TriangleDown => vec![(0.0, r * 1.2), (r * 1.1, -r * 0.8), (-r * 1.1, -r * 0.8)],
+        Shape::Circle | Shape::Target => Vec::new(),
+    }
 }
 
 #[cfg(test)]

@@ -58,6 +58,7 @@ pub(crate) fn axis_ticks(axis: &Axis, target: usize) -> Vec<(f64, String)> {
     }
 }
 
+/// Lays `fig` out on an area of `w` × `h` backend px: margins, ticks, legend rows.
 pub(crate) fn plan(fig: &Figure, style: &Style, w: u32, h: u32) -> DrawResult<Plan> {
     let s = style.scale;
     if !(s.is_finite() && s > 0.0 && s <= 16.0) {
@@ -83,46 +84,8 @@ pub(crate) fn plan(fig: &Figure, style: &Style, w: u32, h: u32) -> DrawResult<Pl
     let bottom_h = x_axis_h + legend_h + pad * if legend_rows.is_empty() { 1.0 } else { 0.6 };
     let plot_h = hf - top - bottom_h;
 
-    // --- Y ticks (they decide the left margin).
-    let y_target = ((plot_h / (38.0 * s)).floor() as usize).clamp(2, 10);
-    let y_ticks = axis_ticks(&fig.y, y_target);
-    let y_label_w = y_ticks
-        .iter()
-        .map(|t| text_width(&t.1, FONT_TICK * s))
-        .fold(0.0, f64::max);
-    let left = (pad + FONT_AXIS * s * 1.4 + y_label_w + TICK_LEN * s + 4.0 * s).max(
-        if fig.min_left.is_finite() {
-            fig.min_left * s
-        } else {
-            0.0
-        },
-    );
-
-    // --- X ticks: as many as fit without overlapping labels.
-    let x_last_half = |ticks: &[(f64, String)]| {
-        ticks
-            .last()
-            .map(|t| text_width(&t.1, FONT_TICK * s) / 2.0)
-            .unwrap_or(0.0)
-    };
-    let mut right_margin;
-    let mut plot_w = wf - left - pad * 1.5;
-    let mut x_target = ((plot_w / (62.0 * s)).floor() as usize).clamp(2, 12);
-    let mut x_ticks = axis_ticks(&fig.x, x_target);
-    loop {
-        right_margin = (pad * 1.5).max(x_last_half(&x_ticks) + pad * 0.5);
-        plot_w = wf - left - right_margin;
-        let widest = x_ticks
-            .iter()
-            .map(|t| text_width(&t.1, FONT_TICK * s))
-            .fold(0.0, f64::max);
-        let fits = x_ticks.len() < 2 || (plot_w / (x_ticks.len() as f64 - 0.5)) > widest + 6.0 * s;
-        if fits || x_target <= 2 {
-            break;
-        }
-        x_target -= 1;
-        x_ticks = axis_ticks(&fig.x, x_target);
-    }
+    let (y_ticks, left) = y_ticks_and_left(fig, s, pad, plot_h);
+    let (x_ticks, plot_w) = fit_x_ticks(fig, s, pad, wf, left);
 
     if !(plot_w >= MIN_PLOT.0 * s && plot_h >= MIN_PLOT.1 * s) {
         return Err(ChartError::AreaTooSmall {
@@ -152,6 +115,54 @@ pub(crate) fn plan(fig: &Figure, style: &Style, w: u32, h: u32) -> DrawResult<Pl
             y: fig.y.range,
         },
     })
+}
+
+/// The widest of the tick labels at `font` backend px.
+fn widest_label(ticks: &[(f64, String)], font: f64) -> f64 {
+    ticks
+        .iter()
+        .map(|t| text_width(&t.1, font))
+        .fold(0.0, f64::max)
+}
+
+/// Y ticks for a plot `plot_h` high, and the left margin their labels need.
+fn y_ticks_and_left(fig: &Figure, s: f64, pad: f64, plot_h: f64) -> (Vec<(f64, String)>, f64) {
+    let y_target = ((plot_h / (38.0 * s)).floor() as usize).clamp(2, 10);
+    let y_ticks = axis_ticks(&fig.y, y_target);
+    let y_label_w = widest_label(&y_ticks, FONT_TICK * s);
+    let left = (pad + FONT_AXIS * s * 1.4 + y_label_w + TICK_LEN * s + 4.0 * s).max(
+        if fig.min_left.is_finite() {
+            fig.min_left * s
+        } else {
+            0.0
+        },
+    );
+    (y_ticks, left)
+}
+
+/// X ticks: as many as fit without overlapping labels; with the plot width they leave.
+fn fit_x_ticks(fig: &Figure, s: f64, pad: f64, wf: f64, left: f64) -> (Vec<(f64, String)>, f64) {
+    let x_last_half = |ticks: &[(f64, String)]| {
+        ticks
+            .last()
+            .map(|t| text_width(&t.1, FONT_TICK * s) / 2.0)
+            .unwrap_or(0.0)
+    };
+    let mut plot_w = wf - left - pad * 1.5;
+    let mut x_target = ((plot_w / (62.0 * s)).floor() as usize).clamp(2, 12);
+    let mut x_ticks = axis_ticks(&fig.x, x_target);
+    loop {
+        let right_margin = (pad * 1.5).max(x_last_half(&x_ticks) + pad * 0.5);
+        plot_w = wf - left - right_margin;
+        let widest = widest_label(&x_ticks, FONT_TICK * s);
+        let fits = x_ticks.len() < 2 || (plot_w / (x_ticks.len() as f64 - 0.5)) > widest + 6.0 * s;
+        if fits || x_target <= 2 {
+            break;
+        }
+        x_target -= 1;
+        x_ticks = axis_ticks(&fig.x, x_target);
+    }
+    (x_ticks, plot_w)
 }
 
 /// The plot area `fig` would get on an area of `w` × `h` backend px, without drawing

@@ -10,103 +10,127 @@ use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
 use plotters::prelude::DrawingBackend;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::{Color, FontStyle, ShapeStyle};
+use plotters::style::{Color, FontStyle, RGBColor, ShapeStyle};
 
 /// Notes: boxed, where they hide the least data and reference lines, not over each other.
 pub(crate) fn paint_notes<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     occupied: &Occupancy,
 ) -> DrawResult<()> {
-    let pen = &c.pen;
     let fig = c.fig;
-    let theme = c.theme;
-    let layout = &c.plan.layout;
     let (s, l, t, r, b) = (c.s, c.l, c.t, c.r, c.b);
-    // --- Notes: boxed, where they hide the least data and reference lines, not over
-    // each other.
-    if !fig.notes.is_empty() {
-        let mut taken = occupied.clone();
-        for rl in &fig.ref_lines {
-            if rl.vertical && fig.x.range.contains(rl.at) {
-                let (px, _) = layout.to_px_f(rl.at, fig.y.range.min);
-                taken.mark_polyline(&[(px, t), (px, b)], 0.0);
-            } else if !rl.vertical && fig.y.range.contains(rl.at) {
-                let (_, py) = layout.to_px_f(fig.x.range.min, rl.at);
-                taken.mark_polyline(&[(l, py), (r, py)], 0.0);
-            }
-        }
-        let font = FONT_NOTE * s * 1.1;
-        let (inset, pad_x) = (4.0 * s, 4.0 * s);
-        for note in &fig.notes {
-            let room = r - l - 2.0 * inset;
-            let text = match &note.short_text {
-                Some(short) if text_width(&note.text, font) + 2.0 * pad_x > room => short,
-                _ => &note.text,
-            };
-            let (bw, bh) = (text_width(text, font) + 2.0 * pad_x, font * 1.6);
-            // Beside its data point when it has one (even over some data: a value far
-            // from its dot is worse), else in the freest corner.
-            let mut near: Vec<(f64, f64)> = Vec::new();
-            if let Some((nx, ny)) = note.near {
-                let (px, py) = layout.to_px_f(nx, ny);
-                if px.is_finite() && py.is_finite() {
-                    let (px, py) = (px.clamp(l, r), py.clamp(t, b));
-                    let off = 6.0 * s;
-                    near.extend([
-                        (px + off, py - bh - off),
-                        (px + off, py + off),
-                        (px - bw - off, py - bh - off),
-                        (px - bw - off, py + off),
-                        (px + off + 2.0 * s, py - bh / 2.0),
-                        (px - bw - off - 2.0 * s, py - bh / 2.0),
-                        (px - bw / 2.0, py - bh - off),
-                        (px - bw / 2.0, py + off),
-                    ]);
-                }
-            }
-            let corners = [
-                (r - inset - bw, t + inset),
-                (l + inset, t + inset),
-                ((l + r - bw) / 2.0, t + inset),
-                (r - inset - bw, b - inset - bh),
-                (l + inset, b - inset - bh),
-                ((l + r - bw) / 2.0, b - inset - bh),
-            ];
-            let beside = (!near.is_empty())
-                .then(|| taken.best(&near, bw, bh))
-                .filter(|&(x, y)| taken.cost(x, y, bw, bh) < OUT_OF_AREA);
-            let (bx, by) = beside.unwrap_or_else(|| taken.best(&corners, bw, bh));
-            taken.mark_box((bx, by, bx + bw, by + bh));
-            pen.rect((bx, by), (bx + bw, by + bh), theme.background.mix(0.9))?;
-            let frame = ShapeStyle {
-                color: note.color.mix(0.7),
-                filled: false,
-                stroke_width: px_width(1.0, s),
-            };
-            pen.polyline(
-                &[
-                    (bx, by),
-                    (bx + bw, by),
-                    (bx + bw, by + bh),
-                    (bx, by + bh),
-                    (bx, by),
-                ],
-                frame,
-                Dash::Solid,
-            )?;
-            pen.text(
-                text,
-                (bx + pad_x, by + bh / 2.0),
-                font,
-                FontStyle::Bold,
-                note.color.to_rgba(),
-                Pos::new(HPos::Left, VPos::Center),
-                false,
-            )?;
+    if fig.notes.is_empty() {
+        return Ok(());
+    }
+    let mut taken = notes_obstacles(c, occupied);
+    let font = FONT_NOTE * s * 1.1;
+    let (inset, pad_x) = (4.0 * s, 4.0 * s);
+    for note in &fig.notes {
+        let room = r - l - 2.0 * inset;
+        let text = match &note.short_text {
+            Some(short) if text_width(&note.text, font) + 2.0 * pad_x > room => short,
+            _ => &note.text,
+        };
+        let (bw, bh) = (text_width(text, font) + 2.0 * pad_x, font * 1.6);
+        // Beside its data point when it has one (even over some data: a value far
+        // from its dot is worse), else in the freest corner.
+        let near = note
+            .near
+            .map_or_else(Vec::new, |at| note_spots(c, at, (bw, bh)));
+        let corners = [
+            (r - inset - bw, t + inset),
+            (l + inset, t + inset),
+            ((l + r - bw) / 2.0, t + inset),
+            (r - inset - bw, b - inset - bh),
+            (l + inset, b - inset - bh),
+            ((l + r - bw) / 2.0, b - inset - bh),
+        ];
+        let beside = (!near.is_empty())
+            .then(|| taken.best(&near, bw, bh))
+            .filter(|&(x, y)| taken.cost(x, y, bw, bh) < OUT_OF_AREA);
+        let (bx, by) = beside.unwrap_or_else(|| taken.best(&corners, bw, bh));
+        taken.mark_box((bx, by, bx + bw, by + bh));
+        draw_note(c, text, note.color, (bx, by, bw, bh), font, pad_x)?;
+    }
+    Ok(())
+}
+
+/// What notes avoid: the data already drawn and the reference lines in range.
+fn notes_obstacles<DB: DrawingBackend>(c: &Canvas<'_, DB>, occupied: &Occupancy) -> Occupancy {
+    let fig = c.fig;
+    let layout = &c.plan.layout;
+    let (l, t, r, b) = (c.l, c.t, c.r, c.b);
+    let mut taken = occupied.clone();
+    for rl in &fig.ref_lines {
+        if rl.vertical && fig.x.range.contains(rl.at) {
+            let (px, _) = layout.to_px_f(rl.at, fig.y.range.min);
+            taken.mark_polyline(&[(px, t), (px, b)], 0.0);
+        } else if !rl.vertical && fig.y.range.contains(rl.at) {
+            let (_, py) = layout.to_px_f(fig.x.range.min, rl.at);
+            taken.mark_polyline(&[(l, py), (r, py)], 0.0);
         }
     }
+    taken
+}
 
-    Ok(())
+/// Places for a `bw` × `bh` note box around its data point `(nx, ny)` (none off the chart).
+fn note_spots<DB: DrawingBackend>(
+    c: &Canvas<'_, DB>,
+    (nx, ny): (f64, f64),
+    (bw, bh): (f64, f64),
+) -> Vec<(f64, f64)> {
+    let (s, l, t, r, b) = (c.s, c.l, c.t, c.r, c.b);
+    let (px, py) = c.plan.layout.to_px_f(nx, ny);
+    if !(px.is_finite() && py.is_finite()) {
+        return Vec::new();
+    }
+    let (px, py) = (px.clamp(l, r), py.clamp(t, b));
+    let off = 6.0 * s;
+    vec![
+        (px + off, py - bh - off),
+        (px + off, py + off),
+        (px - bw - off, py - bh - off),
+        (px - bw - off, py + off),
+        (px + off + 2.0 * s, py - bh / 2.0),
+        (px - bw - off - 2.0 * s, py - bh / 2.0),
+        (px - bw / 2.0, py - bh - off),
+        (px - bw / 2.0, py + off),
+    ]
+}
+
+/// One note: a box of the background colour, a frame of the note's colour, bold text.
+fn draw_note<DB: DrawingBackend>(
+    c: &Canvas<'_, DB>,
+    text: &str,
+    color: RGBColor,
+    (bx, by, bw, bh): (f64, f64, f64, f64),
+    font: f64,
+    pad_x: f64,
+) -> DrawResult<()> {
+    let pen = &c.pen;
+    pen.rect((bx, by), (bx + bw, by + bh), c.theme.background.mix(0.9))?;
+    let frame = ShapeStyle {
+        color: color.mix(0.7),
+        filled: false,
+        stroke_width: px_width(1.0, c.s),
+    };
+    let outline = [
+        (bx, by),
+        (bx + bw, by),
+        (bx + bw, by + bh),
+        (bx, by + bh),
+        (bx, by),
+    ];
+    pen.polyline(&outline, frame, Dash::Solid)?;
+    pen.text(
+        text,
+        (bx + pad_x, by + bh / 2.0),
+        font,
+        FontStyle::Bold,
+        color.to_rgba(),
+        Pos::new(HPos::Left, VPos::Center),
+        false,
+    )
 }
 
 /// The title, long or short.

@@ -116,85 +116,52 @@ impl Valve {
     }
 }
 
+/// The body, the cap cavity and the chamber, the vent, the supply channel and the outlet.
 fn valve_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
     let pen = &c.pen;
     let sc = c.sc;
-    let metal = &c.metal;
-    let Valve {
-        vx0,
-        vx1,
-        vy0,
-        vy1,
-        cx0,
-        cx1,
-        cw,
-        cc,
-        y_ch0,
-        y_ch1,
-        y_floor,
-        inner_top,
-        y_tip,
-        nz_bore,
-        nz_out,
-        pipe_w,
-        y_pipe,
-        ..
-    } = *v;
     // Body.
-    pen.block(vx0, vy0, vx1, vy1, metal.body)?;
+    pen.block(v.vx0, v.vy0, v.vx1, v.vy1, c.metal.body)?;
     // Cap cavity above the membrane (vented: ambient) and chamber below it (P1).
     let membrane = v.membrane();
-    let mut cap = vec![(cx0, inner_top), (cx1, inner_top)];
+    let mut cap = vec![(v.cx0, v.inner_top), (v.cx1, v.inner_top)];
     cap.extend(membrane.iter().rev().copied());
     pen.fill(&cap, c.col(sc.pa))?;
     let mut chamber = membrane.clone();
-    chamber.extend([(cx1, y_floor), (cx0, y_floor)]);
+    chamber.extend([(v.cx1, v.y_floor), (v.cx0, v.y_floor)]);
     pen.fill(&chamber, c.col(sc.p1))?;
     // Vent in the cap's top wall.
-    pen.block(
-        cc + cw * 0.28,
-        vy0,
-        cc + cw * 0.28 + 6.0,
-        inner_top,
-        c.col(sc.pa),
-    )?;
+    let vent = v.cc + v.cw * 0.28;
+    pen.block(vent, v.vy0, vent + 6.0, v.inner_top, c.col(sc.pa))?;
     // Supply channel in the body: from the left face to under the nozzle.
-    pen.block(vx0, y_ch0, cc + nz_bore / 2.0, y_ch1, c.col(sc.ps))?;
-    // Nozzle: a tube from the floor up to its tip, with the bore at Ps.
-    pen.block(cc - nz_out, y_tip, cc + nz_out, y_floor + 1.0, metal.body)?;
-    pen.block(
-        cc - nz_bore / 2.0,
-        y_tip,
-        cc + nz_bore / 2.0,
-        y_ch1,
-        c.col(sc.ps),
-    )?;
-    pen.stroke(
-        &[
-            (cc - nz_out, y_floor),
-            (cc - nz_out, y_tip),
-            (cc - nz_bore / 2.0, y_tip),
-        ],
-        metal.edge,
-        1.0,
-    )?;
-    pen.stroke(
-        &[
-            (cc + nz_out, y_floor),
-            (cc + nz_out, y_tip),
-            (cc + nz_bore / 2.0, y_tip),
-        ],
-        metal.edge,
-        1.0,
-    )?;
+    let bore = v.nz_bore / 2.0;
+    pen.block(v.vx0, v.y_ch0, v.cc + bore, v.y_ch1, c.col(sc.ps))?;
+    valve_nozzle(c, v)?;
     // Outlet pipe: from the chamber's right wall to above the pad, then down (below).
+    let half = v.pipe_w / 2.0;
     pen.block(
-        cx1 - 1.0,
-        y_pipe - pipe_w / 2.0,
-        vx1,
-        y_pipe + pipe_w / 2.0,
+        v.cx1 - 1.0,
+        v.y_pipe - half,
+        v.vx1,
+        v.y_pipe + half,
         c.col(sc.p1),
-    )?;
+    )
+}
+
+/// The nozzle: a tube from the floor up to its tip, with the bore at Ps.
+fn valve_nozzle<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
+    let pen = &c.pen;
+    let (cc, bore, out) = (v.cc, v.nz_bore / 2.0, v.nz_out);
+    pen.block(cc - out, v.y_tip, cc + out, v.y_floor + 1.0, c.metal.body)?;
+    pen.block(cc - bore, v.y_tip, cc + bore, v.y_ch1, c.col(c.sc.ps))?;
+    for side in [-1.0, 1.0] {
+        let wall = [
+            (cc + side * out, v.y_floor),
+            (cc + side * out, v.y_tip),
+            (cc + side * bore, v.y_tip),
+        ];
+        pen.stroke(&wall, c.metal.edge, 1.0)?;
+    }
     Ok(())
 }
 

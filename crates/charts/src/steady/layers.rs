@@ -62,25 +62,13 @@ pub(crate) fn fold_indices(c: &SteadyCurve) -> Vec<usize> {
     v
 }
 
-/// Zone bands of one curve. Each zone covers the span of its points along one axis:
-/// the load on the load chart (monotone along the curve, so the bands are exact), the
-/// valve pressure on the membrane chart, the gap elsewhere. The gap is not monotone
-/// where the curve folds: there the regulation band takes the whole span of the
-/// regulating branch and the other two zones lie on either side of it. The outer
-/// bands reach the axis ends. None for passive or empty curves.
-pub(crate) fn zone_bands(
-    kind: ChartKind,
+/// The span of `coord` over each zone's points (by-pass, regulation, saturation), with
+/// its first and last finite value along the curve. None for passive or empty curves.
+#[allow(clippy::type_complexity)]
+fn zone_spans(
     c: &SteadyCurve,
-    x: &AxisRange,
-    y: &AxisRange,
-    theme: &Theme,
-) -> Option<Vec<Band>> {
-    let (axis, range, coord): (BandAxis, &AxisRange, fn(&CurvePoint) -> f64) = match kind {
-        ChartKind::Load => (BandAxis::Y, y, |p| p.load),
-        ChartKind::Membrane => (BandAxis::X, x, |p| p.p1 * 1e-6),
-        ChartKind::Flow | ChartKind::Stiffness => (BandAxis::X, x, |p| p.h * 1e6),
-    };
-    // Span of each zone: by-pass, regulation, saturation.
+    coord: fn(&CurvePoint) -> f64,
+) -> Option<([Option<(f64, f64)>; 3], f64, f64)> {
     let mut span: [Option<(f64, f64)>; 3] = [None; 3];
     let (mut first, mut last) = (None, None);
     for p in &c.points {
@@ -101,7 +89,28 @@ pub(crate) fn zone_bands(
             None => (u, u),
         });
     }
-    let (first, last) = (first?, last?);
+    Some((span, first?, last?))
+}
+
+/// Zone bands of one curve. Each zone covers the span of its points along one axis:
+/// the load on the load chart (monotone along the curve, so the bands are exact), the
+/// valve pressure on the membrane chart, the gap elsewhere. The gap is not monotone
+/// where the curve folds: there the regulation band takes the whole span of the
+/// regulating branch and the other two zones lie on either side of it. The outer
+/// bands reach the axis ends. None for passive or empty curves.
+pub(crate) fn zone_bands(
+    kind: ChartKind,
+    c: &SteadyCurve,
+    x: &AxisRange,
+    y: &AxisRange,
+    theme: &Theme,
+) -> Option<Vec<Band>> {
+    let (axis, range, coord): (BandAxis, &AxisRange, fn(&CurvePoint) -> f64) = match kind {
+        ChartKind::Load => (BandAxis::Y, y, |p| p.load),
+        ChartKind::Membrane => (BandAxis::X, x, |p| p.p1 * 1e-6),
+        ChartKind::Flow | ChartKind::Stiffness => (BandAxis::X, x, |p| p.h * 1e6),
+    };
+    let (span, first, last) = zone_spans(c, coord)?;
     // Along the curve the by-pass comes first: at large gaps, small loads and pressures.
     let decreasing = last < first;
     let (start_end, finish_end) = if decreasing {
