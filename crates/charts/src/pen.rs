@@ -406,16 +406,14 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     }
 
     #[allow(clippy::too_many_arguments)]
-    pub(crate) fn label(
-        &self,
-        text: &str,
-        at: (f64, f64),
-        size: f64,
-        bold: bool,
-        color: RGBColor,
-        h: HPos,
-        v: VPos,
-    ) -> DrawResult<()> {
+    /// Draws `text` at `at` (CSS px) as `look` says.
+    pub(crate) fn label(&self, text: &str, at: (f64, f64), look: Look) -> DrawResult<()> {
+        let Look {
+            size,
+            bold,
+            color,
+            anchor: (h, v),
+        } = look;
         let font = FontDesc::new(
             FontFamily::Name(FONT),
             size * self.unit * self.style.font_factor,
@@ -545,6 +543,43 @@ fn polygon_corners(shape: Shape, r: f64) -> Vec<(f64, f64)> {
         Shape::TriangleUp => vec![(0.0, -r * 1.2), (r * 1.1, r * 0.8), (-r * 1.1, r * 0.8)],
         Shape::TriangleDown => vec![(0.0, r * 1.2), (r * 1.1, -r * 0.8), (-r * 1.1, -r * 0.8)],
         Shape::Circle | Shape::Target => Vec::new(),
+    }
+}
+
+/// Which point of a label sits at its position: horizontal, vertical.
+pub(crate) type Anchor = (HPos, VPos);
+/// Anchor: center, top.
+pub(crate) const CENTER_TOP: Anchor = (HPos::Center, VPos::Top);
+/// Anchor: left, bottom.
+pub(crate) const LEFT_BOTTOM: Anchor = (HPos::Left, VPos::Bottom);
+/// Anchor: left, center.
+pub(crate) const LEFT_CENTER: Anchor = (HPos::Left, VPos::Center);
+/// Anchor: left, top.
+pub(crate) const LEFT_TOP: Anchor = (HPos::Left, VPos::Top);
+/// Anchor: right, bottom.
+pub(crate) const RIGHT_BOTTOM: Anchor = (HPos::Right, VPos::Bottom);
+/// Anchor: right, top.
+pub(crate) const RIGHT_TOP: Anchor = (HPos::Right, VPos::Top);
+
+/// How a schematic label looks: size (CSS px), weight and colour, and which of its
+/// points sits at the position it is drawn at.
+#[derive(Clone, Copy)]
+pub(crate) struct Look {
+    pub(crate) size: f64,
+    pub(crate) bold: bool,
+    pub(crate) color: RGBColor,
+    pub(crate) anchor: Anchor,
+}
+
+impl Look {
+    /// A look of `size` CSS px, bold or not, in `color`, anchored at `anchor`.
+    pub(crate) const fn new(size: f64, bold: bool, color: RGBColor, anchor: Anchor) -> Look {
+        Look {
+            size,
+            bold,
+            color,
+            anchor,
+        }
     }
 }
 

@@ -41,6 +41,25 @@ pub struct Theme {
     pub palette: [RGBColor; 7],
 }
 
+/// Zone band colours (by-pass, regulation, saturation), the same in both themes.
+const ZONES: [RGBColor; 3] = [
+    RGBColor(96, 165, 250),
+    RGBColor(52, 211, 153),
+    RGBColor(251, 191, 36),
+];
+
+/// Colours from `0xRRGGBB` values.
+const fn rgbs<const N: usize>(hex: [u32; N]) -> [RGBColor; N] {
+    let mut out = [RGBColor(0, 0, 0); N];
+    let mut i = 0;
+    while i < N {
+        let h = hex[i];
+        out[i] = RGBColor((h >> 16) as u8, (h >> 8) as u8, h as u8);
+        i += 1;
+    }
+    out
+}
+
 impl Theme {
     /// The light theme (white background).
     pub const LIGHT: Theme = Theme {
@@ -57,21 +76,11 @@ impl Theme {
         marker: RGBColor(17, 24, 39),
         operating: RGBColor(17, 24, 39),
         unstable: RGBColor(153, 27, 27),
-        zones: [
-            RGBColor(96, 165, 250),
-            RGBColor(52, 211, 153),
-            RGBColor(251, 191, 36),
-        ],
+        zones: ZONES,
         zone_alpha: 0.10,
-        palette: [
-            RGBColor(0, 114, 178),
-            RGBColor(230, 159, 0),
-            RGBColor(0, 158, 115),
-            RGBColor(204, 121, 167),
-            RGBColor(86, 180, 233),
-            RGBColor(120, 94, 240),
-            RGBColor(70, 70, 70),
-        ],
+        palette: rgbs([
+            0x0072b2, 0xe69f00, 0x009e73, 0xcc79a7, 0x56b4e9, 0x785ef0, 0x464646,
+        ]),
     };
 
     /// The dark theme (near-black background, brighter lines).
@@ -89,21 +98,11 @@ impl Theme {
         marker: RGBColor(250, 250, 250),
         operating: RGBColor(250, 250, 250),
         unstable: RGBColor(254, 178, 178),
-        zones: [
-            RGBColor(96, 165, 250),
-            RGBColor(52, 211, 153),
-            RGBColor(251, 191, 36),
-        ],
+        zones: ZONES,
         zone_alpha: 0.13,
-        palette: [
-            RGBColor(86, 168, 232),
-            RGBColor(242, 177, 52),
-            RGBColor(52, 195, 143),
-            RGBColor(229, 143, 195),
-            RGBColor(140, 211, 255),
-            RGBColor(167, 139, 250),
-            RGBColor(200, 200, 200),
-        ],
+        palette: rgbs([
+            0x56a8e8, 0xf2b134, 0x34c38f, 0xe58fc3, 0x8cd3ff, 0xa78bfa, 0xc8c8c8,
+        ]),
     };
 
     /// The light or the dark theme.
@@ -118,5 +117,24 @@ impl Theme {
     /// Colour of palette index `i` (cycled, so any index is valid).
     pub fn series(&self, i: usize) -> RGBColor {
         self.palette[i % self.palette.len()]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hex_colours_split_into_red_green_blue() {
+        assert_eq!(
+            rgbs([0x0072b2, 0xff0001]),
+            [RGBColor(0, 114, 178), RGBColor(255, 0, 1)]
+        );
+    }
+
+    #[test]
+    fn both_themes_share_the_zone_colours() {
+        assert_eq!(Theme::LIGHT.zones, Theme::DARK.zones);
+        assert_ne!(Theme::LIGHT.palette, Theme::DARK.palette);
     }
 }

@@ -5,10 +5,9 @@
 use super::colors::{pressure_color, Metal};
 use super::SchematicScene;
 use crate::axis::num;
-use crate::pen::{backend_err, text_width, DrawResult, Pen};
+use crate::pen::{backend_err, text_width, DrawResult, Look, Pen, LEFT_TOP};
 use crate::theme::Theme;
 use plotters::prelude::DrawingBackend;
-use plotters::style::text_anchor::{HPos, VPos};
 use plotters::style::RGBColor;
 
 /// The largest round factor (1, 1.5, 2, 2.5, 3, 4, 5, 6, 8 × 10ⁿ) not above `v`; 1 for
@@ -82,7 +81,7 @@ impl<'a, DB: DrawingBackend> Ctx<'a, DB> {
             } else {
                 short
             };
-            pen.label(t, (m, m), F_TITLE, true, theme.text, HPos::Left, VPos::Top)?;
+            pen.label(t, (m, m), Look::new(F_TITLE, true, theme.text, LEFT_TOP))?;
             top += F_TITLE * 1.6;
         }
         let bar_zone = 58.0;

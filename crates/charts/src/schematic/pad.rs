@@ -7,9 +7,11 @@ use super::colors::text_on;
 use super::frame::{factor_text, nice_floor, Ctx, F_LABEL, F_SMALL};
 use super::valve::Valve;
 use crate::axis::num;
-use crate::pen::{text_width, DrawResult};
+use crate::pen::{
+    text_width, DrawResult, Look, CENTER_TOP, LEFT_BOTTOM, LEFT_CENTER, LEFT_TOP, RIGHT_BOTTOM,
+    RIGHT_TOP,
+};
 use plotters::prelude::DrawingBackend;
-use plotters::style::text_anchor::{HPos, VPos};
 
 /// Where the pad's parts are \[CSS px\], and its gap scale.
 #[derive(Debug, Clone, Copy)]
@@ -42,7 +44,7 @@ pub(crate) struct Pad {
 impl Pad {
     /// The pad's geometry in the lower section of `c`.
     pub(crate) fn new<DB: DrawingBackend>(c: &Ctx<'_, DB>) -> Pad {
-        let (sc, w, m) = (c.sc, c.w, c.m);
+        let (w, m) = (c.w, c.m);
         let lower_bot = c.main_bot;
         let lz = lower_bot - c.lower_top;
         let foot = 16.0;
@@ -52,16 +54,16 @@ impl Pad {
         let px1 = w - m - 34.0;
         let plen = px1 - px0;
         let pcx = (px0 + px1) / 2.0;
-        let pad_scale = plen / sc.pad_length; // px per m along the pad
+        let pad_scale = plen / c.sc.pad_length; // px per m along the pad
         let gap_room = (0.2 * lz).clamp(14.0, 50.0);
-        let gap_factor = nice_floor(gap_room / (sc.h_max * pad_scale));
+        let gap_factor = nice_floor(gap_room / (c.sc.h_max * pad_scale));
         let kh = gap_factor * pad_scale;
-        let gap_px_raw = sc.h * kh;
+        let gap_px_raw = c.sc.h * kh;
         let gap_px = gap_px_raw.min(gap_room * 1.15);
         let pad_h = (0.4 * lz).clamp(34.0, 80.0);
         let y_pb = y_base - gap_px;
         let y_pt = y_pb - pad_h;
-        let half_a = sc.groove_length / 2.0 * pad_scale;
+        let half_a = c.sc.groove_length / 2.0 * pad_scale;
         Pad {
             y_base,
             base_h,
@@ -78,7 +80,7 @@ impl Pad {
             half_a,
             bx0: px0 - 26.0,
             bx1: px1 + 26.0,
-            bore: (sc.orifice_diameter * pad_scale).clamp(4.0, 10.0),
+            bore: (c.sc.orifice_diameter * pad_scale).clamp(4.0, 10.0),
             y_man: y_pt + 0.32 * pad_h,
             man_h: 7.0,
             xs_or: [pcx - half_a, pcx + half_a],
@@ -104,7 +106,6 @@ impl Pad {
 
 fn pad_film<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let sc = c.sc;
     let Pad {
         y_base,
         px0,
@@ -122,10 +123,10 @@ fn pad_film<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
         let u1 = px0 + plen * (i + 1) as f64 / strips as f64;
         let d = ((u0 + u1) / 2.0 - pcx).abs();
         let p = if d <= half_a {
-            sc.p0
+            c.sc.p0
         } else {
             let f = ((d - half_a) / (plen / 2.0 - half_a)).clamp(0.0, 1.0);
-            sc.p0 + (sc.pa - sc.p0) * f
+            c.sc.p0 + (c.sc.pa - c.sc.p0) * f
         };
         pen.block(u0, y_pb, u1 + 0.6, y_base.max(y_pb + 1.0), c.col(p))?;
     }
@@ -134,7 +135,6 @@ fn pad_film<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
 
 fn pad_base<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let metal = &c.metal;
     let Pad {
         y_base,
         base_h,
@@ -143,25 +143,23 @@ fn pad_base<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
         ..
     } = *p;
     // Base (guideway), hatched.
-    pen.block(bx0, y_base, bx1, y_base + base_h, metal.base)?;
+    pen.block(bx0, y_base, bx1, y_base + base_h, c.metal.base)?;
     let mut hx = bx0;
     while hx < bx1 {
         pen.stroke(
             &[(hx, y_base + base_h), ((hx + base_h).min(bx1), y_base)],
-            metal.hatch,
+            c.metal.hatch,
             0.8,
         )?;
         hx += 7.0;
     }
-    pen.stroke(&[(bx0, y_base), (bx1, y_base)], metal.edge, 1.2)?;
+    pen.stroke(&[(bx0, y_base), (bx1, y_base)], c.metal.edge, 1.2)?;
 
     Ok(())
 }
 
 fn pad_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let sc = c.sc;
-    let metal = &c.metal;
     let Pad {
         px0,
         px1,
@@ -177,13 +175,13 @@ fn pad_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
         ..
     } = *p;
     // Pad body with manifold, orifice bores and groove notches.
-    pen.block(px0, y_pt, px1, y_pb, metal.body)?;
+    pen.block(px0, y_pt, px1, y_pb, c.metal.body)?;
     pen.block(
         xs_or[0] - bore / 2.0,
         y_man - man_h / 2.0,
         xs_or[1] + bore / 2.0,
         y_man + man_h / 2.0,
-        c.col(sc.p1),
+        c.col(c.sc.p1),
     )?;
     for &xo in &xs_or {
         pen.block(
@@ -191,15 +189,15 @@ fn pad_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
             y_man,
             xo + bore / 2.0,
             y_pb - neck - notch_d,
-            c.col(sc.p1),
+            c.col(c.sc.p1),
         )?;
-        // The orifice: a short narrow restriction into the groove.
+        // The orifice: a short c.narrow restriction into the groove.
         pen.block(
             xo - bore * 0.22,
             y_pb - neck - notch_d - 0.5,
             xo + bore * 0.22,
             y_pb - notch_d + 0.5,
-            c.col(sc.p2),
+            c.col(c.sc.p2),
         )?;
         pen.fill(
             &[
@@ -207,18 +205,16 @@ fn pad_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
                 (xo + notch_w / 2.0, y_pb),
                 (xo, y_pb - notch_d - 0.5),
             ],
-            c.col(sc.p2),
+            c.col(c.sc.p2),
         )?;
     }
-    pen.frame(px0, y_pt, px1, y_pb, metal.edge, 1.2)?;
+    pen.frame(px0, y_pt, px1, y_pb, c.metal.edge, 1.2)?;
 
     Ok(())
 }
 
 fn pad_pipe<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let sc = c.sc;
-    let metal = &c.metal;
     let Valve {
         pipe_x,
         vx1,
@@ -233,14 +229,14 @@ fn pad_pipe<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve, p: &Pad) -> DrawResu
         y_pipe - pipe_w / 2.0,
         pipe_x + pipe_w / 2.0,
         y_pipe + pipe_w / 2.0,
-        c.col(sc.p1),
+        c.col(c.sc.p1),
     )?;
     pen.block(
         pipe_x - pipe_w / 2.0,
         y_pipe - pipe_w / 2.0,
         pipe_x + pipe_w / 2.0,
         y_man,
-        c.col(sc.p1),
+        c.col(c.sc.p1),
     )?;
     pen.stroke(
         &[
@@ -248,7 +244,7 @@ fn pad_pipe<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve, p: &Pad) -> DrawResu
             (pipe_x + pipe_w / 2.0, y_pipe - pipe_w / 2.0),
             (pipe_x + pipe_w / 2.0, y_pt),
         ],
-        metal.edge,
+        c.metal.edge,
         1.0,
     )?;
     pen.stroke(
@@ -257,7 +253,7 @@ fn pad_pipe<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve, p: &Pad) -> DrawResu
             (pipe_x - pipe_w / 2.0, y_pipe + pipe_w / 2.0),
             (pipe_x - pipe_w / 2.0, y_pt),
         ],
-        metal.edge,
+        c.metal.edge,
         1.0,
     )?;
 
@@ -266,9 +262,6 @@ fn pad_pipe<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve, p: &Pad) -> DrawResu
 
 fn pad_flows<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let sc = c.sc;
-    let metal = &c.metal;
-    let text_c = c.theme.text;
     let Pad {
         y_base,
         px0,
@@ -287,47 +280,35 @@ fn pad_flows<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let g2_len = (y_pb - neck - notch_d - 2.0 - (y_man + man_h / 2.0 + 2.0)).max(6.0);
     for &xo in &xs_or {
         let ax = if xo < pcx {
-            xo + bore / 2.0 + 4.0 + c.thick(sc.g2) / 2.0
+            xo + bore / 2.0 + 4.0 + c.thick(c.sc.g2) / 2.0
         } else {
-            xo - bore / 2.0 - 4.0 - c.thick(sc.g2) / 2.0
+            xo - bore / 2.0 - 4.0 - c.thick(c.sc.g2) / 2.0
         };
         let ay = y_man + man_h / 2.0 + 2.0;
-        c.flow_arrow((ax, ay), (ax, ay + g2_len), sc.g2)?;
+        c.flow_arrow((ax, ay), (ax, ay + g2_len), c.sc.g2)?;
     }
     pen.label(
         "G2",
         (
-            xs_or[0] + bore / 2.0 + 6.0 + c.thick(sc.g2),
+            xs_or[0] + bore / 2.0 + 6.0 + c.thick(c.sc.g2),
             y_man + man_h / 2.0 + 2.0,
         ),
-        F_LABEL,
-        true,
-        metal.arrow,
-        HPos::Left,
-        VPos::Top,
+        Look::new(F_LABEL, true, c.metal.arrow, LEFT_TOP),
     )?;
     let y_film = (y_pb + y_base) / 2.0;
-    let g3_each = sc.g3 / 2.0;
+    let g3_each = c.sc.g3 / 2.0;
     c.flow_arrow((px0 + 2.0, y_film), (px0 - 30.0, y_film), g3_each)?;
     c.flow_arrow((px1 - 2.0, y_film), (px1 + 30.0, y_film), g3_each)?;
     let t3 = c.thick(g3_each);
     pen.label(
         "G3/2",
         (px1 + 4.0, y_film - t3 / 2.0 - 3.0),
-        F_LABEL,
-        true,
-        metal.arrow,
-        HPos::Left,
-        VPos::Bottom,
+        Look::new(F_LABEL, true, c.metal.arrow, LEFT_BOTTOM),
     )?;
     pen.label(
         "Pa",
         (px0 - 28.0, y_film - t3 / 2.0 - 3.0),
-        F_LABEL,
-        true,
-        text_c,
-        HPos::Left,
-        VPos::Bottom,
+        Look::new(F_LABEL, true, c.theme.text, LEFT_BOTTOM),
     )?;
 
     Ok(())
@@ -337,7 +318,6 @@ fn pad_gap<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let (gap_px, y_film) = (p.gap_px, (p.y_pb + p.y_base) / 2.0);
     let theme = &c.theme;
     let pen = &c.pen;
-    let sc = c.sc;
     let Pad {
         y_base,
         base_h,
@@ -350,7 +330,7 @@ fn pad_gap<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     } = *p;
     // Gap dimension h at the pad centre, with P0 beside it.
     let dim = pcx + 16.0;
-    let film_c = text_on(c.col(sc.p0));
+    let film_c = text_on(c.col(c.sc.p0));
     if gap_px >= 3.0 {
         pen.stroke(&[(dim, y_pb), (dim, y_base)], film_c, 1.0)?;
         for yy in [y_pb, y_base] {
@@ -358,27 +338,19 @@ fn pad_gap<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
         }
     }
     if gap_px >= 11.0 {
-        let bg = c.col(sc.p0);
+        let bg = c.col(c.sc.p0);
         pen.label(
             "h",
             (dim + 5.0, y_film),
-            F_SMALL,
-            true,
-            text_on(bg),
-            HPos::Left,
-            VPos::Center,
+            Look::new(F_SMALL, true, text_on(bg), LEFT_CENTER),
         )?;
         pen.label(
             "P0",
             (pcx - 40.0, y_film),
-            F_SMALL,
-            true,
-            text_on(bg),
-            HPos::Left,
-            VPos::Center,
+            Look::new(F_SMALL, true, text_on(bg), LEFT_CENTER),
         )?;
     }
-    if sc.h_contact > 0.0 && sc.h <= sc.h_contact * (1.0 + 1e-9) {
+    if c.sc.h_contact > 0.0 && c.sc.h <= c.sc.h_contact * (1.0 + 1e-9) {
         let msg = "touchdown: the pad sits on the guideway";
         let (tx, tw) = (pcx - plen * 0.25, text_width(msg, F_SMALL) * 1.08);
         pen.block(
@@ -391,22 +363,14 @@ fn pad_gap<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
         pen.label(
             msg,
             (tx, y_base + 1.5),
-            F_SMALL,
-            true,
-            theme.unstable,
-            HPos::Center,
-            VPos::Top,
+            Look::new(F_SMALL, true, theme.unstable, CENTER_TOP),
         )?;
     }
     if gap_clipped {
         pen.label(
             "h off scale ↑",
             (dim + 16.0, y_pt - 2.0),
-            F_SMALL,
-            true,
-            theme.unstable,
-            HPos::Left,
-            VPos::Bottom,
+            Look::new(F_SMALL, true, theme.unstable, LEFT_BOTTOM),
         )?;
     }
     Ok(())
@@ -414,9 +378,6 @@ fn pad_gap<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
 
 fn pad_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let sc = c.sc;
-    let metal = &c.metal;
-    let narrow = c.narrow;
     let Pad {
         px0,
         pad_h,
@@ -431,29 +392,21 @@ fn pad_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     // Labels on the pad body.
     if pad_h > 40.0 {
         pen.label(
-            if narrow {
+            if c.narrow {
                 "pad"
             } else {
                 "pad (section through 2 of the orifices)"
             },
             (px0 + 6.0, y_pt + 3.0),
-            F_SMALL,
-            false,
-            text_on(metal.body),
-            HPos::Left,
-            VPos::Top,
+            Look::new(F_SMALL, false, text_on(c.metal.body), LEFT_TOP),
         )?;
         pen.label(
             "orifice",
             (
-                xs_or[1] - bore / 2.0 - 8.0 - c.thick(sc.g2),
+                xs_or[1] - bore / 2.0 - 8.0 - c.thick(c.sc.g2),
                 y_pb - neck - notch_d - 1.0,
             ),
-            F_SMALL,
-            false,
-            text_on(metal.body),
-            HPos::Right,
-            VPos::Bottom,
+            Look::new(F_SMALL, false, text_on(c.metal.body), RIGHT_BOTTOM),
         )?;
     }
 
@@ -462,9 +415,6 @@ fn pad_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
 
 fn pad_load<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let sc = c.sc;
-    let metal = &c.metal;
-    let text_c = c.theme.text;
     let lower_top = c.lower_top;
     let Pad {
         plen, pcx, y_pt, ..
@@ -472,16 +422,17 @@ fn pad_load<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     // Load: two arrows pressing the pad down.
     let f_len = (y_pt - lower_top - 6.0).clamp(10.0, 30.0);
     for xf in [pcx - plen * 0.3, pcx + plen * 0.3] {
-        pen.arrow((xf, y_pt - 2.0 - f_len), (xf, y_pt - 2.0), 3.0, metal.load)?;
+        pen.arrow(
+            (xf, y_pt - 2.0 - f_len),
+            (xf, y_pt - 2.0),
+            3.0,
+            c.metal.load,
+        )?;
     }
     pen.label(
-        &format!("F = {} N", num(sc.load, 0)),
+        &format!("F = {} N", num(c.sc.load, 0)),
         (pcx + plen * 0.3 + 8.0, y_pt - 2.0 - f_len / 2.0),
-        F_LABEL,
-        true,
-        text_c,
-        HPos::Left,
-        VPos::Center,
+        Look::new(F_LABEL, true, c.theme.text, LEFT_CENTER),
     )?;
 
     Ok(())
@@ -489,8 +440,6 @@ fn pad_load<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
 
 fn pad_foot<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let sc = c.sc;
-    let muted = c.theme.muted;
     let (w, m) = (c.w, c.m);
     let Pad {
         y_base,
@@ -504,11 +453,11 @@ fn pad_foot<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let gap_note = format!(
         "gap h {} (pad length {} mm to scale)",
         factor_text(gap_factor),
-        num(sc.pad_length * 1e3, 0)
+        num(c.sc.pad_length * 1e3, 0)
     );
     let gap_short = format!("gap h {}", factor_text(gap_factor));
-    let or_note = format!("{} orifices, 2 in this section", sc.orifices);
-    let or_short = format!("{} orifices (2 shown)", sc.orifices);
+    let or_note = format!("{} orifices, 2 in this section", c.sc.orifices);
+    let or_short = format!("{} orifices (2 shown)", c.sc.orifices);
     let y_foot = y_base + base_h + 3.0;
     let full = text_width(&gap_note, F_SMALL) + text_width(&or_note, F_SMALL) + 20.0 <= w - 2.0 * m;
     let (gn, on) = if full {
@@ -519,20 +468,12 @@ fn pad_foot<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     pen.label(
         gn,
         (bx0, y_foot),
-        F_SMALL,
-        false,
-        muted,
-        HPos::Left,
-        VPos::Top,
+        Look::new(F_SMALL, false, c.theme.muted, LEFT_TOP),
     )?;
     pen.label(
         on,
         (bx1, y_foot),
-        F_SMALL,
-        false,
-        muted,
-        HPos::Right,
-        VPos::Top,
+        Look::new(F_SMALL, false, c.theme.muted, RIGHT_TOP),
     )?;
 
     Ok(())

@@ -5,7 +5,7 @@ use super::colors::pressure_color;
 use super::frame::{Ctx, F_LABEL, F_SMALL};
 use super::valve::Valve;
 use crate::axis::{nice_step, num};
-use crate::pen::{text_width, DrawResult};
+use crate::pen::{text_width, DrawResult, Look, LEFT_TOP, RIGHT_TOP};
 use plotters::prelude::DrawingBackend;
 use plotters::style::text_anchor::{HPos, VPos};
 
@@ -47,34 +47,32 @@ impl Bar {
 
 pub(crate) fn readout<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
     let pen = &c.pen;
-    let sc = c.sc;
-    let text_c = c.theme.text;
     let (main_top, upper_bot) = (c.main_top, c.upper_bot);
     let Valve { pipe_x, pipe_w, .. } = *v;
     // ------------------------------------------------------------------ readout
-    let n = f64::from(sc.orifices);
+    let n = f64::from(c.sc.orifices);
     let rows: Vec<(&str, String)> = vec![
-        ("P1", format!("{} MPa", num(sc.p1 * 1e-6, 4))),
-        ("P0", format!("{} MPa", num(sc.p0 * 1e-6, 4))),
+        ("P1", format!("{} MPa", num(c.sc.p1 * 1e-6, 4))),
+        ("P0", format!("{} MPa", num(c.sc.p0 * 1e-6, 4))),
         (
             "x",
             format!(
                 "{} µm{}",
-                num(sc.x * 1e6, 2),
-                if sc.x <= sc.xbp * (1.0 + 1e-9) {
+                num(c.sc.x * 1e6, 2),
+                if c.sc.x <= c.sc.xbp * (1.0 + 1e-9) {
                     " by-pass"
                 } else {
                     ""
                 }
             ),
         ),
-        ("h", format!("{} µm", num(sc.h * 1e6, 2))),
-        ("Q = G1", format!("{} Nl/min", num(c.nl(sc.g1), 3))),
+        ("h", format!("{} µm", num(c.sc.h * 1e6, 2))),
+        ("Q = G1", format!("{} Nl/min", num(c.nl(c.sc.g1), 3))),
         (
             "G2",
-            format!("{} Nl/min ×{}", num(c.nl(sc.g2), 3), num(n, 0)),
+            format!("{} Nl/min ×{}", num(c.nl(c.sc.g2), 3), num(n, 0)),
         ),
-        ("G3", format!("{} Nl/min", num(c.nl(sc.g3), 3))),
+        ("G3", format!("{} Nl/min", num(c.nl(c.sc.g3), 3))),
     ];
     let rx = pipe_x + pipe_w / 2.0 + 14.0;
     let name_w = rows
@@ -87,20 +85,12 @@ pub(crate) fn readout<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawRes
         pen.label(
             name,
             (rx + name_w, ry),
-            F_LABEL,
-            true,
-            text_c,
-            HPos::Right,
-            VPos::Top,
+            Look::new(F_LABEL, true, c.theme.text, RIGHT_TOP),
         )?;
         pen.label(
             value,
             (rx + name_w + 8.0, ry),
-            F_LABEL,
-            false,
-            text_c,
-            HPos::Left,
-            VPos::Top,
+            Look::new(F_LABEL, false, c.theme.text, LEFT_TOP),
         )?;
         ry += row_h;
     }
@@ -110,8 +100,6 @@ pub(crate) fn readout<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawRes
 
 fn bar_scale<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
     let pen = &c.pen;
-    let metal = &c.metal;
-    let muted = c.theme.muted;
     let Bar {
         bar_x0,
         bar_x1,
@@ -123,11 +111,7 @@ fn bar_scale<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
     pen.label(
         "pressure (absolute) [MPa]",
         (bar_x0, y_cap),
-        F_SMALL,
-        false,
-        muted,
-        HPos::Left,
-        VPos::Top,
+        Look::new(F_SMALL, false, c.theme.muted, LEFT_TOP),
     )?;
     let cells = 120;
     for i in 0..cells {
@@ -141,16 +125,12 @@ fn bar_scale<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
             pressure_color((i as f64 + 0.5) / cells as f64),
         )?;
     }
-    pen.frame(bar_x0, y_bar, bar_x1, y_bar + bar_h, metal.edge, 0.8)?;
+    pen.frame(bar_x0, y_bar, bar_x1, y_bar + bar_h, c.metal.edge, 0.8)?;
     Ok(())
 }
 
 fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
     let pen = &c.pen;
-    let sc = c.sc;
-    let metal = &c.metal;
-    let text_c = c.theme.text;
-    let narrow = c.narrow;
     let Bar {
         bar_x0,
         bar_x1,
@@ -159,11 +139,11 @@ fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
         ..
     } = *bar;
     // Ticks: Pa, Ps and round values between.
-    let (lo, hi) = (sc.pa * 1e-6, sc.ps * 1e-6);
-    let step = nice_step(hi - lo, if narrow { 3 } else { 6 });
+    let (lo, hi) = (c.sc.pa * 1e-6, c.sc.ps * 1e-6);
+    let step = nice_step(hi - lo, if c.narrow { 3 } else { 6 });
     let mut ticks: Vec<(f64, String)> = vec![
-        (sc.pa, format!("{} Pa", num(lo, 3))),
-        (sc.ps, format!("{} Ps", num(hi, 3))),
+        (c.sc.pa, format!("{} Pa", num(lo, 3))),
+        (c.sc.ps, format!("{} Ps", num(hi, 3))),
     ];
     // Round ticks clear of the end labels.
     let clear_lo = bar_x0 + text_width(&ticks[0].1, F_SMALL) + 14.0;
@@ -180,12 +160,12 @@ fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
         let x = bar.at(c, *p);
         pen.stroke(
             &[(x, y_bar + bar_h), (x, y_bar + bar_h + 3.0)],
-            metal.edge,
+            c.metal.edge,
             1.0,
         )?;
-        let hpos = if (*p - sc.pa).abs() < 1e-9 {
+        let hpos = if (*p - c.sc.pa).abs() < 1e-9 {
             HPos::Left
-        } else if (*p - sc.ps).abs() < 1e-9 {
+        } else if (*p - c.sc.ps).abs() < 1e-9 {
             HPos::Right
         } else {
             HPos::Center
@@ -198,11 +178,7 @@ fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
         pen.label(
             label,
             (x, y_bar + bar_h + 4.0),
-            F_SMALL,
-            false,
-            text_c,
-            hpos,
-            VPos::Top,
+            Look::new(F_SMALL, false, c.theme.text, (hpos, VPos::Top)),
         )?;
     }
     Ok(())
@@ -210,11 +186,9 @@ fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
 
 fn bar_marks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
     let pen = &c.pen;
-    let sc = c.sc;
-    let text_c = c.theme.text;
     let Bar { bar_x1, y_bar, .. } = *bar;
     // Where P0 and P1 sit on the scale; when they are close, P0's label goes left.
-    let (x0p, x1p) = (bar.at(c, sc.p0), bar.at(c, sc.p1));
+    let (x0p, x1p) = (bar.at(c, c.sc.p0), bar.at(c, c.sc.p1));
     let close = (x1p - x0p).abs() < text_width("P0", F_SMALL) + 14.0;
     for (name, x, left) in [
         ("P0", x0p, close && x0p <= x1p),
@@ -226,13 +200,13 @@ fn bar_marks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
                 (x + 4.5, y_bar - 8.0),
                 (x, y_bar - 1.0),
             ],
-            text_c,
+            c.theme.text,
         )?;
         // Off the scale (a squeezed film can exceed Ps): say so, and keep it inside.
-        let p = if name == "P0" { sc.p0 } else { sc.p1 };
-        let label = if p > sc.ps {
+        let p = if name == "P0" { c.sc.p0 } else { c.sc.p1 };
+        let label = if p > c.sc.ps {
             format!("{name} > Ps")
-        } else if p < sc.pa {
+        } else if p < c.sc.pa {
             format!("{name} < Pa")
         } else {
             name.to_string()
@@ -246,11 +220,7 @@ fn bar_marks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
         pen.label(
             &label,
             (tx, y_bar - 5.0),
-            F_SMALL,
-            true,
-            text_c,
-            hpos,
-            VPos::Center,
+            Look::new(F_SMALL, true, c.theme.text, (hpos, VPos::Center)),
         )?;
     }
     Ok(())

@@ -3,9 +3,8 @@
 
 use super::colors::text_on;
 use super::frame::{factor_text, nice_floor, Ctx, F_LABEL, F_SMALL};
-use crate::pen::{text_width, DrawResult};
+use crate::pen::{text_width, DrawResult, Look, LEFT_BOTTOM, LEFT_TOP};
 use plotters::prelude::DrawingBackend;
-use plotters::style::text_anchor::{HPos, VPos};
 
 /// Where the valve's parts are \[CSS px\], and its membrane scale.
 #[derive(Debug, Clone, Copy)]
@@ -36,7 +35,7 @@ pub(crate) struct Valve {
 impl Valve {
     /// The valve's geometry in the upper section of `c`.
     pub(crate) fn new<DB: DrawingBackend>(c: &Ctx<'_, DB>) -> Valve {
-        let (sc, w, m) = (c.sc, c.w, c.m);
+        let (w, m) = (c.w, c.m);
         let pipe_x = (w / 2.0).round();
         let inlet = if c.narrow { 52.0 } else { 72.0 };
         let vx0 = m + inlet;
@@ -54,15 +53,15 @@ impl Valve {
         let y_floor = y_ch0 - 7.0; // chamber floor
         let inner_top = vy0 + wall; // top of the cap cavity
                                     // Membrane travel: from min(x_n, 0) to x_max, in 70 % of the cap + chamber height.
-        let x_lo = sc.xn.min(0.0);
-        let x_hi = sc.x_max.max(sc.x).max(sc.xbp);
+        let x_lo = c.sc.xn.min(0.0);
+        let x_hi = c.sc.x_max.max(c.sc.x).max(c.sc.xbp);
         let span_px = 0.7 * (y_floor - inner_top - 26.0);
-        let valve_scale = cw / sc.membrane_diameter; // px per m, horizontal
+        let valve_scale = cw / c.sc.membrane_diameter; // px per m, horizontal
         let membrane_factor = nice_floor(span_px / ((x_hi - x_lo) * valve_scale));
         let kx = membrane_factor * valve_scale;
         let y_at = |xv: f64, y_tip: f64| y_tip - xv * kx;
         let y_tip = inner_top + 6.0 + x_hi * kx;
-        let nz_bore = (sc.nozzle_diameter * valve_scale).max(4.0);
+        let nz_bore = (c.sc.nozzle_diameter * valve_scale).max(4.0);
         let nz_wall = 4.0;
         // Outlet pipe: from the chamber's right wall to above the pad, then down.
         let pipe_w = 8.0;
@@ -85,8 +84,8 @@ impl Valve {
             inner_top,
             membrane_factor,
             y_tip,
-            y_rim: y_at(sc.xn, y_tip),
-            y_mem: y_at(sc.x, y_tip),
+            y_rim: y_at(c.sc.xn, y_tip),
+            y_mem: y_at(c.sc.x, y_tip),
             nz_bore,
             nz_out: nz_bore / 2.0 + nz_wall,
             pipe_w,
@@ -119,23 +118,22 @@ impl Valve {
 /// The body, the cap cavity and the chamber, the vent, the supply channel and the outlet.
 fn valve_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
     let pen = &c.pen;
-    let sc = c.sc;
     // Body.
     pen.block(v.vx0, v.vy0, v.vx1, v.vy1, c.metal.body)?;
     // Cap cavity above the membrane (vented: ambient) and chamber below it (P1).
     let membrane = v.membrane();
     let mut cap = vec![(v.cx0, v.inner_top), (v.cx1, v.inner_top)];
     cap.extend(membrane.iter().rev().copied());
-    pen.fill(&cap, c.col(sc.pa))?;
+    pen.fill(&cap, c.col(c.sc.pa))?;
     let mut chamber = membrane.clone();
     chamber.extend([(v.cx1, v.y_floor), (v.cx0, v.y_floor)]);
-    pen.fill(&chamber, c.col(sc.p1))?;
+    pen.fill(&chamber, c.col(c.sc.p1))?;
     // Vent in the cap's top wall.
     let vent = v.cc + v.cw * 0.28;
-    pen.block(vent, v.vy0, vent + 6.0, v.inner_top, c.col(sc.pa))?;
+    pen.block(vent, v.vy0, vent + 6.0, v.inner_top, c.col(c.sc.pa))?;
     // Supply channel in the body: from the left face to under the nozzle.
     let bore = v.nz_bore / 2.0;
-    pen.block(v.vx0, v.y_ch0, v.cc + bore, v.y_ch1, c.col(sc.ps))?;
+    pen.block(v.vx0, v.y_ch0, v.cc + bore, v.y_ch1, c.col(c.sc.ps))?;
     valve_nozzle(c, v)?;
     // Outlet pipe: from the chamber's right wall to above the pad, then down (below).
     let half = v.pipe_w / 2.0;
@@ -144,7 +142,7 @@ fn valve_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> 
         v.y_pipe - half,
         v.vx1,
         v.y_pipe + half,
-        c.col(sc.p1),
+        c.col(c.sc.p1),
     )
 }
 
@@ -168,9 +166,6 @@ fn valve_nozzle<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()
 fn valve_membrane<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
     let membrane = v.membrane();
     let pen = &c.pen;
-    let sc = c.sc;
-    let metal = &c.metal;
-    let muted = c.theme.muted;
     let Valve {
         vx0,
         vx1,
@@ -188,14 +183,14 @@ fn valve_membrane<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<
         ..
     } = *v;
     // Body outline and membrane.
-    pen.frame(vx0, vy0, vx1, vy1, metal.edge, 1.2)?;
-    pen.frame(cx0, inner_top, cx1, y_floor, metal.edge, 0.8)?;
+    pen.frame(vx0, vy0, vx1, vy1, c.metal.edge, 1.2)?;
+    pen.frame(cx0, inner_top, cx1, y_floor, c.metal.edge, 0.8)?;
     // Rest position of the membrane (no pressure, no nozzle): x = x_n.
-    pen.dashed((cx0 + 4.0, y_rim), (cx1 - 4.0, y_rim), muted, 1.0)?;
-    pen.stroke(&membrane, metal.membrane, 2.6)?;
+    pen.dashed((cx0 + 4.0, y_rim), (cx1 - 4.0, y_rim), c.theme.muted, 1.0)?;
+    pen.stroke(&membrane, c.metal.membrane, 2.6)?;
     // x: a dimension from the nozzle tip to the membrane, to the right of the nozzle.
     let dim_x = cc + nz_out + 6.0;
-    let lbl_bg = c.col(sc.p1);
+    let lbl_bg = c.col(c.sc.p1);
     let dim_c = text_on(lbl_bg);
     if (y_tip - y_mem) > 3.0 {
         pen.stroke(&[(dim_x, y_tip), (dim_x, y_mem)], dim_c, 1.0)?;
@@ -203,7 +198,7 @@ fn valve_membrane<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<
             pen.stroke(&[(dim_x - 3.0, yy), (dim_x + 3.0, yy)], dim_c, 1.0)?;
         }
     }
-    let x_lbl = if sc.x <= sc.xbp * (1.0 + 1e-9) {
+    let x_lbl = if c.sc.x <= c.sc.xbp * (1.0 + 1e-9) {
         "x (by-pass)"
     } else {
         "x"
@@ -218,14 +213,13 @@ fn valve_membrane<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<
         ly + F_SMALL * 1.25,
         lbl_bg,
     )?;
-    pen.label(x_lbl, (lx, ly), F_SMALL, true, dim_c, HPos::Left, VPos::Top)?;
+    pen.label(x_lbl, (lx, ly), Look::new(F_SMALL, true, dim_c, LEFT_TOP))?;
     Ok(())
 }
 
 fn valve_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
     let lbl_bg = c.col(c.sc.p1);
     let pen = &c.pen;
-    let sc = c.sc;
     let Valve {
         cx0,
         cw,
@@ -241,11 +235,7 @@ fn valve_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()
     pen.label(
         v1_label,
         (cx0 + 4.0, y_floor - 3.0),
-        F_SMALL,
-        true,
-        text_on(lbl_bg),
-        HPos::Left,
-        VPos::Bottom,
+        Look::new(F_SMALL, true, text_on(lbl_bg), LEFT_BOTTOM),
     )?;
     let cap_room = y_rim.min(y_mem) - inner_top;
     if cap_room > 14.0 {
@@ -257,21 +247,13 @@ fn valve_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()
         pen.label(
             &mem_label,
             (cx0 + 4.0, inner_top + 2.0),
-            F_SMALL,
-            false,
-            text_on(c.col(sc.pa)),
-            HPos::Left,
-            VPos::Top,
+            Look::new(F_SMALL, false, text_on(c.col(c.sc.pa)), LEFT_TOP),
         )?;
     }
     pen.label(
         "rest x_n",
         (cx0 + 4.0, y_rim + 2.0),
-        F_SMALL * 0.95,
-        false,
-        text_on(lbl_bg),
-        HPos::Left,
-        VPos::Top,
+        Look::new(F_SMALL * 0.95, false, text_on(lbl_bg), LEFT_TOP),
     )?;
 
     Ok(())
@@ -279,10 +261,6 @@ fn valve_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()
 
 fn valve_supply<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
     let pen = &c.pen;
-    let sc = c.sc;
-    let metal = &c.metal;
-    let text_c = c.theme.text;
-    let muted = c.theme.muted;
     let m = c.m;
     let Valve {
         vx0,
@@ -292,38 +270,26 @@ fn valve_supply<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()
         ..
     } = *v;
     // Supply inlet and G1.
-    pen.block(m, y_ch0, vx0, y_ch1, c.col(sc.ps))?;
-    pen.stroke(&[(m, y_ch0), (vx0, y_ch0)], metal.edge, 1.0)?;
-    pen.stroke(&[(m, y_ch1), (vx0, y_ch1)], metal.edge, 1.0)?;
-    let g1_y = y_ch0 - 6.0 - c.thick(sc.g1) / 2.0;
-    c.flow_arrow((m + 2.0, g1_y), (vx0 - 4.0, g1_y), sc.g1)?;
+    pen.block(m, y_ch0, vx0, y_ch1, c.col(c.sc.ps))?;
+    pen.stroke(&[(m, y_ch0), (vx0, y_ch0)], c.metal.edge, 1.0)?;
+    pen.stroke(&[(m, y_ch1), (vx0, y_ch1)], c.metal.edge, 1.0)?;
+    let g1_y = y_ch0 - 6.0 - c.thick(c.sc.g1) / 2.0;
+    c.flow_arrow((m + 2.0, g1_y), (vx0 - 4.0, g1_y), c.sc.g1)?;
     pen.label(
         "G1",
-        (m + 2.0, g1_y - c.thick(sc.g1) / 2.0 - 3.0),
-        F_LABEL,
-        true,
-        metal.arrow,
-        HPos::Left,
-        VPos::Bottom,
+        (m + 2.0, g1_y - c.thick(c.sc.g1) / 2.0 - 3.0),
+        Look::new(F_LABEL, true, c.metal.arrow, LEFT_BOTTOM),
     )?;
-    let y_sup = (g1_y - c.thick(sc.g1) / 2.0 - F_LABEL * 1.5).max(vy0 + F_LABEL * 1.2);
+    let y_sup = (g1_y - c.thick(c.sc.g1) / 2.0 - F_LABEL * 1.5).max(vy0 + F_LABEL * 1.2);
     pen.label(
         "supply",
         (m, y_sup - F_LABEL * 1.15),
-        F_SMALL,
-        false,
-        muted,
-        HPos::Left,
-        VPos::Bottom,
+        Look::new(F_SMALL, false, c.theme.muted, LEFT_BOTTOM),
     )?;
     pen.label(
         "Ps",
         (m, y_sup - 2.0),
-        F_LABEL,
-        true,
-        text_c,
-        HPos::Left,
-        VPos::Bottom,
+        Look::new(F_LABEL, true, c.theme.text, LEFT_BOTTOM),
     )?;
 
     Ok(())
