@@ -175,16 +175,10 @@ fn teaching(out: &Path) -> Result<(), Box<dyn Error>> {
         h_contact_m: Some(p.h_contact),
         ..StepScene::new(&hrun)
     };
-    save(
-        out,
-        "step-gap-touchdown.svg",
-        render_step_svg(StepKind::Gap, &td, 640, 360)?,
-    )?;
-    save(
-        out,
-        "step-p1-touchdown.svg",
-        render_step_svg(StepKind::P1, &td, 640, 360)?,
-    )?;
+    for kind in [StepKind::Gap, StepKind::P1] {
+        let name = format!("step-{}-touchdown.svg", kind.name());
+        save(out, &name, render_step_svg(kind, &td, 640, 360)?)?;
+    }
     // A step no equilibrium carries.
     let big = 1200.0;
     let (_, brun) = step_response(&p, load, big, &cfg)?;

@@ -405,28 +405,16 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
         Ok(())
     }
 
-    #[allow(clippy::too_many_arguments)]
     /// Draws `text` at `at` (CSS px) as `look` says.
     pub(crate) fn label(&self, text: &str, at: (f64, f64), look: Look) -> DrawResult<()> {
-        let Look {
-            size,
-            bold,
-            color,
-            anchor: (h, v),
-        } = look;
-        let font = FontDesc::new(
-            FontFamily::Name(FONT),
-            size * self.unit * self.style.font_factor,
-            if bold {
-                FontStyle::Bold
-            } else {
-                FontStyle::Normal
-            },
-        );
-        let ts = TextStyle::from(font).color(&color).pos(Pos::new(h, v));
-        self.root
-            .draw_text(text, &ts, self.px(at))
-            .map_err(backend_err)
+        let weight = if look.bold {
+            FontStyle::Bold
+        } else {
+            FontStyle::Normal
+        };
+        let (h, v) = look.anchor;
+        let color = look.color.to_rgba();
+        self.text(text, at, look.size, weight, color, Pos::new(h, v), false)
     }
 
     /// A filled arrow from `a` to `b` with shaft thickness `t` (CSS px).

@@ -85,14 +85,7 @@ fn the_prediction_is_a_dashed_line_at_the_predicted_value() {
     let (svg, layout) = render_step_svg_layout(StepKind::Gap, &scene, 640, 360).expect("render");
     let (_, py) = layout.to_px(0.0, f.prediction.h * 1e6);
     let dash_color = hex(Theme::LIGHT.text);
-    let dashes = tags(&svg, "polyline")
-        .into_iter()
-        .filter(|t| attr(t, "stroke") == Some(dash_color.as_str()))
-        .filter(|t| {
-            let p = points(t);
-            p.len() == 2 && p.iter().all(|q| (q.1 - py).abs() <= 1)
-        })
-        .count();
+    let dashes = dashes_at(&svg, &dash_color, py);
     assert!(dashes > 20, "{dashes} dashes at y = {py}");
     // Without a prediction there is no such line; the legend keeps a (dimmed) entry.
     let none = StepScene {
@@ -101,14 +94,7 @@ fn the_prediction_is_a_dashed_line_at_the_predicted_value() {
     };
     let svg2 = step_svg(StepKind::Gap, &none);
     assert!(has_text(&svg2, "static prediction"));
-    let at_prediction = tags(&svg2, "polyline")
-        .into_iter()
-        .filter(|t| attr(t, "stroke") == Some(dash_color.as_str()))
-        .filter(|t| {
-            let p = points(t);
-            p.len() == 2 && p.iter().all(|q| (q.1 - py).abs() <= 1)
-        })
-        .count();
+    let at_prediction = dashes_at(&svg2, &dash_color, py);
     assert_eq!(at_prediction, 0);
 }
 
@@ -266,24 +252,21 @@ fn step_chart_odd_inputs_are_errors_not_panics() {
         t_now_s: Some(f64::NAN),
         ..base.clone()
     };
-    assert!(matches!(
-        render_step_svg_layout(StepKind::Gap, &nan, 640, 360),
-        Err(ChartError::BadValue {
-            field: "t_now_s",
-            ..
-        })
-    ));
     let dur = StepScene {
         duration_s: Some(-1.0),
         ..base.clone()
     };
-    assert!(matches!(
-        render_step_svg_layout(StepKind::P1, &dur, 640, 360),
-        Err(ChartError::BadValue {
-            field: "duration_s",
-            ..
-        })
-    ));
+    for (kind, scene, want) in [
+        (StepKind::Gap, &nan, "t_now_s"),
+        (StepKind::P1, &dur, "duration_s"),
+    ] {
+        let got = render_step_svg_layout(kind, scene, 640, 360);
+        assert!(
+            matches!(got, Err(ChartError::BadValue { field, .. }) if field == want),
+            "{want}: {:?}",
+            got.map(|_| ())
+        );
+    }
     let scale = StepScene {
         scale: 0.0,
         ..base.clone()
@@ -347,4 +330,16 @@ fn step_charts_render_on_a_phone_and_in_the_dark() {
             .iter()
             .any(|t| attr(t, "fill") == Some(bg.as_str())));
     }
+}
+
+/// Two-point polylines (dashes) in `color` lying on the row `py` (±1 px).
+fn dashes_at(svg: &str, color: &str, py: i32) -> usize {
+    tags(svg, "polyline")
+        .into_iter()
+        .filter(|t| attr(t, "stroke") == Some(color))
+        .filter(|t| {
+            let p = points(t);
+            p.len() == 2 && p.iter().all(|q| (q.1 - py).abs() <= 1)
+        })
+        .count()
 }
