@@ -2,7 +2,7 @@
 //! edge with an arrow pointing out and its true value.
 
 use super::layout::*;
-use super::occupancy::Occupancy;
+use super::occupancy::{label_at_best, Occupancy};
 use super::paint::Canvas;
 use super::{Dash, Marker};
 use crate::pen::{px_width, text_width, DrawResult, Pen};
@@ -73,16 +73,8 @@ pub(crate) fn paint_markers<DB: DrawingBackend>(
                 (px - tw / 2.0, py - off - th - 1.0 * s),
                 (px - tw / 2.0, py + off + 1.0 * s),
             ];
-            let (bx, by) = occupied.best(&candidates, tw, th);
-            pen.text(
-                label,
-                (bx, by + th / 2.0),
-                font,
-                FontStyle::Bold,
-                text_c,
-                Pos::new(HPos::Left, VPos::Center),
-                false,
-            )?;
+            let look = (font, FontStyle::Bold, text_c);
+            label_at_best(pen, occupied, &candidates, label, (tw, th), look)?;
         }
     }
 

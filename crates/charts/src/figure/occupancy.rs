@@ -1,6 +1,11 @@
 //! A coarse grid of the pixels covered by data, to put labels and notes where they
 //! hide the least.
 
+use crate::pen::{DrawResult, Pen};
+use plotters::prelude::DrawingBackend;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::{FontStyle, RGBAColor};
+
 /// Cost of a label box that leaves the plot area.
 pub(crate) const OUT_OF_AREA: usize = 10_000;
 
@@ -101,4 +106,26 @@ impl Occupancy {
             .min_by_key(|&(x, y)| self.cost(x, y, w, h))
             .unwrap_or((0.0, 0.0))
     }
+}
+
+/// Writes `label` (`tw` × `th` backend px) left-aligned at the freest of `candidates`,
+/// in `look` (font size in backend px, weight, colour).
+pub(crate) fn label_at_best<DB: DrawingBackend>(
+    pen: &Pen<'_, DB>,
+    occupied: &Occupancy,
+    candidates: &[(f64, f64)],
+    label: &str,
+    (tw, th): (f64, f64),
+    (font, weight, color): (f64, FontStyle, RGBAColor),
+) -> DrawResult<()> {
+    let (bx, by) = occupied.best(candidates, tw, th);
+    pen.text(
+        label,
+        (bx, by + th / 2.0),
+        font,
+        weight,
+        color,
+        Pos::new(HPos::Left, VPos::Center),
+        false,
+    )
 }

@@ -5,7 +5,7 @@ use super::layout::*;
 use super::marks::paint_markers;
 pub use super::notes::draw_message;
 use super::notes::{paint_legend, paint_notes, paint_title};
-use super::occupancy::Occupancy;
+use super::occupancy::{label_at_best, Occupancy};
 use super::{clip_polyline, BandAxis, Figure, Style};
 use crate::axis::Layout;
 use crate::pen::{backend_err, px_width, text_width, DrawResult, Pen};
@@ -244,16 +244,8 @@ fn paint_band_labels<DB: DrawingBackend>(
                 (cx - tw / 2.0, cy - th / 2.0),
             ],
         };
-        let (bx, by) = occupied.best(&candidates, tw, th);
-        pen.text(
-            label,
-            (bx, by + th / 2.0),
-            note,
-            FontStyle::Normal,
-            theme.muted.to_rgba(),
-            Pos::new(HPos::Left, VPos::Center),
-            false,
-        )?;
+        let look = (note, FontStyle::Normal, theme.muted.to_rgba());
+        label_at_best(pen, occupied, &candidates, label, (tw, th), look)?;
     }
     Ok(())
 }
