@@ -106,152 +106,123 @@ impl Pad {
 
 fn pad_film<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let Pad {
-        y_base,
-        px0,
-        plen,
-        pcx,
-        y_pb,
-        half_a,
-        ..
-    } = *p;
     // Film: the pressure profile along the section: P0 inside ±a/2, linear to Pa at
     // the pad's ends (eq 13's distribution), P2 in the grooves at the orifices.
     let strips = 96;
     for i in 0..strips {
-        let u0 = px0 + plen * i as f64 / strips as f64;
-        let u1 = px0 + plen * (i + 1) as f64 / strips as f64;
-        let d = ((u0 + u1) / 2.0 - pcx).abs();
-        let p = if d <= half_a {
+        let u0 = p.px0 + p.plen * i as f64 / strips as f64;
+        let u1 = p.px0 + p.plen * (i + 1) as f64 / strips as f64;
+        let d = ((u0 + u1) / 2.0 - p.pcx).abs();
+        let film = if d <= p.half_a {
             c.sc.p0
         } else {
-            let f = ((d - half_a) / (plen / 2.0 - half_a)).clamp(0.0, 1.0);
+            let f = ((d - p.half_a) / (p.plen / 2.0 - p.half_a)).clamp(0.0, 1.0);
             c.sc.p0 + (c.sc.pa - c.sc.p0) * f
         };
-        pen.block(u0, y_pb, u1 + 0.6, y_base.max(y_pb + 1.0), c.col(p))?;
+        pen.block(
+            u0,
+            p.y_pb,
+            u1 + 0.6,
+            p.y_base.max(p.y_pb + 1.0),
+            c.col(film),
+        )?;
     }
     Ok(())
 }
 
 fn pad_base<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let Pad {
-        y_base,
-        base_h,
-        bx0,
-        bx1,
-        ..
-    } = *p;
     // Base (guideway), hatched.
-    pen.block(bx0, y_base, bx1, y_base + base_h, c.metal.base)?;
-    let mut hx = bx0;
-    while hx < bx1 {
+    pen.block(p.bx0, p.y_base, p.bx1, p.y_base + p.base_h, c.metal.base)?;
+    let mut hx = p.bx0;
+    while hx < p.bx1 {
         pen.stroke(
-            &[(hx, y_base + base_h), ((hx + base_h).min(bx1), y_base)],
+            &[
+                (hx, p.y_base + p.base_h),
+                ((hx + p.base_h).min(p.bx1), p.y_base),
+            ],
             c.metal.hatch,
             0.8,
         )?;
         hx += 7.0;
     }
-    pen.stroke(&[(bx0, y_base), (bx1, y_base)], c.metal.edge, 1.2)?;
+    pen.stroke(&[(p.bx0, p.y_base), (p.bx1, p.y_base)], c.metal.edge, 1.2)?;
 
     Ok(())
 }
 
 fn pad_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let Pad {
-        px0,
-        px1,
-        y_pb,
-        y_pt,
-        bore,
-        y_man,
-        man_h,
-        xs_or,
-        neck,
-        notch_w,
-        notch_d,
-        ..
-    } = *p;
     // Pad body with manifold, orifice bores and groove notches.
-    pen.block(px0, y_pt, px1, y_pb, c.metal.body)?;
+    pen.block(p.px0, p.y_pt, p.px1, p.y_pb, c.metal.body)?;
     pen.block(
-        xs_or[0] - bore / 2.0,
-        y_man - man_h / 2.0,
-        xs_or[1] + bore / 2.0,
-        y_man + man_h / 2.0,
+        p.xs_or[0] - p.bore / 2.0,
+        p.y_man - p.man_h / 2.0,
+        p.xs_or[1] + p.bore / 2.0,
+        p.y_man + p.man_h / 2.0,
         c.col(c.sc.p1),
     )?;
-    for &xo in &xs_or {
+    for &xo in &p.xs_or {
         pen.block(
-            xo - bore / 2.0,
-            y_man,
-            xo + bore / 2.0,
-            y_pb - neck - notch_d,
+            xo - p.bore / 2.0,
+            p.y_man,
+            xo + p.bore / 2.0,
+            p.y_pb - p.neck - p.notch_d,
             c.col(c.sc.p1),
         )?;
         // The orifice: a short c.narrow restriction into the groove.
         pen.block(
-            xo - bore * 0.22,
-            y_pb - neck - notch_d - 0.5,
-            xo + bore * 0.22,
-            y_pb - notch_d + 0.5,
+            xo - p.bore * 0.22,
+            p.y_pb - p.neck - p.notch_d - 0.5,
+            xo + p.bore * 0.22,
+            p.y_pb - p.notch_d + 0.5,
             c.col(c.sc.p2),
         )?;
         pen.fill(
             &[
-                (xo - notch_w / 2.0, y_pb),
-                (xo + notch_w / 2.0, y_pb),
-                (xo, y_pb - notch_d - 0.5),
+                (xo - p.notch_w / 2.0, p.y_pb),
+                (xo + p.notch_w / 2.0, p.y_pb),
+                (xo, p.y_pb - p.notch_d - 0.5),
             ],
             c.col(c.sc.p2),
         )?;
     }
-    pen.frame(px0, y_pt, px1, y_pb, c.metal.edge, 1.2)?;
+    pen.frame(p.px0, p.y_pt, p.px1, p.y_pb, c.metal.edge, 1.2)?;
 
     Ok(())
 }
 
 fn pad_pipe<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let Valve {
-        pipe_x,
-        vx1,
-        pipe_w,
-        y_pipe,
-        ..
-    } = *v;
-    let Pad { y_pt, y_man, .. } = *p;
     // Pipe from the valve down into the manifold.
     pen.block(
-        vx1 - 1.0,
-        y_pipe - pipe_w / 2.0,
-        pipe_x + pipe_w / 2.0,
-        y_pipe + pipe_w / 2.0,
+        v.vx1 - 1.0,
+        v.y_pipe - v.pipe_w / 2.0,
+        v.pipe_x + v.pipe_w / 2.0,
+        v.y_pipe + v.pipe_w / 2.0,
         c.col(c.sc.p1),
     )?;
     pen.block(
-        pipe_x - pipe_w / 2.0,
-        y_pipe - pipe_w / 2.0,
-        pipe_x + pipe_w / 2.0,
-        y_man,
+        v.pipe_x - v.pipe_w / 2.0,
+        v.y_pipe - v.pipe_w / 2.0,
+        v.pipe_x + v.pipe_w / 2.0,
+        p.y_man,
         c.col(c.sc.p1),
     )?;
     pen.stroke(
         &[
-            (vx1, y_pipe - pipe_w / 2.0),
-            (pipe_x + pipe_w / 2.0, y_pipe - pipe_w / 2.0),
-            (pipe_x + pipe_w / 2.0, y_pt),
+            (v.vx1, v.y_pipe - v.pipe_w / 2.0),
+            (v.pipe_x + v.pipe_w / 2.0, v.y_pipe - v.pipe_w / 2.0),
+            (v.pipe_x + v.pipe_w / 2.0, p.y_pt),
         ],
         c.metal.edge,
         1.0,
     )?;
     pen.stroke(
         &[
-            (vx1, y_pipe + pipe_w / 2.0),
-            (pipe_x - pipe_w / 2.0, y_pipe + pipe_w / 2.0),
-            (pipe_x - pipe_w / 2.0, y_pt),
+            (v.vx1, v.y_pipe + v.pipe_w / 2.0),
+            (v.pipe_x - v.pipe_w / 2.0, v.y_pipe + v.pipe_w / 2.0),
+            (v.pipe_x - v.pipe_w / 2.0, p.y_pt),
         ],
         c.metal.edge,
         1.0,
@@ -262,52 +233,38 @@ fn pad_pipe<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve, p: &Pad) -> DrawResu
 
 fn pad_flows<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let Pad {
-        y_base,
-        px0,
-        px1,
-        pcx,
-        y_pb,
-        bore,
-        y_man,
-        man_h,
-        xs_or,
-        neck,
-        notch_d,
-        ..
-    } = *p;
-    // G2 beside each bore, G3 out of both ends of the film (half of G3 each).
-    let g2_len = (y_pb - neck - notch_d - 2.0 - (y_man + man_h / 2.0 + 2.0)).max(6.0);
-    for &xo in &xs_or {
-        let ax = if xo < pcx {
-            xo + bore / 2.0 + 4.0 + c.thick(c.sc.g2) / 2.0
+    // G2 beside each p.bore, G3 out of both ends of the film (half of G3 each).
+    let g2_len = (p.y_pb - p.neck - p.notch_d - 2.0 - (p.y_man + p.man_h / 2.0 + 2.0)).max(6.0);
+    for &xo in &p.xs_or {
+        let ax = if xo < p.pcx {
+            xo + p.bore / 2.0 + 4.0 + c.thick(c.sc.g2) / 2.0
         } else {
-            xo - bore / 2.0 - 4.0 - c.thick(c.sc.g2) / 2.0
+            xo - p.bore / 2.0 - 4.0 - c.thick(c.sc.g2) / 2.0
         };
-        let ay = y_man + man_h / 2.0 + 2.0;
+        let ay = p.y_man + p.man_h / 2.0 + 2.0;
         c.flow_arrow((ax, ay), (ax, ay + g2_len), c.sc.g2)?;
     }
     pen.label(
         "G2",
         (
-            xs_or[0] + bore / 2.0 + 6.0 + c.thick(c.sc.g2),
-            y_man + man_h / 2.0 + 2.0,
+            p.xs_or[0] + p.bore / 2.0 + 6.0 + c.thick(c.sc.g2),
+            p.y_man + p.man_h / 2.0 + 2.0,
         ),
         Look::new(F_LABEL, true, c.metal.arrow, LEFT_TOP),
     )?;
-    let y_film = (y_pb + y_base) / 2.0;
+    let y_film = (p.y_pb + p.y_base) / 2.0;
     let g3_each = c.sc.g3 / 2.0;
-    c.flow_arrow((px0 + 2.0, y_film), (px0 - 30.0, y_film), g3_each)?;
-    c.flow_arrow((px1 - 2.0, y_film), (px1 + 30.0, y_film), g3_each)?;
+    c.flow_arrow((p.px0 + 2.0, y_film), (p.px0 - 30.0, y_film), g3_each)?;
+    c.flow_arrow((p.px1 - 2.0, y_film), (p.px1 + 30.0, y_film), g3_each)?;
     let t3 = c.thick(g3_each);
     pen.label(
         "G3/2",
-        (px1 + 4.0, y_film - t3 / 2.0 - 3.0),
+        (p.px1 + 4.0, y_film - t3 / 2.0 - 3.0),
         Look::new(F_LABEL, true, c.metal.arrow, LEFT_BOTTOM),
     )?;
     pen.label(
         "Pa",
-        (px0 - 28.0, y_film - t3 / 2.0 - 3.0),
+        (p.px0 - 28.0, y_film - t3 / 2.0 - 3.0),
         Look::new(F_LABEL, true, c.theme.text, LEFT_BOTTOM),
     )?;
 
@@ -318,22 +275,12 @@ fn pad_gap<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let (gap_px, y_film) = (p.gap_px, (p.y_pb + p.y_base) / 2.0);
     let theme = &c.theme;
     let pen = &c.pen;
-    let Pad {
-        y_base,
-        base_h,
-        plen,
-        pcx,
-        gap_clipped,
-        y_pb,
-        y_pt,
-        ..
-    } = *p;
     // Gap dimension h at the pad centre, with P0 beside it.
-    let dim = pcx + 16.0;
+    let dim = p.pcx + 16.0;
     let film_c = text_on(c.col(c.sc.p0));
     if gap_px >= 3.0 {
-        pen.stroke(&[(dim, y_pb), (dim, y_base)], film_c, 1.0)?;
-        for yy in [y_pb, y_base] {
+        pen.stroke(&[(dim, p.y_pb), (dim, p.y_base)], film_c, 1.0)?;
+        for yy in [p.y_pb, p.y_base] {
             pen.stroke(&[(dim - 3.0, yy), (dim + 3.0, yy)], film_c, 1.0)?;
         }
     }
@@ -346,30 +293,30 @@ fn pad_gap<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
         )?;
         pen.label(
             "P0",
-            (pcx - 40.0, y_film),
+            (p.pcx - 40.0, y_film),
             Look::new(F_SMALL, true, text_on(bg), LEFT_CENTER),
         )?;
     }
     if c.sc.h_contact > 0.0 && c.sc.h <= c.sc.h_contact * (1.0 + 1e-9) {
         let msg = "touchdown: the pad sits on the guideway";
-        let (tx, tw) = (pcx - plen * 0.25, text_width(msg, F_SMALL) * 1.08);
+        let (tx, tw) = (p.pcx - p.plen * 0.25, text_width(msg, F_SMALL) * 1.08);
         pen.block(
             tx - tw / 2.0 - 3.0,
-            y_base + 0.5,
+            p.y_base + 0.5,
             tx + tw / 2.0 + 3.0,
-            y_base + base_h - 0.5,
+            p.y_base + p.base_h - 0.5,
             theme.background,
         )?;
         pen.label(
             msg,
-            (tx, y_base + 1.5),
+            (tx, p.y_base + 1.5),
             Look::new(F_SMALL, true, theme.unstable, CENTER_TOP),
         )?;
     }
-    if gap_clipped {
+    if p.gap_clipped {
         pen.label(
             "h off scale ↑",
-            (dim + 16.0, y_pt - 2.0),
+            (dim + 16.0, p.y_pt - 2.0),
             Look::new(F_SMALL, true, theme.unstable, LEFT_BOTTOM),
         )?;
     }
@@ -378,33 +325,22 @@ fn pad_gap<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
 
 fn pad_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
-    let Pad {
-        px0,
-        pad_h,
-        y_pb,
-        y_pt,
-        bore,
-        xs_or,
-        neck,
-        notch_d,
-        ..
-    } = *p;
     // Labels on the pad body.
-    if pad_h > 40.0 {
+    if p.pad_h > 40.0 {
         pen.label(
             if c.narrow {
                 "pad"
             } else {
                 "pad (section through 2 of the orifices)"
             },
-            (px0 + 6.0, y_pt + 3.0),
+            (p.px0 + 6.0, p.y_pt + 3.0),
             Look::new(F_SMALL, false, text_on(c.metal.body), LEFT_TOP),
         )?;
         pen.label(
             "orifice",
             (
-                xs_or[1] - bore / 2.0 - 8.0 - c.thick(c.sc.g2),
-                y_pb - neck - notch_d - 1.0,
+                p.xs_or[1] - p.bore / 2.0 - 8.0 - c.thick(c.sc.g2),
+                p.y_pb - p.neck - p.notch_d - 1.0,
             ),
             Look::new(F_SMALL, false, text_on(c.metal.body), RIGHT_BOTTOM),
         )?;
@@ -416,22 +352,19 @@ fn pad_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
 fn pad_load<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
     let lower_top = c.lower_top;
-    let Pad {
-        plen, pcx, y_pt, ..
-    } = *p;
     // Load: two arrows pressing the pad down.
-    let f_len = (y_pt - lower_top - 6.0).clamp(10.0, 30.0);
-    for xf in [pcx - plen * 0.3, pcx + plen * 0.3] {
+    let f_len = (p.y_pt - lower_top - 6.0).clamp(10.0, 30.0);
+    for xf in [p.pcx - p.plen * 0.3, p.pcx + p.plen * 0.3] {
         pen.arrow(
-            (xf, y_pt - 2.0 - f_len),
-            (xf, y_pt - 2.0),
+            (xf, p.y_pt - 2.0 - f_len),
+            (xf, p.y_pt - 2.0),
             3.0,
             c.metal.load,
         )?;
     }
     pen.label(
         &format!("F = {} N", num(c.sc.load, 0)),
-        (pcx + plen * 0.3 + 8.0, y_pt - 2.0 - f_len / 2.0),
+        (p.pcx + p.plen * 0.3 + 8.0, p.y_pt - 2.0 - f_len / 2.0),
         Look::new(F_LABEL, true, c.theme.text, LEFT_CENTER),
     )?;
 
@@ -441,24 +374,16 @@ fn pad_load<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
 fn pad_foot<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
     let (w, m) = (c.w, c.m);
-    let Pad {
-        y_base,
-        base_h,
-        gap_factor,
-        bx0,
-        bx1,
-        ..
-    } = *p;
     // Foot: the scales.
     let gap_note = format!(
         "gap h {} (pad length {} mm to scale)",
-        factor_text(gap_factor),
+        factor_text(p.gap_factor),
         num(c.sc.pad_length * 1e3, 0)
     );
-    let gap_short = format!("gap h {}", factor_text(gap_factor));
+    let gap_short = format!("gap h {}", factor_text(p.gap_factor));
     let or_note = format!("{} orifices, 2 in this section", c.sc.orifices);
     let or_short = format!("{} orifices (2 shown)", c.sc.orifices);
-    let y_foot = y_base + base_h + 3.0;
+    let y_foot = p.y_base + p.base_h + 3.0;
     let full = text_width(&gap_note, F_SMALL) + text_width(&or_note, F_SMALL) + 20.0 <= w - 2.0 * m;
     let (gn, on) = if full {
         (gap_note.as_str(), or_note.as_str())
@@ -467,12 +392,12 @@ fn pad_foot<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     };
     pen.label(
         gn,
-        (bx0, y_foot),
+        (p.bx0, y_foot),
         Look::new(F_SMALL, false, c.theme.muted, LEFT_TOP),
     )?;
     pen.label(
         on,
-        (bx1, y_foot),
+        (p.bx1, y_foot),
         Look::new(F_SMALL, false, c.theme.muted, RIGHT_TOP),
     )?;
 

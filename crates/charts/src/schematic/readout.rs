@@ -48,7 +48,6 @@ impl Bar {
 pub(crate) fn readout<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
     let pen = &c.pen;
     let (main_top, upper_bot) = (c.main_top, c.upper_bot);
-    let Valve { pipe_x, pipe_w, .. } = *v;
     // ------------------------------------------------------------------ readout
     let n = f64::from(c.sc.orifices);
     let rows: Vec<(&str, String)> = vec![
@@ -74,7 +73,7 @@ pub(crate) fn readout<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawRes
         ),
         ("G3", format!("{} Nl/min", num(c.nl(c.sc.g3), 3))),
     ];
-    let rx = pipe_x + pipe_w / 2.0 + 14.0;
+    let rx = v.pipe_x + v.pipe_w / 2.0 + 14.0;
     let name_w = rows
         .iter()
         .map(|r| text_width(r.0, F_LABEL))
@@ -131,13 +130,6 @@ fn bar_scale<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
 
 fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
     let pen = &c.pen;
-    let Bar {
-        bar_x0,
-        bar_x1,
-        y_bar,
-        bar_h,
-        ..
-    } = *bar;
     // Ticks: Pa, Ps and round values between.
     let (lo, hi) = (c.sc.pa * 1e-6, c.sc.ps * 1e-6);
     let step = nice_step(hi - lo, if c.narrow { 3 } else { 6 });
@@ -146,8 +138,8 @@ fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
         (c.sc.ps, format!("{} Ps", num(hi, 3))),
     ];
     // Round ticks clear of the end labels.
-    let clear_lo = bar_x0 + text_width(&ticks[0].1, F_SMALL) + 14.0;
-    let clear_hi = bar_x1 - text_width(&ticks[1].1, F_SMALL) - 14.0;
+    let clear_lo = bar.bar_x0 + text_width(&ticks[0].1, F_SMALL) + 14.0;
+    let clear_hi = bar.bar_x1 - text_width(&ticks[1].1, F_SMALL) - 14.0;
     let mut v = (lo / step).floor() * step + step;
     while v < hi {
         let x = bar.at(c, v * 1e6);
@@ -159,7 +151,7 @@ fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
     for (p, label) in &ticks {
         let x = bar.at(c, *p);
         pen.stroke(
-            &[(x, y_bar + bar_h), (x, y_bar + bar_h + 3.0)],
+            &[(x, bar.y_bar + bar.bar_h), (x, bar.y_bar + bar.bar_h + 3.0)],
             c.metal.edge,
             1.0,
         )?;
@@ -171,13 +163,13 @@ fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
             HPos::Center
         };
         let x = match hpos {
-            HPos::Left => bar_x0,
-            HPos::Right => bar_x1,
+            HPos::Left => bar.bar_x0,
+            HPos::Right => bar.bar_x1,
             _ => x,
         };
         pen.label(
             label,
-            (x, y_bar + bar_h + 4.0),
+            (x, bar.y_bar + bar.bar_h + 4.0),
             Look::new(F_SMALL, false, c.theme.text, (hpos, VPos::Top)),
         )?;
     }
@@ -186,7 +178,6 @@ fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
 
 fn bar_marks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
     let pen = &c.pen;
-    let Bar { bar_x1, y_bar, .. } = *bar;
     // Where P0 and P1 sit on the scale; when they are close, P0's label goes left.
     let (x0p, x1p) = (bar.at(c, c.sc.p0), bar.at(c, c.sc.p1));
     let close = (x1p - x0p).abs() < text_width("P0", F_SMALL) + 14.0;
@@ -196,9 +187,9 @@ fn bar_marks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
     ] {
         pen.fill(
             &[
-                (x - 4.5, y_bar - 8.0),
-                (x + 4.5, y_bar - 8.0),
-                (x, y_bar - 1.0),
+                (x - 4.5, bar.y_bar - 8.0),
+                (x + 4.5, bar.y_bar - 8.0),
+                (x, bar.y_bar - 1.0),
             ],
             c.theme.text,
         )?;
@@ -212,14 +203,14 @@ fn bar_marks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
             name.to_string()
         };
         let tw = text_width(&label, F_SMALL);
-        let (tx, hpos) = if left || x + 6.0 + tw > bar_x1 {
+        let (tx, hpos) = if left || x + 6.0 + tw > bar.bar_x1 {
             (x - 6.0, HPos::Right)
         } else {
             (x + 6.0, HPos::Left)
         };
         pen.label(
             &label,
-            (tx, y_bar - 5.0),
+            (tx, bar.y_bar - 5.0),
             Look::new(F_SMALL, true, c.theme.text, (hpos, VPos::Center)),
         )?;
     }

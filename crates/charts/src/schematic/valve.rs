@@ -166,35 +166,24 @@ fn valve_nozzle<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()
 fn valve_membrane<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
     let membrane = v.membrane();
     let pen = &c.pen;
-    let Valve {
-        vx0,
-        vx1,
-        vy0,
-        vy1,
-        cx0,
-        cx1,
-        cc,
-        y_floor,
-        inner_top,
-        y_tip,
-        y_rim,
-        y_mem,
-        nz_out,
-        ..
-    } = *v;
     // Body outline and membrane.
-    pen.frame(vx0, vy0, vx1, vy1, c.metal.edge, 1.2)?;
-    pen.frame(cx0, inner_top, cx1, y_floor, c.metal.edge, 0.8)?;
+    pen.frame(v.vx0, v.vy0, v.vx1, v.vy1, c.metal.edge, 1.2)?;
+    pen.frame(v.cx0, v.inner_top, v.cx1, v.y_floor, c.metal.edge, 0.8)?;
     // Rest position of the membrane (no pressure, no nozzle): x = x_n.
-    pen.dashed((cx0 + 4.0, y_rim), (cx1 - 4.0, y_rim), c.theme.muted, 1.0)?;
+    pen.dashed(
+        (v.cx0 + 4.0, v.y_rim),
+        (v.cx1 - 4.0, v.y_rim),
+        c.theme.muted,
+        1.0,
+    )?;
     pen.stroke(&membrane, c.metal.membrane, 2.6)?;
     // x: a dimension from the nozzle tip to the membrane, to the right of the nozzle.
-    let dim_x = cc + nz_out + 6.0;
+    let dim_x = v.cc + v.nz_out + 6.0;
     let lbl_bg = c.col(c.sc.p1);
     let dim_c = text_on(lbl_bg);
-    if (y_tip - y_mem) > 3.0 {
-        pen.stroke(&[(dim_x, y_tip), (dim_x, y_mem)], dim_c, 1.0)?;
-        for yy in [y_tip, y_mem] {
+    if (v.y_tip - v.y_mem) > 3.0 {
+        pen.stroke(&[(dim_x, v.y_tip), (dim_x, v.y_mem)], dim_c, 1.0)?;
+        for yy in [v.y_tip, v.y_mem] {
             pen.stroke(&[(dim_x - 3.0, yy), (dim_x + 3.0, yy)], dim_c, 1.0)?;
         }
     }
@@ -205,7 +194,7 @@ fn valve_membrane<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<
     };
     // The label sits in the chamber just below the tip level, on a patch of its colour
     // (the membrane may pass behind it).
-    let (lx, ly) = (dim_x + 5.0, y_tip + 2.0);
+    let (lx, ly) = (dim_x + 5.0, v.y_tip + 2.0);
     pen.block(
         lx - 1.5,
         ly,
@@ -220,39 +209,29 @@ fn valve_membrane<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<
 fn valve_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
     let lbl_bg = c.col(c.sc.p1);
     let pen = &c.pen;
-    let Valve {
-        cx0,
-        cw,
-        y_floor,
-        inner_top,
-        membrane_factor,
-        y_rim,
-        y_mem,
-        ..
-    } = *v;
     // Labels inside the valve.
-    let v1_label = if cw > 130.0 { "chamber V1" } else { "V1" };
+    let v1_label = if v.cw > 130.0 { "chamber V1" } else { "V1" };
     pen.label(
         v1_label,
-        (cx0 + 4.0, y_floor - 3.0),
+        (v.cx0 + 4.0, v.y_floor - 3.0),
         Look::new(F_SMALL, true, text_on(lbl_bg), LEFT_BOTTOM),
     )?;
-    let cap_room = y_rim.min(y_mem) - inner_top;
+    let cap_room = v.y_rim.min(v.y_mem) - v.inner_top;
     if cap_room > 14.0 {
-        let mem_label = if cw > 150.0 {
-            format!("membrane deflection {}", factor_text(membrane_factor))
+        let mem_label = if v.cw > 150.0 {
+            format!("membrane deflection {}", factor_text(v.membrane_factor))
         } else {
-            format!("membrane {}", factor_text(membrane_factor))
+            format!("membrane {}", factor_text(v.membrane_factor))
         };
         pen.label(
             &mem_label,
-            (cx0 + 4.0, inner_top + 2.0),
+            (v.cx0 + 4.0, v.inner_top + 2.0),
             Look::new(F_SMALL, false, text_on(c.col(c.sc.pa)), LEFT_TOP),
         )?;
     }
     pen.label(
         "rest x_n",
-        (cx0 + 4.0, y_rim + 2.0),
+        (v.cx0 + 4.0, v.y_rim + 2.0),
         Look::new(F_SMALL * 0.95, false, text_on(lbl_bg), LEFT_TOP),
     )?;
 
@@ -262,25 +241,18 @@ fn valve_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()
 fn valve_supply<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
     let pen = &c.pen;
     let m = c.m;
-    let Valve {
-        vx0,
-        vy0,
-        y_ch0,
-        y_ch1,
-        ..
-    } = *v;
     // Supply inlet and G1.
-    pen.block(m, y_ch0, vx0, y_ch1, c.col(c.sc.ps))?;
-    pen.stroke(&[(m, y_ch0), (vx0, y_ch0)], c.metal.edge, 1.0)?;
-    pen.stroke(&[(m, y_ch1), (vx0, y_ch1)], c.metal.edge, 1.0)?;
-    let g1_y = y_ch0 - 6.0 - c.thick(c.sc.g1) / 2.0;
-    c.flow_arrow((m + 2.0, g1_y), (vx0 - 4.0, g1_y), c.sc.g1)?;
+    pen.block(m, v.y_ch0, v.vx0, v.y_ch1, c.col(c.sc.ps))?;
+    pen.stroke(&[(m, v.y_ch0), (v.vx0, v.y_ch0)], c.metal.edge, 1.0)?;
+    pen.stroke(&[(m, v.y_ch1), (v.vx0, v.y_ch1)], c.metal.edge, 1.0)?;
+    let g1_y = v.y_ch0 - 6.0 - c.thick(c.sc.g1) / 2.0;
+    c.flow_arrow((m + 2.0, g1_y), (v.vx0 - 4.0, g1_y), c.sc.g1)?;
     pen.label(
         "G1",
         (m + 2.0, g1_y - c.thick(c.sc.g1) / 2.0 - 3.0),
         Look::new(F_LABEL, true, c.metal.arrow, LEFT_BOTTOM),
     )?;
-    let y_sup = (g1_y - c.thick(c.sc.g1) / 2.0 - F_LABEL * 1.5).max(vy0 + F_LABEL * 1.2);
+    let y_sup = (g1_y - c.thick(c.sc.g1) / 2.0 - F_LABEL * 1.5).max(v.vy0 + F_LABEL * 1.2);
     pen.label(
         "supply",
         (m, y_sup - F_LABEL * 1.15),
