@@ -16,13 +16,10 @@ pub(crate) fn paint_markers<DB: DrawingBackend>(
     occupied: &Occupancy,
 ) -> DrawResult<()> {
     let pen = &c.pen;
-    let fig = c.fig;
-    let theme = c.theme;
-    let layout = &c.plan.layout;
     let (s, l, t, r, b, text_c) = (c.s, c.l, c.t, c.r, c.b, c.text_c);
     // --- Markers.
-    for m in &fig.markers {
-        let (mut px, mut py) = layout.to_px_f(m.at.0, m.at.1);
+    for m in &c.fig.markers {
+        let (mut px, mut py) = c.plan.layout.to_px_f(m.at.0, m.at.1);
         if px.is_nan() || py.is_nan() {
             continue;
         }
@@ -37,13 +34,13 @@ pub(crate) fn paint_markers<DB: DrawingBackend>(
             px = px.clamp(l + inset, r - inset);
             py = py.clamp(t + inset, b - inset);
             if m.edge_label {
-                let color = m.stroke.or(m.fill).unwrap_or(theme.marker).to_rgba();
+                let color = m.stroke.or(m.fill).unwrap_or(c.theme.marker).to_rgba();
                 edge_arrow(pen, m, out, (px, py), (l, t, r, b), color)?;
             }
         }
         if m.guides {
             let gst = ShapeStyle {
-                color: m.fill.or(m.stroke).unwrap_or(theme.marker).mix(0.55),
+                color: m.fill.or(m.stroke).unwrap_or(c.theme.marker).mix(0.55),
                 filled: false,
                 stroke_width: px_width(1.0, s),
             };
@@ -56,7 +53,7 @@ pub(crate) fn paint_markers<DB: DrawingBackend>(
             m.size * s,
             m.fill,
             m.stroke,
-            theme.background,
+            c.theme.background,
         )?;
         if let Some(label) = &m.label {
             let off = m.size * s + 2.0 * s;

@@ -17,15 +17,14 @@ pub(crate) fn paint_notes<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     occupied: &Occupancy,
 ) -> DrawResult<()> {
-    let fig = c.fig;
     let (s, l, t, r, b) = (c.s, c.l, c.t, c.r, c.b);
-    if fig.notes.is_empty() {
+    if c.fig.notes.is_empty() {
         return Ok(());
     }
     let mut taken = notes_obstacles(c, occupied);
     let font = FONT_NOTE * s * 1.1;
     let (inset, pad_x) = (4.0 * s, 4.0 * s);
-    for note in &fig.notes {
+    for note in &c.fig.notes {
         let room = r - l - 2.0 * inset;
         let text = match &note.short_text {
             Some(short) if text_width(&note.text, font) + 2.0 * pad_x > room => short,
@@ -57,16 +56,14 @@ pub(crate) fn paint_notes<DB: DrawingBackend>(
 
 /// What notes avoid: the data already drawn and the reference lines in range.
 fn notes_obstacles<DB: DrawingBackend>(c: &Canvas<'_, DB>, occupied: &Occupancy) -> Occupancy {
-    let fig = c.fig;
-    let layout = &c.plan.layout;
     let (l, t, r, b) = (c.l, c.t, c.r, c.b);
     let mut taken = occupied.clone();
-    for rl in &fig.ref_lines {
-        if rl.vertical && fig.x.range.contains(rl.at) {
-            let (px, _) = layout.to_px_f(rl.at, fig.y.range.min);
+    for rl in &c.fig.ref_lines {
+        if rl.vertical && c.fig.x.range.contains(rl.at) {
+            let (px, _) = c.plan.layout.to_px_f(rl.at, c.fig.y.range.min);
             taken.mark_polyline(&[(px, t), (px, b)], 0.0);
-        } else if !rl.vertical && fig.y.range.contains(rl.at) {
-            let (_, py) = layout.to_px_f(fig.x.range.min, rl.at);
+        } else if !rl.vertical && c.fig.y.range.contains(rl.at) {
+            let (_, py) = c.plan.layout.to_px_f(c.fig.x.range.min, rl.at);
             taken.mark_polyline(&[(l, py), (r, py)], 0.0);
         }
     }
@@ -136,10 +133,9 @@ fn draw_note<DB: DrawingBackend>(
 /// The title, long or short.
 pub(crate) fn paint_title<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let pen = &c.pen;
-    let fig = c.fig;
     let (s, wf, l, pad, text_c) = (c.s, c.wf, c.l, c.plan.pad, c.text_c);
     // --- Title.
-    if let Some((long, short)) = &fig.title {
+    if let Some((long, short)) = &c.fig.title {
         // The title starts at the plot's left edge; bold text runs ~8 % wider.
         let room = wf - l.min(wf / 2.0) - pad;
         let title = if text_width(long, FONT_TITLE * s) * 1.08 <= room {
@@ -164,8 +160,6 @@ pub(crate) fn paint_title<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<
 /// Legend rows.
 pub(crate) fn paint_legend<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let pen = &c.pen;
-    let fig = c.fig;
-    let theme = c.theme;
     let (s, b, pad, narrow, x_axis_h, text_c) = (
         c.s,
         c.b,
@@ -180,19 +174,19 @@ pub(crate) fn paint_legend<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult
     for row in legend_rows {
         let mut x = pad;
         for &i in row {
-            let e = &fig.legend[i];
-            let c = if e.dimmed {
-                theme.muted.mix(0.55)
+            let e = &c.fig.legend[i];
+            let color = if e.dimmed {
+                c.theme.muted.mix(0.55)
             } else {
                 text_c
             };
-            pen.swatch(&e.swatch, (x, y), s, e.dimmed, theme)?;
+            pen.swatch(&e.swatch, (x, y), s, e.dimmed, c.theme)?;
             pen.text(
                 entry_label(e, narrow),
                 (x + SWATCH_W * s + 5.0 * s, y),
                 FONT_LEGEND * s,
                 FontStyle::Normal,
-                c,
+                color,
                 Pos::new(HPos::Left, VPos::Center),
                 false,
             )?;

@@ -166,8 +166,7 @@ fn paint_bands<DB: DrawingBackend>(
     band_px: &[Option<(f64, f64, f64, f64)>],
 ) -> DrawResult<()> {
     let pen = &c.pen;
-    let fig = c.fig;
-    for (band, rect) in fig.bands.iter().zip(band_px) {
+    for (band, rect) in c.fig.bands.iter().zip(band_px) {
         if let Some((x0, y0, x1, y1)) = *rect {
             pen.rect((x0, y0), (x1, y1), band.color.mix(band.alpha))?;
         }
@@ -178,24 +177,21 @@ fn paint_bands<DB: DrawingBackend>(
 /// Grid lines at the ticks.
 fn paint_grid<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let pen = &c.pen;
-    let fig = c.fig;
-    let theme = c.theme;
-    let layout = &c.plan.layout;
     let (s, l, t, r, b) = (c.s, c.l, c.t, c.r, c.b);
     let y_ticks = &c.plan.y_ticks;
     let x_ticks = &c.plan.x_ticks;
     // --- Grid.
     let grid = ShapeStyle {
-        color: theme.grid.to_rgba(),
+        color: c.theme.grid.to_rgba(),
         filled: false,
         stroke_width: px_width(1.0, s),
     };
     for (v, _) in y_ticks {
-        let (_, py) = layout.to_px_f(fig.x.range.min, *v);
+        let (_, py) = c.plan.layout.to_px_f(c.fig.x.range.min, *v);
         pen.segment((l, py), (r, py), grid)?;
     }
     for (v, _) in x_ticks {
-        let (px, _) = layout.to_px_f(*v, fig.y.range.min);
+        let (px, _) = c.plan.layout.to_px_f(*v, c.fig.y.range.min);
         pen.segment((px, t), (px, b), grid)?;
     }
     Ok(())
@@ -208,12 +204,10 @@ fn paint_band_labels<DB: DrawingBackend>(
     occupied: &Occupancy,
 ) -> DrawResult<()> {
     let pen = &c.pen;
-    let fig = c.fig;
-    let theme = c.theme;
     let s = c.s;
     // --- Band labels (over the grid, under the data), where they cover the least data.
     let note = FONT_NOTE * s;
-    for (band, rect) in fig.bands.iter().zip(band_px) {
+    for (band, rect) in c.fig.bands.iter().zip(band_px) {
         let Some((x0, y0, x1, y1)) = *rect else {
             continue;
         };
@@ -244,7 +238,7 @@ fn paint_band_labels<DB: DrawingBackend>(
                 (cx - tw / 2.0, cy - th / 2.0),
             ],
         };
-        let look = (note, FontStyle::Normal, theme.muted.to_rgba());
+        let look = (note, FontStyle::Normal, c.theme.muted.to_rgba());
         label_at_best(pen, occupied, &candidates, label, (tw, th), look)?;
     }
     Ok(())
@@ -253,27 +247,25 @@ fn paint_band_labels<DB: DrawingBackend>(
 /// Reference lines.
 fn paint_ref_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let pen = &c.pen;
-    let fig = c.fig;
-    let layout = &c.plan.layout;
     let (s, l, t, r, b) = (c.s, c.l, c.t, c.r, c.b);
     // --- Reference lines.
-    for rl in &fig.ref_lines {
+    for rl in &c.fig.ref_lines {
         let st = ShapeStyle {
             color: rl.color.mix(rl.alpha),
             filled: false,
             stroke_width: px_width(rl.width, s),
         };
         let pts = if rl.vertical {
-            if !fig.x.range.contains(rl.at) {
+            if !c.fig.x.range.contains(rl.at) {
                 continue;
             }
-            let (px, _) = layout.to_px_f(rl.at, fig.y.range.min);
+            let (px, _) = c.plan.layout.to_px_f(rl.at, c.fig.y.range.min);
             vec![(px, t), (px, b)]
         } else {
-            if !fig.y.range.contains(rl.at) {
+            if !c.fig.y.range.contains(rl.at) {
                 continue;
             }
-            let (_, py) = layout.to_px_f(fig.x.range.min, rl.at);
+            let (_, py) = c.plan.layout.to_px_f(c.fig.x.range.min, rl.at);
             vec![(l, py), (r, py)]
         };
         pen.polyline(&pts, st, rl.dash)?;
@@ -284,10 +276,9 @@ fn paint_ref_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
 /// Data lines, clipped to the plot area.
 fn paint_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>, runs: &[Runs]) -> DrawResult<()> {
     let pen = &c.pen;
-    let fig = c.fig;
     let s = c.s;
     // --- Data lines, clipped to the plot area.
-    for (line, line_runs) in fig.lines.iter().zip(runs) {
+    for (line, line_runs) in c.fig.lines.iter().zip(runs) {
         let st = ShapeStyle {
             color: line.color.mix(line.alpha),
             filled: false,
@@ -303,29 +294,26 @@ fn paint_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>, runs: &[Runs]) -> DrawRes
 /// Axis frame, ticks and tick labels.
 fn paint_axes<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let pen = &c.pen;
-    let fig = c.fig;
-    let theme = c.theme;
-    let layout = &c.plan.layout;
     let (s, l, t, r, b, text_c) = (c.s, c.l, c.t, c.r, c.b, c.text_c);
     let y_ticks = &c.plan.y_ticks;
     let x_ticks = &c.plan.x_ticks;
     // --- Axis frame, ticks and tick labels.
     let axis_st = ShapeStyle {
-        color: theme.axis.to_rgba(),
+        color: c.theme.axis.to_rgba(),
         filled: false,
         stroke_width: px_width(1.0, s),
     };
     pen.segment((l, b), (r, b), axis_st)?;
     pen.segment((l, t), (l, b), axis_st)?;
     let frame = ShapeStyle {
-        color: theme.grid.to_rgba(),
+        color: c.theme.grid.to_rgba(),
         filled: false,
         stroke_width: px_width(1.0, s),
     };
     pen.segment((l, t), (r, t), frame)?;
     pen.segment((r, t), (r, b), frame)?;
     for (v, label) in y_ticks {
-        let (_, py) = layout.to_px_f(fig.x.range.min, *v);
+        let (_, py) = c.plan.layout.to_px_f(c.fig.x.range.min, *v);
         pen.segment((l - TICK_LEN * s, py), (l, py), axis_st)?;
         pen.text(
             label,
@@ -338,7 +326,7 @@ fn paint_axes<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
         )?;
     }
     for (v, label) in x_ticks {
-        let (px, _) = layout.to_px_f(*v, fig.y.range.min);
+        let (px, _) = c.plan.layout.to_px_f(*v, c.fig.y.range.min);
         pen.segment((px, b), (px, b + TICK_LEN * s), axis_st)?;
         pen.text(
             label,
@@ -357,7 +345,6 @@ fn paint_axes<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
 /// Axis labels.
 fn paint_axis_labels<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let pen = &c.pen;
-    let fig = c.fig;
     let (s, l, t, r, b, pad, plot_w, plot_h, text_c) = (
         c.s,
         c.l,
@@ -370,8 +357,8 @@ fn paint_axis_labels<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
         c.text_c,
     );
     // --- Axis labels.
-    if !fig.x.label.is_empty() {
-        let x_label = fit_label(&fig.x, plot_w, FONT_AXIS * s);
+    if !c.fig.x.label.is_empty() {
+        let x_label = fit_label(&c.fig.x, plot_w, FONT_AXIS * s);
         pen.text(
             x_label,
             (
@@ -385,7 +372,7 @@ fn paint_axis_labels<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
             false,
         )?;
     }
-    let y_label = fit_label(&fig.y, plot_h, FONT_AXIS * s);
+    let y_label = fit_label(&c.fig.y, plot_h, FONT_AXIS * s);
     pen.text(
         y_label,
         (pad, (t + b) / 2.0),
