@@ -180,11 +180,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
         halo: RGBColor,
     ) -> DrawResult<()> {
         let s = self.style.scale;
-        let outline = ShapeStyle {
-            color: stroke.unwrap_or(halo).to_rgba(),
-            filled: false,
-            stroke_width: px_width(1.5, s),
-        };
+        let outline = stroke_style(stroke.unwrap_or(halo).to_rgba(), 1.5, s);
         let outline = stroke.map(|_| outline);
         match shape {
             Shape::Target => self.target_marker(c, r, stroke.or(fill), halo),
@@ -213,11 +209,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
         ];
         // A halo of the background colour under ring and ticks, then the symbol.
         for (col, width) in [(halo, 4.5), (color, 2.0)] {
-            let st = ShapeStyle {
-                color: col.to_rgba(),
-                filled: false,
-                stroke_width: px_width(width, s),
-            };
+            let st = stroke_style(col.to_rgba(), width, s);
             self.root
                 .draw(&Circle::new(ic, ring, st))
                 .map_err(backend_err)?;
@@ -309,25 +301,13 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
         let (x0, x1) = (x, x + SWATCH_W * s);
         match *sw {
             Swatch::Line { color, width, dash } => {
-                let st = ShapeStyle {
-                    color: color.mix(a),
-                    filled: false,
-                    stroke_width: px_width(width, s),
-                };
+                let st = stroke_style(color.mix(a), width, s);
                 self.polyline(&[(x0, y), (x1, y)], st, dash)
             }
             Swatch::Halo { color, core } => {
-                let wide = ShapeStyle {
-                    color: color.mix(theme.negative_alpha * a),
-                    filled: false,
-                    stroke_width: px_width(HALO_WIDTH, s),
-                };
+                let wide = stroke_style(color.mix(theme.negative_alpha * a), HALO_WIDTH, s);
                 self.polyline(&[(x0, y), (x1, y)], wide, Dash::Solid)?;
-                let thin = ShapeStyle {
-                    color: core.mix(a),
-                    filled: false,
-                    stroke_width: px_width(1.6, s),
-                };
+                let thin = stroke_style(core.mix(a), 1.6, s);
                 self.polyline(&[(x0, y), (x1, y)], thin, Dash::Solid)
             }
             Swatch::Marker {
@@ -380,11 +360,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     }
 
     pub(crate) fn stroke(&self, pts: &[(f64, f64)], c: RGBColor, width: f64) -> DrawResult<()> {
-        let st = ShapeStyle {
-            color: c.to_rgba(),
-            filled: false,
-            stroke_width: px_width(width, self.style.scale),
-        };
+        let st = stroke_style(c.to_rgba(), width, self.style.scale);
         let v: Vec<(i32, i32)> = pts.iter().map(|&q| self.px(q)).collect();
         self.root
             .draw(&PathElement::new(v, st))
@@ -531,6 +507,15 @@ fn polygon_corners(shape: Shape, r: f64) -> Vec<(f64, f64)> {
         Shape::TriangleUp => vec![(0.0, -r * 1.2), (r * 1.1, r * 0.8), (-r * 1.1, r * 0.8)],
         Shape::TriangleDown => vec![(0.0, r * 1.2), (r * 1.1, -r * 0.8), (-r * 1.1, -r * 0.8)],
         Shape::Circle | Shape::Target => Vec::new(),
+    }
+}
+
+/// An outline (not filled) in `color`, `width` CSS px wide at `scale`.
+pub(crate) fn stroke_style(color: RGBAColor, width: f64, scale: f64) -> ShapeStyle {
+    ShapeStyle {
+        color,
+        filled: false,
+        stroke_width: px_width(width, scale),
     }
 }
 

@@ -5,10 +5,10 @@ use super::layout::*;
 use super::occupancy::{label_at_best, Occupancy};
 use super::paint::Canvas;
 use super::{Dash, Marker};
-use crate::pen::{px_width, text_width, DrawResult, Pen};
+use crate::pen::{stroke_style, text_width, DrawResult, Pen};
 use plotters::prelude::DrawingBackend;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::{Color, FontStyle, RGBAColor, ShapeStyle};
+use plotters::style::{Color, FontStyle, RGBAColor};
 
 /// Markers (with their labels and, beyond the axes, the edge arrow).
 pub(crate) fn paint_markers<DB: DrawingBackend>(
@@ -39,11 +39,11 @@ pub(crate) fn paint_markers<DB: DrawingBackend>(
             }
         }
         if m.guides {
-            let gst = ShapeStyle {
-                color: m.fill.or(m.stroke).unwrap_or(c.theme.marker).mix(0.55),
-                filled: false,
-                stroke_width: px_width(1.0, s),
-            };
+            let gst = stroke_style(
+                m.fill.or(m.stroke).unwrap_or(c.theme.marker).mix(0.55),
+                1.0,
+                s,
+            );
             pen.polyline(&[(l, py), (px, py)], gst, Dash::Dashed)?;
             pen.polyline(&[(px, py), (px, b)], gst, Dash::Dashed)?;
         }

@@ -5,12 +5,12 @@ use super::layout::*;
 use super::occupancy::{Occupancy, OUT_OF_AREA};
 use super::paint::Canvas;
 use super::{Dash, Style};
-use crate::pen::{backend_err, px_width, text_width, DrawResult, Pen, CHAR_EM};
+use crate::pen::{backend_err, stroke_style, text_width, DrawResult, Pen, CHAR_EM};
 use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
 use plotters::prelude::DrawingBackend;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::{Color, FontStyle, RGBColor, ShapeStyle};
+use plotters::style::{Color, FontStyle, RGBColor};
 
 /// Notes: boxed, where they hide the least data and reference lines, not over each other.
 pub(crate) fn paint_notes<DB: DrawingBackend>(
@@ -106,11 +106,7 @@ fn draw_note<DB: DrawingBackend>(
 ) -> DrawResult<()> {
     let pen = &c.pen;
     pen.rect((bx, by), (bx + bw, by + bh), c.theme.background.mix(0.9))?;
-    let frame = ShapeStyle {
-        color: color.mix(0.7),
-        filled: false,
-        stroke_width: px_width(1.0, c.s),
-    };
+    let frame = stroke_style(color.mix(0.7), 1.0, c.s);
     let outline = [
         (bx, by),
         (bx + bw, by),

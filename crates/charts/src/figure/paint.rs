@@ -8,13 +8,13 @@ use super::notes::{paint_legend, paint_notes, paint_title};
 use super::occupancy::{label_at_best, Occupancy};
 use super::{clip_polyline, BandAxis, Figure, Style};
 use crate::axis::Layout;
-use crate::pen::{backend_err, px_width, text_width, DrawResult, Pen};
+use crate::pen::{backend_err, stroke_style, text_width, DrawResult, Pen};
 use crate::theme::Theme;
 use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
 use plotters::prelude::DrawingBackend;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::{Color, FontStyle, RGBAColor, ShapeStyle};
+use plotters::style::{Color, FontStyle, RGBAColor};
 
 /// Draw `fig` on `root` and return where the plot area ended up.
 ///
@@ -181,11 +181,7 @@ fn paint_grid<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let y_ticks = &c.plan.y_ticks;
     let x_ticks = &c.plan.x_ticks;
     // --- Grid.
-    let grid = ShapeStyle {
-        color: c.theme.grid.to_rgba(),
-        filled: false,
-        stroke_width: px_width(1.0, s),
-    };
+    let grid = stroke_style(c.theme.grid.to_rgba(), 1.0, s);
     for (v, _) in y_ticks {
         let (_, py) = c.plan.layout.to_px_f(c.fig.x.range.min, *v);
         pen.segment((l, py), (r, py), grid)?;
@@ -250,11 +246,7 @@ fn paint_ref_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let (s, l, t, r, b) = (c.s, c.l, c.t, c.r, c.b);
     // --- Reference lines.
     for rl in &c.fig.ref_lines {
-        let st = ShapeStyle {
-            color: rl.color.mix(rl.alpha),
-            filled: false,
-            stroke_width: px_width(rl.width, s),
-        };
+        let st = stroke_style(rl.color.mix(rl.alpha), rl.width, s);
         let pts = if rl.vertical {
             if !c.fig.x.range.contains(rl.at) {
                 continue;
@@ -279,11 +271,7 @@ fn paint_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>, runs: &[Runs]) -> DrawRes
     let s = c.s;
     // --- Data lines, clipped to the plot area.
     for (line, line_runs) in c.fig.lines.iter().zip(runs) {
-        let st = ShapeStyle {
-            color: line.color.mix(line.alpha),
-            filled: false,
-            stroke_width: px_width(line.width, s),
-        };
+        let st = stroke_style(line.color.mix(line.alpha), line.width, s);
         for run in line_runs {
             pen.polyline(run, st, line.dash)?;
         }
@@ -298,18 +286,10 @@ fn paint_axes<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let y_ticks = &c.plan.y_ticks;
     let x_ticks = &c.plan.x_ticks;
     // --- Axis frame, ticks and tick labels.
-    let axis_st = ShapeStyle {
-        color: c.theme.axis.to_rgba(),
-        filled: false,
-        stroke_width: px_width(1.0, s),
-    };
+    let axis_st = stroke_style(c.theme.axis.to_rgba(), 1.0, s);
     pen.segment((l, b), (r, b), axis_st)?;
     pen.segment((l, t), (l, b), axis_st)?;
-    let frame = ShapeStyle {
-        color: c.theme.grid.to_rgba(),
-        filled: false,
-        stroke_width: px_width(1.0, s),
-    };
+    let frame = stroke_style(c.theme.grid.to_rgba(), 1.0, s);
     pen.segment((l, t), (r, t), frame)?;
     pen.segment((r, t), (r, b), frame)?;
     for (v, label) in y_ticks {
