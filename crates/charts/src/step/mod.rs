@@ -64,21 +64,21 @@ impl StepKind {
 
     /// This chart's quantity of a sample, in display units (µm, MPa, µm, Nl/min).
     pub fn of_sample(self, s: &Sample) -> f64 {
-        match self {
-            StepKind::Gap => s.h * 1e6,
-            StepKind::P1 => s.p1 * 1e-6,
-            StepKind::X => s.x * 1e6,
-            StepKind::Flow => s.flow_nl_min,
-        }
+        self.pick(s.h, s.p1, s.x, s.flow_nl_min)
     }
 
     /// This chart's quantity at a steady point, in display units.
     pub fn of_point(self, p: &CurvePoint) -> f64 {
+        self.pick(p.h, p.p1, p.x, p.flow_nl_min)
+    }
+
+    /// This chart's one of gap h \[m\], P1 \[Pa\], x \[m\] and flow \[Nl/min\], in display units.
+    fn pick(self, h: f64, p1: f64, x: f64, flow_nl_min: f64) -> f64 {
         match self {
-            StepKind::Gap => p.h * 1e6,
-            StepKind::P1 => p.p1 * 1e-6,
-            StepKind::X => p.x * 1e6,
-            StepKind::Flow => p.flow_nl_min,
+            StepKind::Gap => h * 1e6,
+            StepKind::P1 => p1 * 1e-6,
+            StepKind::X => x * 1e6,
+            StepKind::Flow => flow_nl_min,
         }
     }
 
