@@ -1,12 +1,15 @@
 //! `aeropad curve`: the steady load–gap characteristic as CSV (valve-fed by the fast
 //! P1 sweep or the paper's procedure, or the passive pad), optionally for every member
 //! of a preset's family. Its last column, `stable`, is each point's linear dynamic
-//! stability at the moving mass `--mass`.
+//! stability at the moving mass `--mass`. A curve that is degenerate or lies outside
+//! the paper's gap window (issue 12) gets its one-sentence note on stderr; the CSV of
+//! ordinary curves is unchanged.
 
 use crate::args::ParamFlags;
 use crate::error::CliError;
 use crate::output::{write_curve_csv, write_family_csv};
 use aeropad_model::dynamics::stability_along;
+use aeropad_model::film2d::{curve_with_film, Film};
 use aeropad_model::paper::{solve_curve_paper, PaperOptions};
 use aeropad_model::{solve_curve, solve_passive, CurveOptions, Params, SteadyCurve};
 use clap::{Args, ValueEnum};
@@ -34,6 +37,9 @@ pub struct CurveArgs {
     /// (explicit parameter flags apply to every member).
     #[arg(long, requires = "preset")]
     pub family: bool,
+    /// Film model of the valve-fed curve: lumped (the paper's eq 9–10) or reynolds (2-D film).
+    #[arg(long, value_name = "FILM", default_value = "lumped", value_parser = crate::cmd::field::parse_film)]
+    pub film: aeropad_model::film2d::Film,
     /// Model parameters.
     #[command(flatten)]
     pub params: ParamFlags,
@@ -49,6 +55,12 @@ impl CurveArgs {
                     .into(),
             });
         }
+        if self.film == Film::Reynolds && (self.passive || self.method == Method::Paper) {
+            return Err(CliError::Input {
+                flag: "--film",
+                rule: "the 2-D film traces the valve-fed curve by the fast sweep only; drop --passive and --method paper".into(),
+            });
+        }
         if self.family {
             let curves = self
                 .params
@@ -56,6 +68,9 @@ impl CurveArgs {
                 .into_iter()
                 .map(|(label, p)| {
                     let curve = self.trace(&p)?;
+                    if let Some(note) = &curve.note {
+                        eprintln!("note ({label}): {note}");
+                    }
                     let stable = stable_flags(&p, &curve)?;
                     Ok((label, curve, stable))
                 })
@@ -64,6 +79,9 @@ impl CurveArgs {
         } else {
             let params = self.params.resolve()?;
             let curve = self.trace(&params)?;
+            if let Some(note) = &curve.note {
+                eprintln!("note: {note}");
+            }
             write_curve_csv(out, &curve, &stable_flags(&params, &curve)?)
         }
     }
@@ -72,6 +90,10 @@ impl CurveArgs {
     pub fn trace(&self, params: &Params) -> Result<SteadyCurve, CliError> {
         let curve = match (self.passive, self.method) {
             (true, _) => solve_passive(params, &CurveOptions::default())?,
+            (false, Method::Fast) if self.film == Film::Reynolds => {
+                curve_with_film(params, &CurveOptions::default(), self.film)
+                    .map_err(crate::cmd::field::film_error)?
+            }
             (false, Method::Fast) => solve_curve(params, &CurveOptions::default())?,
             (false, Method::Paper) => solve_curve_paper(params, &PaperOptions::default())?,
         };

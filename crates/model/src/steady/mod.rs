@@ -2,13 +2,19 @@
 //! nozzle flow G1 is known, and one gap carries it; sweeping P1 traces the whole
 //! load–gap characteristic, folds included. Adaptive in P1, with folds located exactly.
 
-use crate::circuit::Circuit;
+use crate::circuit::{Circuit, PadState};
 use crate::error::SolveError;
-use crate::flow::cd;
 use crate::linear::{partials_at_state, partials_with_valve, Partials};
 use crate::params::Params;
-use crate::roots::{brent, brent_with};
+use crate::roots::brent;
 use serde::{Deserialize, Serialize};
+
+mod gap;
+mod refine;
+mod window;
+
+use window::note_for;
+pub use window::{CurveNote, GapWindow};
 
 /// Which part of the characteristic a point belongs to (MODEL.md §4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -70,7 +76,7 @@ pub struct CurvePoint {
 }
 
 /// A traced characteristic, ordered by P1 (load mostly rising, gap mostly falling).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct SteadyCurve {
     /// The points, ordered by P1.
     pub points: Vec<CurvePoint>,
@@ -80,6 +86,14 @@ pub struct SteadyCurve {
     pub c: Option<usize>,
     /// Indices of the folds (infinite stiffness), in order.
     pub folds: Vec<usize>,
+    /// The gap window the curve is resolved over (the requested one, or one chosen
+    /// from the curve when the characteristic lies elsewhere: see [`CurveNote::WindowMoved`]).
+    #[serde(default)]
+    pub window: GapWindow,
+    /// What is degenerate or unusual about this curve, as one physical sentence
+    /// (`None` for an ordinary characteristic such as the presets').
+    #[serde(default)]
+    pub note: Option<CurveNote>,
 }
 
 /// Resolution of a traced curve.
@@ -148,95 +162,6 @@ impl Tracer {
         ((p.ps - p1) / (p.ps - p.pa)).ln()
     }
 
-    /// The gap that carries total flow `g` \[kg/s\] from feed pressure `p1`: with G3 = g,
-    /// P0 and P2 follow explicitly from h, and with n G2 = g so does Cd, leaving one
-    /// increasing residual in ln h. Returns (h, P2, P0).
-    pub fn gap_for_flow(
-        &self,
-        p1: f64,
-        g: f64,
-        h_guess: f64,
-    ) -> Result<(f64, f64, f64), SolveError> {
-        let c = &self.c;
-        let pa = c.p.pa;
-        if !(g > 0.0) || !(p1 > pa) {
-            return Err(SolveError::OutOfDomain {
-                what: "gap solve needs a positive flow and P1 > Pa",
-            });
-        }
-        let g2 = g / c.n;
-        let cd_o = cd(g2 / c.re_orifice);
-        // Gauge pressures (above Pa) throughout: at large gaps P1 − P2 is a few mPa on
-        // top of ~1e5 Pa, and only gauge arithmetic keeps it to full precision.
-        let p1g = p1 - pa;
-        let gauge = |h: f64| {
-            // P0² − Pa² = g / (c3 h³)  ⇒  P0 − Pa = that / (P0 + Pa), without cancellation.
-            let x = g / (c.c3 * h * h * h);
-            let p0g = x / ((pa * pa + x).sqrt() + pa);
-            (p0g, p0g / c.l_of_h(h))
-        };
-        // r(h) = n G2(h)/g − 1, strictly increasing.
-        let resid = |h: f64| {
-            let (_, p2g) = gauge(h);
-            if p2g >= p1g {
-                return -1.0;
-            }
-            let (phi, _) = crate::flow::phi_of_drop((p1g - p2g) / p1, c.iso.bc);
-            c.iso.kc * cd_o * c.orifice_area(h) * p1 * phi / g2 - 1.0
-        };
-        // Bracket around the guess, widening geometrically.
-        let guess = if h_guess.is_finite() && h_guess > 0.0 {
-            h_guess
-        } else {
-            1e-5
-        };
-        let (mut lo, mut hi) = (guess.ln() - 0.05, guess.ln() + 0.05);
-        let (mut rlo, mut rhi) = (resid(lo.exp()), resid(hi.exp()));
-        let mut widen = 0.1;
-        while rlo > 0.0 {
-            hi = lo;
-            rhi = rlo;
-            lo -= widen;
-            widen *= 2.0;
-            if lo < H_FLOOR.ln() {
-                return Err(SolveError::OutOfDomain {
-                    what: "gap below 1 nm: flow too small for the film",
-                });
-            }
-            rlo = resid(lo.exp());
-        }
-        widen = 0.1;
-        while rhi < 0.0 {
-            lo = hi;
-            rlo = rhi;
-            hi += widen;
-            widen *= 2.0;
-            if hi > H_CAP.ln() {
-                return Err(SolveError::OutOfDomain {
-                    what: "gap above 1 mm: load too small",
-                });
-            }
-            rhi = resid(hi.exp());
-        }
-        // Brent directly in h (not ln h): at sub-µm gaps the orifice runs at P2/P1 → 1,
-        // where a 1e-15 change of ln h already moves n·G2 by 1e-9; an absolute tolerance
-        // of a few ulps of h keeps the mass balance at the limit f64 allows.
-        let h = brent_with(&mut { resid }, lo.exp(), rlo, hi.exp(), rhi, 0.0).map_err(|_| {
-            SolveError::NoConvergence {
-                what: "gap for the nozzle flow",
-            }
-        })?;
-        let (p0g, p2g) = gauge(h);
-        let p2 = pa + p2g;
-        // A drop of a few ulps cannot be reported: the stored P2 would not reproduce n·G2.
-        if p1 - p2 < 1e-12 * p1 {
-            return Err(SolveError::OutOfDomain {
-                what: "orifice pressure drop below double precision (P2 rounds to P1)",
-            });
-        }
-        Ok((h, p2, pa + p0g))
-    }
-
     /// The equilibrium at valve pressure `p1`. `regulating` overrides eq 2's test
     /// (used at B itself, where x = x_bp but the right-hand side is the regulation zone).
     pub fn point_at_p1(
@@ -248,10 +173,9 @@ impl Tracer {
         let c = &self.c;
         let (x, reg) = c.x_of_p1(p1);
         let reg = regulating.unwrap_or(reg);
-        let f1 = c.g1(p1, x);
-        let g1 = f1.g;
-        let (h, p2, p0) = self.gap_for_flow(p1, g1, h_guess)?;
-        let lin = partials_with_valve(c, p1, p2, h, x, reg, &f1);
+        let f1 = c.g1(p1, x).checked()?;
+        let s = self.gap_for_flow(p1, f1.g, h_guess)?;
+        let lin = partials_with_valve(c, p1, s.p2, s.h, x, reg, &f1);
         if [lin.k, lin.denominator, lin.k_passive]
             .iter()
             .any(|v| v.is_nan())
@@ -260,17 +184,8 @@ impl Tracer {
                 what: "linearisation not resolvable in double precision",
             });
         }
-        Ok(make_point(
-            c,
-            p1,
-            p2,
-            p0,
-            h,
-            x,
-            g1,
-            &lin,
-            if reg { Zone::Regulation } else { Zone::Bypass },
-        ))
+        let zone = if reg { Zone::Regulation } else { Zone::Bypass };
+        Ok(make_point(c, &s, x, &lin, zone))
     }
 
     fn node(&self, u: f64, h_guess: f64, regulating: Option<bool>) -> Result<Node, SolveError> {
@@ -280,7 +195,10 @@ impl Tracer {
         })
     }
 
-    /// Trace the valve-fed characteristic.
+    /// Trace the valve-fed characteristic. Every valid parameter set gives a curve
+    /// (issue 12): over the window of `opts` where the characteristic passes through it,
+    /// otherwise over a window chosen from the curve; degenerate curves carry a
+    /// [`CurveNote`] saying which zone the valve stays in and why.
     pub fn curve(&self, opts: &CurveOptions) -> Result<SteadyCurve, SolveError> {
         let p1_b = self.c.p1_bypass_end();
         let u_b = if p1_b > self.c.p.pa && p1_b < self.c.p.ps {
@@ -288,8 +206,47 @@ impl Tracer {
         } else {
             None
         };
-        // Initial grid, from low load (u ≈ 0) to high load (u = U_MIN); nodes whose gap
-        // is above H_CAP (almost no load) are simply not part of the curve.
+        let runs = self.initial_runs(u_b)?;
+        let requested = GapWindow::of(opts);
+        let Some(pick) = pick_run(&runs, &requested) else {
+            return Ok(SteadyCurve {
+                window: requested,
+                note: Some(CurveNote::PadNeverLifts),
+                ..SteadyCurve::default()
+            });
+        };
+        let dropped_bypass = runs[..pick]
+            .iter()
+            .flatten()
+            .any(|n| n.pt.zone == Zone::Bypass);
+        let run = &runs[pick];
+        let mut curve = self.resolve(run.clone(), opts, u_b.map(|_| p1_b))?;
+        let mut moved = None;
+        if curve.count_in_window(opts) < opts.min_points.min(opts.max_points / 2) {
+            // The characteristic lies elsewhere: resolve it over its own gap range.
+            if let Some(window) = GapWindow::around(run) {
+                let o = CurveOptions {
+                    h_min: window.h_min,
+                    h_max: window.h_max,
+                    ..*opts
+                };
+                curve = self.resolve(run.clone(), &o, u_b.map(|_| p1_b))?;
+                curve.window = window;
+                moved = Some((window, requested));
+            }
+        }
+        let zones = (
+            curve.points.first().map(|p| p.zone),
+            curve.points.last().map(|p| p.zone),
+        );
+        curve.note = note_for(&self.c.p, p1_b, zones, dropped_bypass, moved);
+        Ok(curve)
+    }
+
+    /// The initial grid from low load (u ≈ 0) to high load (u = U_MIN), split into the
+    /// contiguous runs of nodes that resolve: nodes whose gap is above H_CAP (almost no
+    /// load), below H_FLOOR or past the resolution of f64 separate the runs.
+    fn initial_runs(&self, u_b: Option<f64>) -> Result<Vec<Vec<Node>>, SolveError> {
         let mut us: Vec<f64> = (0..INITIAL_NODES)
             .map(|i| U_MAX + (U_MIN - U_MAX) * i as f64 / (INITIAL_NODES - 1) as f64)
             .collect();
@@ -298,206 +255,75 @@ impl Tracer {
         }
         us.sort_by(|a, b| b.total_cmp(a));
         us.dedup();
-        let mut nodes: Vec<Node> = Vec::with_capacity(opts.max_points + 16);
+        let mut runs: Vec<Vec<Node>> = vec![Vec::with_capacity(INITIAL_NODES + 1)];
         let mut guess = 1e-4;
         for u in us {
             let reg = (Some(u) == u_b).then_some(true);
             match self.node(u, guess, reg) {
                 Ok(n) => {
                     guess = n.pt.h;
-                    nodes.push(n);
+                    runs.last_mut().expect("one run at least").push(n);
                 }
-                // Almost no load (gap above 1 mm): not yet part of the curve.
-                Err(SolveError::OutOfDomain { .. }) if nodes.is_empty() => continue,
-                // Past the resolution of f64 towards P1 → Ps: the curve ends here.
-                Err(SolveError::OutOfDomain { .. }) => break,
+                Err(SolveError::OutOfDomain { .. }) => {
+                    if runs.last().is_some_and(|r| !r.is_empty()) {
+                        runs.push(Vec::new());
+                    }
+                }
                 Err(e) => return Err(e),
             }
         }
+        runs.retain(|r| !r.is_empty());
+        Ok(runs)
+    }
+
+    /// Refine one run over the window of `opts` into a classified curve.
+    fn resolve(
+        &self,
+        mut nodes: Vec<Node>,
+        opts: &CurveOptions,
+        p1_b: Option<f64>,
+    ) -> Result<SteadyCurve, SolveError> {
+        nodes.reserve(opts.max_points + 16);
         self.trim(&mut nodes, opts);
         self.refine(&mut nodes, opts)?;
         self.insert_folds(&mut nodes)?;
         self.trim(&mut nodes, opts);
         let mut points: Vec<CurvePoint> = nodes.into_iter().map(|n| n.pt).collect();
-        if u_b.is_some()
-            && points.first().is_some_and(|p| p.zone == Zone::Bypass)
-            && points.last().is_some_and(|p| p.p1 < p1_b)
-        {
-            return Err(SolveError::Unresolved {
-                what: "point B fell outside the traced range",
-            });
-        }
-        let (b, c) = classify_zones(&mut points, u_b.map(|_| p1_b));
+        // A run that ends before B is the valve's by-pass zone alone: no B on it.
+        let p1_b = p1_b.filter(|&pb| points.last().is_some_and(|p| p.p1 >= pb));
+        let (b, c) = classify_zones(&mut points, p1_b);
         let folds = points
             .iter()
             .enumerate()
             .filter(|(_, p)| p.fold)
             .map(|(i, _)| i)
             .collect();
-        let curve = SteadyCurve {
+        Ok(SteadyCurve {
             points,
             b,
             c,
             folds,
-        };
-        if curve.count_in_window(opts) < opts.min_points.min(opts.max_points / 2) {
-            return Err(SolveError::Unresolved {
-                what: "too few points in the gap window",
-            });
-        }
-        Ok(curve)
+            window: GapWindow::of(opts),
+            note: None,
+        })
     }
+}
 
-    /// Keep the contiguous stretch that reaches just past the gap window at both ends.
-    fn trim(&self, nodes: &mut Vec<Node>, opts: &CurveOptions) {
-        let top = 1.5 * opts.h_max;
-        let bottom = 0.8 * opts.h_min;
-        // Low-load end: drop leading nodes while the next one is still above `top`.
-        let first = nodes.windows(2).take_while(|w| w[1].pt.h > top).count();
-        nodes.drain(..first);
-        // High-load end: drop trailing nodes while the previous one is already below `bottom`.
-        let keep = nodes.len()
-            - nodes
-                .windows(2)
-                .rev()
-                .take_while(|w| w[0].pt.h < bottom)
-                .count();
-        nodes.truncate(keep);
-    }
-
-    fn refine(&self, nodes: &mut Vec<Node>, opts: &CurveOptions) -> Result<(), SolveError> {
-        let in_window = |h: f64| h >= opts.h_min && h <= opts.h_max;
-        let mut spacing_factor = 1.0;
-        for _pass in 0..40 {
-            let mut f_scale: f64 = 1.0;
-            let mut g_scale: f64 = 1e-12;
-            for n in nodes.iter().filter(|n| in_window(n.pt.h)) {
-                f_scale = f_scale.max(n.pt.load);
-                g_scale = g_scale.max(n.pt.flow);
-            }
-            let h_scale = opts.h_max;
-            let coords: Vec<[f64; 3]> = nodes
-                .iter()
-                .map(|n| [n.pt.h / h_scale, n.pt.load / f_scale, n.pt.flow / g_scale])
-                .collect();
-            let seg_len = |i: usize| {
-                let (a, b) = (coords[i], coords[i + 1]);
-                ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
-            };
-            let seg_in = |i: usize| in_window(nodes[i].pt.h) || in_window(nodes[i + 1].pt.h);
-            let nseg = nodes.len().saturating_sub(1);
-            let total: f64 = (0..nseg).filter(|&i| seg_in(i)).map(seg_len).sum();
-            let count = nodes.iter().filter(|n| in_window(n.pt.h)).count();
-            let delta = total / (spacing_factor * opts.min_points as f64);
-            let mut split = vec![false; nseg];
-            for (i, s) in split.iter_mut().enumerate() {
-                *s = seg_in(i) && seg_len(i) > delta;
-            }
-            // Corners: split both sides where the (h, F) direction turns by more than 6°.
-            for j in 1..nseg {
-                if !seg_in(j) {
-                    continue;
-                }
-                let d1 = [
-                    coords[j][0] - coords[j - 1][0],
-                    coords[j][1] - coords[j - 1][1],
-                ];
-                let d2 = [
-                    coords[j + 1][0] - coords[j][0],
-                    coords[j + 1][1] - coords[j][1],
-                ];
-                let (l1, l2) = (d1[0].hypot(d1[1]), d2[0].hypot(d2[1]));
-                if l1 * l2 == 0.0 || l1.min(l2) < delta / 32.0 {
-                    continue;
-                }
-                let cos = (d1[0] * d2[0] + d1[1] * d2[1]) / (l1 * l2);
-                if cos < 6f64.to_radians().cos() {
-                    split[j - 1] = true;
-                    split[j] = true;
-                }
-            }
-            // Never split below a resolvable step in u.
-            for (i, s) in split.iter_mut().enumerate() {
-                if (nodes[i].u - nodes[i + 1].u).abs() < 1e-9 {
-                    *s = false;
-                }
-            }
-            let wanted = split.iter().filter(|s| **s).count();
-            if wanted == 0 {
-                if count >= opts.min_points {
-                    return Ok(());
-                }
-                spacing_factor *= 1.3;
-                continue;
-            }
-            let budget = opts.max_points.saturating_sub(nodes.len());
-            if budget == 0 {
-                return Ok(());
-            }
-            if wanted > budget {
-                // Keep the longest segments.
-                let mut order: Vec<usize> = (0..nseg).filter(|&i| split[i]).collect();
-                order.sort_by(|&a, &b| seg_len(b).total_cmp(&seg_len(a)));
-                for &i in &order[budget..] {
-                    split[i] = false;
-                }
-            }
-            let mut next = Vec::with_capacity(nodes.len() + wanted.min(budget));
-            for i in 0..nodes.len() {
-                next.push(nodes[i]);
-                if i < nseg && split[i] {
-                    let (a, b) = (nodes[i], nodes[i + 1]);
-                    let u = 0.5 * (a.u + b.u);
-                    match self.node(u, (a.pt.h * b.pt.h).sqrt(), None) {
-                        Ok(n) => next.push(n),
-                        // Unresolvable in f64 (only at the extreme ends): leave the gap.
-                        Err(SolveError::OutOfDomain { .. }) => {}
-                        Err(e) => return Err(e),
-                    }
-                }
-            }
-            *nodes = next;
+/// The run the curve is made of: the one with the most nodes in `window`, then the
+/// most nodes; the earliest (lowest P1) among equals. `None` when there is no run.
+fn pick_run(runs: &[Vec<Node>], window: &GapWindow) -> Option<usize> {
+    let score = |r: &Vec<Node>| {
+        let inside = r.iter().filter(|n| window.contains(n.pt.h)).count();
+        (inside, r.len())
+    };
+    let mut best: Option<(usize, (usize, usize))> = None;
+    for (i, r) in runs.iter().enumerate() {
+        let s = score(r);
+        if best.is_none_or(|(_, b)| s > b) {
+            best = Some((i, s));
         }
-        Ok(())
     }
-
-    /// Locate each sign change of D inside the regulation zone and insert the fold there.
-    fn insert_folds(&self, nodes: &mut Vec<Node>) -> Result<(), SolveError> {
-        let mut out = Vec::with_capacity(nodes.len() + 4);
-        for i in 0..nodes.len() {
-            out.push(nodes[i]);
-            let Some(b) = nodes.get(i + 1) else { break };
-            let a = nodes[i];
-            let both_regulating = a.pt.zone == Zone::Regulation && b.pt.zone == Zone::Regulation;
-            if !both_regulating || a.pt.denominator.signum() == b.pt.denominator.signum() {
-                continue;
-            }
-            let guess = (a.pt.h * b.pt.h).sqrt();
-            let d_at = |u: f64| {
-                self.node(u, guess, Some(true))
-                    .map(|n| n.pt.denominator)
-                    .unwrap_or(f64::NAN)
-            };
-            let Ok(u) = brent(d_at, a.u, b.u, 1e-13) else {
-                continue;
-            };
-            let mut n = self.node(u, guess, Some(true))?;
-            n.pt.stiffness = f64::INFINITY;
-            n.pt.k_valve = f64::INFINITY;
-            n.pt.fold = true;
-            out.push(n);
-        }
-        // A fold found exactly on a node replaces that node.
-        out.dedup_by(|later, earlier| {
-            let same = later.pt.p1 == earlier.pt.p1;
-            if same && later.pt.fold {
-                *earlier = *later;
-            }
-            same
-        });
-        *nodes = out;
-        Ok(())
-    }
+    best.map(|(i, _)| i)
 }
 
 /// Set the zones of points ordered by P1 and return the indices of B and C.
@@ -529,27 +355,24 @@ pub(crate) fn classify_zones(
     (b, c)
 }
 
-#[allow(clippy::too_many_arguments)]
+/// The curve point of a solved pad state with membrane position `x`, its linearisation
+/// and zone (not a fold; the caller marks folds).
 pub(crate) fn make_point(
     c: &Circuit,
-    p1: f64,
-    p2: f64,
-    p0: f64,
-    h: f64,
+    s: &PadState,
     x: f64,
-    g: f64,
     lin: &Partials,
     zone: Zone,
 ) -> CurvePoint {
     CurvePoint {
-        p1,
-        p2,
-        p0,
-        h,
+        p1: s.p1,
+        p2: s.p2,
+        p0: s.p0,
+        h: s.h,
         x,
-        load: c.load(p0),
-        flow: g,
-        flow_nl_min: c.nl_min(g),
+        load: s.load,
+        flow: s.g,
+        flow_nl_min: c.nl_min(s.g),
         stiffness: lin.k,
         k_passive: lin.k_passive,
         k_valve: lin.k_valve,
@@ -649,7 +472,7 @@ pub fn solve_passive(params: &Params, opts: &CurveOptions) -> Result<SteadyCurve
         let h = (hi + (lo - hi) * i as f64 / (n - 1) as f64).exp();
         let s = c.pad_state(params.ps, h)?;
         let lin = partials_at_state(&c, params.ps, s.p2, h, params.xbp, false);
-        let mut pt = make_point(&c, params.ps, s.p2, s.p0, h, 0.0, s.g, &lin, Zone::Passive);
+        let mut pt = make_point(&c, &s, 0.0, &lin, Zone::Passive);
         // No valve: the stiffness is the pad's own.
         pt.stiffness = lin.k_passive;
         pt.k_valve = 0.0;
@@ -658,9 +481,8 @@ pub fn solve_passive(params: &Params, opts: &CurveOptions) -> Result<SteadyCurve
     }
     Ok(SteadyCurve {
         points,
-        b: None,
-        c: None,
-        folds: Vec::new(),
+        window: GapWindow::of(opts),
+        ..SteadyCurve::default()
     })
 }
 
