@@ -6,7 +6,7 @@
 # contentful paint, main-thread work, plus the main-thread breakdown by category and the
 # longest main-thread tasks of the median run.
 #
-#   scripts/lighthouse.sh [--compressed] [--runs 3] [--port 8108] [--out bench-results/lighthouse]
+#   scripts/lighthouse.sh [--compressed] [--runs 3] [--port 8108] [--dist dist] [--out bench-results/lighthouse]
 #
 # Lighthouse comes from ./node_modules/.bin when installed there (package.json
 # devDependencies: "lighthouse": "12.2.3"), else from `npx --yes lighthouse@12.2.3`.
@@ -18,17 +18,19 @@ compressed=0
 runs=3
 port=8108
 out=bench-results/lighthouse
+dist=dist
 while [ $# -gt 0 ]; do
   case "$1" in
     --compressed) compressed=1 ;;
     --runs) runs="$2"; shift ;;
     --port) port="$2"; shift ;;
     --out) out="$2"; shift ;;
+    --dist) dist="$2"; shift ;;
     *) echo "lighthouse.sh: unknown argument $1" >&2; exit 2 ;;
   esac
   shift
 done
-[ -f dist/index.html ] || { echo "lighthouse.sh: dist/index.html is missing: run \`trunk build --release\`" >&2; exit 2; }
+[ -f "$dist/index.html" ] || { echo "lighthouse.sh: $dist/index.html is missing: run \`trunk build --release\`" >&2; exit 2; }
 export CHROME_PATH="${CHROME_PATH:-/usr/bin/chromium}"
 [ -x "$CHROME_PATH" ] || { echo "lighthouse.sh: no chromium at $CHROME_PATH (set CHROME_PATH)" >&2; exit 2; }
 
@@ -39,10 +41,10 @@ else
 fi
 
 if [ "$compressed" = 1 ]; then
-  python3 scripts/serve-compressed.py --port "$port" --dir dist >/dev/null 2>&1 &
+  python3 scripts/serve-compressed.py --port "$port" --dir "$dist" >/dev/null 2>&1 &
   served="scripts/serve-compressed.py"
 else
-  python3 -m http.server "$port" --bind 127.0.0.1 --directory dist >/dev/null 2>&1 &
+  python3 -m http.server "$port" --bind 127.0.0.1 --directory "$dist" >/dev/null 2>&1 &
   served="python3 -m http.server"
 fi
 server=$!

@@ -97,6 +97,9 @@ pub struct Model {
     pub clock: Clock,
     /// The animation wants the next frame.
     pub anim_pending: bool,
+    /// The lab panel is on screen (an IntersectionObserver says; true until it speaks).
+    /// Off screen the animation's clock stands still and no frame is asked for.
+    pub lab_on_screen: bool,
     /// Time stamp of the animation's previous frame \[ms\].
     pub anim_last_ms: Option<f64>,
     /// Time stamp of the last drawn animation frame \[ms\].
@@ -146,6 +149,7 @@ impl Model {
                 speed: DEFAULT_SPEED,
             },
             anim_pending: false,
+            lab_on_screen: true,
             anim_last_ms: None,
             anim_drawn_ms: None,
             frame_wanted: false,

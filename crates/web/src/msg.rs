@@ -85,6 +85,9 @@ pub enum Msg {
     Theme(bool),
     /// The animation frame fired at this time stamp \[ms\].
     Frame(f64),
+    /// The step-force lab (`#lab`) came into view (`true`) or left it (issue 13: the
+    /// animation does not run off screen).
+    LabOnScreen(bool),
     /// The URL throttle's timer fired.
     UrlDue,
     /// The watchdog timer armed to fire at `fire_at` \[ms\] fired.

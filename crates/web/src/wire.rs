@@ -153,6 +153,7 @@ fn environment(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
             observer.observe(&parent);
         }
     }
+    lab_visibility(ui, d)?;
     // devicePixelRatio changes (zoom, moving to another screen) fire `resize`.
     on_msg(&window, "resize", d, Msg::Resized)?;
     if let Some(mq) = window.match_media("(prefers-color-scheme: dark)")? {
@@ -161,6 +162,22 @@ fn environment(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
             Some(Msg::Theme(m.matches()))
         })?;
     }
+    Ok(())
+}
+
+/// Whether the lab panel is on screen → `Msg::LabOnScreen` (its animation stops off
+/// screen; in a hidden tab the browser stops the animation frames by itself).
+fn lab_visibility(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
+    let d1 = d.clone();
+    let on_change = Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
+        let last = entries.iter().last();
+        if let Some(e) = last.and_then(|e| e.dyn_into::<web_sys::IntersectionObserverEntry>().ok()) {
+            d1.send(Msg::LabOnScreen(e.is_intersecting()));
+        }
+    });
+    let observer = web_sys::IntersectionObserver::new(on_change.as_ref().unchecked_ref())?;
+    on_change.forget();
+    observer.observe(&ui.lab.lab);
     Ok(())
 }
 

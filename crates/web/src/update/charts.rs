@@ -54,6 +54,12 @@ pub(super) fn charts(m: &mut Model, msg: Msg, fx: &mut Effects) {
             schedule_frame(m, fx);
         }
         Msg::Frame(ts) => frame(m, fx, ts),
+        Msg::LabOnScreen(on) => {
+            m.lab_on_screen = on;
+            // Back in view: the clock goes on from where it stood (no jump).
+            m.anim_last_ms = None;
+            schedule_anim(m, fx);
+        }
         _ => {}
     }
 }
@@ -71,6 +77,10 @@ fn frame(m: &mut Model, fx: &mut Effects, ts: f64) {
         draw_steady(m, fx, false);
     }
     if !std::mem::take(&mut m.anim_pending) {
+        return;
+    }
+    if !m.lab_on_screen {
+        m.anim_last_ms = None; // off screen: the clock stands still until it is back
         return;
     }
     if let Some(last) = m.anim_last_ms {

@@ -46,7 +46,8 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         | Msg::Speed(_)
         | Msg::Resized
         | Msg::Theme(_)
-        | Msg::Frame(_) => charts::charts(m, msg, &mut fx),
+        | Msg::Frame(_)
+        | Msg::LabOnScreen(_) => charts::charts(m, msg, &mut fx),
         Msg::UrlDue => {
             m.url_timer = false;
             write_url(m, &mut fx);
@@ -111,7 +112,7 @@ fn schedule_frame(m: &mut Model, fx: &mut Effects) {
 
 /// Let the animation have the next frame (when it plays and has none yet).
 fn schedule_anim(m: &mut Model, fx: &mut Effects) {
-    if m.anim_pending || m.clock.play != crate::lab::Play::Playing {
+    if m.anim_pending || !m.lab_on_screen || m.clock.play != crate::lab::Play::Playing {
         return;
     }
     m.anim_pending = true;

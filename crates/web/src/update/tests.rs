@@ -203,3 +203,33 @@ fn issue13_curves_seq_counts_only_new_answers() {
     assert!(fx.draw.steady && fx.draw.lab_frame);
     assert_eq!((m.render_seq, m.curves_seq), (2, 1));
 }
+
+#[test]
+fn issue13_the_step_animation_stands_still_while_the_lab_is_off_screen() {
+    let (mut m, first) = started();
+    answer(&mut m, &first);
+    m.clock = crate::lab::Clock::start(1.0, 0.01);
+    m.anim_pending = true;
+    update(&mut m, Msg::Frame(100.0));
+    let fx = update(&mut m, Msg::Frame(116.0));
+    assert!(fx.frame, "playing on screen: the next frame is asked for");
+    let t_on = m.clock.t_s;
+    assert!(t_on > 0.0);
+    let fx = update(&mut m, Msg::LabOnScreen(false));
+    assert!(!fx.frame);
+    // The frame asked for before the lab left the screen.
+    let fx = update(&mut m, Msg::Frame(132.0));
+    assert!(!fx.frame && !fx.draw.lab_frame, "no next frame, nothing drawn");
+    assert_eq!(m.clock.t_s, t_on, "the clock stands still");
+    let fx = update(&mut m, Msg::LabOnScreen(true));
+    assert!(fx.frame, "back on screen: the animation goes on");
+    update(&mut m, Msg::Frame(5000.0));
+    update(&mut m, Msg::Frame(5016.0));
+    let step = 16e-3 * 0.01;
+    assert!(
+        (m.clock.t_s - (t_on + step)).abs() < 1e-12,
+        "from where it stood, no jump: {} vs {}",
+        m.clock.t_s,
+        t_on + step
+    );
+}

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Issue 13's one performance report (reported, never a pass/fail test): for a BEFORE
+# build and this build (dist/), in one run of this machine, interleaved so that both see
+# the same load:
+#   - scripts/web-bench-drag.mjs at 1× and 4× CPU throttle (back-to-back drag, a 1 s drag
+#     at 60 inputs/s, long tasks during each drag), ROUNDS rounds per build;
+#   - scripts/lighthouse.sh (Lighthouse 12.2.3, mobile preset) served plain
+#     (`python3 -m http.server`) and compressed (scripts/serve-compressed.py), RUNS each.
+# Writes every raw result under OUT and prints one summary table (medians, after/before).
+#   scripts/perf-report.sh --before DIR [--rounds 2] [--runs 3] [--out bench-results/perf]
+# BEFORE: a dist/ built from the commit to compare with, e.g.
+#   git worktree add /tmp/before main && (cd /tmp/before && trunk build --release)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
+
+before=""
+rounds=2
+runs=3
+out=bench-results/perf
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --before) before="$2"; shift ;;
+    --rounds) rounds="$2"; shift ;;
+    --runs) runs="$2"; shift ;;
+    --out) out="$2"; shift ;;
+    *) echo "perf-report.sh: unknown argument $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+[ -f "$before/index.html" ] || { echo "perf-report.sh: --before DIR must hold a built index.html" >&2; exit 2; }
+[ -f dist/index.html ] || { echo "perf-report.sh: dist/index.html is missing: run \`trunk build --release\`" >&2; exit 2; }
+mkdir -p "$out"
+echo "[perf] load average at start: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+
+for r in $(seq "$rounds"); do
+  for side in before after; do
+    dir=$([ "$side" = before ] && echo "$before" || echo dist)
+    echo "[perf] drag round $r, $side" >&2
+    node scripts/web-bench-drag.mjs --dist "$dir" --port 8108 --json "$out/drag-$side-$r.json" >/dev/null
+  done
+done
+for serving in plain compressed; do
+  for side in before after; do
+    dir=$([ "$side" = before ] && echo "$before" || echo dist)
+    flag=$([ "$serving" = compressed ] && echo --compressed || true)
+    echo "[perf] lighthouse $serving, $side" >&2
+    bash scripts/lighthouse.sh $flag --runs "$runs" --port 8109 --dist "$dir" \
+      --out "$out/lh-$side" > "$out/lighthouse-$serving-$side.json"
+  done
+done
+echo "[perf] load average at end: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+node scripts/perf-summary.mjs "$out" "$rounds"
