@@ -31,6 +31,8 @@ pub struct Page {
     pub model: Model,
     link: Link,
     frames: Frames,
+    pool: crate::pool::Pool,
+    map_ui: crate::draw_map::MapUi,
 }
 
 impl std::fmt::Debug for Page {
@@ -94,14 +96,20 @@ pub fn start() -> JsResult<()> {
     view::show_link_problems(&ui, &restored.problems, restored.unlisted)?;
     view::controls::show_state(&ui, &model, None);
     dom::set_text(&ui.status, "Starting the model worker…");
+    model.map.pool_size = crate::map::pool_size(window.navigator().hardware_concurrency());
+    let map_ui = crate::draw_map::MapUi::build(&doc)?;
+    map_ui.show_state(&model.map);
     let d = Dispatcher::default();
     wire::all(&ui, &d)?;
+    map_ui.wire(&d)?;
     let frames = Frames::new(&d);
     *d.0.page.borrow_mut() = Some(Page {
         ui,
         model,
         link: Link::new(hook.faults),
         frames,
+        pool: crate::pool::Pool::default(),
+        map_ui,
     });
     if hook.faults {
         install_fault_hooks(&d, &hook)?;
@@ -136,7 +144,8 @@ impl Page {
     }
 
     /// Apply the effects of one message, in [`Effects`]' field order.
-    fn apply(&mut self, fx: Effects, d: &Dispatcher) {
+    fn apply(&mut self, mut fx: Effects, d: &Dispatcher) {
+        self.pool.apply(std::mem::take(&mut fx.pool), d);
         if fx.terminate_worker {
             self.link.terminate();
         }
@@ -164,6 +173,12 @@ impl Page {
             view::render(&self.ui, &self.model, r, d);
         }
         draw::draw(&self.ui, &mut self.model, fx.draw);
+        if fx.draw.map {
+            self.map_ui.draw(&mut self.model);
+        }
+        if fx.map_panel {
+            self.map_ui.panels(&self.model.map);
+        }
         if fx.frame {
             self.frames.request();
         }

@@ -29,6 +29,10 @@ pub struct Effects {
     pub export_csv: bool,
     /// Download steady chart number `n` as PNG.
     pub export_png: Option<usize>,
+    /// Pool work (start members, post jobs), in order.
+    pub pool: Vec<crate::map::PoolFx>,
+    /// Rewrite the map's panels (progress, readout, design result and alert).
+    pub map_panel: bool,
 }
 
 impl Effects {
@@ -57,6 +61,8 @@ pub struct Draw {
     pub dynstiff: bool,
     /// The step charts and the schematic at the animation clock, with the lab readouts.
     pub lab_frame: bool,
+    /// The design map (`#chart-map`).
+    pub map: bool,
 }
 
 /// One panel's DOM writes (each reads the model when applied).

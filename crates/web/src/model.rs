@@ -40,6 +40,8 @@ pub type CurvesKey = (Params, Vec<FamilyMember>);
 /// The page's whole state.
 #[derive(Debug)]
 pub struct Model {
+    /// The design map and its pool (issue 10).
+    pub map: crate::map::MapModel,
     /// Time of the message being handled \[ms, `performance.now()`\] (set by the dispatcher).
     pub now_ms: f64,
     /// What the user set (mirrored in the URL).
@@ -113,6 +115,7 @@ impl Model {
     /// The model at start: `state` from the link, the colour scheme, the watchdog.
     pub fn new(state: PageState, dark: bool, watchdog: Watchdog) -> Self {
         Model {
+            map: crate::map::MapModel::default(),
             now_ms: 0.0,
             state,
             scheduler: Scheduler::new(),

@@ -9,6 +9,8 @@ use aeropad_worker::protocol::{Fault, FromWorker, TuneTarget};
 /// One event for [`crate::update::update`].
 #[derive(Debug, Clone, PartialEq)]
 pub enum Msg {
+    /// The design map, its pool of workers or its design panel (see [`crate::map`]).
+    Map(crate::map::MapMsg),
     /// The page is built: start the worker and ask for the first curves.
     Start,
     /// Key `key`'s slider moved to `value` (display units).

@@ -165,7 +165,7 @@ fn environment(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
 }
 
 /// Pointer position (CSS px inside the canvas) → backend pixels of its backing store.
-fn backend_px(canvas: &HtmlCanvasElement, x: f64, y: f64) -> (f64, f64) {
+pub(crate) fn backend_px(canvas: &HtmlCanvasElement, x: f64, y: f64) -> (f64, f64) {
     let rect = canvas.get_bounding_client_rect();
     let scale = |backing: u32, css: f64| {
         if css > 0.0 {

@@ -9,6 +9,9 @@
 //! [`aeropad_model::steady::CurvePoint`]); stiffness may be ±∞ at folds, which
 //! serde-wasm-bindgen carries as JS `Infinity` (no JSON on this path).
 //!
+//! Version 4 adds the design map's pool jobs ([`ToWorker::Map`] → [`FromWorker::Map`],
+//! types in [`crate::mapjob`]).
+//!
 //! Version 3 adds the teaching lab: a [`SolveRequest`] may carry a [`LabRequest`]
 //! (operating load, load step, moving mass from the parameters) answered in
 //! [`Curves::lab`] by a [`LabResult`] (operating point, its stability, the stability flags
@@ -31,7 +34,7 @@ use thiserror::Error;
 
 /// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
 /// worker that speaks another one (a stale cached worker after a deploy).
-pub const PROTOCOL_VERSION: u32 = 3;
+pub const PROTOCOL_VERSION: u32 = 4;
 
 /// Most family members one request may carry (a preset family, later pinned configurations).
 pub const MAX_FAMILY: usize = 12;
@@ -59,6 +62,9 @@ pub enum ToWorker {
     /// Refused with [`FromWorker::Failed`] (`id: None`, [`ErrorKind::Protocol`]) unless
     /// the worker runs under [`TEST_FAULTS_WORKER_NAME`].
     Fault(Fault),
+    /// Version 4: a design-map pool job (cells, threshold rows or a design), answered
+    /// by [`FromWorker::Map`] (see [`crate::mapjob`]).
+    Map(crate::mapjob::MapJob),
 }
 
 /// A deliberate worker failure (test only, see [`ToWorker::Fault`]).
@@ -198,6 +204,8 @@ pub enum FromWorker {
         /// The panic message with its source location (at most [`MAX_PANIC_MESSAGE`] characters).
         message: String,
     },
+    /// Version 4: the answer to a [`ToWorker::Map`] job.
+    Map(crate::mapjob::MapAnswer),
 }
 
 /// Longest panic message carried by [`FromWorker::Panicked`] \[characters\].

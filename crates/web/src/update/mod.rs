@@ -9,8 +9,11 @@
 mod accept;
 mod charts;
 mod controls;
+mod map;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod map_tests;
 mod worker;
 
 use crate::effects::Effects;
@@ -22,7 +25,11 @@ use aeropad_worker::protocol::same_configuration;
 /// Handle one message: change `m`, say what the page must do.
 pub fn update(m: &mut Model, msg: Msg) -> Effects {
     let mut fx = Effects::default();
+    if matches!(msg, Msg::Resized | Msg::Theme(_)) {
+        m.map.dirty = true;
+    }
     match msg {
+        Msg::Map(msg) => map::map(m, msg, &mut fx),
         Msg::Start => worker::start(m, &mut fx),
         Msg::Range { .. }
         | Msg::Typed { .. }
@@ -65,6 +72,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         | Msg::PostFailed { .. }
         | Msg::InjectFault(_) => worker::worker(m, msg, &mut fx),
     }
+    map::sync(m, &mut fx);
     fx
 }
 

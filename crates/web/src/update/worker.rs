@@ -224,6 +224,7 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
         }
         // The worker traps right after reporting its panic: replace it.
         FromWorker::Panicked { message } => return lost(m, fx, Loss::Panicked(message)),
+        FromWorker::Map(_) => {} // pool answers go to update::map, never to this worker
     }
     fx.render(Render::Busy);
 }
