@@ -33,31 +33,38 @@ pub use transient::{
 use crate::error::SolveError;
 use thiserror::Error;
 
-/// The one check of a positive, finite setting: `Ok`, or the [`DynamicsError::Config`]
-/// naming `field` (shared by every dynamics config's `validate`).
-pub(crate) fn positive_finite(field: &'static str, v: f64) -> Result<(), DynamicsError> {
-    if v > 0.0 && v.is_finite() {
-        Ok(())
-    } else {
-        Err(DynamicsError::Config {
-            field,
-            rule: "must be positive and finite",
-        })
-    }
-}
-
-/// A finite setting `v` strictly above `lo`, or the config error naming `field` with `rule`.
-pub(crate) fn finite_above(
+/// The one rule check of every dynamics config's `validate`: `Ok` when `ok`, else the
+/// [`DynamicsError::Config`] naming `field` with `rule`.
+pub(crate) fn check(
+    ok: bool,
     field: &'static str,
-    v: f64,
-    lo: f64,
     rule: &'static str,
 ) -> Result<(), DynamicsError> {
-    if v > lo && v.is_finite() {
+    if ok {
         Ok(())
     } else {
         Err(DynamicsError::Config { field, rule })
     }
+}
+
+/// A positive, finite setting, or the config error naming `field`.
+pub(crate) fn positive_finite(field: &'static str, v: f64) -> Result<(), DynamicsError> {
+    check(
+        v > 0.0 && v.is_finite(),
+        field,
+        "must be positive and finite",
+    )
+}
+
+/// A range `lo` < `hi` of positive, finite settings, or the config error naming the
+/// first bad field (`hi_rule` says what `hi` must be).
+pub(crate) fn positive_range(
+    (lo_field, lo): (&'static str, f64),
+    (hi_field, hi): (&'static str, f64),
+    hi_rule: &'static str,
+) -> Result<(), DynamicsError> {
+    positive_finite(lo_field, lo)?;
+    check(hi > lo && hi.is_finite(), hi_field, hi_rule)
 }
 
 /// Why a dynamics computation could not produce a result. (Touchdown is not an error:

@@ -207,20 +207,9 @@ fn rosenbrock_and_dormand_prince_agree() {
     };
     let (a, b) = (run(Method::Rosenbrock), run(Method::DormandPrince));
     for (x, y) in a.samples.iter().zip(&b.samples) {
-        assert!(
-            (x.h - y.h).abs() < 1e-6 * y.h,
-            "t {}: {} vs {}",
-            x.t,
-            x.h,
-            y.h
-        );
-        assert!(
-            (x.p1 - y.p1).abs() < 1e-6 * y.p1,
-            "t {}: {} vs {}",
-            x.t,
-            x.p1,
-            y.p1
-        );
+        for (name, u, v) in [("h", x.h, y.h), ("p1", x.p1, y.p1)] {
+            assert!((u - v).abs() < 1e-6 * v, "{name} at t {}: {u} vs {v}", x.t);
+        }
     }
 }
 

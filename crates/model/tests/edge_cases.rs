@@ -50,27 +50,20 @@ fn issue6_xn_far_positive_tends_to_the_passive_pad() {
 /// that regulation starts at once. Both give finite curves.
 #[test]
 fn issue6_membrane_stiffness_huge_and_tiny() {
-    let hard = solve_curve(
-        &Params {
-            km: 1e7,
+    let curve = |km| {
+        let p = Params {
+            km,
             ..Params::default()
-        },
-        &CurveOptions::default(),
-    )
-    .unwrap();
+        };
+        solve_curve(&p, &CurveOptions::default()).unwrap()
+    };
+    let hard = curve(1e7);
     assert!(hard.b.is_none() && hard.c.is_none());
     assert!(hard
         .points
         .iter()
         .all(|p| p.zone == Zone::Bypass && p.x == 12e-6));
-    let soft = solve_curve(
-        &Params {
-            km: 1e4,
-            ..Params::default()
-        },
-        &CurveOptions::default(),
-    )
-    .unwrap();
+    let soft = curve(1e4);
     assert!(
         soft.b.is_some_and(|b| b <= 5),
         "regulates from (almost) no load: {:?}",

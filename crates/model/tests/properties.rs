@@ -25,44 +25,42 @@ fn designs() -> impl Strategy<Value = Params> {
         0.9e-3f64..1.1e-3,
         0.5e-7f64..3e-7,
     )
-        .prop_map(|(km, xn, xbp, ps, dn, dm, dp, v1)| Params {
-            km,
-            xn,
-            xbp,
-            ps,
-            dn,
-            dm,
-            dp,
-            v1,
-            ..Params::default()
-        })
+        .prop_map(valve)
+}
+
+/// The valve and pad settings both strategies draw, over the paper's other defaults.
+type Valve = (f64, f64, f64, f64, f64, f64, f64, f64);
+
+fn valve((km, xn, xbp, ps, dn, dm, dp, v1): Valve) -> Params {
+    Params {
+        km,
+        xn,
+        xbp,
+        ps,
+        dn,
+        dm,
+        dp,
+        v1,
+        ..Params::default()
+    }
 }
 
 /// A broad box of valid valve and pad settings (sizes log-uniform).
 fn wide() -> impl Strategy<Value = Params> {
     (
-        (3e4f64.ln()..2e6f64.ln()).prop_map(f64::exp),
-        -80e-6f64..40e-6,
-        2e-6f64..40e-6,
-        0.2e6f64..1.2e6,
-        (0.15e-3f64.ln()..1.5e-3f64.ln()).prop_map(f64::exp),
-        (2e-3f64.ln()..15e-3f64.ln()).prop_map(f64::exp),
-        (0.3e-3f64.ln()..2e-3f64.ln()).prop_map(f64::exp),
-        (1e-8f64.ln()..1e-5f64.ln()).prop_map(f64::exp),
+        (
+            (3e4f64.ln()..2e6f64.ln()).prop_map(f64::exp),
+            -80e-6f64..40e-6,
+            2e-6f64..40e-6,
+            0.2e6f64..1.2e6,
+            (0.15e-3f64.ln()..1.5e-3f64.ln()).prop_map(f64::exp),
+            (2e-3f64.ln()..15e-3f64.ln()).prop_map(f64::exp),
+            (0.3e-3f64.ln()..2e-3f64.ln()).prop_map(f64::exp),
+            (1e-8f64.ln()..1e-5f64.ln()).prop_map(f64::exp),
+        ),
         1u32..12,
     )
-        .prop_map(|(km, xn, xbp, ps, dn, dm, dp, v1, n)| Params {
-            km,
-            xn,
-            xbp,
-            ps,
-            dn,
-            dm,
-            dp,
-            v1,
-            n,
-            ..Params::default()
-        })
+        .prop_map(|(v, n)| Params { n, ..valve(v) })
 }
 
 fn check_point(c: &Circuit, pt: &CurvePoint) -> Result<(), TestCaseError> {

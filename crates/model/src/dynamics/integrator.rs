@@ -715,18 +715,24 @@ impl<J: FnMut(&[f64; N]) -> [[f64; N]; N], const N: usize> Scheme<N> for Rosenbr
 mod tests {
     use super::*;
 
+    /// Tolerances and limits of a test run (h_max 1 s).
+    fn settings<const N: usize>(
+        rtol: f64,
+        atol: [f64; N],
+        max_steps: usize,
+    ) -> (Tolerances<N>, Limits) {
+        let lim = Limits {
+            h_max: 1.0,
+            max_steps,
+        };
+        (Tolerances { rtol, atol }, lim)
+    }
+
     #[test]
     fn harmonic_oscillator_is_accurate_and_dense_output_interpolates() {
         // y'' = −ω² y, y(0) = 1: y = cos ωt.
         let w = 2.0 * std::f64::consts::PI * 50.0;
-        let tol = Tolerances {
-            rtol: 1e-9,
-            atol: [1e-12, 1e-10],
-        };
-        let lim = Limits {
-            h_max: 1.0,
-            max_steps: 1_000_000,
-        };
+        let (tol, lim) = settings(1e-9, [1e-12, 1e-10], 1_000_000);
         let mut worst: f64 = 0.0;
         let (st, t, y) = integrate(
             |_, y: &[f64; 2]| Some([y[1], -w * w * y[0]]),
@@ -756,14 +762,7 @@ mod tests {
     #[test]
     fn domain_violations_are_rejected_not_fatal() {
         // y' = −1 from 1: the rhs refuses y < 0.5, the callback stops at 0.6.
-        let tol = Tolerances {
-            rtol: 1e-8,
-            atol: [1e-10],
-        };
-        let lim = Limits {
-            h_max: 1.0,
-            max_steps: 10_000,
-        };
+        let (tol, lim) = settings(1e-8, [1e-10], 10_000);
         let (_, t, y) = integrate(
             |_, y: &[f64; 1]| (y[0] >= 0.5).then_some([-1.0]),
             0.0,
@@ -789,14 +788,7 @@ mod tests {
     #[test]
     fn stiff_decay_is_flagged() {
         // y' = −1e5 (y − cos t): the step stays at the stability limit.
-        let tol = Tolerances {
-            rtol: 1e-6,
-            atol: [1e-9],
-        };
-        let lim = Limits {
-            h_max: 1.0,
-            max_steps: 1_000_000,
-        };
+        let (tol, lim) = settings(1e-6, [1e-9], 1_000_000);
         let (st, _, y) = integrate(
             |t, y: &[f64; 1]| Some([-1e5 * (y[0] - t.cos())]),
             0.0,
@@ -862,14 +854,7 @@ mod tests {
     #[test]
     fn rosenbrock_takes_large_steps_on_a_stiff_decay() {
         let lam = 1e5;
-        let tol = Tolerances {
-            rtol: 1e-6,
-            atol: [1e-9],
-        };
-        let lim = Limits {
-            h_max: 1.0,
-            max_steps: 1_000_000,
-        };
+        let (tol, lim) = settings(1e-6, [1e-9], 1_000_000);
         let (st, t, y) = integrate_rosenbrock(
             |t, y: &[f64; 1]| Some([-lam * (y[0] - t.cos())]),
             |_| [[-lam]],
@@ -903,14 +888,7 @@ mod tests {
 
     #[test]
     fn budget_and_bad_start_are_reported() {
-        let tol = Tolerances {
-            rtol: 1e-6,
-            atol: [1e-9],
-        };
-        let lim = Limits {
-            h_max: 1.0,
-            max_steps: 5,
-        };
+        let (tol, lim) = settings(1e-6, [1e-9], 5);
         let r = integrate(
             |_, y: &[f64; 1]| Some([-1e5 * y[0]]),
             0.0,

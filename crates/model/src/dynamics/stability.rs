@@ -6,7 +6,7 @@
 
 use super::eigen::{eigenvalues, Complex};
 use super::jacobian::{jacobian, passive_jacobian, Jacobian};
-use super::{finite_above, positive_finite, DynamicsError};
+use super::{check, positive_range, DynamicsError};
 use crate::circuit::Circuit;
 use crate::ode::State;
 use crate::params::Params;
@@ -42,21 +42,17 @@ impl Default for MassScan {
 impl MassScan {
     /// Check every field, naming the first bad one.
     pub fn validate(&self) -> Result<(), DynamicsError> {
-        let bad =
-            |field: &'static str, rule: &'static str| Err(DynamicsError::Config { field, rule });
-        positive_finite("lo_kg", self.lo_kg)?;
-        finite_above(
-            "hi_kg",
-            self.hi_kg,
-            self.lo_kg,
+        positive_range(
+            ("lo_kg", self.lo_kg),
+            ("hi_kg", self.hi_kg),
             "must be finite and above lo_kg",
         )?;
-        if self.points < 2 {
-            return bad("points", "must be at least 2");
-        }
-        if !(self.rel_tol > 0.0 && self.rel_tol < 1.0) {
-            return bad("rel_tol", "must lie in (0, 1)");
-        }
+        check(self.points >= 2, "points", "must be at least 2")?;
+        check(
+            self.rel_tol > 0.0 && self.rel_tol < 1.0,
+            "rel_tol",
+            "must lie in (0, 1)",
+        )?;
         Ok(())
     }
 }

@@ -10,7 +10,7 @@
 
 use super::eigen::{solve, Complex};
 use super::jacobian::jacobian;
-use super::{finite_above, positive_finite, DynamicsError};
+use super::{check, positive_range, DynamicsError};
 use crate::circuit::Circuit;
 use crate::ode::State;
 use crate::params::Params;
@@ -43,18 +43,16 @@ impl Default for DynStiffConfig {
 impl DynStiffConfig {
     /// Check every field, naming the first bad one.
     pub fn validate(&self) -> Result<(), DynamicsError> {
-        let bad =
-            |field: &'static str, rule: &'static str| Err(DynamicsError::Config { field, rule });
-        positive_finite("f_min_hz", self.f_min_hz)?;
-        finite_above(
-            "f_max_hz",
-            self.f_max_hz,
-            self.f_min_hz,
+        positive_range(
+            ("f_min_hz", self.f_min_hz),
+            ("f_max_hz", self.f_max_hz),
             "must be finite and above f_min_hz",
         )?;
-        if !(1..=1000).contains(&self.points_per_decade) {
-            return bad("points_per_decade", "must be in 1 … 1000");
-        }
+        check(
+            (1..=1000).contains(&self.points_per_decade),
+            "points_per_decade",
+            "must be in 1 … 1000",
+        )?;
         Ok(())
     }
 

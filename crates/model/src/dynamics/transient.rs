@@ -7,7 +7,7 @@ use super::integrator::{
     integrate, integrate_rosenbrock, Control, Dense, Failure, Limits, Stats, Tolerances,
 };
 use super::jacobian::{from_array, jacobian, to_array, STATE_SCALE};
-use super::{positive_finite, DynamicsError};
+use super::{check, positive_finite, DynamicsError};
 use crate::circuit::Circuit;
 use crate::ode::{rates, State};
 use crate::params::Params;
@@ -76,28 +76,27 @@ impl Default for TransientConfig {
 impl TransientConfig {
     /// Check every field, naming the first bad one.
     pub fn validate(&self) -> Result<(), DynamicsError> {
-        let bad =
-            |field: &'static str, rule: &'static str| Err(DynamicsError::Config { field, rule });
         positive_finite("duration", self.duration)?;
-        if !(2..=1_000_000).contains(&self.samples) {
-            return bad("samples", "must be in 2 … 1 000 000");
-        }
-        if !(self.rtol > 0.0 && self.rtol < 0.1) {
-            return bad("rtol", "must lie in (0, 0.1)");
-        }
+        let samples_ok = (2..=1_000_000).contains(&self.samples);
+        check(samples_ok, "samples", "must be in 2 … 1 000 000")?;
+        let rtol_ok = self.rtol > 0.0 && self.rtol < 0.1;
+        check(rtol_ok, "rtol", "must lie in (0, 0.1)")?;
         let a = self.atol;
-        if [a.p1, a.p0, a.h, a.v]
+        let atol_ok = [a.p1, a.p0, a.h, a.v]
             .iter()
-            .any(|&v| positive_finite("atol", v).is_err())
-        {
-            return bad("atol", "every component must be positive and finite");
-        }
-        if !(self.max_step >= 0.0 && self.max_step.is_finite()) {
-            return bad("max_step", "must be ≥ 0 and finite (0 = automatic)");
-        }
-        if self.max_steps == 0 {
-            return bad("max_steps", "must be positive");
-        }
+            .all(|&v| v > 0.0 && v.is_finite());
+        check(
+            atol_ok,
+            "atol",
+            "every component must be positive and finite",
+        )?;
+        let max_step_ok = self.max_step >= 0.0 && self.max_step.is_finite();
+        check(
+            max_step_ok,
+            "max_step",
+            "must be ≥ 0 and finite (0 = automatic)",
+        )?;
+        check(self.max_steps > 0, "max_steps", "must be positive")?;
         positive_finite("settle_rel", self.settle_rel)?;
         positive_finite("lift_off_gap", self.lift_off_gap)?;
         Ok(())

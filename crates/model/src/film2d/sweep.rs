@@ -123,11 +123,7 @@ impl FilmCurve {
                 return Ok(());
             }
             if wanted > budget {
-                let mut order: Vec<usize> = (0..nseg).filter(|&i| split[i]).collect();
-                order.sort_by(|&a, &b| len(b).total_cmp(&len(a)));
-                for &i in &order[budget..] {
-                    split[i] = false;
-                }
+                crate::steady::refine::keep_longest(&mut split, budget, &len);
             }
             let mut next = Vec::with_capacity(nodes.len() + wanted);
             for i in 0..nodes.len() {

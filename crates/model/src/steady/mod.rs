@@ -10,7 +10,7 @@ use crate::roots::brent;
 use serde::{Deserialize, Serialize};
 
 mod gap;
-mod refine;
+pub(crate) mod refine;
 mod window;
 
 use window::note_for;

@@ -117,12 +117,7 @@ impl Tracer {
                 return Ok(());
             }
             if wanted > budget {
-                // Keep the longest segments.
-                let mut order: Vec<usize> = (0..nseg).filter(|&i| split[i]).collect();
-                order.sort_by(|&a, &b| seg_len(b).total_cmp(&seg_len(a)));
-                for &i in &order[budget..] {
-                    split[i] = false;
-                }
+                keep_longest(&mut split, budget, &seg_len);
             }
             let mut next = Vec::with_capacity(nodes.len() + wanted.min(budget));
             for i in 0..nodes.len() {
@@ -179,5 +174,15 @@ impl Tracer {
         });
         *nodes = out;
         Ok(())
+    }
+}
+
+/// Of the segments marked in `split`, keep the `budget` longest by `len` (ties in index
+/// order); shared by the lumped and the 2-D film sweeps.
+pub(crate) fn keep_longest(split: &mut [bool], budget: usize, len: impl Fn(usize) -> f64) {
+    let mut order: Vec<usize> = (0..split.len()).filter(|&i| split[i]).collect();
+    order.sort_by(|&a, &b| len(b).total_cmp(&len(a)));
+    for &i in &order[budget..] {
+        split[i] = false;
     }
 }
