@@ -54,32 +54,64 @@ fn issue10_design_tolerance_decides_meets_tolerance() {
 
 #[test]
 fn issue10_design_impossible_inputs_name_the_flag() {
-    // (load min, load max, extra flags) and the flag the error must name.
-    let cases: [(&str, &str, &[&str], &str); 7] = [
-        ("250", "150", &[], "--load-min"),
-        ("100", "100000", &[], "--load-max"),
-        ("-5", "100", &[], "--load-min"),
-        ("abc", "100", &[], "--load-min"),
-        ("10", "100", &["--tol-um", "0"], "--tol-um"),
-        ("10", "100", &["--ps", "9"], "ps"),
-        ("", "100", &[], "--load-min"),
-    ];
-    for (lo, hi, extra, flag) in cases {
-        let mut args = vec!["design"];
-        if !lo.is_empty() {
-            args.extend(["--load-min", lo]);
-        }
-        args.extend(["--load-max", hi]);
-        args.extend(extra);
-        bad(&args, flag);
-    }
+    bad(
+        &["design", "--load-min", "250", "--load-max", "150"],
+        "--load-min",
+    );
+    bad(
+        &["design", "--load-min", "100", "--load-max", "100000"],
+        "--load-max",
+    );
+    bad(
+        &["design", "--load-min", "-5", "--load-max", "100"],
+        "--load-min",
+    );
+    bad(
+        &["design", "--load-min", "abc", "--load-max", "100"],
+        "--load-min",
+    );
+    bad(
+        &[
+            "design",
+            "--load-min",
+            "10",
+            "--load-max",
+            "100",
+            "--tol-um",
+            "0",
+        ],
+        "--tol-um",
+    );
+    bad(&["design", "--load-max", "100"], "--load-min");
+    bad(
+        &[
+            "design",
+            "--load-min",
+            "10",
+            "--load-max",
+            "100",
+            "--ps",
+            "9",
+        ],
+        "ps",
+    );
 }
 
 #[test]
 fn issue10_map_csv_has_the_columns_and_one_row_per_cell() {
     let out = ok(&["map", "--cells", "6"]);
     let csv = Csv::parse(&out);
-    assert_eq!(csv.cols, aeropad_cli::cmd::map::MAP_COLUMNS);
+    for c in [
+        "km_n_per_m",
+        "xn_um",
+        "class",
+        "band_n",
+        "band_lo_n",
+        "band_hi_n",
+        "band_h_um",
+    ] {
+        csv.col(c);
+    }
     assert_eq!(csv.rows.len(), 36);
     let class = csv.col("class");
     let kinds: std::collections::BTreeSet<&str> =

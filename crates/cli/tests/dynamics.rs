@@ -73,8 +73,7 @@ fn step_prints_the_transient_and_settles_at_the_static_gap() {
 
 #[test]
 fn step_touchdown_ends_with_the_contact_row_and_says_so() {
-    // fig11 at 120 N, a step of 600 N for 1 ms: the pad touches down.
-    const TOUCHDOWN: [&str; 9] = [
+    let (out, err) = ok(&[
         "step",
         "--preset",
         "fig11",
@@ -84,8 +83,9 @@ fn step_touchdown_ends_with_the_contact_row_and_says_so() {
         "600",
         "--duration",
         "0.001",
-    ];
-    let (out, err) = ok(&[&TOUCHDOWN[..], &["--samples", "101"]].concat());
+        "--samples",
+        "101",
+    ]);
     let csv = Csv::parse(&out);
     let t = csv.num("t_s");
     let h = csv.num("h_um");
@@ -106,28 +106,35 @@ fn step_touchdown_ends_with_the_contact_row_and_says_so() {
         "stderr names the contact time {tc}: {err}"
     );
     // A contact height given as a flag is the one used.
-    let (out, err) = ok(&[&TOUCHDOWN[..], &["--hc", "2"]].concat());
+    let (out, err) = ok(&[
+        "step",
+        "--preset",
+        "fig11",
+        "--load",
+        "120",
+        "--step",
+        "600",
+        "--duration",
+        "0.001",
+        "--hc",
+        "2",
+    ]);
     let csv = Csv::parse(&out);
     assert_eq!(*csv.num("h_um").last().unwrap(), 2.0);
     assert!(err.contains("touchdown"));
 }
 
-/// `aeropad stability` of fig11 at 120 N with the given mass \[kg\].
-fn fig11_stability(mass: &str) -> [&str; 7] {
-    [
+#[test]
+fn stability_reports_eigenvalues_and_the_critical_mass() {
+    let (out, _) = ok(&[
         "stability",
         "--preset",
         "fig11",
         "--load",
         "120",
         "--mass",
-        mass,
-    ]
-}
-
-#[test]
-fn stability_reports_eigenvalues_and_the_critical_mass() {
-    let (out, _) = ok(&fig11_stability("0.5"));
+        "0.5",
+    ]);
     let v: Value = serde_json::from_str(&out).expect("JSON");
     let eig = v["eigenvalues"].as_array().expect("eigenvalues");
     assert_eq!(eig.len(), 4);
@@ -144,7 +151,15 @@ fn stability_reports_eigenvalues_and_the_critical_mass() {
         .expect("note")
         .contains("unstable above"));
     // Heavier than the critical mass: unstable, same critical mass.
-    let (out, _) = ok(&fig11_stability("5"));
+    let (out, _) = ok(&[
+        "stability",
+        "--preset",
+        "fig11",
+        "--load",
+        "120",
+        "--mass",
+        "5",
+    ]);
     let heavy: Value = serde_json::from_str(&out).expect("JSON");
     assert_eq!(heavy["stable"], false);
     assert_eq!(heavy["critical_mass_kg"], v["critical_mass_kg"]);

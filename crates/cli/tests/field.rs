@@ -9,17 +9,6 @@ fn json(args: &[&str]) -> serde_json::Value {
     serde_json::from_str(&ok(args)).expect("json")
 }
 
-/// The field at h = 12 µm, P1 = 0.45 MPa on 0.5 mm cells.
-const COARSE: [&str; 7] = [
-    "field",
-    "--h-um",
-    "12",
-    "--p1-mpa",
-    "0.45",
-    "--cell-mm",
-    "0.5",
-];
-
 #[test]
 fn field_json_has_every_column_and_matches_the_model() {
     let v = json(&["field", "--h-um", "12", "--p1-mpa", "0.45"]);
@@ -44,7 +33,15 @@ fn field_json_has_every_column_and_matches_the_model() {
     assert!((nl - s.flow / rho_anr * 6e4).abs() < 1e-9 * nl);
     // 120 × 60 cells on the quarter pad at 0.25 mm.
     assert_eq!(v["cells"].as_u64(), Some(7200));
-    let coarse = json(&COARSE);
+    let coarse = json(&[
+        "field",
+        "--h-um",
+        "12",
+        "--p1-mpa",
+        "0.45",
+        "--cell-mm",
+        "0.5",
+    ]);
     assert_eq!(coarse["cells"].as_u64(), Some(1800));
 }
 
@@ -62,7 +59,16 @@ fn field_takes_model_keys() {
 
 #[test]
 fn field_grid_is_the_whole_pad_as_csv() {
-    let text = ok(&[&COARSE[..], &["--grid"]].concat());
+    let text = ok(&[
+        "field",
+        "--h-um",
+        "12",
+        "--p1-mpa",
+        "0.45",
+        "--cell-mm",
+        "0.5",
+        "--grid",
+    ]);
     let csv = Csv::parse(&text);
     assert_eq!(csv.cols, ["x_mm", "y_mm", "p_pa"]);
     assert_eq!(csv.rows.len(), 121 * 61);
@@ -88,29 +94,42 @@ fn field_grid_is_the_whole_pad_as_csv() {
 
 #[test]
 fn field_bad_inputs_exit_2_naming_the_flag() {
-    // Flags after `field` and the flag the error must name.
-    let cases: [(&[&str], &str); 8] = [
-        (
-            &["--h-um", "12", "--p1-mpa", "0.45", "--cell-mm", "0.3"],
+    bad(
+        &[
+            "field",
+            "--h-um",
+            "12",
+            "--p1-mpa",
+            "0.45",
             "--cell-mm",
-        ),
-        (
-            &["--h-um", "12", "--p1-mpa", "0.45", "--cell-mm", "0"],
+            "0.3",
+        ],
+        "--cell-mm",
+    );
+    bad(
+        &[
+            "field",
+            "--h-um",
+            "12",
+            "--p1-mpa",
+            "0.45",
             "--cell-mm",
-        ),
-        (&["--h-um", "0", "--p1-mpa", "0.45"], "--h-um"),
-        (&["--h-um", "-3", "--p1-mpa", "0.45"], "--h-um"),
-        (&["--h-um", "12", "--p1-mpa", "0.45", "--n", "6"], "--n"),
-        (&["--h-um", "12", "--p1-mpa", "0.05"], "--p1-mpa"),
-        (&["--p1-mpa", "0.45"], "--h-um"),
-        (
-            &["--h-um", "12", "--p1-mpa", "0.45", "--sup-a", "70"],
-            "sup_a",
-        ),
-    ];
-    for (flags, flag) in cases {
-        bad(&[&["field"][..], flags].concat(), flag);
-    }
+            "0",
+        ],
+        "--cell-mm",
+    );
+    bad(&["field", "--h-um", "0", "--p1-mpa", "0.45"], "--h-um");
+    bad(&["field", "--h-um", "-3", "--p1-mpa", "0.45"], "--h-um");
+    bad(
+        &["field", "--h-um", "12", "--p1-mpa", "0.45", "--n", "6"],
+        "--n",
+    );
+    bad(&["field", "--h-um", "12", "--p1-mpa", "0.05"], "--p1-mpa");
+    bad(&["field", "--p1-mpa", "0.45"], "--h-um");
+    bad(
+        &["field", "--h-um", "12", "--p1-mpa", "0.45", "--sup-a", "70"],
+        "sup_a",
+    );
 }
 
 #[test]
