@@ -46,9 +46,7 @@ impl MapUi {
             run: by_id(doc, "design-run")?,
             result: by_id(doc, "design-result")?,
             alert: by_id(doc, "design-alert")?,
-            body: doc
-                .body()
-                .ok_or_else(|| JsValue::from_str("no <body>"))?,
+            body: doc.body().ok_or_else(|| JsValue::from_str("no <body>"))?,
         })
     }
 
@@ -129,7 +127,9 @@ impl MapUi {
     /// Progress, readout, design result and alert.
     pub fn panels(&self, map: &MapModel) {
         let pct = map.percent();
-        let _ = self.progress.set_attribute("aria-valuenow", &pct.to_string());
+        let _ = self
+            .progress
+            .set_attribute("aria-valuenow", &pct.to_string());
         let timing = match (map.first_ms, map.done_ms) {
             (_, Some(t)) => format!(" · complete in {} ms", sig(t, 3)),
             (Some(t), None) => format!(" · first picture after {} ms", sig(t, 3)),
@@ -137,7 +137,11 @@ impl MapUi {
         };
         set_text(
             &self.progress,
-            &format!("Map {pct} % ({} / {} cells){timing}", map.done(), map.cells.len()),
+            &format!(
+                "Map {pct} % ({} / {} cells){timing}",
+                map.done(),
+                map.cells.len()
+            ),
         );
         set_text(&self.readout, &readout(map));
         match &map.design_error {

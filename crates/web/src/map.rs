@@ -317,7 +317,11 @@ impl MapModel {
         if !self.members.is_empty() {
             return;
         }
-        let n = if self.pool_size == 0 { 2 } else { self.pool_size };
+        let n = if self.pool_size == 0 {
+            2
+        } else {
+            self.pool_size
+        };
         for member in 0..n {
             self.members.push(Member::default());
             self.respawn(member, out);

@@ -250,10 +250,8 @@ pub(super) fn sync(m: &mut Model, fx: &mut Effects) {
             fx.map_panel = true;
         } else if !m.map.draw_timer {
             m.map.draw_timer = true;
-            fx.timers.push((
-                (DRAW_INTERVAL_MS - since).ceil(),
-                Msg::Map(MapMsg::DrawDue),
-            ));
+            fx.timers
+                .push(((DRAW_INTERVAL_MS - since).ceil(), Msg::Map(MapMsg::DrawDue)));
         }
     }
 }

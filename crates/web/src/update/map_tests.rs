@@ -36,7 +36,14 @@ fn shown() -> (Model, Vec<PoolFx>) {
         let ready = FromWorker::Ready {
             protocol: PROTOCOL_VERSION,
         };
-        let fx = send(&mut m, MapMsg::Worker { member, gen, msg: Box::new(ready) });
+        let fx = send(
+            &mut m,
+            MapMsg::Worker {
+                member,
+                gen,
+                msg: Box::new(ready),
+            },
+        );
         posts.extend(fx.pool);
     }
     (m, posts)
@@ -51,7 +58,14 @@ fn run_all(m: &mut Model, mut posts: Vec<PoolFx>, limit: usize) -> usize {
         };
         let answer = handle(&ToWorker::Map(job), Config::default(), &|| 0.0).unwrap();
         let gen = m.map.members[member].gen;
-        let fx = send(m, MapMsg::Worker { member, gen, msg: Box::new(answer) });
+        let fx = send(
+            m,
+            MapMsg::Worker {
+                member,
+                gen,
+                msg: Box::new(answer),
+            },
+        );
         posts.extend(fx.pool);
         answered += 1;
         if answered >= limit {
@@ -69,7 +83,10 @@ fn issue10_map_fills_every_cell_and_reaches_100_percent() {
     assert_eq!(m.map.done(), MAP_CELLS * MAP_CELLS);
     assert_eq!(m.map.percent(), 100);
     assert!(m.map.done_ms.is_some());
-    assert!(!m.map.threshold.is_empty(), "the threshold line is computed after the cells");
+    assert!(
+        !m.map.threshold.is_empty(),
+        "the threshold line is computed after the cells"
+    );
 }
 
 #[test]
@@ -79,13 +96,22 @@ fn issue10_km_xn_move_the_crosshair_but_never_restart_the_map() {
     let job = m.map.map_job;
     let km = KEYS.iter().position(|k| k.key == "km").unwrap();
     m.now_ms += 1000.0;
-    let fx = update(&mut m, Msg::Range { key: km, value: 300_000.0 });
+    let fx = update(
+        &mut m,
+        Msg::Range {
+            key: km,
+            value: 300_000.0,
+        },
+    );
     assert_eq!(m.map.map_job, job, "k_m is the map's own axis");
     assert!(fx.draw.map, "the crosshair is redrawn at once");
     let ps = KEYS.iter().position(|k| k.key == "ps").unwrap();
     let v = KEYS[ps].default_display() * 0.9;
     update(&mut m, Msg::Range { key: ps, value: v });
-    assert_ne!(m.map.map_job, job, "a supply pressure change restarts the map");
+    assert_ne!(
+        m.map.map_job, job,
+        "a supply pressure change restarts the map"
+    );
     assert_eq!(m.map.done(), 0, "the old cells are dropped");
 }
 
@@ -103,7 +129,11 @@ fn issue10_cancelled_answers_are_ignored() {
     for (idx, c) in m.map.cells.iter().enumerate() {
         if let Some(c) = c {
             let (i, j) = (idx % spec.n, idx / spec.n);
-            assert_eq!(*c, spec.cell(&params, i, j).unwrap(), "cell from the new parameters");
+            assert_eq!(
+                *c,
+                spec.cell(&params, i, j).unwrap(),
+                "cell from the new parameters"
+            );
         }
     }
 }
@@ -117,13 +147,27 @@ fn issue10_a_lost_member_is_restarted_and_its_cells_recomputed() {
     let gen = m.map.members[member].gen;
     let fx = send(&mut m, MapMsg::Lost { member, gen });
     assert!(
-        fx.pool.iter().any(|p| matches!(p, PoolFx::Spawn { member: mm, gen: g } if *mm == member && *g > gen)),
+        fx.pool.iter().any(
+            |p| matches!(p, PoolFx::Spawn { member: mm, gen: g } if *mm == member && *g > gen)
+        ),
         "the member starts again"
     );
     let new_gen = m.map.members[member].gen;
-    let ready = FromWorker::Ready { protocol: PROTOCOL_VERSION };
-    let fx = send(&mut m, MapMsg::Worker { member, gen: new_gen, msg: Box::new(ready) });
-    let again = fx.pool.iter().any(|p| matches!(p, PoolFx::Post { job: j, .. } if j.task == job.task));
+    let ready = FromWorker::Ready {
+        protocol: PROTOCOL_VERSION,
+    };
+    let fx = send(
+        &mut m,
+        MapMsg::Worker {
+            member,
+            gen: new_gen,
+            msg: Box::new(ready),
+        },
+    );
+    let again = fx
+        .pool
+        .iter()
+        .any(|p| matches!(p, PoolFx::Post { job: j, .. } if j.task == job.task));
     assert!(again, "its unfinished cells are posted again");
 }
 
@@ -133,15 +177,30 @@ fn issue10_click_sets_both_sliders_and_the_url() {
     run_all(&mut m, posts, 4);
     let spec = m.map.spec.unwrap();
     m.map.layout = Some(aeropad_charts::map::MapLayout {
-        plot: aeropad_charts::axis::PixelRect { left: 0, top: 0, right: 480, bottom: 480 },
+        plot: aeropad_charts::axis::PixelRect {
+            left: 0,
+            top: 0,
+            right: 480,
+            bottom: 480,
+        },
         spec,
     });
     m.now_ms += 1000.0;
-    let fx = send(&mut m, MapMsg::Pointer { x: 5.0, y: 475.0, click: true });
+    let fx = send(
+        &mut m,
+        MapMsg::Pointer {
+            x: 5.0,
+            y: 475.0,
+            click: true,
+        },
+    );
     assert_eq!(m.state.params.km, spec.km(0));
     assert_eq!(m.state.params.xn, spec.xn(0));
     assert!(fx.write_url.is_some(), "the URL follows");
-    assert!(fx.solves().count() > 0 || m.busy(), "the curves are asked for");
+    assert!(
+        fx.solves().count() > 0 || m.busy(),
+        "the curves are asked for"
+    );
 }
 
 #[test]
@@ -170,13 +229,24 @@ fn issue10_design_sets_the_sliders_to_the_optimum() {
         .pool
         .iter()
         .find_map(|p| match p {
-            PoolFx::Post { member, job } if matches!(job.task, aeropad_worker::mapjob::MapTask::Design(_)) => Some((*member, job.clone())),
+            PoolFx::Post { member, job }
+                if matches!(job.task, aeropad_worker::mapjob::MapTask::Design(_)) =>
+            {
+                Some((*member, job.clone()))
+            }
             _ => None,
         })
         .expect("the design is posted first");
     let answer = handle(&ToWorker::Map(job.1), Config::default(), &|| 0.0).unwrap();
     let gen = m.map.members[job.0].gen;
-    send(&mut m, MapMsg::Worker { member: job.0, gen, msg: Box::new(answer) });
+    send(
+        &mut m,
+        MapMsg::Worker {
+            member: job.0,
+            gen,
+            msg: Box::new(answer),
+        },
+    );
     let (d, lo, hi) = m.map.result.expect("a design");
     assert_eq!((lo, hi), (150.0, 250.0));
     assert_eq!((m.state.params.km, m.state.params.xn), (d.km, d.xn));

@@ -11,9 +11,9 @@ mod charts;
 mod controls;
 mod map;
 #[cfg(test)]
-mod tests;
-#[cfg(test)]
 mod map_tests;
+#[cfg(test)]
+mod tests;
 mod worker;
 
 use crate::effects::Effects;
