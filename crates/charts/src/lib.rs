@@ -107,6 +107,7 @@
 //! `Figure`s and gets the same look, clipping and layout.
 
 pub mod axis;
+pub mod clipped;
 pub mod describe;
 pub mod dynstiff;
 pub mod figure;
@@ -124,6 +125,7 @@ pub mod window;
 
 pub use aeropad_model::{CurvePoint, SteadyCurve};
 pub use axis::{AxisRange, AxisScale, Layout, PixelRect};
+pub use clipped::clipped_labels;
 pub use describe::{describe, table, Table};
 pub use dynstiff::{
     draw_dynamic_stiffness, DynStiffLayout, DynStiffScene, LEGEND_MAGNITUDE, LEGEND_PHASE,

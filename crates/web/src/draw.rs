@@ -46,7 +46,9 @@ fn steady(ui: &Ui, m: &mut Model, dpr: f64) {
     scene.marker = marker;
     for (i, (kind, _, _)) in CHARTS.iter().enumerate() {
         m.layouts[i] = draw_chart(&ui.canvases[i], *kind, scene, dpr);
+        clipped_hook(&ui.canvases[i], *kind, scene, m.layouts[i].as_ref());
     }
+    curve_note(ui, scene);
     let _ = ui
         .body
         .set_attribute("data-render-seq", &m.render_seq.to_string());
@@ -64,6 +66,35 @@ fn steady(ui: &Ui, m: &mut Model, dpr: f64) {
             sig(draw_ms, 3)
         ),
     );
+}
+
+/// Test hooks on a chart's canvas: `data-drawn` ("chart", or "message" when it could
+/// not be drawn) and `data-clipped`, the edge labels (true values, "−97") of the
+/// markers drawn at its edge, `|`-separated; empty when none is clipped.
+fn clipped_hook(
+    canvas: &HtmlCanvasElement,
+    kind: ChartKind,
+    scene: &Scene,
+    layout: Option<&Layout>,
+) {
+    let labels = layout.map_or_else(Vec::new, |l| aeropad_charts::clipped_labels(kind, scene, l));
+    let _ = canvas.set_attribute("data-clipped", &labels.join("|"));
+    let drawn = if layout.is_some() { "chart" } else { "message" };
+    let _ = canvas.set_attribute("data-drawn", drawn);
+}
+
+/// The primary curve's note (one physical sentence) in `#curve-note`, hidden without one.
+fn curve_note(ui: &Ui, scene: &Scene) {
+    let primary = scene
+        .series
+        .iter()
+        .find(|s| s.primary)
+        .or(scene.series.first());
+    let note = primary
+        .and_then(|s| s.curve.note.as_ref())
+        .map(|n| n.to_string());
+    set_text(&ui.curve_note, note.as_deref().unwrap_or(""));
+    dom::set_hidden(&ui.curve_note, note.is_none());
 }
 
 /// Draw `kind` on `canvas` (`None`: not laid out, or it could not be drawn).

@@ -134,6 +134,8 @@ pub struct Ui {
     pub worker_alert: HtmlElement,
     /// Status line: computing time and point count.
     pub status: HtmlElement,
+    /// The primary curve's note (`role="status"`), hidden when it has none.
+    pub curve_note: HtmlElement,
     /// Readout cells.
     pub readout: Readout,
     /// "Reset all".
@@ -193,6 +195,7 @@ impl Ui {
             link_alerts: by_id(doc, "link-alerts")?,
             worker_alert: by_id(doc, "worker-alert")?,
             status: by_id(doc, "status")?,
+            curve_note: by_id(doc, "curve-note")?,
             readout: Readout {
                 series: by_id(doc, "ro-series")?,
                 h: by_id(doc, "ro-h")?,

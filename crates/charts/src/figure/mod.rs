@@ -14,7 +14,7 @@
 
 mod clip;
 mod layout;
-mod marks;
+pub(crate) mod marks;
 mod notes;
 mod occupancy;
 mod paint;

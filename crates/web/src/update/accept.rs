@@ -34,9 +34,13 @@ pub(super) fn accept(m: &mut Model, fx: &mut Effects, curves: Curves) {
         // Not asked for: the drawn one is still the passive pad of these parameters.
         None => m.scene.as_mut().and_then(|s| s.passive.take()),
     };
+    // One rule for the gap window: the charts crate's, from the drawn curves (the
+    // paper's 0–40 µm when the regulation region lies inside it, so every preset).
+    let h_range_um = aeropad_charts::gap_window_um(series.iter().map(|s| &s.curve));
     let scene = Scene {
         series,
         passive,
+        h_range_um,
         operating: lab.as_ref().map(|l| l.operating),
         stability,
         ..Scene::default()
