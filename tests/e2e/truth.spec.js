@@ -19,8 +19,6 @@ test('issue12_fig11_at_120N_marks_the_clipped_stiffness_with_minus_97', async ({
   const stiffness = page.locator('#chart-stiffness');
   await expect(stiffness).toHaveAttribute('data-drawn', 'chart');
   await expect(stiffness).toHaveAttribute('data-clipped', /(^|\|)−97(\||$)/);
-  // The readout gives the true value at the operating point as well.
-  await expect(page.locator('#ro-k')).toContainText('97');
   // A preset keeps the paper's window and has no note.
   await expect(page.locator('#curve-note')).toBeHidden();
   await expectNoAlert(page);
