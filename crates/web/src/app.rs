@@ -16,7 +16,7 @@ use crate::test_hook::TestHook;
 use crate::timing::{self, Frames};
 use crate::ui::Ui;
 use crate::update::update;
-use crate::{draw, export, view, wire};
+use crate::{classroom_dom, draw, export, view, wire};
 use aeropad_worker::protocol::{Fault, ToWorker};
 use std::cell::RefCell;
 use std::collections::VecDeque;
@@ -96,6 +96,7 @@ pub fn start() -> JsResult<()> {
     dom::set_text(&ui.status, "Starting the model worker…");
     let d = Dispatcher::default();
     wire::all(&ui, &d)?;
+    classroom_dom::install(&ui, &d, &model.state.to_query())?;
     let frames = Frames::new(&d);
     *d.0.page.borrow_mut() = Some(Page {
         ui,
@@ -158,7 +159,7 @@ impl Page {
             timing::after(d, wait, msg);
         }
         if let Some(query) = &fx.write_url {
-            export::write_url(query);
+            export::write_url(&classroom_dom::state_changed(&self.ui.doc, query));
         }
         for r in &fx.render {
             view::render(&self.ui, &self.model, r, d);
@@ -178,6 +179,7 @@ impl Page {
         if let Some(n) = fx.export_png {
             export::png(&self.ui, n);
         }
+        classroom_dom::apply(&self.ui, &self.model, &fx.classroom);
     }
 }
 

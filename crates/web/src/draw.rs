@@ -53,6 +53,7 @@ fn steady(ui: &Ui, m: &mut Model, dpr: f64) {
     let _ = ui
         .body
         .set_attribute("data-curves-seq", &m.curves_seq.to_string());
+    crate::classroom_dom::after_steady(ui, m);
     let draw_ms = now_ms() - t0;
     set_text(
         &ui.status,

@@ -127,7 +127,7 @@ fn step_charts(ui: &Ui, m: &Model, l: &LabResult, run: &Transient, unstable: boo
 
 /// The schematic at the clock's sample, with fixed scales over the whole run, so the
 /// drawing does not jump while it plays.
-fn schematic_scene(
+pub fn schematic_scene(
     m: &Model,
     l: &LabResult,
     run: &Transient,

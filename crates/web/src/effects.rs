@@ -29,6 +29,8 @@ pub struct Effects {
     pub export_csv: bool,
     /// Download steady chart number `n` as PNG.
     pub export_png: Option<usize>,
+    /// Classroom DOM work (embed code, tables, SVG, announcements).
+    pub classroom: Vec<crate::classroom::ClassEffect>,
 }
 
 impl Effects {

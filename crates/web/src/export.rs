@@ -1,5 +1,5 @@
 //! What leaves the page: the address bar (`history.replaceState`), the link copied to
-//! the clipboard, the curves as CSV and a chart as PNG.
+//! the clipboard, the curves as CSV and a chart as PNG (SVG: [`crate::classroom_dom`]).
 
 use crate::dom::{self, log_error, set_text, JsResult};
 use crate::model::Model;
@@ -36,16 +36,32 @@ pub fn copy_link(ui: &Ui) {
     let href = dom::window()
         .and_then(|w| w.location().href())
         .unwrap_or_default();
-    ui.share_url.set_value(&href);
     ui.share_box.set_hidden(false);
+    copy_text(
+        &href,
+        &ui.share_url,
+        &ui.share_msg,
+        "Link copied to the clipboard.",
+    );
+}
+
+/// Put `text` in `field` and copy it to the clipboard, then say `done` in `msg` (or,
+/// where there is no clipboard, say to copy it from the field and select it).
+pub fn copy_text(
+    text: &str,
+    field: &web_sys::HtmlInputElement,
+    msg: &web_sys::Element,
+    done: &str,
+) {
+    field.set_value(text);
     let fallback = {
-        let ui = ui.clone();
+        let (field, msg) = (field.clone(), msg.clone());
         move || {
             set_text(
-                &ui.share_msg,
-                "The clipboard is not available here: copy the link from the field above.",
+                &msg,
+                "The clipboard is not available here: copy the text from the field above.",
             );
-            ui.share_url.select();
+            field.select();
         }
     };
     let clipboard = dom::window()
@@ -58,13 +74,13 @@ pub fn copy_link(ui: &Ui) {
         return;
     };
     let clipboard: web_sys::Clipboard = clipboard.unchecked_into();
-    let msg = ui.share_msg.clone();
+    let (msg, done) = (msg.clone(), done.to_string());
     let ok = Closure::once_into_js(move |_: JsValue| {
-        set_text(&msg, "Link copied to the clipboard.");
+        set_text(&msg, &done);
     });
     let err = Closure::once_into_js(move |_: JsValue| fallback());
     // `promise.then(ok, err)` with one-shot closures (freed after they run).
-    let promise = clipboard.write_text(&href);
+    let promise = clipboard.write_text(text);
     let then = js_sys::Reflect::get(&promise, &JsValue::from_str("then"))
         .ok()
         .and_then(|f| f.dyn_into::<js_sys::Function>().ok());
@@ -93,11 +109,21 @@ pub fn csv(ui: &Ui, m: &Model) -> JsResult<()> {
             .map(|s| (s.label.as_str(), &s.curve))
             .chain(scene.passive.as_ref().map(|c| ("passive", c))),
     );
-    let parts = js_sys::Array::of1(&JsValue::from_str(&text));
+    download_text(
+        &ui.doc,
+        &text,
+        "text/csv;charset=utf-8",
+        "aeropad-curves.csv",
+    )
+}
+
+/// Download `text` as a file of type `mime` named `file` (Blob + object URL).
+pub fn download_text(doc: &web_sys::Document, text: &str, mime: &str, file: &str) -> JsResult<()> {
+    let parts = js_sys::Array::of1(&JsValue::from_str(text));
     let opts = web_sys::BlobPropertyBag::new();
-    opts.set_type("text/csv;charset=utf-8");
+    opts.set_type(mime);
     let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts)?;
-    dom::download_blob(&ui.doc, &blob, "aeropad-curves.csv")
+    dom::download_blob(doc, &blob, file)
 }
 
 /// Download steady chart `n` as `aeropad-<name>.png`.

@@ -54,6 +54,8 @@
 #![warn(missing_docs)]
 
 pub mod app;
+pub mod classroom;
+pub mod classroom_dom;
 pub mod csv;
 pub mod dom;
 pub mod draw;

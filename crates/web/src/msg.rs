@@ -79,6 +79,8 @@ pub enum Msg {
     ExportCsv,
     /// A chart's PNG button (chart index).
     ExportPng(usize),
+    /// Embed code, tables, SVG, live region (issue 15, [`crate::classroom`]).
+    Classroom(crate::classroom::ClassMsg),
     /// A chart changed size (layout, zoom, devicePixelRatio).
     Resized,
     /// The colour scheme changed (`true`: dark).

@@ -19,7 +19,7 @@ use aeropad_model::query::{
 use aeropad_worker::protocol::{same_configuration, FamilyMember};
 
 /// Non-parameter query keys this page understands.
-pub const EXTRA_KEYS: &[&str] = &["preset", "load", "step", "pin"];
+pub const EXTRA_KEYS: &[&str] = &["preset", "load", "step", "pin", "embed"];
 
 /// Most link problems listed one by one (the rest are counted in [`Restored::unlisted`]).
 pub const MAX_LISTED: usize = MAX_ERRORS;

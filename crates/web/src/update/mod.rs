@@ -57,6 +57,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         }
         Msg::ExportCsv => fx.export_csv = true,
         Msg::ExportPng(n) => fx.export_png = Some(n),
+        Msg::Classroom(c) => crate::classroom::update(m, c, &mut fx),
         Msg::WatchdogDue { .. }
         | Msg::Worker { .. }
         | Msg::WorkerUnreadable { .. }
@@ -65,6 +66,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         | Msg::PostFailed { .. }
         | Msg::InjectFault(_) => worker::worker(m, msg, &mut fx),
     }
+    crate::classroom::after_answer(m, &mut fx);
     fx
 }
 
