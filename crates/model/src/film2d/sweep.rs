@@ -123,7 +123,7 @@ impl FilmCurve {
                 return Ok(());
             }
             if wanted > budget {
-                crate::steady::refine::keep_longest(&mut split, budget, &len);
+                crate::steady::refine::keep_longest(&mut split, budget, len);
             }
             let mut next = Vec::with_capacity(nodes.len() + wanted);
             for i in 0..nodes.len() {

@@ -117,7 +117,7 @@ impl Tracer {
                 return Ok(());
             }
             if wanted > budget {
-                keep_longest(&mut split, budget, &seg_len);
+                keep_longest(&mut split, budget, seg_len);
             }
             let mut next = Vec::with_capacity(nodes.len() + wanted.min(budget));
             for i in 0..nodes.len() {
