@@ -33,6 +33,8 @@ pub struct Effects {
     pub pool: Vec<crate::map::PoolFx>,
     /// Rewrite the map's panels (progress, readout, design result and alert).
     pub map_panel: bool,
+    /// Classroom DOM work (embed code, tables, SVG, announcements).
+    pub classroom: Vec<crate::classroom::ClassEffect>,
 }
 
 impl Effects {
