@@ -41,7 +41,18 @@ test('issue15 Copy embed code gives an iframe of the current state', async ({ pa
   const field = page.locator('#embed-code');
   await expect(field).toBeVisible();
   const snippet = await field.inputValue();
-  expect(snippet).toMatch(/^<iframe src="[^"]*\?embed=1&amp;preset=fig11[^"]*" title="Aeropad" width="\d+" height="\d+"><\/iframe>$/);
+  const m = snippet.match(/^<iframe src="([^"]*)" title="Aeropad" width="\d+" height="\d+"><\/iframe>$/);
+  expect(m).not.toBeNull();
+  // The src is the page's current state plus embed=1 (attribute-escaped `&amp;`).
+  const src = new URL(m[1].replaceAll('&amp;', '&'));
+  expect(m[1]).not.toMatch(/&(?!amp;)/);
+  expect(src.searchParams.get('embed')).toBe('1');
+  src.searchParams.delete('embed');
+  const here = new URL(page.url());
+  expect(src.searchParams.get('preset')).toBe('fig11');
+  // Every key of the address bar is in the snippet with the same value (the snippet may
+  // also spell out values the preset implies, such as km and xn).
+  for (const [k, v] of here.searchParams) expect(src.searchParams.get(k)).toBe(v);
 });
 
 test('issue15 the chart descriptions are referenced by the canvases and change when #km moves', async ({ page }) => {
