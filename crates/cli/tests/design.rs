@@ -54,47 +54,21 @@ fn issue10_design_tolerance_decides_meets_tolerance() {
 
 #[test]
 fn issue10_design_impossible_inputs_name_the_flag() {
-    bad(
-        &["design", "--load-min", "250", "--load-max", "150"],
-        "--load-min",
-    );
-    bad(
-        &["design", "--load-min", "100", "--load-max", "100000"],
-        "--load-max",
-    );
-    bad(
-        &["design", "--load-min", "-5", "--load-max", "100"],
-        "--load-min",
-    );
-    bad(
-        &["design", "--load-min", "abc", "--load-max", "100"],
-        "--load-min",
-    );
-    bad(
-        &[
-            "design",
-            "--load-min",
-            "10",
-            "--load-max",
-            "100",
-            "--tol-um",
-            "0",
-        ],
-        "--tol-um",
-    );
+    // (--load-min, --load-max, further arguments, the flag the line must name)
+    let cases: [(&str, &str, &[&str], &str); 6] = [
+        ("250", "150", &[], "--load-min"),
+        ("100", "100000", &[], "--load-max"),
+        ("-5", "100", &[], "--load-min"),
+        ("abc", "100", &[], "--load-min"),
+        ("10", "100", &["--tol-um", "0"], "--tol-um"),
+        ("10", "100", &["--ps", "9"], "ps"),
+    ];
+    for (lo, hi, extra, flag) in cases {
+        let mut args = vec!["design", "--load-min", lo, "--load-max", hi];
+        args.extend_from_slice(extra);
+        bad(&args, flag);
+    }
     bad(&["design", "--load-max", "100"], "--load-min");
-    bad(
-        &[
-            "design",
-            "--load-min",
-            "10",
-            "--load-max",
-            "100",
-            "--ps",
-            "9",
-        ],
-        "ps",
-    );
 }
 
 #[test]

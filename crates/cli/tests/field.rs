@@ -94,42 +94,22 @@ fn field_grid_is_the_whole_pad_as_csv() {
 
 #[test]
 fn field_bad_inputs_exit_2_naming_the_flag() {
-    bad(
-        &[
-            "field",
-            "--h-um",
-            "12",
-            "--p1-mpa",
-            "0.45",
-            "--cell-mm",
-            "0.3",
-        ],
-        "--cell-mm",
-    );
-    bad(
-        &[
-            "field",
-            "--h-um",
-            "12",
-            "--p1-mpa",
-            "0.45",
-            "--cell-mm",
-            "0",
-        ],
-        "--cell-mm",
-    );
+    // (the arguments after `field --h-um 12 --p1-mpa 0.45`, the flag the line must name)
+    let on_default_point: [(&[&str], &str); 4] = [
+        (&["--cell-mm", "0.3"], "--cell-mm"),
+        (&["--cell-mm", "0"], "--cell-mm"),
+        (&["--n", "6"], "--n"),
+        (&["--sup-a", "70"], "sup_a"),
+    ];
+    for (extra, flag) in on_default_point {
+        let mut args = vec!["field", "--h-um", "12", "--p1-mpa", "0.45"];
+        args.extend_from_slice(extra);
+        bad(&args, flag);
+    }
     bad(&["field", "--h-um", "0", "--p1-mpa", "0.45"], "--h-um");
     bad(&["field", "--h-um", "-3", "--p1-mpa", "0.45"], "--h-um");
-    bad(
-        &["field", "--h-um", "12", "--p1-mpa", "0.45", "--n", "6"],
-        "--n",
-    );
     bad(&["field", "--h-um", "12", "--p1-mpa", "0.05"], "--p1-mpa");
     bad(&["field", "--p1-mpa", "0.45"], "--h-um");
-    bad(
-        &["field", "--h-um", "12", "--p1-mpa", "0.45", "--sup-a", "70"],
-        "sup_a",
-    );
 }
 
 #[test]
@@ -140,7 +120,8 @@ fn curve_film_reynolds_has_the_lumped_columns() {
     assert!(two.rows.len() >= 400, "{} rows", two.rows.len());
     let explicit = Csv::parse(&ok(&["curve", "--film", "lumped"]));
     assert_eq!(explicit.rows, lumped.rows);
-    // The 2-D film carries more load at the same gap: compare the largest loads.
+    // Both films carry a load somewhere on the curve (the comparison at equal gaps is
+    // crates/model/tests/film2d.rs).
     let li = lumped.col("load_n");
     let max = |c: &Csv| {
         c.rows
