@@ -249,6 +249,10 @@ pub struct Scene {
     /// the paper's; [`gap_window_um`] picks it from the curves. Must satisfy
     /// 0 ≤ min < max.
     pub h_range_um: (f64, f64),
+    /// A load range \[N\] to mark on the load chart (the design's F_lo–F_hi, issue 10):
+    /// a band labelled with it between two dashed lines. Ignored unless lo < hi, both
+    /// finite; not drawn on the other charts.
+    pub load_range: Option<(f64, f64)>,
     /// Dark theme.
     pub dark: bool,
     /// Backend pixels per CSS pixel (devicePixelRatio): scales lines, markers and
@@ -267,6 +271,7 @@ impl Default for Scene {
             operating: None,
             stability: None,
             h_range_um: (0.0, 40.0),
+            load_range: None,
             dark: false,
             scale: 1.0,
             title: true,

@@ -97,8 +97,11 @@ pub fn start() -> JsResult<()> {
     view::controls::show_state(&ui, &model, None);
     dom::set_text(&ui.status, "Starting the model worker…");
     model.map.pool_size = crate::map::pool_size(window.navigator().hardware_concurrency());
+    if let Some(d) = model.state.design {
+        model.map.design = d.into();
+    }
     let map_ui = crate::draw_map::MapUi::build(&doc)?;
-    map_ui.show_state(&model.map);
+    map_ui.show_state(&model);
     let d = Dispatcher::default();
     wire::all(&ui, &d)?;
     map_ui.wire(&d)?;
@@ -174,11 +177,11 @@ impl Page {
             view::render(&self.ui, &self.model, r, d);
         }
         draw::draw(&self.ui, &mut self.model, fx.draw);
+        if fx.map_panel {
+            self.map_ui.panels(&self.model);
+        }
         if fx.draw.map {
             self.map_ui.draw(&mut self.model);
-        }
-        if fx.map_panel {
-            self.map_ui.panels(&self.model.map);
         }
         if fx.frame {
             self.frames.request();

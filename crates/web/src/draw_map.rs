@@ -12,6 +12,7 @@ use crate::model::Model;
 use crate::msg::Msg;
 use crate::wire::backend_px;
 use aeropad_charts::map::{draw_map, MapScene};
+use aeropad_model::query::format_number;
 use wasm_bindgen::JsValue;
 use web_sys::{Document, HtmlButtonElement, HtmlCanvasElement, HtmlElement, HtmlInputElement};
 use web_sys::{KeyboardEvent, PointerEvent};
@@ -27,6 +28,7 @@ pub struct MapUi {
     run: HtmlButtonElement,
     result: HtmlElement,
     alert: HtmlElement,
+    figure: HtmlElement,
     body: HtmlElement,
 }
 
@@ -46,14 +48,16 @@ impl MapUi {
             run: by_id(doc, "design-run")?,
             result: by_id(doc, "design-result")?,
             alert: by_id(doc, "design-alert")?,
+            figure: by_id(doc, "map-figure")?,
             body: doc.body().ok_or_else(|| JsValue::from_str("no <body>"))?,
         })
     }
 
     /// Show the model's design inputs and the switch (at start).
-    pub fn show_state(&self, map: &MapModel) {
-        self.show.set_checked(map.shown);
-        let d = &map.design;
+    pub fn show_state(&self, m: &Model) {
+        self.show.set_checked(m.state.map);
+        dom::set_hidden(&self.figure, !m.state.map);
+        let d = &m.map.design;
         for (f, v) in self.fields.iter().zip([&d.lo, &d.hi, &d.tol]) {
             f.set_value(v);
         }
@@ -124,8 +128,11 @@ impl MapUi {
         let _ = self.body.set_attribute("data-map-cells", &done.to_string());
     }
 
-    /// Progress, readout, design result and alert.
-    pub fn panels(&self, map: &MapModel) {
+    /// The map's figure (hidden while the map is off), progress, readout, design
+    /// result and alert.
+    pub fn panels(&self, m: &Model) {
+        dom::set_hidden(&self.figure, !m.state.map);
+        let map = &m.map;
         let pct = map.percent();
         let _ = self
             .progress
@@ -135,14 +142,27 @@ impl MapUi {
             (Some(t), None) => format!(" · first picture after {} ms", sig(t, 3)),
             _ => String::new(),
         };
-        set_text(
-            &self.progress,
-            &format!(
+        let progress = if m.state.map {
+            format!(
                 "Map {pct} % ({} / {} cells){timing}",
                 map.done(),
                 map.cells.len()
-            ),
-        );
+            )
+        } else {
+            "Map off".to_string()
+        };
+        set_text(&self.progress, &progress);
+        // Test and benchmark hooks (scripts/design-bench.mjs): the map's and the design's times.
+        for (name, value) in [
+            ("data-map-first-ms", map.first_ms),
+            ("data-map-done-ms", map.done_ms),
+            ("data-design-ms", map.design_ms),
+        ] {
+            let _ = match value {
+                Some(v) => self.body.set_attribute(name, &format!("{v:.1}")),
+                None => self.body.remove_attribute(name),
+            };
+        }
         set_text(&self.readout, &readout(map));
         match &map.design_error {
             Some((_, message)) => {
@@ -196,8 +216,8 @@ pub fn design_text(map: &MapModel) -> String {
     };
     format!(
         "For {} – {} N: k_m {} N/m, x_n {} µm · gap spread {} µm ({}) · h {} µm at F_lo, {} µm at F_hi · mean stiffness {} N/µm · flow {} / {} Nl/min",
-        sig(*lo, 4),
-        sig(*hi, 4),
+        format_number(*lo),
+        format_number(*hi),
         sig(d.km, 4),
         sig(d.xn * 1e6, 4),
         sig(d.spread * 1e6, 3),

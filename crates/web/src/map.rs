@@ -7,6 +7,7 @@
 //! is the parameters with those two fixed, and a change of it cancels the running map
 //! (its job number moves on, answers of older jobs are dropped) and starts again.
 
+use crate::state::DesignLink;
 use aeropad_charts::map::MapLayout;
 use aeropad_model::design::{coarse_to_fine, Design, MapCell, MapSpec};
 use aeropad_model::params::Params;
@@ -145,11 +146,26 @@ pub struct DesignInputs {
 
 impl Default for DesignInputs {
     fn default() -> Self {
-        DesignInputs {
-            lo: "150".into(),
-            hi: "250".into(),
-            tol: "0.2".into(),
-        }
+        DesignInputs::from(DesignLink::default())
+    }
+}
+
+impl From<DesignLink> for DesignInputs {
+    fn from(d: DesignLink) -> Self {
+        let [lo, hi, tol] = d.query_pairs().map(|(_, v)| v);
+        DesignInputs { lo, hi, tol }
+    }
+}
+
+impl DesignInputs {
+    /// The three fields as numbers, when each is a finite number.
+    pub fn parsed(&self) -> Option<DesignLink> {
+        let num = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+        Some(DesignLink {
+            lo_n: num(&self.lo)?,
+            hi_n: num(&self.hi)?,
+            tol_um: num(&self.tol)?,
+        })
     }
 }
 
@@ -164,8 +180,6 @@ pub struct MapModel {
     pub starts: u32,
     /// Members restarted after a loss.
     pub restarts: u32,
-    /// The map is shown (and computed).
-    pub shown: bool,
     /// Job numbers handed out so far.
     pub jobs: u64,
     /// The running (or finished) map's job number.

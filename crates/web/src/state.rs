@@ -2,7 +2,8 @@
 //! query string (keys and display units of [`aeropad_model::params::KEYS`], through
 //! [`aeropad_model::query`]) plus the active preset (`?preset=fig7`), the lab's
 //! operating load and step (`load=120&step=-20`, N) and the pinned configurations
-//! (`pin=<percent-encoded query of the pin>`, repeated, at most [`MAX_PINS`]).
+//! (`pin=<percent-encoded query of the pin>`, repeated, at most [`MAX_PINS`]), and the
+//! design map's view (`map=1`, `dlo`, `dhi`, `dtol`: [`DesignLink`]).
 //!
 //! A preset in a link is the starting point and the listed parameters override it, so
 //! the hand-written `?preset=fig11` is the figure and a link the page wrote restores exactly.
@@ -18,8 +19,14 @@ use aeropad_model::query::{
 };
 use aeropad_worker::protocol::{same_configuration, FamilyMember};
 
+#[path = "state_design.rs"]
+mod state_design;
+pub use state_design::{DesignLink, DESIGN_KEYS};
+
 /// Non-parameter query keys this page understands.
-pub const EXTRA_KEYS: &[&str] = &["preset", "load", "step", "pin", "embed"];
+pub const EXTRA_KEYS: &[&str] = &[
+    "preset", "load", "step", "pin", "embed", "map", "dlo", "dhi", "dtol",
+];
 
 /// Most link problems listed one by one (the rest are counted in [`Restored::unlisted`]).
 pub const MAX_LISTED: usize = MAX_ERRORS;
@@ -78,6 +85,10 @@ pub struct PageState {
     pub step_n: Option<f64>,
     /// Pinned configurations, in pinning order (at most [`MAX_PINS`]).
     pub pins: Vec<Pin>,
+    /// The design map is shown (`map=1`).
+    pub map: bool,
+    /// The design's load range and tolerance (`dlo`, `dhi`, `dtol`), once chosen.
+    pub design: Option<DesignLink>,
 }
 
 /// A problem found in a link: the key it is about and one line for the user.
@@ -155,6 +166,12 @@ impl PageState {
         for p in &self.pins {
             extras.push(("pin", encode_query(&p.params, &[])));
         }
+        if self.map {
+            extras.push(("map", "1".into()));
+        }
+        if let Some(d) = &self.design {
+            extras.extend(d.query_pairs());
+        }
         encode_query(&self.params, &extras)
     }
 
@@ -223,6 +240,8 @@ impl PageState {
             }
         }
         problems.extend(lab_problems);
+        let (map, design, design_problems) = state_design::restore_design(&q.extras);
+        problems.extend(design_problems);
         let Some(preset) = preset else {
             let state = PageState {
                 params: q.params,
@@ -230,6 +249,8 @@ impl PageState {
                 load_n,
                 step_n,
                 pins,
+                map,
+                design,
             };
             return (state, problems, codec_listed, codec_total);
         };
@@ -257,6 +278,8 @@ impl PageState {
             load_n,
             step_n,
             pins,
+            map,
+            design,
         };
         (state, problems, codec_listed, codec_total)
     }

@@ -206,3 +206,35 @@ fn script_in_a_value_is_only_text() {
     assert_eq!(r.state, PageState::default());
     assert_eq!(r.problems[0].key, "km");
 }
+
+#[test]
+fn issue10_a_link_restores_the_map_and_the_design_range() {
+    let r = PageState::from_query("map=1&dlo=100&dhi=180.5");
+    assert!(r.problems.is_empty(), "{:?}", r.problems);
+    assert!(r.state.map);
+    let d = r.state.design.expect("a design range");
+    assert_eq!(
+        (d.lo_n, d.hi_n, d.tol_um),
+        (100.0, 180.5, 0.2),
+        "dtol defaults"
+    );
+    assert_eq!(d.load_range(), Some((100.0, 180.5)));
+    assert_eq!(r.state.to_query(), "map=1&dlo=100&dhi=180.5&dtol=0.2");
+    // The defaults write none of the keys.
+    assert_eq!(PageState::default().to_query(), "");
+}
+
+#[test]
+fn issue10_a_bad_map_or_design_entry_is_named_and_ignored() {
+    let r = PageState::from_query("map=yes&dlo=abc&dtol=-1&dhi=200&dhi=300");
+    let keys: Vec<&str> = r.problems.iter().map(|p| p.key.as_str()).collect();
+    assert_eq!(keys, ["map", "dlo", "dtol", "dhi"], "{:?}", r.problems);
+    assert!(
+        r.problems[2].message.contains("tolerance"),
+        "{:?}",
+        r.problems[2]
+    );
+    assert!(!r.state.map);
+    let d = r.state.design.expect("dhi is good");
+    assert_eq!((d.lo_n, d.hi_n, d.tol_um), (150.0, 200.0, 0.2));
+}

@@ -453,3 +453,32 @@ pub(crate) fn add_legend(b: &Build<'_>, fig: &mut Figure, highlights: Highlights
         });
     }
 }
+
+/// The design's load range on the load chart: a band between two dashed lines.
+pub(crate) fn add_load_range(b: &Build<'_>, fig: &mut Figure) {
+    let Some((lo, hi)) = b.scene.load_range else {
+        return;
+    };
+    if b.kind != ChartKind::Load || !(lo.is_finite() && hi.is_finite() && lo < hi) {
+        return;
+    }
+    let color = b.theme.marker;
+    let d = if lo.fract() == 0.0 && hi.fract() == 0.0 {
+        0
+    } else {
+        1
+    };
+    let range = format!("{}–{} N", crate::axis::num(lo, d), crate::axis::num(hi, d));
+    fig.bands.push(Band {
+        axis: BandAxis::Y,
+        from: lo,
+        to: hi,
+        color,
+        alpha: 0.10,
+        labels: vec![format!("design {range}"), "design".into()],
+    });
+    for at in [lo, hi] {
+        fig.ref_lines
+            .push(RefLine::horizontal(at, color, 0.9, 1.2, Dash::Dashed));
+    }
+}

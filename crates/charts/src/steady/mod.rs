@@ -277,6 +277,7 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
     if let Some(b) = zone_bands(kind, pcurve, &xr, &yr, &theme) {
         fig.bands = b;
     }
+    add_load_range(&b, &mut fig);
     if kind == ChartKind::Stiffness {
         fig.ref_lines
             .push(RefLine::horizontal(0.0, theme.axis, 0.8, 1.0, Dash::Solid));

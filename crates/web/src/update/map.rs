@@ -16,8 +16,9 @@ use aeropad_worker::protocol::{FromWorker, PROTOCOL_VERSION};
 pub(super) fn map(m: &mut Model, msg: MapMsg, fx: &mut Effects) {
     match msg {
         MapMsg::Show(on) => {
-            m.map.shown = on;
+            m.state.map = on;
             m.map.dirty = true;
+            fx.map_panel = true;
             url_changed(m, fx);
         }
         MapMsg::Worker { member, gen, msg } => worker(m, member, gen, *msg, fx),
@@ -52,7 +53,6 @@ pub(super) fn map(m: &mut Model, msg: MapMsg, fx: &mut Effects) {
                 1 => d.hi = text,
                 _ => d.tol = text,
             }
-            url_changed(m, fx);
         }
         MapMsg::DesignRun => design_run(m, fx),
     }
@@ -104,7 +104,14 @@ fn field(text: &str, id: &str, label: &str) -> Result<f64, (String, String)> {
         .parse::<f64>()
         .ok()
         .filter(|v| v.is_finite())
-        .ok_or_else(|| (id.to_string(), format!("{label}: “{text}” is not a number")))
+        .ok_or_else(|| {
+            let problem = if text.trim().is_empty() {
+                "enter a number".to_string()
+            } else {
+                format!("“{text}” is not a number")
+            };
+            (id.to_string(), format!("{label}: {problem}"))
+        })
 }
 
 fn design_run(m: &mut Model, fx: &mut Effects) {
@@ -185,21 +192,27 @@ fn accept(m: &mut Model, a: MapAnswer, fx: &mut Effects) {
         MapResult::Design(d) if Some(a.job) == m.map.design_job => {
             m.map.design_job = None;
             m.map.design_ms = Some(m.now_ms - m.map.design_asked_ms);
-            let (lo, hi) = pending_range(m);
+            // The range designed for joins the state: the URL and the load chart's band.
+            m.state.design = m.map.design.parsed();
+            let (lo, hi) = m
+                .state
+                .design
+                .map_or((f64::NAN, f64::NAN), |d| (d.lo_n, d.hi_n));
             m.map.result = Some((d, lo, hi));
             m.map.dirty = true;
             fx.map_panel = true;
+            fx.draw.steady = true;
             set_km_xn(m, fx, d.km, d.xn);
         }
         MapResult::DesignRefused { field, message } if Some(a.job) == m.map.design_job => {
             m.map.design_job = None;
-            let id = match field.as_str() {
-                "load_min" => "design-lo",
-                "load_max" => "design-hi",
-                "tol" => "design-tol",
-                other => other,
+            let (id, label) = match field.as_str() {
+                "load_min" => ("design-lo", "Design F_lo (N)"),
+                "load_max" => ("design-hi", "Design F_hi (N)"),
+                "tol" => ("design-tol", "Design tolerance (µm)"),
+                other => (other, "Design"),
             };
-            m.map.design_error = Some((id.to_string(), format!("Design {id}: {message}")));
+            m.map.design_error = Some((id.to_string(), format!("{label}: {message}")));
             fx.map_panel = true;
         }
         MapResult::Failed(e) if is_map || Some(a.job) == m.map.design_job => {
@@ -211,33 +224,26 @@ fn accept(m: &mut Model, a: MapAnswer, fx: &mut Effects) {
     }
 }
 
-/// The load range of the design just answered, as typed.
-fn pending_range(m: &Model) -> (f64, f64) {
-    let d = &m.map.design;
-    let num = |s: &str| s.trim().parse::<f64>().unwrap_or(f64::NAN);
-    (num(&d.lo), num(&d.hi))
-}
-
 /// After every message: pool, restart, crosshair, dispatch, throttled redraw.
 pub(super) fn sync(m: &mut Model, fx: &mut Effects) {
     let design_wanted = m.map.design_job.is_some();
-    if !m.map.shown && !design_wanted {
+    if !m.state.map && !design_wanted {
         return;
     }
     m.map.ensure_pool(&mut fx.pool);
     let key = map_key(&m.state.params);
-    if m.map.shown && m.map.for_params != Some(key) {
+    if m.state.map && m.map.for_params != Some(key) {
         m.map.restart(key, m.now_ms);
         fx.map_panel = true;
     }
     let current = (m.state.params.km, m.state.params.xn);
-    if m.map.shown && m.map.drawn_current != Some(current) {
+    if m.state.map && m.map.drawn_current != Some(current) {
         m.map.dirty = true;
         m.map.drawn_at = f64::NEG_INFINITY; // the crosshair follows at once
     }
     let params = m.state.params;
     m.map.dispatch(&params, &mut fx.pool);
-    if m.map.shown && m.map.dirty {
+    if m.state.map && m.map.dirty {
         let since = m.now_ms - m.map.drawn_at;
         if since >= DRAW_INTERVAL_MS {
             m.map.dirty = false;

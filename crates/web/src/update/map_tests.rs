@@ -251,4 +251,20 @@ fn issue10_design_sets_the_sliders_to_the_optimum() {
     assert_eq!((lo, hi), (150.0, 250.0));
     assert_eq!((m.state.params.km, m.state.params.xn), (d.km, d.xn));
     assert!(crate::draw_map::design_text(&m.map).contains("gap spread"));
+    // The range designed for is part of the state: in the link, and on the load chart.
+    assert_eq!(m.state.design, Some(crate::state::DesignLink::default()));
+    let q = m.state.to_query();
+    assert!(q.contains("map=1&dlo=150&dhi=250&dtol=0.2"), "{q}");
+    let again = PageState::from_query(&q);
+    assert!(again.problems.is_empty(), "{:?}", again.problems);
+    let (a, b) = (&again.state, &m.state);
+    assert_eq!(
+        (a.map, a.design),
+        (b.map, b.design),
+        "the link restores the view"
+    );
+    assert!(
+        aeropad_worker::protocol::same_configuration(&a.params, &b.params),
+        "and the designed k_m, x_n (to the link's 12 digits)"
+    );
 }
