@@ -2,7 +2,7 @@
 // Screenshots of the built page (not a test): desktop 1280 px and phone 390 px (DPR 3),
 // light and dark, default and the fig7 family with a picked point; and the README's
 // overcompensation demo (fig11 at 120 N, the step-force lab paused mid-animation):
-// `teaching-*.png`. Taken after the page signals a completed redraw (data-render-seq),
+// `teaching-*.png`; the design map with a design run (`design-map.png`). Taken after the page signals a completed redraw (data-render-seq),
 // never before the worker answered.
 //   node tests/e2e/screenshots.mjs [OUTDIR=screenshots] [--port 8182] [--only teaching]
 import { chromium } from '@playwright/test';
@@ -48,6 +48,8 @@ const shots = [
   { name: 'teaching-overview', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: null },
   { name: 'teaching-step-lab', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: '#op-panel' },
   { name: 'teaching-schematic', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: '#lab .step-charts' },
+  // The README's "Designing a valve": the map complete, the design for 150–250 N run.
+  { name: 'design-map', viewport: { width: 1280, height: 1000 }, dpr: 1, scheme: 'light', path: '?map=1', design: true },
 ];
 const oi = process.argv.indexOf('--only');
 const only = oi > 0 ? process.argv[oi + 1] : null;
@@ -80,6 +82,13 @@ try {
       await page.setViewportSize(s.viewport);
       await page.waitForTimeout(200);
       void n;
+    }
+    if (s.design) {
+      await page.click('#design-run');
+      await page.waitForFunction(() => document.getElementById('design-result').textContent.includes('gap spread'), null, { timeout: 60_000 });
+      await page.waitForFunction(() => document.body.dataset.mapDoneMs !== undefined, null, { timeout: 60_000 });
+      await page.waitForTimeout(300);
+      await page.locator('#map-panel').evaluate((el) => el.scrollIntoView({ block: 'start' }));
     }
     const file = join(out, `${s.name}.png`);
     await page.screenshot({ path: file, fullPage: !!s.full });

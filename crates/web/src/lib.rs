@@ -11,8 +11,11 @@
 //! - [`update`]: [`update::update`]`(&mut Model, Msg) -> Effects`, the one place logic
 //!   runs (`controls`, `charts`, `worker`, `accept` inside it).
 //! - [`effects`]: [`effects::Effects`], what the page must do afterwards.
-//! - [`state`] (URL state, pins), [`schedule`] (request coalescing, watchdog),
-//!   [`lab`] (lab texts, animation clock), [`pick`], [`fmt`], [`csv`].
+//! - [`state`] (URL state, pins, the map's view `map`/`dlo`/`dhi`/`dtol`),
+//!   [`schedule`] (request coalescing, watchdog), [`lab`] (lab texts, animation
+//!   clock), [`pick`], [`fmt`], [`csv`].
+//! - [`map`]: the design map's state (issue 10): its pool members and their tasks,
+//!   the cells coarse-to-fine, cursor and design inputs; `update::map` drives it.
 //!
 //! DOM side (thin; each turns events into messages or effects into DOM writes):
 //! - [`app`]: `start()`, the [`app::Dispatcher`] (borrows the page once per message,
@@ -25,6 +28,9 @@
 //! - [`draw`] (steady charts, canvas sizing), [`draw_lab`] (step charts, schematic,
 //!   dynamic stiffness), [`export`] (address bar, clipboard, CSV, PNG).
 //! - [`ui`] (the elements, controls generated from `KEYS`), [`dom`], [`test_hook`].
+//! - [`pool`]: the map's pool of workers (spawn, post; their events → `Msg::Map`
+//!   tagged with member and start number). [`draw_map`]: `#chart-map`, the map's
+//!   panels and listeners.
 //!
 //! # The one direction
 //!
@@ -49,7 +55,8 @@
 //! Test hooks on `<body>`: `data-render-seq` (steady redraws), `data-curves-seq` (steady
 //! redraws that show a new worker answer, not hover/resize/lab redraws),
 //! `data-worker-gen` (workers started); `aria-busy` on `#charts` (a request in flight
-//! or waiting).
+//! or waiting); `data-map-cells`, `data-map-first-ms`, `data-map-done-ms`,
+//! `data-design-ms` (the design map).
 
 #![warn(missing_docs)]
 
