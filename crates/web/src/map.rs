@@ -106,8 +106,8 @@ pub enum PoolFx {
     Post {
         /// Member index.
         member: usize,
-        /// The job.
-        job: MapJob,
+        /// The job (boxed: it carries the parameters, the spawn carries two numbers).
+        job: Box<MapJob>,
     },
 }
 
@@ -293,7 +293,10 @@ impl MapModel {
             };
             let job = self.job(job_no, params, &task);
             self.members[member].task = Some((job_no, task));
-            out.push(PoolFx::Post { member, job });
+            out.push(PoolFx::Post {
+                member,
+                job: Box::new(job),
+            });
         }
     }
 

@@ -31,7 +31,7 @@ impl Pool {
                     }
                 }
                 PoolFx::Post { member, job } => {
-                    let sent = self.post(member, &ToWorker::Map(job));
+                    let sent = self.post(member, &ToWorker::Map(*job));
                     if let Err(e) = sent {
                         log_error("cannot post to a map worker", &e);
                         if let Some(Some((gen, _))) = self.workers.get(member) {

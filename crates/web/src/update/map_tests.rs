@@ -56,7 +56,7 @@ fn run_all(m: &mut Model, mut posts: Vec<PoolFx>, limit: usize) -> usize {
         let PoolFx::Post { member, job } = p else {
             continue;
         };
-        let answer = handle(&ToWorker::Map(job), Config::default(), &|| 0.0).unwrap();
+        let answer = handle(&ToWorker::Map(*job), Config::default(), &|| 0.0).unwrap();
         let gen = m.map.members[member].gen;
         let fx = send(
             m,
@@ -237,7 +237,7 @@ fn issue10_design_sets_the_sliders_to_the_optimum() {
             _ => None,
         })
         .expect("the design is posted first");
-    let answer = handle(&ToWorker::Map(job.1), Config::default(), &|| 0.0).unwrap();
+    let answer = handle(&ToWorker::Map(*job.1), Config::default(), &|| 0.0).unwrap();
     let gen = m.map.members[job.0].gen;
     send(
         &mut m,
