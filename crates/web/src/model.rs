@@ -40,6 +40,8 @@ pub type CurvesKey = (Params, Vec<FamilyMember>);
 /// The page's whole state.
 #[derive(Debug)]
 pub struct Model {
+    /// The design map and its pool (issue 10).
+    pub map: crate::map::MapModel,
     /// Time of the message being handled \[ms, `performance.now()`\] (set by the dispatcher).
     pub now_ms: f64,
     /// What the user set (mirrored in the URL).
@@ -110,12 +112,15 @@ pub struct Model {
     pub tune_next: Option<TuneTarget>,
     /// Simulated duration of the step response \[s\].
     pub duration_s: f64,
+    /// Tables shown, announcement pending ([`crate::classroom`]).
+    pub class: crate::classroom::ClassState,
 }
 
 impl Model {
     /// The model at start: `state` from the link, the colour scheme, the watchdog.
     pub fn new(state: PageState, dark: bool, watchdog: Watchdog) -> Self {
         Model {
+            map: crate::map::MapModel::default(),
             now_ms: 0.0,
             state,
             scheduler: Scheduler::new(),
@@ -155,6 +160,7 @@ impl Model {
             frame_wanted: false,
             tune_next: None,
             duration_s: DEFAULT_DURATION_S,
+            class: Default::default(),
         }
     }
 

@@ -9,6 +9,7 @@
 
 pub mod compute;
 pub mod js;
+pub mod mapjob;
 pub mod packed;
 pub mod protocol;
 
