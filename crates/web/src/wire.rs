@@ -171,7 +171,8 @@ fn lab_visibility(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
     let d1 = d.clone();
     let on_change = Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
         let last = entries.iter().last();
-        if let Some(e) = last.and_then(|e| e.dyn_into::<web_sys::IntersectionObserverEntry>().ok()) {
+        if let Some(e) = last.and_then(|e| e.dyn_into::<web_sys::IntersectionObserverEntry>().ok())
+        {
             d1.send(Msg::LabOnScreen(e.is_intersecting()));
         }
     });

@@ -1,5 +1,5 @@
 //! Issue 13: curves cross the worker boundary packed (one byte block of `f64` per curve,
-//! protocol version 4). Native round trips through serde_json, which sees the block as an
+//! protocol version 5). Native round trips through serde_json, which sees the block as an
 //! array of bytes exactly as serde-wasm-bindgen sees a `Uint8Array`.
 
 use aeropad_model::params::Params;
@@ -59,7 +59,10 @@ fn issue13_infinite_stiffness_and_every_zone_survive_packing() {
         .into_iter()
         .map(fold_point)
         .collect();
-    for (p, z) in pts.iter_mut().zip([Zone::Bypass, Zone::Regulation, Zone::Passive]) {
+    for (p, z) in pts
+        .iter_mut()
+        .zip([Zone::Bypass, Zone::Regulation, Zone::Passive])
+    {
         p.zone = z;
         p.fold = false;
     }

@@ -219,7 +219,10 @@ fn issue13_the_step_animation_stands_still_while_the_lab_is_off_screen() {
     assert!(!fx.frame);
     // The frame asked for before the lab left the screen.
     let fx = update(&mut m, Msg::Frame(132.0));
-    assert!(!fx.frame && !fx.draw.lab_frame, "no next frame, nothing drawn");
+    assert!(
+        !fx.frame && !fx.draw.lab_frame,
+        "no next frame, nothing drawn"
+    );
     assert_eq!(m.clock.t_s, t_on, "the clock stands still");
     let fx = update(&mut m, Msg::LabOnScreen(true));
     assert!(fx.frame, "back on screen: the animation goes on");
