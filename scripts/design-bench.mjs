@@ -6,48 +6,25 @@
 //   - slider (#km) input → curves redrawn (data-render-seq), with the map off and while
 //     the map computes (a fresh map per page load, moves taken only while it is < 100 %).
 // Needs a release build in dist/ and Debian's chromium.
-//   node scripts/design-bench.mjs [--port 8182] [--loads 5] [--json out.json]
-import { chromium } from '@playwright/test';
-import { spawn } from 'node:child_process';
-import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
+//   node scripts/design-bench.mjs [--port 8182] [--loads 5] [--dist dist] [--json out.json]
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
 import os from 'node:os';
+import { arg, launchChromium, quantile, requireBuild, root, serve } from './bench-common.mjs';
 
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const dist = join(root, 'dist');
-const arg = (name, dflt) => {
-  const i = process.argv.indexOf(`--${name}`);
-  return i > 0 && process.argv[i + 1] !== undefined ? process.argv[i + 1] : dflt;
-};
+const dist = arg('dist', join(root, 'dist'));
 const port = Number(arg('port', 8182));
 const loads = Number(arg('loads', 5));
 const jsonOut = arg('json', join(root, 'bench-results', 'design-bench.json'));
-if (!existsSync(join(dist, 'index.html'))) {
-  console.error('design-bench: dist/index.html is missing: run `trunk build --release` first');
-  process.exit(2);
-}
+requireBuild(dist, 'design-bench');
 
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = (s.length - 1) / 2;
-  return (s[Math.floor(m)] + s[Math.ceil(m)]) / 2;
-};
-const p95 = (xs) => [...xs].sort((a, b) => a - b)[Math.min(xs.length - 1, Math.floor(xs.length * 0.95))];
+const median = (xs) => quantile(xs, 0.5);
+const p95 = (xs) => quantile(xs, 0.95);
 const summary = (xs) => ({ n: xs.length, median: median(xs), p95: p95(xs), all: xs });
 const fmt = (s) => `median ${s.median.toFixed(0)} ms, p95 ${s.p95.toFixed(0)} ms (n = ${s.n})`;
 
-const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', dist], { stdio: 'ignore' });
-const base = `http://127.0.0.1:${port}/`;
-for (let i = 0; i < 100; i++) {
-  try { if ((await fetch(base)).ok) break; } catch { /* not up yet */ }
-  await new Promise((r) => setTimeout(r, 100));
-}
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  headless: true,
-  args: ['--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking'],
-});
+const { base, stop } = await serve(dist, port);
+const browser = await launchChromium();
 
 /** Open `path` in a fresh context; wait for the first drawn charts and an idle page. */
 async function open(path) {
@@ -127,5 +104,5 @@ try {
   console.log(`  (written to ${jsonOut})`);
 } finally {
   await browser.close();
-  server.kill();
+  stop();
 }

@@ -14,17 +14,10 @@
 // Needs a release build in dist/ (trunk build --release) and Debian's chromium.
 //   node scripts/web-bench-drag.mjs [--port 8108] [--moves 40] [--throttle 1,4] [--dist dist]
 //        [--compressed] [--json bench-results/web-bench-drag.json]
-import { chromium } from '@playwright/test';
-import { spawn } from 'node:child_process';
-import { writeFileSync, mkdirSync, existsSync } from 'node:fs';
+import { writeFileSync, mkdirSync } from 'node:fs';
 import { join, dirname } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { arg, launchChromium, requireBuild, root, serve, stats } from './bench-common.mjs';
 
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const arg = (name, dflt) => {
-  const i = process.argv.indexOf(`--${name}`);
-  return i > 0 && process.argv[i + 1] !== undefined ? process.argv[i + 1] : dflt;
-};
 // --dist: bench another build (e.g. the old main's dist, for before/after in one run).
 const dist = arg('dist', join(root, 'dist'));
 const port = Number(arg('port', 8108));
@@ -33,40 +26,7 @@ const throttles = String(arg('throttle', '1,4')).split(',').map(Number);
 const compressed = process.argv.includes('--compressed');
 const jsonOut = arg('json', join(root, 'bench-results', 'web-bench-drag.json'));
 
-if (!existsSync(join(dist, 'index.html'))) {
-  console.error('web-bench-drag: dist/index.html is missing: run `trunk build --release` first');
-  process.exit(2);
-}
-
-const quantile = (xs, q) => {
-  if (xs.length === 0) return null;
-  const s = [...xs].sort((a, b) => a - b);
-  const pos = (s.length - 1) * q;
-  const lo = Math.floor(pos), hi = Math.ceil(pos);
-  return s[lo] + (s[hi] - s[lo]) * (pos - lo);
-};
-const stats = (xs) => ({
-  n: xs.length,
-  median: quantile(xs, 0.5),
-  p95: quantile(xs, 0.95),
-  max: xs.length ? Math.max(...xs) : null,
-});
-
-// --- Server ------------------------------------------------------------------------
-const serverArgs = compressed
-  ? [join(root, 'scripts', 'serve-compressed.py'), '--port', String(port), '--dir', dist]
-  : ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', dist];
-const server = spawn('python3', serverArgs, { stdio: 'ignore' });
-const base = `http://127.0.0.1:${port}/`;
-async function waitForServer() {
-  for (let i = 0; i < 100; i++) {
-    try {
-      if ((await fetch(base + 'index.html')).ok) return;
-    } catch { /* not up yet */ }
-    await new Promise((r) => setTimeout(r, 100));
-  }
-  throw new Error(`static server on ${base} did not start`);
-}
+requireBuild(dist, 'web-bench-drag');
 
 // Installed before the page's scripts: long tasks, redraw times and #status lines.
 const probe = () => {
@@ -188,16 +148,11 @@ async function drag60(page) {
   }));
 }
 
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  headless: true,
-  args: ['--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync'],
-});
+const { base, stop } = await serve(dist, port, compressed);
+const browser = await launchChromium();
 const errors = [];
 const runs = [];
 try {
-  await waitForServer();
   for (const rate of throttles) {
     const ctx = await browser.newContext({ viewport: { width: 1280, height: 900 } });
     const page = await ctx.newPage();
@@ -247,5 +202,5 @@ try {
   console.log(JSON.stringify(result, null, 2));
 } finally {
   await browser.close();
-  server.kill();
+  stop();
 }

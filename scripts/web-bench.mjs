@@ -7,43 +7,20 @@
 //   - gzip -9 size of dist's wasm + js.
 // Needs a release build in dist/ (trunk build --release) and Debian's chromium.
 //   node scripts/web-bench.mjs [--port 8181] [--moves 50] [--loads 5] [--dpr 1] [--json out.json]
-import { chromium } from '@playwright/test';
-import { spawn } from 'node:child_process';
-import { readdirSync, readFileSync, writeFileSync, mkdirSync, existsSync } from 'node:fs';
+import { readdirSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { join, dirname } from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
+import { arg, launchChromium, requireBuild, root, serve, stats } from './bench-common.mjs';
 
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const dist = join(root, 'dist');
-const arg = (name, dflt) => {
-  const i = process.argv.indexOf(`--${name}`);
-  return i > 0 && process.argv[i + 1] !== undefined ? process.argv[i + 1] : dflt;
-};
 const port = Number(arg('port', 8181));
 const moves = Number(arg('moves', 50));
 const loads = Number(arg('loads', 5));
 const dpr = Number(arg('dpr', 1));
 const jsonOut = arg('json', join(root, 'bench-results', 'web-bench.json'));
 
-if (!existsSync(join(dist, 'index.html'))) {
-  console.error('web-bench: dist/index.html is missing: run `trunk build --release` first');
-  process.exit(2);
-}
+requireBuild(dist, 'web-bench');
 
-const quantile = (xs, q) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const pos = (s.length - 1) * q;
-  const lo = Math.floor(pos), hi = Math.ceil(pos);
-  return s[lo] + (s[hi] - s[lo]) * (pos - lo);
-};
-const stats = (xs) => ({
-  n: xs.length,
-  median: quantile(xs, 0.5),
-  p95: quantile(xs, 0.95),
-  min: Math.min(...xs),
-  max: Math.max(...xs),
-});
 const ms = (v) => `${v.toFixed(1)} ms`;
 
 // --- Sizes -------------------------------------------------------------------------
@@ -55,28 +32,8 @@ const sizes = readdirSync(dist)
   });
 const gzipTotal = sizes.reduce((s, x) => s + x.gzip, 0);
 
-// --- Server ------------------------------------------------------------------------
-const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', dist], {
-  stdio: 'ignore',
-});
-const base = `http://127.0.0.1:${port}/`;
-async function waitForServer() {
-  for (let i = 0; i < 100; i++) {
-    try {
-      const r = await fetch(base + 'index.html');
-      if (r.ok) return;
-    } catch { /* not up yet */ }
-    await new Promise((r) => setTimeout(r, 100));
-  }
-  throw new Error(`static server on ${base} did not start`);
-}
-
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  headless: true,
-  args: ['--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync'],
-});
+const { base, stop } = await serve(dist, port);
+const browser = await launchChromium();
 
 // Records performance.now() (ms since navigation start) of the first completed redraw.
 const firstDrawProbe = () => {
@@ -126,7 +83,6 @@ async function move(page, id, value) {
 
 const errors = [];
 try {
-  await waitForServer();
 
   // --- Cold loads ------------------------------------------------------------------
   const cold = [];
@@ -219,5 +175,5 @@ try {
   console.log(`  (written to ${jsonOut})`);
 } finally {
   await browser.close();
-  server.kill();
+  stop();
 }

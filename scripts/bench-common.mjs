@@ -1,0 +1,75 @@
+// What the page benchmarks share (web-bench.mjs, web-bench-drag.mjs, design-bench.mjs):
+// flags, quantiles, a static server for a dist/ folder and Debian's headless Chromium.
+import { chromium } from '@playwright/test';
+import { spawn } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+/** The repository root. */
+export const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+
+/** The value after `--name` on the command line, else `dflt`. */
+export function arg(name, dflt) {
+  const i = process.argv.indexOf(`--${name}`);
+  return i > 0 && process.argv[i + 1] !== undefined ? process.argv[i + 1] : dflt;
+}
+
+/** Linear-interpolated quantile `q` of `xs` (null when empty). */
+export function quantile(xs, q) {
+  if (xs.length === 0) return null;
+  const s = [...xs].sort((a, b) => a - b);
+  const pos = (s.length - 1) * q;
+  const lo = Math.floor(pos), hi = Math.ceil(pos);
+  return s[lo] + (s[hi] - s[lo]) * (pos - lo);
+}
+
+/** n, median, p95, min and max of `xs`. */
+export function stats(xs) {
+  return {
+    n: xs.length,
+    median: quantile(xs, 0.5),
+    p95: quantile(xs, 0.95),
+    min: xs.length ? Math.min(...xs) : null,
+    max: xs.length ? Math.max(...xs) : null,
+  };
+}
+
+/** Exit 2 with a message unless `dist` holds a built page. */
+export function requireBuild(dist, script) {
+  if (!existsSync(join(dist, 'index.html'))) {
+    console.error(`${script}: ${dist}/index.html is missing: run \`trunk build --release\` first`);
+    process.exit(2);
+  }
+}
+
+/**
+ * Serve `dist` on 127.0.0.1:`port` — `python3 -m http.server` (no compression) or, with
+ * `compressed`, scripts/serve-compressed.py (gzip/br, as static hosts serve) — and wait
+ * until it answers. Returns `{ base, stop }`.
+ */
+export async function serve(dist, port, compressed = false) {
+  const args = compressed
+    ? [join(root, 'scripts', 'serve-compressed.py'), '--port', String(port), '--dir', dist]
+    : ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', dist];
+  const server = spawn('python3', args, { stdio: 'ignore' });
+  const base = `http://127.0.0.1:${port}/`;
+  for (let i = 0; i < 100; i++) {
+    try {
+      if ((await fetch(base + 'index.html')).ok) return { base, stop: () => server.kill() };
+    } catch { /* not up yet */ }
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  server.kill();
+  throw new Error(`static server on ${base} did not start`);
+}
+
+/** Debian's Chromium, headless (CHROMIUM overrides the path). */
+export function launchChromium() {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    headless: true,
+    args: ['--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync'],
+  });
+}
