@@ -88,7 +88,7 @@ pub fn pack(points: &[CurvePoint]) -> Vec<u8> {
 
 /// The points of a block made by [`pack`].
 pub fn unpack(bytes: &[u8]) -> Result<Vec<CurvePoint>, PackError> {
-    if bytes.len() % POINT_BYTES != 0 {
+    if !bytes.len().is_multiple_of(POINT_BYTES) {
         return Err(PackError::Length(bytes.len()));
     }
     let mut points = Vec::with_capacity(bytes.len() / POINT_BYTES);
@@ -179,7 +179,7 @@ impl Wire {
             c: curve.c,
             folds: curve.folds.clone(),
             window: curve.window,
-            note: curve.note.clone(),
+            note: curve.note,
         }
     }
 

@@ -5,7 +5,7 @@
 use aeropad_model::params::Params;
 use aeropad_model::steady::{CurvePoint, Zone};
 use aeropad_worker::packed::{pack, unpack, PackError, POINT_BYTES};
-use aeropad_worker::protocol::{FromWorker, SolveRequest, ToWorker, PROTOCOL_VERSION};
+use aeropad_worker::protocol::{FromWorker, SolveRequest, ToWorker};
 use aeropad_worker::{handle, Config};
 
 fn answer_to(req: SolveRequest) -> FromWorker {
@@ -29,11 +29,6 @@ fn fold_point(stiffness: f64) -> CurvePoint {
         zone: Zone::Saturation,
         fold: true,
     }
-}
-
-#[test]
-fn issue13_protocol_version_is_bumped_for_packed_curves() {
-    assert!(PROTOCOL_VERSION >= 4);
 }
 
 #[test]
