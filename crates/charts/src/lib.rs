@@ -254,7 +254,14 @@ pub struct Scene {
     pub scale: f64,
     /// Draw the chart's title inside the drawing (useful in PNG exports). Default true.
     pub title: bool,
+    /// Curves drawn thin and dashed in their series' colours for comparison (the
+    /// lumped film's curves when [`Scene::series`] come from the 2-D film), with one
+    /// legend entry [`LEGEND_COMPARISON`]. Not used for the axis ranges. Default empty.
+    pub comparison: Vec<Series>,
 }
+
+/// Legend text of [`Scene::comparison`].
+pub const LEGEND_COMPARISON: &str = "lumped film (dashed)";
 
 impl Default for Scene {
     fn default() -> Self {
@@ -268,6 +275,7 @@ impl Default for Scene {
             dark: false,
             scale: 1.0,
             title: true,
+            comparison: Vec::new(),
         }
     }
 }

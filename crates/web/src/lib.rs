@@ -60,6 +60,7 @@ pub mod draw;
 pub mod draw_lab;
 pub mod effects;
 pub mod export;
+pub mod film;
 pub mod fmt;
 pub mod lab;
 pub mod link;

@@ -33,6 +33,8 @@ pub enum Msg {
     Preset(&'static str),
     /// "Reset all".
     ResetAll,
+    /// The film-model select's value (`lumped`, `reynolds`; issue 11).
+    Film(String),
     /// Pointer at backend pixel (`x`, `y`) of steady chart `chart` (hover or press).
     Pointer {
         /// Steady chart index.

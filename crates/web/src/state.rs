@@ -11,6 +11,7 @@
 //! [`check_field`] is the rule of the number fields: exactly the key table's
 //! `min..=max` (the same [`Key::check`] the URL codec and the CLI use).
 
+use aeropad_model::film2d::Film;
 use aeropad_model::params::{self, Key, ParamError, Params};
 use aeropad_model::presets::{self, Preset};
 use aeropad_model::query::{
@@ -19,7 +20,7 @@ use aeropad_model::query::{
 use aeropad_worker::protocol::{same_configuration, FamilyMember};
 
 /// Non-parameter query keys this page understands.
-pub const EXTRA_KEYS: &[&str] = &["preset", "load", "step", "pin"];
+pub const EXTRA_KEYS: &[&str] = &["preset", "load", "step", "pin", "film"];
 
 /// Most link problems listed one by one (the rest are counted in [`Restored::unlisted`]).
 pub const MAX_LISTED: usize = MAX_ERRORS;
@@ -78,6 +79,8 @@ pub struct PageState {
     pub step_n: Option<f64>,
     /// Pinned configurations, in pinning order (at most [`MAX_PINS`]).
     pub pins: Vec<Pin>,
+    /// The film model of the steady curves (URL `film`; issue 11).
+    pub film: Film,
 }
 
 /// A problem found in a link: the key it is about and one line for the user.
@@ -151,6 +154,9 @@ impl PageState {
         if let Some(s) = self.step_n {
             extras.push(("step", format_number(s)));
         }
+        if self.film != Film::Lumped {
+            extras.push(("film", self.film.as_str().to_string()));
+        }
         // Each pin's own query, percent-encoded by encode_query as a value.
         for p in &self.pins {
             extras.push(("pin", encode_query(&p.params, &[])));
@@ -223,6 +229,7 @@ impl PageState {
             }
         }
         problems.extend(lab_problems);
+        let film = crate::film::restore_film(&q.extras, &mut problems);
         let Some(preset) = preset else {
             let state = PageState {
                 params: q.params,
@@ -230,6 +237,7 @@ impl PageState {
                 load_n,
                 step_n,
                 pins,
+                film,
             };
             return (state, problems, codec_listed, codec_total);
         };
@@ -257,6 +265,7 @@ impl PageState {
             load_n,
             step_n,
             pins,
+            film,
         };
         (state, problems, codec_listed, codec_total)
     }

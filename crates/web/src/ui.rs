@@ -128,6 +128,8 @@ pub struct Ui {
     pub presets: Vec<(&'static str, HtmlButtonElement)>,
     /// Description of the active preset.
     pub preset_desc: HtmlElement,
+    /// The film-model select (issue 11).
+    pub film: web_sys::HtmlSelectElement,
     /// Where link problems are listed (each a `role="alert"` paragraph).
     pub link_alerts: HtmlElement,
     /// The worker's error (`role="alert"`), hidden when there is none.
@@ -190,6 +192,7 @@ impl Ui {
             controls,
             presets,
             preset_desc: by_id(doc, "preset-desc")?,
+            film: by_id(doc, "film")?,
             link_alerts: by_id(doc, "link-alerts")?,
             worker_alert: by_id(doc, "worker-alert")?,
             status: by_id(doc, "status")?,

@@ -67,6 +67,7 @@ fn controls(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
     for (name, button) in &ui.presets {
         on_msg(button, "click", d, Msg::Preset(name))?;
     }
+    on_el(&ui.film, "change", d, |e| Msg::Film(e.value()))?;
     on_msg(&ui.reset_all, "click", d, Msg::ResetAll)
 }
 

@@ -3,6 +3,7 @@
 //! carries out the test-only [`Fault`]s when the worker was started to honour them.
 //! Pure Rust (the clock is passed in), so native tests exercise exactly this code.
 
+use crate::film;
 use crate::protocol::{
     same_configuration, Curves, Fault, FromWorker, LabRequest, LabResult, MemberCurve, Predicted,
     SolveRequest, Timings, ToWorker, TuneTarget, Tuned, WorkerError, MAX_HANG_MS,
@@ -105,8 +106,7 @@ fn solve(req: &SolveRequest, clock: &dyn Fn() -> f64) -> Result<Curves, WorkerEr
         None => (req.params, None),
     };
     let tune_ms = clock() - t0;
-    let primary =
-        solve_curve(&params, &req.options).map_err(|e| WorkerError::from_solve(&e, None))?;
+    let primary = film::curve(&params, &req.options, req.film, None)?;
     let t1 = clock();
     let mut family = Vec::with_capacity(req.family.len());
     for m in &req.family {
@@ -114,8 +114,7 @@ fn solve(req: &SolveRequest, clock: &dyn Fn() -> f64) -> Result<Curves, WorkerEr
         let curve = if is_primary {
             primary.clone()
         } else {
-            solve_curve(&m.params, &req.options)
-                .map_err(|e| WorkerError::from_solve(&e, Some(&m.label)))?
+            film::curve(&m.params, &req.options, req.film, Some(&m.label))?
         };
         family.push(MemberCurve {
             label: m.label.clone(),
@@ -132,9 +131,12 @@ fn solve(req: &SolveRequest, clock: &dyn Fn() -> f64) -> Result<Curves, WorkerEr
     } else {
         None
     };
+    let lumped = film::lumped_comparison(req, &params, &family)?;
     let t3 = clock();
+    // The dynamics stay lumped: with the 2-D film the lab runs on the lumped curve.
+    let lab_curve = lumped.as_ref().map_or(&primary, |l| &l.primary);
     let lab = match &req.lab {
-        Some(lab) => Some(run_lab(&params, &primary, lab)?),
+        Some(lab) => Some(run_lab(&params, lab_curve, lab)?),
         None => None,
     };
     let t4 = clock();
@@ -151,6 +153,7 @@ fn solve(req: &SolveRequest, clock: &dyn Fn() -> f64) -> Result<Curves, WorkerEr
             passive_ms: t3 - t2,
             lab_ms: t4 - t3 + tune_ms,
         },
+        lumped,
     })
 }
 

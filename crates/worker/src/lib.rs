@@ -8,6 +8,7 @@
 #![warn(missing_docs)]
 
 pub mod compute;
+pub mod film;
 pub mod js;
 pub mod protocol;
 

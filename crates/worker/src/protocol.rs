@@ -16,12 +16,17 @@
 //! stiffness), and a [`TuneTarget`] answered in [`Curves::tuned`] (the primary
 //! configuration is tuned for infinite stiffness before anything is traced).
 //!
+//! Version 4 adds the film model (issue 11): [`SolveRequest::film`] = `Reynolds` traces
+//! the curves with the 2-D film and also answers the lumped film's curves in
+//! [`Curves::lumped`] for comparison; the lab (dynamics) stays on the lumped curve.
+//!
 //! Failure: a panic in the worker posts [`FromWorker::Panicked`] just before the wasm
 //! traps; the page then restarts the worker. [`ToWorker::Fault`] provokes a panic or a
 //! hang for the end-to-end tests and is honoured only by a worker started under the name
 //! [`TEST_FAULTS_WORKER_NAME`] (the page does that only for a test harness, never for a link).
 
 use aeropad_model::dynamics::{DynamicStiffness, DynamicsError, Stability, Transient};
+use aeropad_model::film2d::{Film, Film2dError};
 use aeropad_model::params::{ParamError, Params, KEYS};
 use aeropad_model::query::format_number;
 use aeropad_model::steady::{CurveOptions, CurvePoint, SteadyCurve};
@@ -31,7 +36,7 @@ use thiserror::Error;
 
 /// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
 /// worker that speaks another one (a stale cached worker after a deploy).
-pub const PROTOCOL_VERSION: u32 = 3;
+pub const PROTOCOL_VERSION: u32 = 4;
 
 /// Most family members one request may carry (a preset family, later pinned configurations).
 pub const MAX_FAMILY: usize = 12;
@@ -94,6 +99,9 @@ pub struct SolveRequest {
     /// Tune the primary configuration for infinite stiffness first: the curves (and the
     /// lab) are then those of the tuned configuration, reported in [`Curves::tuned`].
     pub tune: Option<TuneTarget>,
+    /// The film model of the curves (issue 11). Default [`Film::Lumped`].
+    #[serde(default)]
+    pub film: Film,
 }
 
 /// Longest step-response duration a request may ask for \[s\].
@@ -218,6 +226,19 @@ pub struct Curves {
     pub tuned: Option<Tuned>,
     /// Where the worker's time went.
     pub timings: Timings,
+    /// With [`SolveRequest::film`] = `Reynolds`: the same curves with the lumped film,
+    /// for comparison (the lab ran on these). `None` with the lumped film.
+    #[serde(default)]
+    pub lumped: Option<LumpedCurves>,
+}
+
+/// The lumped film's curves next to a 2-D film answer ([`Curves::lumped`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LumpedCurves {
+    /// The primary configuration's lumped curve.
+    pub primary: SteadyCurve,
+    /// One lumped curve per family member, in request order.
+    pub family: Vec<MemberCurve>,
 }
 
 /// The outcome of a [`TuneTarget`] request.
@@ -374,6 +395,26 @@ impl WorkerError {
         }
     }
 
+    /// A 2-D film failure (issue 11): a parameter error names its key (`n` for a count
+    /// of orifices other than 4), anything else is a solve failure.
+    pub fn from_film(err: &Film2dError, member: Option<&str>) -> Self {
+        match err {
+            Film2dError::Solve(e) => Self::from_solve(e, member),
+            _ => WorkerError {
+                kind: match err {
+                    Film2dError::Orifices { .. } => ErrorKind::Param,
+                    _ => ErrorKind::Solve,
+                },
+                key: matches!(err, Film2dError::Orifices { .. }).then(|| err.field().to_string()),
+                member: member.map(str::to_string),
+                message: match member {
+                    Some(m) => format!("{m}: {err}"),
+                    None => err.to_string(),
+                },
+            },
+        }
+    }
+
     /// A dynamics failure (of the primary configuration's lab).
     pub fn from_dynamics(err: &DynamicsError) -> Self {
         match err {
@@ -418,6 +459,7 @@ impl SolveRequest {
             options: CurveOptions::default(),
             lab: None,
             tune: None,
+            film: Film::Lumped,
         }
     }
 

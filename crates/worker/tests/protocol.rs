@@ -82,6 +82,7 @@ fn every_message_round_trips() {
             ..LabRequest::default()
         }),
         tune: Some(TuneTarget::Xn),
+        film: aeropad_model::film2d::Film::Reynolds,
     });
     assert_eq!(round_trip(&solve), solve);
 
@@ -121,6 +122,7 @@ fn every_message_round_trips() {
                 passive_ms: 1.25,
                 lab_ms: 0.0,
             },
+            lumped: None,
         },
     };
     let back = round_trip(&done);

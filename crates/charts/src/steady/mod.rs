@@ -5,6 +5,7 @@
 //! Files: this one the points, the scene checks and the order of the layers;
 //! `ranges` the axis ranges, `layers` each layer.
 
+mod comparison;
 mod layers;
 mod ranges;
 
@@ -284,6 +285,7 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
 
     add_passive(&b, &mut fig);
     let negative = add_negative(&b, &mut fig);
+    comparison::add_comparison(&b, &mut fig);
     add_series(&b, &mut fig);
     let unstable = add_unstable(&b, &mut fig);
     let fold = add_folds(&b, &mut fig);
@@ -295,6 +297,7 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
         unstable,
     };
     add_legend(&b, &mut fig, highlights);
+    comparison::add_comparison_legend(&b, &mut fig);
     Ok(fig)
 }
 

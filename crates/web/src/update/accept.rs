@@ -19,8 +19,14 @@ pub(super) fn accept(m: &mut Model, fx: &mut Effects, curves: Curves) {
     let picked_h = m.picked_point().map(|p| p.h);
     let old_series = m.picked.map(|p| p.series);
     let series = series_of(m, curves.family, curves.primary);
+    // With the 2-D film: the lumped curves, dashed, in the same series order.
+    let comparison = curves
+        .lumped
+        .map(|l| series_of(m, l.family, l.primary))
+        .unwrap_or_default();
     let lab = curves.lab;
-    let stability = stability_marks(lab.as_ref(), &series);
+    // The lab's stability flags belong to the lumped curve (the dynamics stay lumped).
+    let stability = stability_marks(lab.as_ref(), &series).filter(|_| comparison.is_empty());
     let unstable = lab
         .as_ref()
         .and_then(|l| l.along.as_ref().ok())
@@ -39,6 +45,7 @@ pub(super) fn accept(m: &mut Model, fx: &mut Effects, curves: Curves) {
         passive,
         operating: lab.as_ref().map(|l| l.operating),
         stability,
+        comparison,
         ..Scene::default()
     };
     // Without a lab (curves-only answer during a drag) the previous lab stays on its

@@ -75,6 +75,7 @@ fn set_key(m: &mut Model, fx: &mut Effects, i: usize, value: f64, source: Source
 /// compare against.
 fn set_state(m: &mut Model, fx: &mut Effects, mut state: PageState) {
     state.pins = std::mem::take(&mut m.state.pins);
+    state.film = m.state.film;
     m.state = state;
     fx.render(Render::ClearControlErrors);
     fx.render(Render::Controls { typing: None });

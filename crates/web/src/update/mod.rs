@@ -30,6 +30,12 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         | Msg::ResetKey(_)
         | Msg::Preset(_)
         | Msg::ResetAll => controls::parameters(m, msg, &mut fx),
+        Msg::Film(v) => {
+            if let Some(f) = aeropad_model::film2d::Film::parse(&v) {
+                m.state.film = f;
+                state_changed(m, &mut fx);
+            }
+        }
         Msg::LoadRange(_)
         | Msg::LoadTyped(_)
         | Msg::StepRange(_)

@@ -203,3 +203,25 @@ fn issue13_curves_seq_counts_only_new_answers() {
     assert!(fx.draw.steady && fx.draw.lab_frame);
     assert_eq!((m.render_seq, m.curves_seq), (2, 1));
 }
+
+#[test]
+fn issue11_film_choice_reaches_the_request_the_url_and_the_dashed_comparison() {
+    use aeropad_model::film2d::Film;
+    let (mut m, first) = started();
+    assert_eq!(first.film, Film::Lumped);
+    settle(&mut m, &first);
+    assert!(m.scene.as_ref().expect("scene").comparison.is_empty());
+    m.now_ms += 5000.0;
+    let fx = update(&mut m, Msg::Film("reynolds".into()));
+    let req = only_solve(&fx);
+    assert_eq!(req.film, Film::Reynolds);
+    assert!(m.state.to_query().contains("film=reynolds"));
+    settle(&mut m, &req);
+    let scene = m.scene.as_ref().expect("scene");
+    assert_eq!(scene.comparison.len(), scene.series.len());
+    assert_ne!(scene.comparison[0].curve, scene.series[0].curve);
+    // An unknown value changes nothing.
+    let fx = update(&mut m, Msg::Film("fem".into()));
+    assert_eq!(fx.solves().count(), 0);
+    assert_eq!(m.state.film, Film::Reynolds);
+}

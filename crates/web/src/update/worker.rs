@@ -90,12 +90,14 @@ pub(super) fn request(m: &mut Model, fx: &mut Effects) {
     // its own parameters changed (it is 40 % of an answer's points).
     let with_passive = m.drawn_passive.as_ref() != Some(&passive_pad_params(&state.params));
     let params = state.params;
+    let film = state.film;
     m.requested_curves = Some(curves_key);
     let req = m.scheduler.submit(|id| SolveRequest {
         family,
         passive: with_passive,
         lab: with_lab.then_some(lab),
         tune,
+        film,
         ..SolveRequest::new(id, params)
     });
     if let Some(req) = req {

@@ -23,6 +23,7 @@ pub fn show_state(ui: &Ui, m: &Model, typing: Option<usize>) {
         .map(|p| format!("{}: {}", p.name, p.description))
         .unwrap_or_default();
     set_text(&ui.preset_desc, &desc);
+    ui.film.set_value(state.film.as_str());
     let lab = &ui.lab;
     let step = format_number(state.step());
     lab.step.set_value(&step);

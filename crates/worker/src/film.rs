@@ -1,0 +1,102 @@
+//! The film model of a request (issue 11): curves with the lumped or the 2-D film, and
+//! the lumped comparison curves next to a 2-D answer.
+
+use crate::protocol::{LumpedCurves, MemberCurve, SolveRequest, WorkerError};
+use aeropad_model::film2d::{curve_with_film, Film};
+use aeropad_model::params::Params;
+use aeropad_model::steady::{CurveOptions, SteadyCurve};
+
+/// The steady curve of `params` with `film`; errors name `member` (None: primary).
+pub fn curve(
+    params: &Params,
+    opts: &CurveOptions,
+    film: Film,
+    member: Option<&str>,
+) -> Result<SteadyCurve, WorkerError> {
+    curve_with_film(params, opts, film).map_err(|e| WorkerError::from_film(&e, member))
+}
+
+/// With the 2-D film: the lumped curves of the primary configuration and the family
+/// (a member that is the primary reuses its lumped curve). `None` with the lumped film.
+pub fn lumped_comparison(
+    req: &SolveRequest,
+    params: &Params,
+    family: &[MemberCurve],
+) -> Result<Option<LumpedCurves>, WorkerError> {
+    if req.film == Film::Lumped {
+        return Ok(None);
+    }
+    let lumped_primary = curve(params, &req.options, Film::Lumped, None)?;
+    let mut out = Vec::with_capacity(family.len());
+    for (m, traced) in req.family.iter().zip(family) {
+        let c = if traced.primary {
+            lumped_primary.clone()
+        } else {
+            curve(&m.params, &req.options, Film::Lumped, Some(&m.label))?
+        };
+        out.push(MemberCurve {
+            label: m.label.clone(),
+            primary: traced.primary,
+            curve: c,
+        });
+    }
+    Ok(Some(LumpedCurves {
+        primary: lumped_primary,
+        family: out,
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::compute::handle;
+    use crate::compute::Config;
+    use crate::protocol::{FromWorker, SolveRequest, ToWorker};
+    use aeropad_model::film2d::Film;
+    use aeropad_model::params::Params;
+    use aeropad_model::steady::CurveOptions;
+
+    fn solve(film: Film, n: u32) -> FromWorker {
+        let mut req = SolveRequest::new(
+            1,
+            Params {
+                n,
+                ..Params::default()
+            },
+        );
+        req.film = film;
+        req.passive = false;
+        req.options = CurveOptions {
+            min_points: 30,
+            max_points: 60,
+            ..CurveOptions::default()
+        };
+        handle(&ToWorker::Solve(req), Config::default(), &|| 0.0).expect("answer")
+    }
+
+    #[test]
+    fn issue11_reynolds_answers_the_2d_curve_and_the_lumped_one() {
+        let FromWorker::Done { curves: l, .. } = solve(Film::Lumped, 4) else {
+            panic!("lumped failed")
+        };
+        let FromWorker::Done { curves: r, .. } = solve(Film::Reynolds, 4) else {
+            panic!("reynolds failed")
+        };
+        assert!(l.lumped.is_none());
+        let cmp = r.lumped.expect("lumped comparison");
+        assert_eq!(cmp.primary, l.primary, "the comparison is the lumped curve");
+        assert_ne!(r.primary, l.primary, "the 2-D curve differs");
+        assert!(r
+            .primary
+            .points
+            .iter()
+            .all(|p| p.load.is_finite() && p.h > 0.0));
+    }
+
+    #[test]
+    fn issue11_reynolds_with_other_than_four_orifices_names_n() {
+        let FromWorker::Failed { error, .. } = solve(Film::Reynolds, 6) else {
+            panic!("n = 6 must fail with the 2-D film")
+        };
+        assert_eq!(error.key.as_deref(), Some("n"));
+    }
+}
