@@ -15,7 +15,7 @@ use aeropad_model::dynamics::{
 };
 use aeropad_model::ode::State;
 use aeropad_model::params::Params;
-use aeropad_model::steady::{point_on_curve, solve_curve, solve_passive, SteadyCurve, Tracer};
+use aeropad_model::steady::{point_on_curve, solve_passive, SteadyCurve, Tracer};
 use aeropad_model::tune::{km_for_infinite_stiffness, xn_for_infinite_stiffness};
 
 /// How this worker was started.
