@@ -31,6 +31,9 @@ pub fn draw(ui: &Ui, m: &mut Model, what: Draw) {
     if what.lab_frame {
         draw_lab::frame(ui, m, dpr);
     }
+    if what.pressure {
+        crate::draw_pressure::pressure(ui, m, dpr);
+    }
 }
 
 /// The four charts of the current scene at the canvases' current size, the status line
@@ -57,12 +60,20 @@ fn steady(ui: &Ui, m: &mut Model, dpr: f64) {
         .set_attribute("data-curves-seq", &m.curves_seq.to_string());
     crate::classroom_dom::after_steady(ui, m);
     let draw_ms = now_ms() - t0;
+    // The worker's times of the drawn answer, for scripts/web-bench-film.mjs.
+    let _ = ui
+        .status
+        .set_attribute("data-worker-ms", &format!("{:.1}", m.last_worker_ms));
+    let _ = ui
+        .status
+        .set_attribute("data-primary-ms", &format!("{:.1}", m.last_primary_ms));
     set_text(
         &ui.status,
         &format!(
-            "Model worker: {} ms for {} points (lab {} ms) · charts drawn in {} ms",
+            "Model worker: {} ms for {} points (primary curve {} ms, lab {} ms) · charts drawn in {} ms",
             sig(m.last_worker_ms, 3),
             m.last_points,
+            sig(m.last_primary_ms, 3),
             sig(m.last_lab_ms, 3),
             sig(draw_ms, 3)
         ),

@@ -59,6 +59,8 @@ pub struct Draw {
     pub dynstiff: bool,
     /// The step charts and the schematic at the animation clock, with the lab readouts.
     pub lab_frame: bool,
+    /// The pressure map (`#chart-pressure`) and its texts.
+    pub pressure: bool,
 }
 
 /// One panel's DOM writes (each reads the model when applied).
@@ -110,6 +112,8 @@ pub enum Render {
         /// Dynamically unstable points of it.
         unstable: usize,
     },
+    /// The pressure map's hover readout.
+    PressureReadout,
     /// `data-worker-gen` on `<body>`.
     WorkerGen(u32),
 }

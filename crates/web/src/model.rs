@@ -3,10 +3,13 @@
 //! [`crate::update`] changes it, the panels in [`crate::view`] read it.
 
 use crate::lab::{Clock, Play};
+use crate::pressure::{FieldSlot, FieldView};
 use crate::schedule::{Scheduler, Watchdog};
 use crate::state::PageState;
 use crate::ui::CHARTS;
+use aeropad_charts::pressure::PressureLayout;
 use aeropad_charts::{Layout, Scene};
+use aeropad_model::film2d::Film;
 use aeropad_model::params::Params;
 use aeropad_model::query::format_number;
 use aeropad_model::steady::CurvePoint;
@@ -75,6 +78,8 @@ pub struct Model {
     pub url_timer: bool,
     /// Worker time, point count and lab time of the drawn answer, for the status line.
     pub last_worker_ms: f64,
+    /// The primary curve's time in the worker for the drawn answer \[ms\].
+    pub last_primary_ms: f64,
     /// Points of the drawn answer.
     pub last_points: usize,
     /// Lab time of the drawn answer \[ms\].
@@ -109,6 +114,18 @@ pub struct Model {
     pub duration_s: f64,
     /// Tables shown, announcement pending ([`crate::classroom`]).
     pub class: crate::classroom::ClassState,
+    /// The pressure map's field requests (issue 11).
+    pub field: FieldSlot,
+    /// Film, operating load and configuration of the newest wanted field.
+    pub field_for: (Film, f64, Params),
+    /// The drawn pressure field.
+    pub field_view: Option<FieldView>,
+    /// The pressure map's layout as last drawn (`None`: not drawn).
+    pub pressure_layout: Option<PressureLayout>,
+    /// Pointer over the pressure map \[backend px\] (`None`: not over it).
+    pub pressure_hover: Option<(f64, f64)>,
+    /// Pressure fields drawn so far (`data-field-seq` on `#chart-pressure`).
+    pub field_seq: u64,
 }
 
 impl Model {
@@ -132,6 +149,7 @@ impl Model {
             url_written_at: f64::NEG_INFINITY,
             url_timer: false,
             last_worker_ms: 0.0,
+            last_primary_ms: 0.0,
             last_points: 0,
             last_lab_ms: 0.0,
             lab_dirty: true,
@@ -154,6 +172,12 @@ impl Model {
             tune_next: None,
             duration_s: DEFAULT_DURATION_S,
             class: Default::default(),
+            field: FieldSlot::default(),
+            field_for: (Film::Lumped, 0.0, Params::default()),
+            field_view: None,
+            pressure_layout: None,
+            pressure_hover: None,
+            field_seq: 0,
         }
     }
 

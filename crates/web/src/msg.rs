@@ -44,6 +44,8 @@ pub enum Msg {
         /// Backend pixel y.
         y: f64,
     },
+    /// Pointer over the pressure map at backend pixel (`x`, `y`); `None`: it left.
+    PressurePointer(Option<(f64, f64)>),
     /// A click on the load chart at backend pixel (`x`, `y`): the operating point moves.
     LoadChartClick {
         /// Backend pixel x.

@@ -6,6 +6,7 @@
 //!
 //! Pure state machines (no DOM, time passed in as milliseconds), unit-tested natively.
 
+use aeropad_model::film2d::Film;
 use aeropad_worker::protocol::SolveRequest;
 
 /// How long the worker may take to answer one request before it counts as hung \[ms\].
@@ -18,6 +19,17 @@ pub const STARTUP_TIMEOUT_MS: f64 = 20_000.0;
 /// Losses in a row (crash, hang, no `Ready`) without a `Ready` in between after which
 /// the worker is not restarted any more.
 pub const MAX_LOSSES_IN_A_ROW: u32 = 3;
+
+/// How long the worker may take to answer `req` \[ms\]: `answer_ms`, and with the 2-D
+/// film as much again for each curve it traces with it (the primary and every family
+/// member; one 2-D curve takes 1.4–1.8 s in the worker on this machine, README
+/// "Distributed film"), so a preset family with the 2-D film does not count as hung.
+pub fn answer_budget_ms(req: &SolveRequest, answer_ms: f64) -> f64 {
+    match req.film {
+        Film::Lumped => answer_ms,
+        Film::Reynolds => answer_ms * (2 + req.family.len()) as f64,
+    }
+}
 
 /// What to do with an answer that just arrived.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -190,6 +202,7 @@ pub struct Watchdog {
     /// Startup timeout \[ms\].
     pub startup_ms: f64,
     deadline: Option<(f64, Awaited)>,
+    budget_ms: f64,
 }
 
 impl Default for Watchdog {
@@ -205,6 +218,7 @@ impl Watchdog {
             answer_ms,
             startup_ms,
             deadline: None,
+            budget_ms: answer_ms,
         }
     }
 
@@ -215,7 +229,18 @@ impl Watchdog {
 
     /// Request `id` was posted at `now` (one request is in flight at a time).
     pub fn posted(&mut self, id: u64, now: f64) {
-        self.deadline = Some((now + self.answer_ms, Awaited::Answer(id)));
+        self.posted_within(id, now, self.answer_ms);
+    }
+
+    /// Request `id` was posted at `now` and may take `ms` (see [`answer_budget_ms`]).
+    pub fn posted_within(&mut self, id: u64, now: f64, ms: f64) {
+        self.budget_ms = ms;
+        self.deadline = Some((now + ms, Awaited::Answer(id)));
+    }
+
+    /// How long the request in flight may take \[ms\] (the last one posted).
+    pub fn budget_ms(&self) -> f64 {
+        self.budget_ms
     }
 
     /// The awaited `Ready` or answer arrived: nothing is awaited.
@@ -387,5 +412,21 @@ mod tests {
         w.satisfied();
         assert_eq!(w.overdue(1e9), None);
         assert_eq!(Watchdog::default().answer_ms, ANSWER_TIMEOUT_MS);
+        // A 2-D film request with a family of three has five curves' worth of time.
+        let mut r = req(9);
+        assert_eq!(answer_budget_ms(&r, 5_000.0), 5_000.0);
+        r.film = Film::Reynolds;
+        r.family = vec![
+            aeropad_worker::protocol::FamilyMember {
+                label: "m".into(),
+                params: Params::default(),
+            };
+            3
+        ];
+        assert_eq!(answer_budget_ms(&r, 5_000.0), 25_000.0);
+        w.posted_within(9, 10_000.0, 25_000.0);
+        assert_eq!(w.overdue(34_999.0), None);
+        assert_eq!(w.overdue(35_000.0), Some(Awaited::Answer(9)));
+        assert_eq!(w.budget_ms(), 25_000.0);
     }
 }

@@ -154,6 +154,21 @@ pub struct Ui {
     pub export_csv: HtmlButtonElement,
     /// The teaching panels.
     pub lab: LabUi,
+    /// The pressure map (issue 11).
+    pub pressure: PressureUi,
+}
+
+/// The pressure map's elements.
+#[derive(Debug, Clone)]
+pub struct PressureUi {
+    /// `#chart-pressure` (carries `data-field-seq`, `data-field-ms`).
+    pub canvas: HtmlCanvasElement,
+    /// What the map shows: the operating point and the 2-D film's totals there.
+    pub summary: HtmlElement,
+    /// The hover readout of p.
+    pub readout: HtmlElement,
+    /// Why the field could not be solved (`role="alert"`), hidden when it could.
+    pub alert: HtmlElement,
 }
 
 impl Ui {
@@ -213,6 +228,12 @@ impl Ui {
             copy_link: by_id(doc, "copy-link")?,
             share_url: by_id(doc, "share-url")?,
             share_box: by_id(doc, "share")?,
+            pressure: PressureUi {
+                canvas: by_id(doc, "chart-pressure")?,
+                summary: by_id(doc, "pressure-summary")?,
+                readout: by_id(doc, "pressure-readout")?,
+                alert: by_id(doc, "pressure-alert")?,
+            },
             share_msg: by_id(doc, "share-msg")?,
             export_csv: by_id(doc, "export-csv")?,
             lab: LabUi::build(doc)?,

@@ -93,6 +93,17 @@ fn charts(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
             Some(msg)
         })?;
     }
+    let c = ui.pressure.canvas.clone();
+    for event in ["pointermove", "pointerdown"] {
+        let c = c.clone();
+        on(&ui.pressure.canvas, event, d, move |ev: &PointerEvent| {
+            let at = backend_px(&c, ev.offset_x() as f64, ev.offset_y() as f64);
+            Some(Msg::PressurePointer(Some(at)))
+        })?;
+    }
+    on(&c, "pointerleave", d, |_: &PointerEvent| {
+        Some(Msg::PressurePointer(None))
+    })?;
     let c = ui.canvases[0].clone();
     on(&ui.canvases[0], "click", d, move |ev: &MouseEvent| {
         let (x, y) = backend_px(&c, ev.offset_x() as f64, ev.offset_y() as f64);

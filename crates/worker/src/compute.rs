@@ -53,6 +53,7 @@ pub fn handle(msg: &ToWorker, config: Config, clock: &dyn Fn() -> f64) -> Option
                 error,
             },
         }),
+        ToWorker::Field(req) => Some(film::field(req, clock)),
         ToWorker::Fault(_) if !config.test_faults => Some(FromWorker::Failed {
             id: None,
             error: WorkerError::protocol(format!(

@@ -1,8 +1,11 @@
-//! The film model of a request (issue 11): curves with the lumped or the 2-D film, and
-//! the lumped comparison curves next to a 2-D answer.
+//! The film model of a request (issue 11): curves with the lumped or the 2-D film, the
+//! lumped comparison curves next to a 2-D answer, and the 2-D field at an operating
+//! point for the pressure map.
 
-use crate::protocol::{LumpedCurves, MemberCurve, SolveRequest, WorkerError};
-use aeropad_model::film2d::{curve_with_film, Film};
+use crate::protocol::{
+    FieldRequest, FromWorker, LumpedCurves, MemberCurve, SolveRequest, WorkerError,
+};
+use aeropad_model::film2d::{curve_with_film, solve_field, Film, DEFAULT_CELL};
 use aeropad_model::params::Params;
 use aeropad_model::steady::{CurveOptions, SteadyCurve};
 
@@ -44,6 +47,19 @@ pub fn lumped_comparison(
         primary: lumped_primary,
         family: out,
     }))
+}
+
+/// The answer to a [`FieldRequest`]: the 2-D field at its (P1, h) on the default grid,
+/// timed with `clock` \[ms\].
+pub fn field(req: &FieldRequest, clock: &dyn Fn() -> f64) -> FromWorker {
+    let t0 = clock();
+    let result = solve_field(&req.params, req.p1, req.h, DEFAULT_CELL)
+        .map_err(|e| WorkerError::from_film(&e, None));
+    FromWorker::Field {
+        id: req.id,
+        result,
+        ms: clock() - t0,
+    }
 }
 
 #[cfg(test)]
@@ -90,6 +106,40 @@ mod tests {
             .points
             .iter()
             .all(|p| p.load.is_finite() && p.h > 0.0));
+    }
+
+    #[test]
+    fn issue11_field_answers_the_2d_field_at_the_requested_point() {
+        use crate::protocol::FieldRequest;
+        let ask = |n: u32, h: f64| {
+            let req = FieldRequest {
+                id: 9,
+                params: Params {
+                    n,
+                    ..Params::default()
+                },
+                p1: 0.45e6,
+                h,
+            };
+            handle(&ToWorker::Field(req), Config::default(), &|| 0.0).expect("answer")
+        };
+        let FromWorker::Field { id, result, .. } = ask(4, 12e-6) else {
+            panic!("a field answer")
+        };
+        let f = result.expect("field");
+        assert_eq!(id, 9);
+        assert_eq!((f.p1, f.h), (0.45e6, 12e-6));
+        assert_eq!(f.p.len(), f.nodes.0 * f.nodes.1);
+        assert!(f.load > 0.0 && f.flow > 0.0);
+        // A thinner film at the same P1 carries more (the orifice drop is smaller).
+        let FromWorker::Field { result: thin, .. } = ask(4, 8e-6) else {
+            panic!("a field answer")
+        };
+        assert!(thin.expect("field").load > f.load);
+        let FromWorker::Field { result: bad, .. } = ask(6, 12e-6) else {
+            panic!("a field answer")
+        };
+        assert_eq!(bad.expect_err("n = 6").key.as_deref(), Some("n"));
     }
 
     #[test]

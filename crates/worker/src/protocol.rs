@@ -20,13 +20,18 @@
 //! the curves with the 2-D film and also answers the lumped film's curves in
 //! [`Curves::lumped`] for comparison; the lab (dynamics) stays on the lumped curve.
 //!
+//! Version 4 also adds the pressure map (issue 11): [`ToWorker::Field`] asks for the 2-D
+//! film's field at one operating point (P1, h), answered by [`FromWorker::Field`]. The
+//! page asks for it only when no curve request is in flight or waiting, so the field
+//! never delays the curves; only the answer to its newest field request is drawn.
+//!
 //! Failure: a panic in the worker posts [`FromWorker::Panicked`] just before the wasm
 //! traps; the page then restarts the worker. [`ToWorker::Fault`] provokes a panic or a
 //! hang for the end-to-end tests and is honoured only by a worker started under the name
 //! [`TEST_FAULTS_WORKER_NAME`] (the page does that only for a test harness, never for a link).
 
 use aeropad_model::dynamics::{DynamicStiffness, DynamicsError, Stability, Transient};
-use aeropad_model::film2d::{Film, Film2dError};
+use aeropad_model::film2d::{FieldSolution, Film, Film2dError};
 use aeropad_model::params::{ParamError, Params, KEYS};
 use aeropad_model::query::format_number;
 use aeropad_model::steady::{CurveOptions, CurvePoint, SteadyCurve};
@@ -60,10 +65,26 @@ pub const MAX_HANG_MS: u32 = 120_000;
 pub enum ToWorker {
     /// Trace the characteristic of a configuration, its family and the passive pad.
     Solve(SolveRequest),
+    /// The 2-D film's pressure field at one operating point (issue 11).
+    Field(FieldRequest),
     /// Test only: misbehave on purpose, so that the page's recovery can be tested.
     /// Refused with [`FromWorker::Failed`] (`id: None`, [`ErrorKind::Protocol`]) unless
     /// the worker runs under [`TEST_FAULTS_WORKER_NAME`].
     Fault(Fault),
+}
+
+/// The 2-D film at one operating point, for the pressure map ([`ToWorker::Field`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FieldRequest {
+    /// Field request id, strictly increasing per page (its own sequence, not the
+    /// curves'); echoed in the answer.
+    pub id: u64,
+    /// The configuration, SI.
+    pub params: Params,
+    /// Valve pressure P1 of the operating point \[Pa\].
+    pub p1: f64,
+    /// Gap h of the operating point \[m\].
+    pub h: f64,
 }
 
 /// A deliberate worker failure (test only, see [`ToWorker::Fault`]).
@@ -192,6 +213,16 @@ pub enum FromWorker {
         id: u64,
         /// The traced curves.
         curves: Curves,
+    },
+    /// The answer to [`ToWorker::Field`] `id`: the field on the default 0.25 mm grid,
+    /// or why it cannot be solved (e.g. `n` ≠ 4), and the worker's time for it.
+    Field {
+        /// The field request's id.
+        id: u64,
+        /// The field at (P1, h) (quarter pad, whole-pad totals).
+        result: Result<FieldSolution, WorkerError>,
+        /// Computing time in the worker \[ms\].
+        ms: f64,
     },
     /// Request `id` could not be answered (`None`: the message itself could not be decoded).
     Failed {

@@ -12,9 +12,9 @@ use aeropad_model::steady::{CurveOptions, CurvePoint, SteadyCurve, Zone};
 use aeropad_worker::compute::Config;
 use aeropad_worker::js::{from_js, to_js};
 use aeropad_worker::protocol::{
-    Curves, ErrorKind, FamilyMember, Fault, FromWorker, LabRequest, MemberCurve, Predicted,
-    SolveRequest, Timings, ToWorker, TuneTarget, WorkerError, MAX_PANIC_MESSAGE, PROTOCOL_VERSION,
-    TEST_FAULTS_WORKER_NAME,
+    Curves, ErrorKind, FamilyMember, Fault, FieldRequest, FromWorker, LabRequest, MemberCurve,
+    Predicted, SolveRequest, Timings, ToWorker, TuneTarget, WorkerError, MAX_PANIC_MESSAGE,
+    PROTOCOL_VERSION, TEST_FAULTS_WORKER_NAME,
 };
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
@@ -132,6 +132,48 @@ fn every_message_round_trips() {
     };
     assert_eq!(curves.primary.points[1].stiffness, f64::INFINITY);
     assert_eq!(curves.primary.points[2].stiffness, f64::NEG_INFINITY);
+
+    let field = ToWorker::Field(FieldRequest {
+        id: 3,
+        params: Params::default(),
+        p1: 0.45e6,
+        h: 12e-6,
+    });
+    assert_eq!(round_trip(&field), field);
+    let solved = aeropad_model::film2d::FieldSolution {
+        p1: 0.45e6,
+        h: 12e-6,
+        cell: 0.25e-3,
+        nodes: (2, 2),
+        origin: (0.0, 0.0),
+        p: vec![4.0e5, 3.0e5, 2.0e5, 1.0e5],
+        flow: 2.5e-5,
+        edge_outflow: 2.5e-5,
+        g2_short: 6.0e-6,
+        g2_long: 6.5e-6,
+        load: 210.5,
+        p2_short: 4.1e5,
+        p2_long: 4.0e5,
+        p0_mean: 3.5e5,
+        l_2d: 0.8,
+        l_paper: 0.75,
+    };
+    for result in [
+        Ok(solved),
+        Err(WorkerError {
+            kind: ErrorKind::Param,
+            key: Some("n".into()),
+            member: None,
+            message: "n = 6: the 2-D film places exactly 4 orifices".into(),
+        }),
+    ] {
+        let answer = FromWorker::Field {
+            id: 3,
+            result,
+            ms: 12.5,
+        };
+        assert_eq!(round_trip(&answer), answer);
+    }
 
     for fault in [Fault::Panic, Fault::Hang { ms: 4_000_000_000 }] {
         let msg = ToWorker::Fault(fault);

@@ -234,13 +234,33 @@ pub fn draw_pressure<DB: DrawingBackend>(
         (left as i32, (4.0 * s) as i32),
     )
     .map_err(backend)?;
-    // Heat map: blocks of at least 3 CSS px, at most ~160 across.
-    let block = (pw / 160.0).max(3.0 * s);
+    heat_map(root, map, &layout)?;
+    outlines(root, map, &layout, &fg)?;
+    draw_bar(
+        root,
+        map,
+        (l + pw + 16.0 * s, t, 14.0 * s, ph),
+        (lo, hi),
+        &fg,
+    )?;
+    Ok(layout)
+}
+
+/// The heat map over the pad: blocks of at least 3 CSS px, at most ~160 across.
+fn heat_map<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    map: &PressureMap,
+    layout: &PressureLayout,
+) -> Result<(), PressureError> {
+    let (l, t, r, b) = layout.pad_px;
+    let (pw, ph) = (r - l, b - t);
+    let (lo, hi) = layout.range_pa;
+    let block = (pw / 160.0).max(3.0 * map.scale);
     let (cols, rows) = ((pw / block).ceil() as usize, (ph / block).ceil() as usize);
-    for r in 0..rows {
+    for row in 0..rows {
         for c in 0..cols {
-            let (x0, y0) = (l + c as f64 * block, t + r as f64 * block);
-            let (x1, y1) = ((x0 + block).min(l + pw), (y0 + block).min(t + ph));
+            let (x0, y0) = (l + c as f64 * block, t + row as f64 * block);
+            let (x1, y1) = ((x0 + block).min(r), (y0 + block).min(b));
             let Some((x, y)) = layout.to_xy(0.5 * (x0 + x1), 0.5 * (y0 + y1)) else {
                 continue;
             };
@@ -253,10 +273,23 @@ pub fn draw_pressure<DB: DrawingBackend>(
             .map_err(backend)?;
         }
     }
+    Ok(())
+}
+
+/// The pad's edge, the groove loop and the four orifices, outlined in `fg`.
+fn outlines<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    map: &PressureMap,
+    layout: &PressureLayout,
+    fg: &RGBColor,
+) -> Result<(), PressureError> {
+    let s = map.scale;
+    let (l, t, r, b) = layout.pad_px;
+    let (hx, hy) = layout.half_m;
     let px = |x: f64, y: f64| {
         (
-            (l + (x + hx) / (2.0 * hx) * pw) as i32,
-            (t + (hy - y) / (2.0 * hy) * ph) as i32,
+            (l + (x + hx) / (2.0 * hx) * (r - l)) as i32,
+            (t + (hy - y) / (2.0 * hy) * (b - t)) as i32,
         )
     };
     let outline = fg.stroke_width((1.5 * s).max(1.0) as u32);
@@ -266,19 +299,13 @@ pub fn draw_pressure<DB: DrawingBackend>(
     let (la, lb) = (map.loop_m.0 / 2.0, map.loop_m.1 / 2.0);
     root.draw(&PathElement::new(rect(la, lb), outline))
         .map_err(backend)?;
+    let k = (r - l) / (2.0 * hx);
     let rad = ((map.orifice_d_m / 2.0 * k) as i32).max((3.0 * s) as i32);
     for (x, y) in [(la, 0.0), (-la, 0.0), (0.0, lb), (0.0, -lb)] {
         root.draw(&Circle::new(px(x, y), rad, outline))
             .map_err(backend)?;
     }
-    draw_bar(
-        root,
-        map,
-        (l + pw + 16.0 * s, t, 14.0 * s, ph),
-        (lo, hi),
-        &fg,
-    )?;
-    Ok(layout)
+    Ok(())
 }
 
 /// The colour bar at (x, y, width, height) px with MPa ticks.

@@ -13,6 +13,7 @@ use aeropad_worker::protocol::{Curves, LabResult, Tuned};
 pub(super) fn accept(m: &mut Model, fx: &mut Effects, curves: Curves) {
     m.last_worker_ms = curves.timings.total_ms;
     m.last_points = curves.point_count();
+    m.last_primary_ms = curves.timings.primary_ms;
     m.last_lab_ms = curves.timings.lab_ms;
     take_tuning(m, fx, curves.tuned.as_ref());
     let folds = curves.primary.folds.len();
@@ -75,6 +76,7 @@ pub(super) fn accept(m: &mut Model, fx: &mut Effects, curves: Curves) {
     };
     m.scene = Some(scene);
     fx.render(Render::Readout);
+    super::pressure::want_field(m);
 }
 
 /// The chart series: the preset's members, then the pins (never primary), then the

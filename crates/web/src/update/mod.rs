@@ -9,6 +9,7 @@
 mod accept;
 mod charts;
 mod controls;
+mod pressure;
 #[cfg(test)]
 mod tests;
 mod worker;
@@ -53,6 +54,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         | Msg::Resized
         | Msg::Theme(_)
         | Msg::Frame(_) => charts::charts(m, msg, &mut fx),
+        Msg::PressurePointer(at) => pressure::pointer(m, &mut fx, at),
         Msg::UrlDue => {
             m.url_timer = false;
             write_url(m, &mut fx);
@@ -142,5 +144,6 @@ fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
     if std::mem::take(&mut m.lab_dirty) {
         fx.draw.dynstiff = true;
         fx.draw.lab_frame = true;
+        fx.draw.pressure = true;
     }
 }

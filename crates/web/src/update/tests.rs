@@ -225,3 +225,79 @@ fn issue11_film_choice_reaches_the_request_the_url_and_the_dashed_comparison() {
     assert_eq!(fx.solves().count(), 0);
     assert_eq!(m.state.film, Film::Reynolds);
 }
+
+/// The field requests posted by `fx`.
+fn fields(fx: &Effects) -> Vec<aeropad_worker::protocol::FieldRequest> {
+    fx.post
+        .iter()
+        .filter_map(|p| match p {
+            ToWorker::Field(r) => Some(*r),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Answer every solve until idle; the field requests posted on the way, each checked
+/// to go out only with no curve request in flight or waiting.
+fn settle_fields(m: &mut Model, req: &SolveRequest) -> Vec<aeropad_worker::protocol::FieldRequest> {
+    let mut fx = answer(m, req);
+    let mut out = Vec::new();
+    loop {
+        let f = fields(&fx);
+        assert!(
+            f.is_empty() || (!m.busy() && fx.solves().count() == 0),
+            "{fx:?}"
+        );
+        out.extend(f);
+        let Some(next) = fx.solves().next().cloned() else {
+            break;
+        };
+        fx = answer(m, &next);
+    }
+    out
+}
+
+fn answer_field(m: &mut Model, req: &aeropad_worker::protocol::FieldRequest) -> Effects {
+    let msg = handle(&ToWorker::Field(*req), Config::default(), &|| 0.0).unwrap();
+    let gen = m.worker_gen;
+    update(
+        m,
+        Msg::Worker {
+            gen,
+            msg: Box::new(msg),
+        },
+    )
+}
+
+#[test]
+fn issue11_pressure_field_comes_after_the_curves_and_follows_the_operating_point() {
+    let (mut m, first) = started();
+    let asked = settle_fields(&mut m, &first);
+    assert_eq!(asked.len(), 1, "one field for the drawn operating point");
+    let op = m.lab.as_ref().expect("lab").operating;
+    assert_eq!((asked[0].p1, asked[0].h), (op.p1, op.h));
+    let fx = answer_field(&mut m, &asked[0]);
+    assert!(fx.draw.pressure && fx.render.contains(&Render::PressureReadout));
+    let view = m.field_view.as_ref().expect("drawn");
+    let sol = view.result.as_ref().expect("field");
+    assert!(sol.load > 0.0);
+    assert_eq!(m.field_seq, 1);
+    // A new operating load: new curves' lab, then a field at the new point.
+    m.now_ms += 5000.0;
+    let load = m.lab.as_ref().unwrap().load_n * 0.7;
+    let fx = update(&mut m, Msg::LoadRange(load));
+    assert!(fields(&fx).is_empty(), "the curves go first");
+    let req = only_solve(&fx);
+    let again = settle_fields(&mut m, &req);
+    assert_eq!(again.len(), 1);
+    assert!(
+        again[0].p1 != asked[0].p1 && again[0].h > asked[0].h,
+        "{again:?}"
+    );
+    // An older field answer arriving late is not drawn.
+    let fx = answer_field(&mut m, &asked[0]);
+    assert!(!fx.draw.pressure);
+    let fx = answer_field(&mut m, &again[0]);
+    assert!(fx.draw.pressure);
+    assert_eq!(m.field_seq, 2);
+}

@@ -1,11 +1,12 @@
 //! The worker link's logic: request planning, answers (newest only), `Ready` before
 //! work, the watchdog and the restart after a loss.
 
+use super::pressure::{on_field, post_field};
 use super::{accept::accept, draw_steady};
 use crate::effects::{Effects, Render};
 use crate::model::{passive_pad_params, Model};
 use crate::msg::{Loss, Msg};
-use crate::schedule::{Awaited, Recovery, Verdict, MAX_LOSSES_IN_A_ROW};
+use crate::schedule::{answer_budget_ms, Awaited, Recovery, Verdict, MAX_LOSSES_IN_A_ROW};
 use crate::state::unit_suffix;
 use aeropad_model::query::format_number;
 use aeropad_worker::protocol::{
@@ -35,7 +36,7 @@ pub(super) fn worker(m: &mut Model, msg: Msg, fx: &mut Effects) {
                 None => arm_watchdog(m, fx),
                 Some(Awaited::Ready) => lost(m, fx, Loss::NoReady(m.watchdog.startup_ms)),
                 Some(Awaited::Answer(id)) => {
-                    lost(m, fx, Loss::NoAnswer(id, m.watchdog.answer_ms));
+                    lost(m, fx, Loss::NoAnswer(id, m.watchdog.budget_ms()));
                 }
             }
         }
@@ -107,7 +108,8 @@ pub(super) fn request(m: &mut Model, fx: &mut Effects) {
 }
 
 fn post(m: &mut Model, fx: &mut Effects, req: SolveRequest) {
-    m.watchdog.posted(req.id, m.now_ms);
+    let budget = answer_budget_ms(&req, m.watchdog.answer_ms);
+    m.watchdog.posted_within(req.id, m.now_ms, budget);
     fx.post.push(ToWorker::Solve(req));
     arm_watchdog(m, fx);
 }
@@ -144,6 +146,7 @@ fn lost(m: &mut Model, fx: &mut Effects, loss: Loss) {
     m.worker_alive = false;
     m.watchdog.satisfied();
     let recovery = m.scheduler.on_worker_lost();
+    m.field.on_worker_lost();
     show_loss(m, fx, &loss, &recovery);
     fx.render(Render::Busy);
     if recovery.restart {
@@ -224,9 +227,12 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
                 show_failure(fx, &error);
             }
         }
+        // Not watched: the field is posted only when no curve request is out.
+        FromWorker::Field { id, result, ms } => on_field(m, fx, id, result, ms),
         // The worker traps right after reporting its panic: replace it.
         FromWorker::Panicked { message } => return lost(m, fx, Loss::Panicked(message)),
     }
+    post_field(m, fx);
     fx.render(Render::Busy);
 }
 

@@ -38,6 +38,9 @@ pub fn render(ui: &Ui, m: &Model, r: &Render, d: &Dispatcher) {
                 .charts
                 .set_attribute("data-unstable-points", &unstable.to_string());
         }
+        Render::PressureReadout => {
+            set_text(&ui.pressure.readout, &crate::draw_pressure::hover_text(m));
+        }
         Render::WorkerGen(gen) => {
             let _ = ui.body.set_attribute("data-worker-gen", &gen.to_string());
         }

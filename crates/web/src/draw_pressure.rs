@@ -1,0 +1,64 @@
+//! The pressure map's canvas (`#chart-pressure`, issue 11): the drawn field with its
+//! summary line, its alert when the field could not be solved, and the test hooks
+//! `data-field-seq` (fields drawn) and `data-field-ms` (the worker's time for the field).
+
+use crate::dom::set_text;
+use crate::draw::{canvas_message, canvas_root};
+use crate::model::Model;
+use crate::pressure::{self, map_of};
+use crate::ui::Ui;
+use aeropad_charts::pressure::draw_pressure;
+
+/// Draw the field of `m.field_view` (nothing before the first one).
+pub fn pressure(ui: &Ui, m: &mut Model, dpr: f64) {
+    let Some(view) = &m.field_view else { return };
+    let p = &ui.pressure;
+    set_text(&p.summary, &pressure::summary(view));
+    let _ = p
+        .canvas
+        .set_attribute("data-field-seq", &m.field_seq.to_string());
+    let _ = p
+        .canvas
+        .set_attribute("data-field-ms", &format!("{:.1}", view.ms));
+    let sol = match &view.result {
+        Ok(sol) => sol,
+        Err(e) => {
+            let text = format!("Pressure map: {}", e.message);
+            set_text(&p.alert, &text);
+            p.alert.set_hidden(false);
+            canvas_message(&p.canvas, &text, m.dark, dpr);
+            m.pressure_layout = None;
+            return;
+        }
+    };
+    if !p.alert.hidden() {
+        p.alert.set_text_content(None);
+        p.alert.set_hidden(true);
+    }
+    let Some(root) = canvas_root(&p.canvas, dpr) else {
+        return;
+    };
+    let map = map_of(sol, &view.params, m.dark, dpr);
+    m.pressure_layout = match draw_pressure(&root, &map) {
+        Ok(layout) => Some(layout),
+        Err(e) => {
+            canvas_message(&p.canvas, &e.to_string(), m.dark, dpr);
+            None
+        }
+    };
+}
+
+/// The hover readout of the drawn map at the pointer (empty off the map).
+pub fn hover_text(m: &Model) -> String {
+    let (Some(view), Some(layout), Some((x, y))) =
+        (&m.field_view, &m.pressure_layout, m.pressure_hover)
+    else {
+        return String::new();
+    };
+    let Ok(sol) = &view.result else {
+        return String::new();
+    };
+    // The map's values only (the style does not matter for the readout).
+    let map = map_of(sol, &view.params, m.dark, 1.0);
+    pressure::hover_text(&map, layout, x, y)
+}
