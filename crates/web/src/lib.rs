@@ -9,10 +9,12 @@
 //! - [`msg`]: [`msg::Msg`], everything that can happen (controls, charts, worker, timers).
 //! - [`model`]: [`model::Model`], the page's whole state as plain data.
 //! - [`update`]: [`update::update`]`(&mut Model, Msg) -> Effects`, the one place logic
-//!   runs (`controls`, `charts`, `worker`, `accept` inside it).
+//!   runs (`controls`, `charts`, `worker`, `accept`, `pressure` inside it).
 //! - [`effects`]: [`effects::Effects`], what the page must do afterwards.
 //! - [`state`] (URL state, pins), [`schedule`] (request coalescing, watchdog),
 //!   [`lab`] (lab texts, animation clock), [`pick`], [`fmt`], [`csv`].
+//! - [`film`] (the film-model choice, URL `film`), [`pressure`] (the pressure map: the
+//!   operating point on the drawn curve, the newest-only field request slot, its texts).
 //!
 //! DOM side (thin; each turns events into messages or effects into DOM writes):
 //! - [`app`]: `start()`, the [`app::Dispatcher`] (borrows the page once per message,
@@ -23,7 +25,8 @@
 //!   `Msg::Frame`) and the one timer helper (timeout → a `Msg`).
 //! - [`view`]: each panel's DOM writes (controls, readout, lab panel, pins, alerts).
 //! - [`draw`] (steady charts, canvas sizing), [`draw_lab`] (step charts, schematic,
-//!   dynamic stiffness), [`export`] (address bar, clipboard, CSV, PNG).
+//!   dynamic stiffness), [`draw_pressure`] (the pressure map), [`export`] (address bar,
+//!   clipboard, CSV, PNG).
 //! - [`ui`] (the elements, controls generated from `KEYS`), [`dom`], [`test_hook`].
 //!
 //! # The one direction
@@ -43,13 +46,15 @@
 //!   `update`; its drawing in [`draw`] or [`draw_lab`] through `draw::canvas_root`
 //!   (which skips a canvas that is not laid out).
 //! - **a worker message**: a variant in `aeropad_worker::protocol`; its case in
-//!   `update::worker::on_message` (requests are posted only through `worker::post`,
-//!   which arms the watchdog).
+//!   `update::worker::on_message` (curve requests are posted only through
+//!   `worker::post`, which arms the watchdog; the pressure map's `Field` requests only
+//!   through `update::pressure::post_field`, unwatched, while no curve request is out).
 //!
 //! Test hooks on `<body>`: `data-render-seq` (steady redraws), `data-curves-seq` (steady
 //! redraws that show a new worker answer, not hover/resize/lab redraws),
 //! `data-worker-gen` (workers started); `aria-busy` on `#charts` (a request in flight
-//! or waiting).
+//! or waiting); `data-worker-ms`, `data-primary-ms` on `#status` (the drawn answer's
+//! worker times); `data-field-seq` (fields drawn), `data-field-ms` on `#chart-pressure`.
 
 #![warn(missing_docs)]
 

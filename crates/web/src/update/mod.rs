@@ -4,7 +4,8 @@
 //!
 //! Split by topic: [`controls`] (parameters, presets, the lab's inputs, pins),
 //! [`charts`] (picking, frames, the animation), [`worker`] (requests, answers,
-//! supervision) and [`accept`] (an answer becomes the drawn scene).
+//! supervision), [`accept`] (an answer becomes the drawn scene) and [`pressure`] (the
+//! pressure map's field requests and hover).
 
 mod accept;
 mod charts;
