@@ -58,7 +58,7 @@ test('issue11: #chart-pressure draws and follows the operating point', async ({ 
   await waitIdle(page);
   const seq = await waitField(page, 0);
   const first = await expectMapDrawn(page);
-  await expect(page.locator('#pressure-alert')).toBeHidden();
+  await expect(page.locator('#pressure-note')).toBeHidden();
   const summary = await page.locator('#pressure-summary').textContent();
   expect(summary).toMatch(/P1 = [0-9.]+ MPa, h = [0-9.]+ µm/);
   // Hover: the readout gives p at the pointer; the centre of the pad is fed, the
@@ -85,13 +85,14 @@ test('issue11: #chart-pressure draws and follows the operating point', async ({ 
   expect(errors).toEqual([]);
 });
 
-test('issue11: with n = 6 the map says the 2-D film needs 4 orifices, the curves still draw', async ({ page }) => {
+test('issue11: with n = 6 the map says (a status, not an alert) that the 2-D film needs 4 orifices', async ({ page }) => {
   await openApp(page, '/?n=6');
   await waitIdle(page);
   await waitField(page, 0);
-  await expect(page.locator('#pressure-alert')).toBeVisible();
-  await expect(page.locator('#pressure-alert')).toContainText('n = 6');
-  await expect(page.locator('#worker-alert')).toBeHidden();
+  await expect(page.locator('#pressure-note')).toBeVisible();
+  await expect(page.locator('#pressure-note')).toContainText('n = 6');
+  await expect(page.locator('#pressure-note')).toHaveAttribute('role', 'status');
+  await expect(page.locator('[role="alert"]:visible')).toHaveCount(0);
 });
 
 test('issue11: a bad film in the link is one alert naming film', async ({ page }) => {

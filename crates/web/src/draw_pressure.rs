@@ -1,5 +1,5 @@
 //! The pressure map's canvas (`#chart-pressure`, issue 11): the drawn field with its
-//! summary line, its alert when the field could not be solved, and the test hooks
+//! summary line, its note when there is no field, and the test hooks
 //! `data-field-seq` (fields drawn) and `data-field-ms` (the worker's time for the field).
 
 use crate::dom::set_text;
@@ -24,16 +24,16 @@ pub fn pressure(ui: &Ui, m: &mut Model, dpr: f64) {
         Ok(sol) => sol,
         Err(e) => {
             let text = format!("Pressure map: {}", e.message);
-            set_text(&p.alert, &text);
-            p.alert.set_hidden(false);
+            set_text(&p.note, &text);
+            p.note.set_hidden(false);
             canvas_message(&p.canvas, &text, m.dark, dpr);
             m.pressure_layout = None;
             return;
         }
     };
-    if !p.alert.hidden() {
-        p.alert.set_text_content(None);
-        p.alert.set_hidden(true);
+    if !p.note.hidden() {
+        p.note.set_text_content(None);
+        p.note.set_hidden(true);
     }
     let Some(root) = canvas_root(&p.canvas, dpr) else {
         return;

@@ -167,8 +167,10 @@ pub struct PressureUi {
     pub summary: HtmlElement,
     /// The hover readout of p.
     pub readout: HtmlElement,
-    /// Why the field could not be solved (`role="alert"`), hidden when it could.
-    pub alert: HtmlElement,
+    /// Why there is no map (`role="status"`: the 2-D film places exactly four
+    /// orifices; with the 2-D film the curves' own failure is the worker alert), hidden
+    /// when there is a map.
+    pub note: HtmlElement,
 }
 
 impl Ui {
@@ -232,7 +234,7 @@ impl Ui {
                 canvas: by_id(doc, "chart-pressure")?,
                 summary: by_id(doc, "pressure-summary")?,
                 readout: by_id(doc, "pressure-readout")?,
-                alert: by_id(doc, "pressure-alert")?,
+                note: by_id(doc, "pressure-note")?,
             },
             share_msg: by_id(doc, "share-msg")?,
             export_csv: by_id(doc, "export-csv")?,

@@ -3,9 +3,11 @@
 //! point for the pressure map.
 
 use crate::protocol::{
-    FieldRequest, FromWorker, LumpedCurves, MemberCurve, SolveRequest, WorkerError,
+    ErrorKind, FieldRequest, FromWorker, LumpedCurves, MemberCurve, SolveRequest, WorkerError,
 };
-use aeropad_model::film2d::{curve_with_film, solve_field, Film, DEFAULT_CELL};
+use aeropad_model::film2d::{
+    curve_with_film, FieldSolution, Film, Film2d, Film2dError, DEFAULT_CELL,
+};
 use aeropad_model::params::Params;
 use aeropad_model::steady::{CurveOptions, SteadyCurve};
 
@@ -49,17 +51,41 @@ pub fn lumped_comparison(
     }))
 }
 
+/// Most grid nodes of a field the worker solves for the page's map: about four times
+/// the default pad's 121 × 61 (the solve grows with nodes × the grid's depth², and a
+/// field must not hold up the next curve request for long).
+pub const MAX_FIELD_NODES: usize = 30_000;
+
 /// The answer to a [`FieldRequest`]: the 2-D field at its (P1, h) on the default grid,
 /// timed with `clock` \[ms\].
 pub fn field(req: &FieldRequest, clock: &dyn Fn() -> f64) -> FromWorker {
     let t0 = clock();
-    let result = solve_field(&req.params, req.p1, req.h, DEFAULT_CELL)
-        .map_err(|e| WorkerError::from_film(&e, None));
+    let result = field_of(req);
     FromWorker::Field {
         id: req.id,
         result,
         ms: clock() - t0,
     }
+}
+
+fn field_of(req: &FieldRequest) -> Result<FieldSolution, WorkerError> {
+    let err = |e: Film2dError| WorkerError::from_film(&e, None);
+    let film = Film2d::new(&req.params, DEFAULT_CELL, false).map_err(err)?;
+    let nodes = film.grid.nx * film.grid.ny;
+    if nodes > MAX_FIELD_NODES {
+        return Err(WorkerError {
+            kind: ErrorKind::Solve,
+            key: None,
+            member: None,
+            message: format!(
+                "the pad needs {nodes} grid nodes of 0.25 mm, more than the page's map solves \
+                 ({MAX_FIELD_NODES}); `aeropad field` solves it"
+            ),
+        });
+    }
+    // As `film2d::solve_field`, on the grid built above.
+    let r = film.responses(req.h).map_err(err)?;
+    film.solution(req.p1, &r).map_err(err)
 }
 
 #[cfg(test)]
@@ -140,6 +166,26 @@ mod tests {
             panic!("a field answer")
         };
         assert_eq!(bad.expect_err("n = 6").key.as_deref(), Some("n"));
+        // A pad of 4 × the default area (A, B twice) is the largest the map solves.
+        let big = |scale: f64| {
+            let d = Params::default();
+            let req = FieldRequest {
+                id: 1,
+                params: Params {
+                    pad_a: d.pad_a * scale,
+                    pad_b: d.pad_b * scale,
+                    sup_a: d.sup_a * scale,
+                    sup_b: d.sup_b * scale,
+                    ..d
+                },
+                p1: 0.45e6,
+                h: 12e-6,
+            };
+            super::field_of(&req)
+        };
+        assert!(big(2.0).is_ok());
+        let e = big(2.2).expect_err("too many nodes");
+        assert!(e.message.contains("aeropad field"), "{}", e.message);
     }
 
     #[test]
