@@ -11,8 +11,11 @@
 //! - [`update`]: [`update::update`]`(&mut Model, Msg) -> Effects`, the one place logic
 //!   runs (`controls`, `charts`, `worker`, `accept`, `pressure` inside it).
 //! - [`effects`]: [`effects::Effects`], what the page must do afterwards.
-//! - [`state`] (URL state, pins), [`schedule`] (request coalescing, watchdog),
-//!   [`lab`] (lab texts, animation clock), [`pick`], [`fmt`], [`csv`].
+//! - [`state`] (URL state, pins, the map's view `map`/`dlo`/`dhi`/`dtol`),
+//!   [`schedule`] (request coalescing, watchdog), [`lab`] (lab texts, animation
+//!   clock), [`pick`], [`fmt`], [`csv`].
+//! - [`map`]: the design map's state (issue 10): its pool members and their tasks,
+//!   the cells coarse-to-fine, cursor and design inputs; `update::map` drives it.
 //! - [`film`] (the film-model choice, URL `film`), [`pressure`] (the pressure map: the
 //!   operating point on the drawn curve, the newest-only field request slot, its texts).
 //!
@@ -28,6 +31,9 @@
 //!   dynamic stiffness), [`draw_pressure`] (the pressure map), [`export`] (address bar,
 //!   clipboard, CSV, PNG).
 //! - [`ui`] (the elements, controls generated from `KEYS`), [`dom`], [`test_hook`].
+//! - [`pool`]: the map's pool of workers (spawn, post; their events → `Msg::Map`
+//!   tagged with member and start number). [`draw_map`]: `#chart-map`, the map's
+//!   panels and listeners.
 //!
 //! # The one direction
 //!
@@ -54,7 +60,9 @@
 //! redraws that show a new worker answer, not hover/resize/lab redraws),
 //! `data-worker-gen` (workers started); `aria-busy` on `#charts` (a request in flight
 //! or waiting); `data-worker-ms`, `data-primary-ms` on `#status` (the drawn answer's
-//! worker times); `data-field-seq` (fields drawn), `data-field-ms` on `#chart-pressure`.
+//! worker times); `data-field-seq` (fields drawn), `data-field-ms` on `#chart-pressure`;
+//! `data-map-cells`, `data-map-first-ms`, `data-map-done-ms`, `data-design-ms` (the
+//! design map).
 
 #![warn(missing_docs)]
 
@@ -65,6 +73,7 @@ pub mod csv;
 pub mod dom;
 pub mod draw;
 pub mod draw_lab;
+pub mod draw_map;
 pub mod draw_pressure;
 pub mod effects;
 pub mod export;
@@ -72,9 +81,11 @@ pub mod film;
 pub mod fmt;
 pub mod lab;
 pub mod link;
+pub mod map;
 pub mod model;
 pub mod msg;
 pub mod pick;
+pub mod pool;
 pub mod pressure;
 pub mod schedule;
 pub mod state;

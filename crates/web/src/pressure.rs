@@ -23,6 +23,8 @@ pub struct FieldSlot {
     in_flight: Option<u64>,
     wanted: Option<FieldRequest>,
     asked: Option<FieldKey>,
+    /// The field that was in flight when a worker was lost (asked again once only).
+    lost_once: Option<FieldKey>,
 }
 
 /// The drawn field, with what it is for.
@@ -77,10 +79,15 @@ impl FieldSlot {
         id == self.last_id
     }
 
-    /// The worker was lost: what was in flight is asked for again once it is ready.
+    /// The worker was lost: a field in flight may be asked for again (by the next
+    /// [`FieldSlot::want`] of its point), once: a field in flight at two losses is not
+    /// asked for again, so a field that kills the worker cannot loop.
     pub fn on_worker_lost(&mut self) {
-        self.in_flight = None;
-        if self.wanted.is_none() {
+        if self.in_flight.take().is_none() || self.wanted.is_some() {
+            return;
+        }
+        if self.lost_once != self.asked {
+            self.lost_once = self.asked;
             self.asked = None;
         }
     }
@@ -215,12 +222,20 @@ mod tests {
         assert_eq!(newest.p1, 4.2e5);
         assert!(s.on_answer(newest.id));
         assert_eq!(s.take(false), None);
-        // A loss forgets what was in flight: the same point is asked again.
+        // A loss forgets what was in flight: the same point is asked again, once.
         assert!(s.want(key(4.3e5)));
         let lost = s.take(false).expect("post");
         s.on_worker_lost();
         assert!(s.want(key(4.3e5)));
         assert!(s.take(false).expect("again").id > lost.id);
+        s.on_worker_lost();
+        assert!(!s.want(key(4.3e5)), "lost twice: not asked again");
+        assert!(s.want(key(4.4e5)), "another point is");
+        // A loss while idle asks for nothing again.
+        let idle = s.take(false).expect("post");
+        assert!(s.on_answer(idle.id));
+        s.on_worker_lost();
+        assert!(!s.want(key(4.4e5)));
     }
 
     #[test]

@@ -10,6 +10,7 @@
 pub mod compute;
 pub mod film;
 pub mod js;
+pub mod mapjob;
 pub mod protocol;
 
 pub use compute::{handle, Config};

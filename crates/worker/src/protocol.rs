@@ -9,6 +9,9 @@
 //! [`aeropad_model::steady::CurvePoint`]); stiffness may be ±∞ at folds, which
 //! serde-wasm-bindgen carries as JS `Infinity` (no JSON on this path).
 //!
+//! Version 4 adds the design map's pool jobs ([`ToWorker::Map`] → [`FromWorker::Map`],
+//! types in [`crate::mapjob`]).
+//!
 //! Version 3 adds the teaching lab: a [`SolveRequest`] may carry a [`LabRequest`]
 //! (operating load, load step, moving mass from the parameters) answered in
 //! [`Curves::lab`] by a [`LabResult`] (operating point, its stability, the stability flags
@@ -16,14 +19,15 @@
 //! stiffness), and a [`TuneTarget`] answered in [`Curves::tuned`] (the primary
 //! configuration is tuned for infinite stiffness before anything is traced).
 //!
-//! Version 4 adds the film model (issue 11): [`SolveRequest::film`] = `Reynolds` traces
+//! Version 5 adds the film model (issue 11): [`SolveRequest::film`] = `Reynolds` traces
 //! the curves with the 2-D film and also answers the lumped film's curves in
 //! [`Curves::lumped`] for comparison; the lab (dynamics) stays on the lumped curve.
 //!
-//! Version 4 also adds the pressure map (issue 11): [`ToWorker::Field`] asks for the 2-D
+//! Version 5 also adds the pressure map (issue 11): [`ToWorker::Field`] asks for the 2-D
 //! film's field at one operating point (P1, h), answered by [`FromWorker::Field`]. The
-//! page asks for it only when no curve request is in flight or waiting, so the field
-//! never delays the curves; only the answer to its newest field request is drawn.
+//! page asks for it only when no curve request is in flight or waiting, so a field
+//! never goes before the curves (a curve request posted during a field solve waits for
+//! that one solve); only the answer to its newest field request is drawn.
 //!
 //! Failure: a panic in the worker posts [`FromWorker::Panicked`] just before the wasm
 //! traps; the page then restarts the worker. [`ToWorker::Fault`] provokes a panic or a
@@ -41,7 +45,7 @@ use thiserror::Error;
 
 /// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
 /// worker that speaks another one (a stale cached worker after a deploy).
-pub const PROTOCOL_VERSION: u32 = 4;
+pub const PROTOCOL_VERSION: u32 = 5;
 
 /// Most family members one request may carry (a preset family, later pinned configurations).
 pub const MAX_FAMILY: usize = 12;
@@ -71,6 +75,9 @@ pub enum ToWorker {
     /// Refused with [`FromWorker::Failed`] (`id: None`, [`ErrorKind::Protocol`]) unless
     /// the worker runs under [`TEST_FAULTS_WORKER_NAME`].
     Fault(Fault),
+    /// Version 4: a design-map pool job (cells, threshold rows or a design), answered
+    /// by [`FromWorker::Map`] (see [`crate::mapjob`]).
+    Map(crate::mapjob::MapJob),
 }
 
 /// The 2-D film at one operating point, for the pressure map ([`ToWorker::Field`]).
@@ -237,6 +244,8 @@ pub enum FromWorker {
         /// The panic message with its source location (at most [`MAX_PANIC_MESSAGE`] characters).
         message: String,
     },
+    /// Version 4: the answer to a [`ToWorker::Map`] job.
+    Map(crate::mapjob::MapAnswer),
 }
 
 /// Longest panic message carried by [`FromWorker::Panicked`] \[characters\].

@@ -10,6 +10,9 @@
 mod accept;
 mod charts;
 mod controls;
+mod map;
+#[cfg(test)]
+mod map_tests;
 mod pressure;
 #[cfg(test)]
 mod tests;
@@ -24,7 +27,11 @@ use aeropad_worker::protocol::same_configuration;
 /// Handle one message: change `m`, say what the page must do.
 pub fn update(m: &mut Model, msg: Msg) -> Effects {
     let mut fx = Effects::default();
+    if matches!(msg, Msg::Resized | Msg::Theme(_)) {
+        m.map.dirty = true;
+    }
     match msg {
+        Msg::Map(msg) => map::map(m, msg, &mut fx),
         Msg::Start => worker::start(m, &mut fx),
         Msg::Range { .. }
         | Msg::Typed { .. }
@@ -75,6 +82,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         | Msg::PostFailed { .. }
         | Msg::InjectFault(_) => worker::worker(m, msg, &mut fx),
     }
+    map::sync(m, &mut fx);
     crate::classroom::after_answer(m, &mut fx);
     fx
 }

@@ -231,6 +231,7 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
         FromWorker::Field { id, result, ms } => on_field(m, fx, id, result, ms),
         // The worker traps right after reporting its panic: replace it.
         FromWorker::Panicked { message } => return lost(m, fx, Loss::Panicked(message)),
+        FromWorker::Map(_) => {} // pool answers go to update::map, never to this worker
     }
     post_field(m, fx);
     fx.render(Render::Busy);
