@@ -9,13 +9,15 @@
 //! - [`msg`]: [`msg::Msg`], everything that can happen (controls, charts, worker, timers).
 //! - [`model`]: [`model::Model`], the page's whole state as plain data.
 //! - [`update`]: [`update::update`]`(&mut Model, Msg) -> Effects`, the one place logic
-//!   runs (`controls`, `charts`, `worker`, `accept` inside it).
+//!   runs (`controls`, `charts`, `worker`, `accept`, `pressure` inside it).
 //! - [`effects`]: [`effects::Effects`], what the page must do afterwards.
 //! - [`state`] (URL state, pins, the map's view `map`/`dlo`/`dhi`/`dtol`),
 //!   [`schedule`] (request coalescing, watchdog), [`lab`] (lab texts, animation
 //!   clock), [`pick`], [`fmt`], [`csv`].
 //! - [`map`]: the design map's state (issue 10): its pool members and their tasks,
 //!   the cells coarse-to-fine, cursor and design inputs; `update::map` drives it.
+//! - [`film`] (the film-model choice, URL `film`), [`pressure`] (the pressure map: the
+//!   operating point on the drawn curve, the newest-only field request slot, its texts).
 //!
 //! DOM side (thin; each turns events into messages or effects into DOM writes):
 //! - [`app`]: `start()`, the [`app::Dispatcher`] (borrows the page once per message,
@@ -26,7 +28,8 @@
 //!   `Msg::Frame`) and the one timer helper (timeout → a `Msg`).
 //! - [`view`]: each panel's DOM writes (controls, readout, lab panel, pins, alerts).
 //! - [`draw`] (steady charts, canvas sizing), [`draw_lab`] (step charts, schematic,
-//!   dynamic stiffness), [`export`] (address bar, clipboard, CSV, PNG).
+//!   dynamic stiffness), [`draw_pressure`] (the pressure map), [`export`] (address bar,
+//!   clipboard, CSV, PNG).
 //! - [`ui`] (the elements, controls generated from `KEYS`), [`dom`], [`test_hook`].
 //! - [`pool`]: the map's pool of workers (spawn, post; their events → `Msg::Map`
 //!   tagged with member and start number). [`draw_map`]: `#chart-map`, the map's
@@ -49,14 +52,17 @@
 //!   `update`; its drawing in [`draw`] or [`draw_lab`] through `draw::canvas_root`
 //!   (which skips a canvas that is not laid out).
 //! - **a worker message**: a variant in `aeropad_worker::protocol`; its case in
-//!   `update::worker::on_message` (requests are posted only through `worker::post`,
-//!   which arms the watchdog).
+//!   `update::worker::on_message` (curve requests are posted only through
+//!   `worker::post`, which arms the watchdog; the pressure map's `Field` requests only
+//!   through `update::pressure::post_field`, unwatched, while no curve request is out).
 //!
 //! Test hooks on `<body>`: `data-render-seq` (steady redraws), `data-curves-seq` (steady
 //! redraws that show a new worker answer, not hover/resize/lab redraws),
 //! `data-worker-gen` (workers started); `aria-busy` on `#charts` (a request in flight
-//! or waiting); `data-map-cells`, `data-map-first-ms`, `data-map-done-ms`,
-//! `data-design-ms` (the design map).
+//! or waiting); `data-worker-ms`, `data-primary-ms` on `#status` (the drawn answer's
+//! worker times); `data-field-seq` (fields drawn), `data-field-ms` on `#chart-pressure`;
+//! `data-map-cells`, `data-map-first-ms`, `data-map-done-ms`, `data-design-ms` (the
+//! design map).
 
 #![warn(missing_docs)]
 
@@ -68,8 +74,10 @@ pub mod dom;
 pub mod draw;
 pub mod draw_lab;
 pub mod draw_map;
+pub mod draw_pressure;
 pub mod effects;
 pub mod export;
+pub mod film;
 pub mod fmt;
 pub mod lab;
 pub mod link;
@@ -78,6 +86,7 @@ pub mod model;
 pub mod msg;
 pub mod pick;
 pub mod pool;
+pub mod pressure;
 pub mod schedule;
 pub mod state;
 pub mod test_hook;

@@ -12,6 +12,7 @@
 //! [`check_field`] is the rule of the number fields: exactly the key table's
 //! `min..=max` (the same [`Key::check`] the URL codec and the CLI use).
 
+use aeropad_model::film2d::Film;
 use aeropad_model::params::{self, Key, ParamError, Params};
 use aeropad_model::presets::{self, Preset};
 use aeropad_model::query::{
@@ -25,7 +26,7 @@ pub use state_design::{DesignLink, DESIGN_KEYS};
 
 /// Non-parameter query keys this page understands.
 pub const EXTRA_KEYS: &[&str] = &[
-    "preset", "load", "step", "pin", "embed", "map", "dlo", "dhi", "dtol",
+    "preset", "load", "step", "pin", "embed", "map", "dlo", "dhi", "dtol", "film",
 ];
 
 /// Most link problems listed one by one (the rest are counted in [`Restored::unlisted`]).
@@ -89,6 +90,8 @@ pub struct PageState {
     pub map: bool,
     /// The design's load range and tolerance (`dlo`, `dhi`, `dtol`), once chosen.
     pub design: Option<DesignLink>,
+    /// The film model of the steady curves (URL `film`; issue 11).
+    pub film: Film,
 }
 
 /// A problem found in a link: the key it is about and one line for the user.
@@ -161,6 +164,9 @@ impl PageState {
         }
         if let Some(s) = self.step_n {
             extras.push(("step", format_number(s)));
+        }
+        if self.film != Film::Lumped {
+            extras.push(("film", self.film.as_str().to_string()));
         }
         // Each pin's own query, percent-encoded by encode_query as a value.
         for p in &self.pins {
@@ -242,6 +248,7 @@ impl PageState {
         problems.extend(lab_problems);
         let (map, design, design_problems) = state_design::restore_design(&q.extras);
         problems.extend(design_problems);
+        let film = crate::film::restore_film(&q.extras, &mut problems);
         let Some(preset) = preset else {
             let state = PageState {
                 params: q.params,
@@ -251,6 +258,7 @@ impl PageState {
                 pins,
                 map,
                 design,
+                film,
             };
             return (state, problems, codec_listed, codec_total);
         };
@@ -280,6 +288,7 @@ impl PageState {
             pins,
             map,
             design,
+            film,
         };
         (state, problems, codec_listed, codec_total)
     }

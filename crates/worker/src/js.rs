@@ -66,8 +66,16 @@ pub fn transferables(answer: &JsValue) -> js_sys::Array {
     };
     push(get(&curves, "primary"));
     push(get(&curves, "passive"));
-    if let Some(family) = get(&curves, "family").and_then(|f| f.dyn_into::<js_sys::Array>().ok()) {
-        family.iter().for_each(|m| push(get(&m, "curve")));
+    let family = |c: &JsValue| {
+        if let Some(f) = get(c, "family").and_then(|f| f.dyn_into::<js_sys::Array>().ok()) {
+            f.iter().for_each(|m| push(get(&m, "curve")));
+        }
+    };
+    family(&curves);
+    // Issue 11's lumped comparison curves (with the 2-D film).
+    if let Some(lumped) = get(&curves, "lumped").filter(|l| l.is_object()) {
+        push(get(&lumped, "primary"));
+        family(&lumped);
     }
     list
 }

@@ -29,7 +29,7 @@ fn main() {
         let Some(answer) = handle_js(ev.data(), config, &clock) else {
             return;
         };
-        // The packed curve blocks are moved, not copied (protocol version 5).
+        // The packed curve blocks are moved, not copied (protocol version 6).
         let transfer = transferables(&answer);
         if let Err(e) = reply_scope.post_message_with_transfer(&answer, &transfer) {
             web_sys::console::error_2(&"aeropad-worker: postMessage failed".into(), &e);

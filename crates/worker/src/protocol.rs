@@ -19,7 +19,17 @@
 //! stiffness), and a [`TuneTarget`] answered in [`Curves::tuned`] (the primary
 //! configuration is tuned for infinite stiffness before anything is traced).
 //!
-//! Version 5 packs every traced curve's points into one byte block (a `Uint8Array` in
+//! Version 5 adds the film model (issue 11): [`SolveRequest::film`] = `Reynolds` traces
+//! the curves with the 2-D film and also answers the lumped film's curves in
+//! [`Curves::lumped`] for comparison; the lab (dynamics) stays on the lumped curve.
+//!
+//! Version 5 also adds the pressure map (issue 11): [`ToWorker::Field`] asks for the 2-D
+//! film's field at one operating point (P1, h), answered by [`FromWorker::Field`]. The
+//! page asks for it only when no curve request is in flight or waiting, so a field
+//! never goes before the curves (a curve request posted during a field solve waits for
+//! that one solve); only the answer to its newest field request is drawn.
+//!
+//! Version 6 packs every traced curve's points into one byte block (a `Uint8Array` in
 //! JS, see [`crate::packed`]) instead of one JS object per point; the Rust types are
 //! unchanged.
 //!
@@ -29,6 +39,7 @@
 //! [`TEST_FAULTS_WORKER_NAME`] (the page does that only for a test harness, never for a link).
 
 use aeropad_model::dynamics::{DynamicStiffness, DynamicsError, Stability, Transient};
+use aeropad_model::film2d::{FieldSolution, Film, Film2dError};
 use aeropad_model::params::{ParamError, Params, KEYS};
 use aeropad_model::query::format_number;
 use aeropad_model::steady::{CurveOptions, CurvePoint, SteadyCurve};
@@ -38,7 +49,7 @@ use thiserror::Error;
 
 /// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
 /// worker that speaks another one (a stale cached worker after a deploy).
-pub const PROTOCOL_VERSION: u32 = 5;
+pub const PROTOCOL_VERSION: u32 = 6;
 
 /// Most family members one request may carry (a preset family, later pinned configurations).
 pub const MAX_FAMILY: usize = 12;
@@ -62,6 +73,8 @@ pub const MAX_HANG_MS: u32 = 120_000;
 pub enum ToWorker {
     /// Trace the characteristic of a configuration, its family and the passive pad.
     Solve(SolveRequest),
+    /// The 2-D film's pressure field at one operating point (issue 11).
+    Field(FieldRequest),
     /// Test only: misbehave on purpose, so that the page's recovery can be tested.
     /// Refused with [`FromWorker::Failed`] (`id: None`, [`ErrorKind::Protocol`]) unless
     /// the worker runs under [`TEST_FAULTS_WORKER_NAME`].
@@ -69,6 +82,20 @@ pub enum ToWorker {
     /// Version 4: a design-map pool job (cells, threshold rows or a design), answered
     /// by [`FromWorker::Map`] (see [`crate::mapjob`]).
     Map(crate::mapjob::MapJob),
+}
+
+/// The 2-D film at one operating point, for the pressure map ([`ToWorker::Field`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FieldRequest {
+    /// Field request id, strictly increasing per page (its own sequence, not the
+    /// curves'); echoed in the answer.
+    pub id: u64,
+    /// The configuration, SI.
+    pub params: Params,
+    /// Valve pressure P1 of the operating point \[Pa\].
+    pub p1: f64,
+    /// Gap h of the operating point \[m\].
+    pub h: f64,
 }
 
 /// A deliberate worker failure (test only, see [`ToWorker::Fault`]).
@@ -104,6 +131,9 @@ pub struct SolveRequest {
     /// Tune the primary configuration for infinite stiffness first: the curves (and the
     /// lab) are then those of the tuned configuration, reported in [`Curves::tuned`].
     pub tune: Option<TuneTarget>,
+    /// The film model of the curves (issue 11). Default [`Film::Lumped`].
+    #[serde(default)]
+    pub film: Film,
 }
 
 /// Longest step-response duration a request may ask for \[s\].
@@ -195,6 +225,16 @@ pub enum FromWorker {
         /// The traced curves.
         curves: Curves,
     },
+    /// The answer to [`ToWorker::Field`] `id`: the field on the default 0.25 mm grid,
+    /// or why it cannot be solved (e.g. `n` ≠ 4), and the worker's time for it.
+    Field {
+        /// The field request's id.
+        id: u64,
+        /// The field at (P1, h) (quarter pad, whole-pad totals).
+        result: Result<FieldSolution, WorkerError>,
+        /// Computing time in the worker \[ms\].
+        ms: f64,
+    },
     /// Request `id` could not be answered (`None`: the message itself could not be decoded).
     Failed {
         /// The request's id, if it could be read.
@@ -232,6 +272,20 @@ pub struct Curves {
     pub tuned: Option<Tuned>,
     /// Where the worker's time went.
     pub timings: Timings,
+    /// With [`SolveRequest::film`] = `Reynolds`: the same curves with the lumped film,
+    /// for comparison (the lab ran on these). `None` with the lumped film.
+    #[serde(default)]
+    pub lumped: Option<LumpedCurves>,
+}
+
+/// The lumped film's curves next to a 2-D film answer ([`Curves::lumped`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LumpedCurves {
+    /// The primary configuration's lumped curve.
+    #[serde(with = "crate::packed::curve")]
+    pub primary: SteadyCurve,
+    /// One lumped curve per family member, in request order.
+    pub family: Vec<MemberCurve>,
 }
 
 /// The outcome of a [`TuneTarget`] request.
@@ -389,6 +443,26 @@ impl WorkerError {
         }
     }
 
+    /// A 2-D film failure (issue 11): a parameter error names its key (`n` for a count
+    /// of orifices other than 4), anything else is a solve failure.
+    pub fn from_film(err: &Film2dError, member: Option<&str>) -> Self {
+        match err {
+            Film2dError::Solve(e) => Self::from_solve(e, member),
+            _ => WorkerError {
+                kind: match err {
+                    Film2dError::Orifices { .. } => ErrorKind::Param,
+                    _ => ErrorKind::Solve,
+                },
+                key: matches!(err, Film2dError::Orifices { .. }).then(|| err.field().to_string()),
+                member: member.map(str::to_string),
+                message: match member {
+                    Some(m) => format!("{m}: {err}"),
+                    None => err.to_string(),
+                },
+            },
+        }
+    }
+
     /// A dynamics failure (of the primary configuration's lab).
     pub fn from_dynamics(err: &DynamicsError) -> Self {
         match err {
@@ -433,6 +507,7 @@ impl SolveRequest {
             options: CurveOptions::default(),
             lab: None,
             tune: None,
+            film: Film::Lumped,
         }
     }
 

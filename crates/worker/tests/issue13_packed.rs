@@ -1,5 +1,5 @@
 //! Issue 13: curves cross the worker boundary packed (one byte block of `f64` per curve,
-//! protocol version 5). Native round trips through serde_json, which sees the block as an
+//! protocol version 6). Native round trips through serde_json, which sees the block as an
 //! array of bytes exactly as serde-wasm-bindgen sees a `Uint8Array`.
 
 use aeropad_model::params::Params;

@@ -13,14 +13,21 @@ use aeropad_worker::protocol::{Curves, LabResult, Tuned};
 pub(super) fn accept(m: &mut Model, fx: &mut Effects, curves: Curves) {
     m.last_worker_ms = curves.timings.total_ms;
     m.last_points = curves.point_count();
+    m.last_primary_ms = curves.timings.primary_ms;
     m.last_lab_ms = curves.timings.lab_ms;
     take_tuning(m, fx, curves.tuned.as_ref());
     let folds = curves.primary.folds.len();
     let picked_h = m.picked_point().map(|p| p.h);
     let old_series = m.picked.map(|p| p.series);
     let series = series_of(m, curves.family, curves.primary);
+    // With the 2-D film: the lumped curves, dashed, in the same series order.
+    let comparison = curves
+        .lumped
+        .map(|l| series_of(m, l.family, l.primary))
+        .unwrap_or_default();
     let lab = curves.lab;
-    let stability = stability_marks(lab.as_ref(), &series);
+    // The lab's stability flags belong to the lumped curve (the dynamics stay lumped).
+    let stability = stability_marks(lab.as_ref(), &series).filter(|_| comparison.is_empty());
     let unstable = lab
         .as_ref()
         .and_then(|l| l.along.as_ref().ok())
@@ -43,6 +50,7 @@ pub(super) fn accept(m: &mut Model, fx: &mut Effects, curves: Curves) {
         h_range_um,
         operating: lab.as_ref().map(|l| l.operating),
         stability,
+        comparison,
         ..Scene::default()
     };
     // Without a lab (curves-only answer during a drag) the previous lab stays on its
@@ -68,6 +76,7 @@ pub(super) fn accept(m: &mut Model, fx: &mut Effects, curves: Curves) {
     };
     m.scene = Some(scene);
     fx.render(Render::Readout);
+    super::pressure::want_field(m);
 }
 
 /// The chart series: the preset's members, then the pins (never primary), then the

@@ -161,7 +161,7 @@ fn worker(m: &mut Model, member: usize, gen: u32, msg: FromWorker, fx: &mut Effe
             m.map.members[member].task = None;
             accept(m, answer, fx);
         }
-        FromWorker::Done { .. } | FromWorker::Failed { .. } => {
+        FromWorker::Done { .. } | FromWorker::Failed { .. } | FromWorker::Field { .. } => {
             m.map.members[member].task = None;
         }
     }
