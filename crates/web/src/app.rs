@@ -80,7 +80,7 @@ pub fn start() -> JsResult<()> {
     let doc = dom::document()?;
     let ui = Ui::build(&doc)?;
     let window = dom::window()?;
-    let restored = PageState::from_query(&window.location().search()?);
+    let restored = PageState::from_query(crate::lesson::free_query(&window.location().search()?));
     let dark = window
         .match_media("(prefers-color-scheme: dark)")?
         .is_some_and(|m| m.matches());
@@ -107,7 +107,24 @@ pub fn start() -> JsResult<()> {
         install_fault_hooks(&d, &hook)?;
     }
     d.send(Msg::Start);
+    view::lesson::build(&doc, &d)?;
+    lesson_from_url(&d, &window.location().search()?);
     Ok(())
+}
+
+/// The lesson part of the page's URL (issue 14): open its step, or say what is wrong.
+fn lesson_from_url(d: &Dispatcher, search: &str) {
+    use crate::msg::LessonMsg;
+    match aeropad_lessons::LessonLink::parse(search) {
+        Ok(None) => {}
+        Ok(Some(link)) => {
+            if crate::lesson::presenter_in(search) {
+                d.send(Msg::Lesson(LessonMsg::Presenter));
+            }
+            d.send(Msg::Lesson(LessonMsg::Open(link)));
+        }
+        Err(e) => d.send(Msg::Lesson(LessonMsg::LinkError(e.to_string()))),
+    }
 }
 
 /// Give the test harness's hook object `panicWorker()` and `hangWorker(ms)` (only when

@@ -110,4 +110,6 @@ pub enum Render {
     },
     /// `data-worker-gen` on `<body>`.
     WorkerGen(u32),
+    /// The lesson panel, the highlighted target and presenter mode.
+    Lesson,
 }

@@ -62,6 +62,7 @@ pub mod effects;
 pub mod export;
 pub mod fmt;
 pub mod lab;
+pub mod lesson;
 pub mod link;
 pub mod model;
 pub mod msg;

@@ -107,6 +107,8 @@ pub struct Model {
     pub tune_next: Option<TuneTarget>,
     /// Simulated duration of the step response \[s\].
     pub duration_s: f64,
+    /// The lesson shown (issue 14).
+    pub lesson: crate::lesson::LessonState,
 }
 
 impl Model {
@@ -151,6 +153,7 @@ impl Model {
             frame_wanted: false,
             tune_next: None,
             duration_s: DEFAULT_DURATION_S,
+            lesson: Default::default(),
         }
     }
 

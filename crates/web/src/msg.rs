@@ -122,6 +122,29 @@ pub enum Msg {
     },
     /// Test hook: post this fault to the worker.
     InjectFault(Fault),
+    /// A lesson control or key (issue 14).
+    Lesson(LessonMsg),
+}
+
+/// What can happen inside a lesson.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum LessonMsg {
+    /// Open this step (a link, or the page's URL at start).
+    Open(aeropad_lessons::LessonLink),
+    /// The URL's lesson part is unusable (the message).
+    LinkError(String),
+    /// Next step (→, PageDown, "Next").
+    Next,
+    /// Previous step (←, PageUp, "Previous").
+    Prev,
+    /// "Show answer".
+    ShowAnswer,
+    /// "Play" the step's animation.
+    PlayStep,
+    /// Presenter mode on or off.
+    Presenter,
+    /// Leave the lesson for the free app in its current state (Escape, "Leave lesson").
+    Leave,
 }
 
 /// A keyboard move of the picked point.

@@ -52,6 +52,13 @@ pub fn handle(msg: &ToWorker, config: Config, clock: &dyn Fn() -> f64) -> Option
                 error,
             },
         }),
+        ToWorker::Lesson(req) => Some(match crate::lesson::run_lesson(req) {
+            Ok(answer) => FromWorker::Lesson { id: req.id, answer },
+            Err(error) => FromWorker::Failed {
+                id: Some(req.id),
+                error,
+            },
+        }),
         ToWorker::Fault(_) if !config.test_faults => Some(FromWorker::Failed {
             id: None,
             error: WorkerError::protocol(format!(

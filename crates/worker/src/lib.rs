@@ -9,6 +9,7 @@
 
 pub mod compute;
 pub mod js;
+pub mod lesson;
 pub mod protocol;
 
 pub use compute::{handle, Config};

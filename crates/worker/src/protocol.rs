@@ -31,7 +31,7 @@ use thiserror::Error;
 
 /// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
 /// worker that speaks another one (a stale cached worker after a deploy).
-pub const PROTOCOL_VERSION: u32 = 3;
+pub const PROTOCOL_VERSION: u32 = 4;
 
 /// Most family members one request may carry (a preset family, later pinned configurations).
 pub const MAX_FAMILY: usize = 12;
@@ -59,6 +59,8 @@ pub enum ToWorker {
     /// Refused with [`FromWorker::Failed`] (`id: None`, [`ErrorKind::Protocol`]) unless
     /// the worker runs under [`TEST_FAULTS_WORKER_NAME`].
     Fault(Fault),
+    /// Compute a lesson step's text and state (issue 14; answered by [`FromWorker::Lesson`]).
+    Lesson(crate::lesson::LessonRequest),
 }
 
 /// A deliberate worker failure (test only, see [`ToWorker::Fault`]).
@@ -197,6 +199,13 @@ pub enum FromWorker {
     Panicked {
         /// The panic message with its source location (at most [`MAX_PANIC_MESSAGE`] characters).
         message: String,
+    },
+    /// The lesson step of request `id`.
+    Lesson {
+        /// The request's id.
+        id: u64,
+        /// The step's text, numbers and state.
+        answer: crate::lesson::LessonAnswer,
     },
 }
 

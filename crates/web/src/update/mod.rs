@@ -9,6 +9,7 @@
 mod accept;
 mod charts;
 mod controls;
+mod lesson;
 #[cfg(test)]
 mod tests;
 mod worker;
@@ -64,6 +65,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         | Msg::SpawnFailed(_)
         | Msg::PostFailed { .. }
         | Msg::InjectFault(_) => worker::worker(m, msg, &mut fx),
+        Msg::Lesson(l) => lesson::lesson(m, l, &mut fx),
     }
     fx
 }
@@ -100,7 +102,7 @@ fn url_changed(m: &mut Model, fx: &mut Effects) {
 
 fn write_url(m: &mut Model, fx: &mut Effects) {
     m.url_written_at = m.now_ms;
-    fx.write_url = Some(m.state.to_query());
+    fx.write_url = Some(m.lesson.query().unwrap_or_else(|| m.state.to_query()));
 }
 
 /// Ask for a steady redraw at the next animation frame.

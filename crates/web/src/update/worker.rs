@@ -114,6 +114,7 @@ fn post(m: &mut Model, fx: &mut Effects, req: SolveRequest) {
 fn start_worker(m: &mut Model, fx: &mut Effects) {
     m.worker_gen += 1;
     m.worker_alive = true;
+    m.lesson.worker_ready = false;
     fx.spawn_worker = Some(m.worker_gen);
     m.watchdog.started(m.now_ms);
     arm_watchdog(m, fx);
@@ -206,6 +207,7 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
                 return;
             }
             fx.render(Render::Status("Computing…".into()));
+            super::lesson::on_ready(m, fx);
             if let Some(req) = m.scheduler.on_ready() {
                 post(m, fx, req);
             }
@@ -216,6 +218,9 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
                 done(m, fx, id, curves);
             }
         }
+        FromWorker::Failed { id: Some(id), error } if m.lesson.pending == Some(id) => {
+            return super::lesson::failed(m, fx, &error);
+        }
         FromWorker::Failed { id, error } => {
             m.watchdog.satisfied();
             if answered(m, fx, id) == Verdict::Newest {
@@ -224,6 +229,7 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
         }
         // The worker traps right after reporting its panic: replace it.
         FromWorker::Panicked { message } => return lost(m, fx, Loss::Panicked(message)),
+        FromWorker::Lesson { id, answer } => return super::lesson::answered(m, fx, id, answer),
     }
     fx.render(Render::Busy);
 }

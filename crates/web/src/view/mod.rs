@@ -3,6 +3,7 @@
 
 pub mod controls;
 mod lab;
+pub mod lesson;
 mod pins;
 mod readout;
 
@@ -23,6 +24,7 @@ pub fn render(ui: &Ui, m: &Model, r: &Render, d: &Dispatcher) {
         Render::LoadField(v) => controls::show_load(ui, *v),
         Render::StepField { value, to_range } => controls::show_step(ui, *value, *to_range),
         Render::LabPanel => lab::show(ui, m),
+        Render::Lesson => lesson::show(m),
         Render::Readout => readout::show(&ui.readout, m),
         Render::Pins => pins::show(ui, m, d),
         Render::Busy => {

@@ -1,0 +1,143 @@
+//! The lessons panel (issue 14): the list of built-in lessons (links `?lesson=<name>`),
+//! the step shown (title, text, question, answer: text only, from the worker's answer),
+//! the highlighted target (`.lesson-target`) and presenter mode (`body.presenter`;
+//! the target's section is `.lesson-show`, everything else of the results hidden).
+//! Also its listeners: the buttons and the presenter keys on the document.
+
+use crate::app::Dispatcher;
+use crate::dom::{self, by_id, listen, set_text, JsResult};
+use crate::lesson::lesson_key;
+use crate::model::Model;
+use crate::msg::{LessonMsg, Msg};
+use aeropad_lessons::Library;
+use wasm_bindgen::JsCast;
+use web_sys::{Document, Element, HtmlElement, KeyboardEvent};
+
+const TARGET_CLASS: &str = "lesson-target";
+const SHOW_CLASS: &str = "lesson-show";
+
+/// Fill the lesson list and wire the panel's buttons and the keys.
+pub fn build(doc: &Document, d: &Dispatcher) -> JsResult<()> {
+    let list: Element = by_id(doc, "lesson-list")?;
+    if let Ok(lib) = Library::builtin() {
+        for l in lib.lessons() {
+            let li = doc.create_element("li")?;
+            let a: web_sys::HtmlAnchorElement = dom::create(doc, "a", "")?;
+            a.set_href(&format!("?lesson={}", l.name));
+            a.set_attribute("data-lesson", &l.name)?;
+            set_text(&a, &l.title);
+            li.append_child(&a)?;
+            list.append_child(&li)?;
+        }
+    }
+    let buttons = [
+        ("lesson-prev", LessonMsg::Prev),
+        ("lesson-next", LessonMsg::Next),
+        ("lesson-leave", LessonMsg::Leave),
+        ("lesson-show-answer", LessonMsg::ShowAnswer),
+        ("lesson-play", LessonMsg::PlayStep),
+        ("lesson-presenter", LessonMsg::Presenter),
+    ];
+    for (id, msg) in buttons {
+        let el: HtmlElement = by_id(doc, id)?;
+        let d = d.clone();
+        listen(&el, "click", move |_: web_sys::Event| {
+            d.send(Msg::Lesson(msg.clone()))
+        })?;
+    }
+    let copy: HtmlElement = by_id(doc, "lesson-copy")?;
+    let d1 = d.clone();
+    listen(&copy, "click", move |_: web_sys::Event| d1.send(Msg::CopyLink))?;
+    let d2 = d.clone();
+    let body = doc.body().ok_or("no body")?;
+    let body2 = body.clone();
+    listen(doc, "keydown", move |ev: KeyboardEvent| {
+        if !body2.class_list().contains("in-lesson") || ev.alt_key() || ev.ctrl_key() {
+            return;
+        }
+        let tag = ev
+            .target()
+            .and_then(|t| t.dyn_into::<Element>().ok())
+            .map(|e| e.tag_name())
+            .unwrap_or_default();
+        if let Some(msg) = lesson_key(&ev.key(), &tag) {
+            ev.prevent_default();
+            d2.send(Msg::Lesson(msg));
+        }
+    })
+}
+
+/// Show the model's lesson state.
+pub fn show(m: &Model) {
+    if let Err(e) = try_show(m) {
+        dom::log_error("cannot show the lesson", &e);
+    }
+}
+
+fn try_show(m: &Model) -> JsResult<()> {
+    let doc = dom::document()?;
+    let body = doc.body().ok_or("no body")?;
+    let s = &m.lesson;
+    let inside = s.link.is_some();
+    toggle(&body, "in-lesson", inside)?;
+    toggle(&body, "presenter", inside && s.presenter)?;
+    let alert: HtmlElement = by_id(&doc, "lesson-alert")?;
+    set_text(&alert, s.error.as_deref().unwrap_or(""));
+    dom::set_hidden(&alert, s.error.is_none());
+    let list: HtmlElement = by_id(&doc, "lesson-list")?;
+    dom::set_hidden(&list, inside);
+    let panel: HtmlElement = by_id(&doc, "lesson-step")?;
+    dom::set_hidden(&panel, !inside);
+    highlight(&doc, inside.then_some(s.target.as_str()))?;
+    let Some(link) = &s.link else {
+        return Ok(());
+    };
+    let text = |id: &str, t: &str| -> JsResult<HtmlElement> {
+        let el: HtmlElement = by_id(&doc, id)?;
+        set_text(&el, t);
+        Ok(el)
+    };
+    text("lesson-title", &s.title)?;
+    text("lesson-counter", &format!("Step {} of {}", link.step, s.count))?;
+    let a = s.answer.as_ref();
+    let body_text = a.map_or("Computing this step…", |a| a.text.as_str());
+    let p = text("lesson-text", body_text)?;
+    p.set_attribute("data-step", &link.step.to_string())?;
+    p.set_attribute("aria-busy", if a.is_some() { "false" } else { "true" })?;
+    let q = a.and_then(|a| a.question.as_deref());
+    let qe = text("lesson-question", q.unwrap_or(""))?;
+    dom::set_hidden(&qe, q.is_none());
+    let show: HtmlElement = by_id(&doc, "lesson-show-answer")?;
+    dom::set_hidden(&show, q.is_none() || s.answer_shown);
+    let ans = a.and_then(|a| a.answer.as_deref()).filter(|_| s.answer_shown);
+    let ae = text("lesson-answer", ans.unwrap_or(""))?;
+    dom::set_hidden(&ae, ans.is_none());
+    by_id::<HtmlElement>(&doc, "lesson-prev")?.toggle_attribute_with_force("disabled", link.step <= 1)?;
+    by_id::<HtmlElement>(&doc, "lesson-next")?
+        .toggle_attribute_with_force("disabled", link.step >= s.count)?;
+    Ok(())
+}
+
+fn toggle(el: &Element, class: &str, on: bool) -> JsResult<()> {
+    el.class_list().toggle_with_force(class, on).map(|_| ())
+}
+
+/// Move `.lesson-target` to `target` and `.lesson-show` to its figure and section.
+fn highlight(doc: &Document, target: Option<&str>) -> JsResult<()> {
+    for class in [TARGET_CLASS, SHOW_CLASS] {
+        let old = doc.get_elements_by_class_name(class);
+        while let Some(el) = old.item(0) {
+            el.class_list().remove_1(class)?;
+        }
+    }
+    let Some(el) = target.and_then(|t| doc.get_element_by_id(t)) else {
+        return Ok(());
+    };
+    el.class_list().add_1(TARGET_CLASS)?;
+    for sel in ["figure", "section", "details", "aside"] {
+        if let Some(up) = el.closest(sel)? {
+            up.class_list().add_1(SHOW_CLASS)?;
+        }
+    }
+    Ok(())
+}
