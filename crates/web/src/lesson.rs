@@ -133,7 +133,10 @@ mod tests {
         s.presenter = true;
         let q = s.query().unwrap();
         assert!(presenter_in(&q));
-        assert_eq!(LessonLink::parse(&q).unwrap(), Some(link("overcompensation", 2)));
+        assert_eq!(
+            LessonLink::parse(&q).unwrap(),
+            Some(link("overcompensation", 2))
+        );
     }
 
     #[test]

@@ -114,7 +114,11 @@ mod tests {
             panic!("an unknown lesson must fail");
         };
         assert_eq!(id, Some(9));
-        assert!(error.message.contains("no-such-lesson"), "{}", error.message);
+        assert!(
+            error.message.contains("no-such-lesson"),
+            "{}",
+            error.message
+        );
         let lib = Library::builtin().unwrap();
         let name = &lib.lessons()[0].name;
         let FromWorker::Failed { error, .. } = ask(name, 99) else {

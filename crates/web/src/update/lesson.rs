@@ -121,7 +121,82 @@ pub(super) fn answered(m: &mut Model, fx: &mut Effects, id: u64, answer: LessonA
 /// The worker could not compute the lesson step.
 pub(super) fn failed(m: &mut Model, fx: &mut Effects, error: &WorkerError) {
     m.lesson.pending = None;
-    m.lesson.error = Some(format!("Cannot compute this lesson step: {}", error.message));
+    m.lesson.error = Some(format!(
+        "Cannot compute this lesson step: {}",
+        error.message
+    ));
     fx.render(Render::Lesson);
 }
 
+#[cfg(test)]
+mod tests {
+    use crate::effects::Render;
+    use crate::model::Model;
+    use crate::msg::{LessonMsg, Msg};
+    use crate::schedule::Watchdog;
+    use crate::state::PageState;
+    use crate::update::update;
+    use aeropad_lessons::{LessonLink, Library};
+    use aeropad_worker::protocol::{FromWorker, ToWorker, PROTOCOL_VERSION};
+    use aeropad_worker::{handle, Config};
+
+    #[test]
+    fn issue14_a_step_is_computed_in_the_worker_and_sets_the_page_state() {
+        let mut m = Model::new(PageState::default(), false, Watchdog::new(5000.0, 5000.0));
+        let link = LessonLink {
+            lesson: "overcompensation".into(),
+            step: 2,
+        };
+        let fx = update(&mut m, Msg::Lesson(LessonMsg::Open(link)));
+        assert!(
+            fx.post.is_empty(),
+            "nothing is posted before the worker is ready"
+        );
+        assert_eq!(
+            fx.write_url.as_deref(),
+            Some("lesson=overcompensation&step=2")
+        );
+        update(&mut m, Msg::Start);
+        let ready = FromWorker::Ready {
+            protocol: PROTOCOL_VERSION,
+        };
+        let gen = m.worker_gen;
+        let fx = update(
+            &mut m,
+            Msg::Worker {
+                gen,
+                msg: Box::new(ready),
+            },
+        );
+        let req = fx
+            .post
+            .iter()
+            .find(|p| matches!(p, ToWorker::Lesson(_)))
+            .expect("the lesson request")
+            .clone();
+        let answer = handle(&req, Config::default(), &|| 0.0).unwrap();
+        let fx = update(
+            &mut m,
+            Msg::Worker {
+                gen,
+                msg: Box::new(answer),
+            },
+        );
+        assert!(fx.render.contains(&Render::Lesson));
+        assert!(
+            fx.solves().next().is_some(),
+            "the step's state is asked for"
+        );
+        let (setup, _, r) = Library::builtin()
+            .unwrap()
+            .step("overcompensation", 2)
+            .unwrap()
+            .run()
+            .unwrap();
+        assert_eq!(m.state.params, setup.params);
+        assert_eq!(m.lesson.answer.as_ref().unwrap().text, r.text);
+        let fx = update(&mut m, Msg::Lesson(LessonMsg::Leave));
+        assert_eq!(fx.write_url, Some(m.state.to_query()));
+        assert_eq!(m.lesson.link, None);
+    }
+}

@@ -218,7 +218,10 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
                 done(m, fx, id, curves);
             }
         }
-        FromWorker::Failed { id: Some(id), error } if m.lesson.pending == Some(id) => {
+        FromWorker::Failed {
+            id: Some(id),
+            error,
+        } if m.lesson.pending == Some(id) => {
             return super::lesson::failed(m, fx, &error);
         }
         FromWorker::Failed { id, error } => {

@@ -47,7 +47,9 @@ pub fn build(doc: &Document, d: &Dispatcher) -> JsResult<()> {
     }
     let copy: HtmlElement = by_id(doc, "lesson-copy")?;
     let d1 = d.clone();
-    listen(&copy, "click", move |_: web_sys::Event| d1.send(Msg::CopyLink))?;
+    listen(&copy, "click", move |_: web_sys::Event| {
+        d1.send(Msg::CopyLink)
+    })?;
     let d2 = d.clone();
     let body = doc.body().ok_or("no body")?;
     let body2 = body.clone();
@@ -98,7 +100,10 @@ fn try_show(m: &Model) -> JsResult<()> {
         Ok(el)
     };
     text("lesson-title", &s.title)?;
-    text("lesson-counter", &format!("Step {} of {}", link.step, s.count))?;
+    text(
+        "lesson-counter",
+        &format!("Step {} of {}", link.step, s.count),
+    )?;
     let a = s.answer.as_ref();
     let body_text = a.map_or("Computing this step…", |a| a.text.as_str());
     let p = text("lesson-text", body_text)?;
@@ -109,10 +114,13 @@ fn try_show(m: &Model) -> JsResult<()> {
     dom::set_hidden(&qe, q.is_none());
     let show: HtmlElement = by_id(&doc, "lesson-show-answer")?;
     dom::set_hidden(&show, q.is_none() || s.answer_shown);
-    let ans = a.and_then(|a| a.answer.as_deref()).filter(|_| s.answer_shown);
+    let ans = a
+        .and_then(|a| a.answer.as_deref())
+        .filter(|_| s.answer_shown);
     let ae = text("lesson-answer", ans.unwrap_or(""))?;
     dom::set_hidden(&ae, ans.is_none());
-    by_id::<HtmlElement>(&doc, "lesson-prev")?.toggle_attribute_with_force("disabled", link.step <= 1)?;
+    by_id::<HtmlElement>(&doc, "lesson-prev")?
+        .toggle_attribute_with_force("disabled", link.step <= 1)?;
     by_id::<HtmlElement>(&doc, "lesson-next")?
         .toggle_attribute_with_force("disabled", link.step >= s.count)?;
     Ok(())
@@ -125,8 +133,7 @@ fn toggle(el: &Element, class: &str, on: bool) -> JsResult<()> {
 /// Move `.lesson-target` to `target` and `.lesson-show` to its figure and section.
 fn highlight(doc: &Document, target: Option<&str>) -> JsResult<()> {
     for class in [TARGET_CLASS, SHOW_CLASS] {
-        let old = doc.get_elements_by_class_name(class);
-        while let Some(el) = old.item(0) {
+        while let Some(el) = doc.query_selector(&format!(".{class}"))? {
             el.class_list().remove_1(class)?;
         }
     }
