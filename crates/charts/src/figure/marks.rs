@@ -2,13 +2,13 @@
 //! edge with an arrow pointing out and its true value.
 
 use super::layout::*;
-use super::occupancy::Occupancy;
+use super::occupancy::{label_at_best, Occupancy};
 use super::paint::Canvas;
 use super::{Dash, Marker};
-use crate::pen::{px_width, text_width, DrawResult, Pen};
+use crate::pen::{stroke_style, text_width, DrawResult, Pen};
 use plotters::prelude::DrawingBackend;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::{Color, FontStyle, RGBAColor, ShapeStyle};
+use plotters::style::{Color, FontStyle, RGBAColor};
 
 /// Markers (with their labels and, beyond the axes, the edge arrow).
 pub(crate) fn paint_markers<DB: DrawingBackend>(
@@ -16,13 +16,10 @@ pub(crate) fn paint_markers<DB: DrawingBackend>(
     occupied: &Occupancy,
 ) -> DrawResult<()> {
     let pen = &c.pen;
-    let fig = c.fig;
-    let theme = c.theme;
-    let layout = &c.plan.layout;
     let (s, l, t, r, b, text_c) = (c.s, c.l, c.t, c.r, c.b, c.text_c);
     // --- Markers.
-    for m in &fig.markers {
-        let (mut px, mut py) = layout.to_px_f(m.at.0, m.at.1);
+    for m in &c.fig.markers {
+        let (mut px, mut py) = c.plan.layout.to_px_f(m.at.0, m.at.1);
         if px.is_nan() || py.is_nan() {
             continue;
         }
@@ -37,16 +34,16 @@ pub(crate) fn paint_markers<DB: DrawingBackend>(
             px = px.clamp(l + inset, r - inset);
             py = py.clamp(t + inset, b - inset);
             if m.edge_label {
-                let color = m.stroke.or(m.fill).unwrap_or(theme.marker).to_rgba();
+                let color = m.stroke.or(m.fill).unwrap_or(c.theme.marker).to_rgba();
                 edge_arrow(pen, m, out, (px, py), (l, t, r, b), color)?;
             }
         }
         if m.guides {
-            let gst = ShapeStyle {
-                color: m.fill.or(m.stroke).unwrap_or(theme.marker).mix(0.55),
-                filled: false,
-                stroke_width: px_width(1.0, s),
-            };
+            let gst = stroke_style(
+                m.fill.or(m.stroke).unwrap_or(c.theme.marker).mix(0.55),
+                1.0,
+                s,
+            );
             pen.polyline(&[(l, py), (px, py)], gst, Dash::Dashed)?;
             pen.polyline(&[(px, py), (px, b)], gst, Dash::Dashed)?;
         }
@@ -56,7 +53,7 @@ pub(crate) fn paint_markers<DB: DrawingBackend>(
             m.size * s,
             m.fill,
             m.stroke,
-            theme.background,
+            c.theme.background,
         )?;
         if let Some(label) = &m.label {
             let off = m.size * s + 2.0 * s;
@@ -73,16 +70,8 @@ pub(crate) fn paint_markers<DB: DrawingBackend>(
                 (px - tw / 2.0, py - off - th - 1.0 * s),
                 (px - tw / 2.0, py + off + 1.0 * s),
             ];
-            let (bx, by) = occupied.best(&candidates, tw, th);
-            pen.text(
-                label,
-                (bx, by + th / 2.0),
-                font,
-                FontStyle::Bold,
-                text_c,
-                Pos::new(HPos::Left, VPos::Center),
-                false,
-            )?;
+            let look = (font, FontStyle::Bold, text_c);
+            label_at_best(pen, occupied, &candidates, label, (tw, th), look)?;
         }
     }
 
