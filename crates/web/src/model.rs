@@ -109,6 +109,8 @@ pub struct Model {
     pub duration_s: f64,
     /// The lesson shown (issue 14).
     pub lesson: crate::lesson::LessonState,
+    /// Tables shown, announcement pending ([`crate::classroom`]).
+    pub class: crate::classroom::ClassState,
 }
 
 impl Model {
@@ -154,6 +156,7 @@ impl Model {
             tune_next: None,
             duration_s: DEFAULT_DURATION_S,
             lesson: Default::default(),
+            class: Default::default(),
         }
     }
 

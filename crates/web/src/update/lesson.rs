@@ -174,6 +174,11 @@ mod tests {
             .find(|p| matches!(p, ToWorker::Lesson(_)))
             .expect("the lesson request")
             .clone();
+        let first = fx
+            .solves()
+            .next()
+            .expect("the free app's first request")
+            .clone();
         let answer = handle(&req, Config::default(), &|| 0.0).unwrap();
         let fx = update(
             &mut m,
@@ -183,10 +188,6 @@ mod tests {
             },
         );
         assert!(fx.render.contains(&Render::Lesson));
-        assert!(
-            fx.solves().next().is_some(),
-            "the step's state is asked for"
-        );
         let (setup, _, r) = Library::builtin()
             .unwrap()
             .step("overcompensation", 2)
@@ -194,6 +195,29 @@ mod tests {
             .run()
             .unwrap();
         assert_eq!(m.state.params, setup.params);
+        // The free app's first request (default state) is still in flight, so the
+        // step's request waits (one in flight, one pending) and goes out after it.
+        assert_eq!(m.scheduler.in_flight(), Some(first.id));
+        assert!(
+            fx.solves().next().is_none(),
+            "one request in flight at a time"
+        );
+        assert!(m.scheduler.has_pending(), "the step's state is asked for");
+        let done = handle(&ToWorker::Solve(first.clone()), Config::default(), &|| 0.0).unwrap();
+        let fx = update(
+            &mut m,
+            Msg::Worker {
+                gen,
+                msg: Box::new(done),
+            },
+        );
+        let next = fx
+            .solves()
+            .next()
+            .expect("the step's request, once the first is answered");
+        assert_eq!(next.params, setup.params);
+        assert!(next.id > first.id);
+        assert_ne!(first.params, setup.params, "the step changes the state");
         assert_eq!(m.lesson.answer.as_ref().unwrap().text, r.text);
         let fx = update(&mut m, Msg::Lesson(LessonMsg::Leave));
         assert_eq!(fx.write_url, Some(m.state.to_query()));
