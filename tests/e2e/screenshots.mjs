@@ -2,7 +2,8 @@
 // Screenshots of the built page (not a test): desktop 1280 px and phone 390 px (DPR 3),
 // light and dark, default and the fig7 family with a picked point; and the README's
 // overcompensation demo (fig11 at 120 N, the step-force lab paused mid-animation):
-// `teaching-*.png`. Taken after the page signals a completed redraw (data-render-seq),
+// `teaching-*.png`; a lesson step in presenter mode at 1920×1080: `lesson-presenter.png`.
+// Taken after the page signals a completed redraw (data-render-seq),
 // never before the worker answered.
 //   node tests/e2e/screenshots.mjs [OUTDIR=screenshots] [--port 8182] [--only teaching]
 import { chromium } from '@playwright/test';
@@ -47,6 +48,8 @@ const shots = [
   // paused at t ≈ 6 ms (mid-ringing), then the schematic and the dynamic stiffness.
   { name: 'teaching-overview', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: null },
   { name: 'teaching-step-lab', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: '#op-panel' },
+  // Issue 14: a lesson step in presenter mode on a 1920×1080 projector, answer revealed.
+  { name: 'lesson-presenter', viewport: { width: 1920, height: 1080 }, dpr: 1, scheme: 'light', path: '?lesson=overcompensation&step=1&presenter=1', lesson: true },
   { name: 'teaching-schematic', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: '#lab .step-charts' },
 ];
 const oi = process.argv.indexOf('--only');
@@ -63,6 +66,14 @@ try {
       const n = await seq(page);
       await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.45);
       await drawn(page, n);
+    }
+    if (s.lesson) {
+      // The worker's text for the step, then the step's own state drawn.
+      await page.waitForSelector('#lesson-text[aria-busy="false"]', { timeout: 60_000 });
+      await page.waitForFunction(() => document.getElementById('charts').getAttribute('aria-busy') === 'false', null, { timeout: 60_000 });
+      const shown = page.locator('#lesson-show-answer');
+      if (await shown.isVisible()) await shown.click();
+      await page.waitForTimeout(500);
     }
     if (s.lab !== undefined) {
       // Slowest speed, restart, pause once the clock passes `lab` ms.

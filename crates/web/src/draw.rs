@@ -41,7 +41,7 @@ fn steady(ui: &Ui, m: &mut Model, dpr: f64) {
         return;
     };
     let t0 = now_ms();
-    scene.scale = dpr;
+    scene.scale = dpr * m.lesson.chart_zoom();
     scene.dark = m.dark;
     scene.marker = marker;
     for (i, (kind, _, _)) in CHARTS.iter().enumerate() {

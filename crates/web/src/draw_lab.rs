@@ -23,7 +23,7 @@ pub fn dynstiff(ui: &Ui, m: &Model, dpr: f64) {
             };
             let scene = DynStiffScene {
                 dark: m.dark,
-                scale: dpr,
+                scale: dpr * m.lesson.chart_zoom(),
                 ..DynStiffScene::new(sweep)
             };
             if let Err(e) = aeropad_charts::draw_dynamic_stiffness(&root, &scene) {
@@ -113,7 +113,7 @@ fn step_charts(ui: &Ui, m: &Model, l: &LabResult, run: &Transient, unstable: boo
             prediction,
             unstable,
             dark: m.dark,
-            scale: dpr,
+            scale: dpr * m.lesson.chart_zoom(),
             ..StepScene::new(run)
         };
         let Some(root) = canvas_root(canvas, dpr) else {
@@ -162,7 +162,7 @@ fn schematic(ui: &Ui, m: &Model, scene: Result<SchematicScene, ChartError>, dpr:
     let result = scene.and_then(|sc| {
         let sc = SchematicScene {
             dark: m.dark,
-            scale: dpr,
+            scale: dpr * m.lesson.chart_zoom(),
             ..sc
         };
         aeropad_charts::draw_schematic(&root, &sc).map(|_| ())

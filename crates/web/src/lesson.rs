@@ -3,11 +3,14 @@
 //! presenter mode. The URL rule: with `lesson` in the query, `step` is the lesson's
 //! step number (not the lab's load step) and `presenter=1` is presenter mode.
 
-use aeropad_lessons::{LessonLink, Library};
+use aeropad_lessons::{LessonLink, Library, Panel};
 use aeropad_worker::lesson::LessonAnswer;
 
 /// The query key of presenter mode.
 pub const PRESENTER_KEY: &str = "presenter";
+/// How much larger the charts draw their text and lines in presenter mode (a chart
+/// then lays out as if it were this much smaller, at full resolution).
+pub const PRESENTER_CHART_ZOOM: f64 = 1.5;
 /// Lesson request ids start here, far above the solve requests' ids.
 pub const LESSON_ID_BASE: u64 = 1 << 40;
 
@@ -22,6 +25,8 @@ pub struct LessonState {
     pub title: String,
     /// The id of the element the step talks about.
     pub target: String,
+    /// The panel the step opens (shown beside the target in presenter mode).
+    pub panel: Panel,
     /// The worker's answer for the step shown (`None`: computing).
     pub answer: Option<LessonAnswer>,
     /// The answer to the question is revealed.
@@ -56,6 +61,7 @@ impl LessonState {
         self.count = lesson.steps.len();
         self.title = step.title.clone();
         self.target = step.target.clone();
+        self.panel = step.state.panel;
         self.link = Some(link);
         self.answer = None;
         self.answer_shown = false;
@@ -73,10 +79,29 @@ impl LessonState {
         })
     }
 
+    /// The charts' zoom: [`PRESENTER_CHART_ZOOM`] in presenter mode inside a lesson.
+    pub fn chart_zoom(&self) -> f64 {
+        if self.presenter && self.link.is_some() {
+            PRESENTER_CHART_ZOOM
+        } else {
+            1.0
+        }
+    }
+
     /// A new lesson request id.
     pub fn next_id(&mut self) -> u64 {
         self.requests += 1;
         LESSON_ID_BASE + self.requests
+    }
+}
+
+/// The id of the page element that holds `panel`.
+pub fn panel_id(panel: Panel) -> &'static str {
+    match panel {
+        Panel::Charts => "charts",
+        Panel::Point | Panel::Stability | Panel::Pins => "op-panel",
+        Panel::Lab => "lab",
+        Panel::Schematic => "dyn",
     }
 }
 
@@ -130,7 +155,9 @@ mod tests {
         assert_eq!(s.query(), None);
         s.open(link("overcompensation", 2)).unwrap();
         assert_eq!(s.query().unwrap(), "lesson=overcompensation&step=2");
+        assert_eq!(s.chart_zoom(), 1.0);
         s.presenter = true;
+        assert_eq!(s.chart_zoom(), PRESENTER_CHART_ZOOM);
         let q = s.query().unwrap();
         assert!(presenter_in(&q));
         assert_eq!(
@@ -164,6 +191,22 @@ mod tests {
         assert_eq!(s.moved(1), Some(link("why-a-valve", 2)));
         s.open(link("why-a-valve", s.count)).unwrap();
         assert_eq!(s.moved(1), None);
+    }
+
+    #[test]
+    fn issue14_every_panel_is_an_element_of_the_page() {
+        let html = include_str!("../../../index.html");
+        for p in [
+            Panel::Charts,
+            Panel::Point,
+            Panel::Lab,
+            Panel::Stability,
+            Panel::Schematic,
+            Panel::Pins,
+        ] {
+            let id = format!(" id=\"{}\"", panel_id(p));
+            assert!(html.contains(&id), "{p:?}: no element{id}");
+        }
     }
 
     #[test]

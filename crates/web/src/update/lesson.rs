@@ -140,6 +140,19 @@ mod tests {
     use aeropad_worker::protocol::{FromWorker, ToWorker, PROTOCOL_VERSION};
     use aeropad_worker::{handle, Config};
 
+    /// The worker's answer to `req`, delivered to the page.
+    fn answer(m: &mut Model, req: &ToWorker) -> crate::effects::Effects {
+        let msg = handle(req, Config::default(), &|| 0.0).expect("an answer");
+        let gen = m.worker_gen;
+        update(
+            m,
+            Msg::Worker {
+                gen,
+                msg: Box::new(msg),
+            },
+        )
+    }
+
     #[test]
     fn issue14_a_step_is_computed_in_the_worker_and_sets_the_page_state() {
         let mut m = Model::new(PageState::default(), false, Watchdog::new(5000.0, 5000.0));
@@ -157,17 +170,11 @@ mod tests {
             Some("lesson=overcompensation&step=2")
         );
         update(&mut m, Msg::Start);
-        let ready = FromWorker::Ready {
-            protocol: PROTOCOL_VERSION,
-        };
         let gen = m.worker_gen;
-        let fx = update(
-            &mut m,
-            Msg::Worker {
-                gen,
-                msg: Box::new(ready),
-            },
-        );
+        let ready = Box::new(FromWorker::Ready {
+            protocol: PROTOCOL_VERSION,
+        });
+        let fx = update(&mut m, Msg::Worker { gen, msg: ready });
         let req = fx
             .post
             .iter()
@@ -179,14 +186,7 @@ mod tests {
             .next()
             .expect("the free app's first request")
             .clone();
-        let answer = handle(&req, Config::default(), &|| 0.0).unwrap();
-        let fx = update(
-            &mut m,
-            Msg::Worker {
-                gen,
-                msg: Box::new(answer),
-            },
-        );
+        let fx = answer(&mut m, &req);
         assert!(fx.render.contains(&Render::Lesson));
         let (setup, _, r) = Library::builtin()
             .unwrap()
@@ -203,14 +203,7 @@ mod tests {
             "one request in flight at a time"
         );
         assert!(m.scheduler.has_pending(), "the step's state is asked for");
-        let done = handle(&ToWorker::Solve(first.clone()), Config::default(), &|| 0.0).unwrap();
-        let fx = update(
-            &mut m,
-            Msg::Worker {
-                gen,
-                msg: Box::new(done),
-            },
-        );
+        let fx = answer(&mut m, &ToWorker::Solve(first.clone()));
         let next = fx
             .solves()
             .next()

@@ -90,7 +90,12 @@ fn try_show(m: &Model) -> JsResult<()> {
     dom::set_hidden(&list, inside);
     let panel: HtmlElement = by_id(&doc, "lesson-step")?;
     dom::set_hidden(&panel, !inside);
-    highlight(&doc, inside.then_some(s.target.as_str()))?;
+    let panel = crate::lesson::panel_id(s.panel);
+    highlight(
+        &doc,
+        inside.then_some(s.target.as_str()),
+        inside.then_some(panel),
+    )?;
     let Some(link) = &s.link else {
         return Ok(());
     };
@@ -119,6 +124,8 @@ fn try_show(m: &Model) -> JsResult<()> {
         .filter(|_| s.answer_shown);
     let ae = text("lesson-answer", ans.unwrap_or(""))?;
     dom::set_hidden(&ae, ans.is_none());
+    by_id::<HtmlElement>(&doc, "lesson-presenter")?
+        .set_attribute("aria-pressed", if s.presenter { "true" } else { "false" })?;
     by_id::<HtmlElement>(&doc, "lesson-prev")?
         .toggle_attribute_with_force("disabled", link.step <= 1)?;
     by_id::<HtmlElement>(&doc, "lesson-next")?
@@ -130,21 +137,39 @@ fn toggle(el: &Element, class: &str, on: bool) -> JsResult<()> {
     el.class_list().toggle_with_force(class, on).map(|_| ())
 }
 
-/// Move `.lesson-target` to `target` and `.lesson-show` to its figure and section.
-fn highlight(doc: &Document, target: Option<&str>) -> JsResult<()> {
+/// Move `.lesson-target` to `target` and `.lesson-show` to what presenter mode shows:
+/// the target's control row, figure and section (a closed `<details>` around it is
+/// opened) and the step's panel. A target that was not highlighted before is
+/// scrolled into view.
+fn highlight(doc: &Document, target: Option<&str>, panel: Option<&str>) -> JsResult<()> {
+    let el = target.and_then(|t| doc.get_element_by_id(t));
+    let was = el
+        .as_ref()
+        .is_some_and(|e| e.class_list().contains(TARGET_CLASS));
     for class in [TARGET_CLASS, SHOW_CLASS] {
-        while let Some(el) = doc.query_selector(&format!(".{class}"))? {
-            el.class_list().remove_1(class)?;
+        while let Some(old) = doc.query_selector(&format!(".{class}"))? {
+            old.class_list().remove_1(class)?;
         }
     }
-    let Some(el) = target.and_then(|t| doc.get_element_by_id(t)) else {
+    let Some(el) = el else {
         return Ok(());
     };
     el.class_list().add_1(TARGET_CLASS)?;
-    for sel in ["figure", "section", "details", "aside"] {
+    for sel in [".param", "figure", "section", "details", "aside"] {
         if let Some(up) = el.closest(sel)? {
             up.class_list().add_1(SHOW_CLASS)?;
+            if sel == "details" {
+                up.set_attribute("open", "")?;
+            }
         }
+    }
+    if let Some(p) = panel.and_then(|p| doc.get_element_by_id(p)) {
+        p.class_list().add_1(SHOW_CLASS)?;
+    }
+    if !was {
+        let opts = web_sys::ScrollIntoViewOptions::new();
+        opts.set_block(web_sys::ScrollLogicalPosition::Nearest);
+        el.scroll_into_view_with_scroll_into_view_options(&opts);
     }
     Ok(())
 }
