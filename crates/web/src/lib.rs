@@ -1,7 +1,7 @@
 //! Aeropad's page (main thread, compiled to wasm by Trunk): parameter controls from the
 //! model's key table, the shareable URL, the link to the model worker, the four steady
 //! charts and the teaching lab (operating point, step-force lab, stability, schematic,
-//! tuning, pins).
+//! tuning, pins), the classroom features and the lessons (guided demos).
 //!
 //! # Map
 //!
@@ -9,10 +9,15 @@
 //! - [`msg`]: [`msg::Msg`], everything that can happen (controls, charts, worker, timers).
 //! - [`model`]: [`model::Model`], the page's whole state as plain data.
 //! - [`update`]: [`update::update`]`(&mut Model, Msg) -> Effects`, the one place logic
-//!   runs (`controls`, `charts`, `worker`, `accept` inside it).
+//!   runs (`controls`, `charts`, `worker`, `accept`, `lesson` inside it).
 //! - [`effects`]: [`effects::Effects`], what the page must do afterwards.
 //! - [`state`] (URL state, pins), [`schedule`] (request coalescing, watchdog),
 //!   [`lab`] (lab texts, animation clock), [`pick`], [`fmt`], [`csv`].
+//! - [`lesson`]: the lesson shown (issue 14) as plain data, its URL
+//!   (`lesson=&step=&presenter=1`), the presenter keys and presenter mode's chart zoom;
+//!   its messages are `update::lesson`, its text comes from the worker
+//!   (`ToWorker::Lesson`), never from the page.
+//! - [`classroom`]: issue 15 (embed mode, chart tables, live region, SVG export).
 //!
 //! DOM side (thin; each turns events into messages or effects into DOM writes):
 //! - [`app`]: `start()`, the [`app::Dispatcher`] (borrows the page once per message,
@@ -21,9 +26,11 @@
 //!   post, terminate; its events → `Msg` tagged with the worker's number).
 //! - [`timing`]: the one requestAnimationFrame helper (at most one pending frame →
 //!   `Msg::Frame`) and the one timer helper (timeout → a `Msg`).
-//! - [`view`]: each panel's DOM writes (controls, readout, lab panel, pins, alerts).
+//! - [`view`]: each panel's DOM writes (controls, readout, lab panel, pins, alerts;
+//!   `view::lesson`: the lessons panel, the highlighted target, presenter mode).
 //! - [`draw`] (steady charts, canvas sizing), [`draw_lab`] (step charts, schematic,
 //!   dynamic stiffness), [`export`] (address bar, clipboard, CSV, PNG).
+//! - [`classroom_dom`]: the classroom features' elements and listeners.
 //! - [`ui`] (the elements, controls generated from `KEYS`), [`dom`], [`test_hook`].
 //!
 //! # The one direction
@@ -43,8 +50,9 @@
 //!   `update`; its drawing in [`draw`] or [`draw_lab`] through `draw::canvas_root`
 //!   (which skips a canvas that is not laid out).
 //! - **a worker message**: a variant in `aeropad_worker::protocol`; its case in
-//!   `update::worker::on_message` (requests are posted only through `worker::post`,
-//!   which arms the watchdog).
+//!   `update::worker::on_message` (solve requests are posted only through
+//!   `worker::post`, which arms the watchdog; the one exception, a lesson step's
+//!   `ToWorker::Lesson` from `update::lesson`, is not watched by it).
 //!
 //! Test hooks on `<body>`: `data-render-seq` (steady redraws), `data-curves-seq` (steady
 //! redraws that show a new worker answer, not hover/resize/lab redraws),
