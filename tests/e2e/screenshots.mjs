@@ -2,7 +2,8 @@
 // Screenshots of the built page (not a test): desktop 1280 px and phone 390 px (DPR 3),
 // light and dark, default and the fig7 family with a picked point; and the README's
 // overcompensation demo (fig11 at 120 N, the step-force lab paused mid-animation):
-// `teaching-*.png`; a lesson step in presenter mode at 1920×1080: `lesson-presenter.png`.
+// `teaching-*.png`; the design map with a design run (`design-map.png`); a lesson step in
+// presenter mode at 1920×1080 (`lesson-presenter.png`).
 // Taken after the page signals a completed redraw (data-render-seq),
 // never before the worker answered.
 //   node tests/e2e/screenshots.mjs [OUTDIR=screenshots] [--port 8182] [--only teaching]
@@ -51,6 +52,8 @@ const shots = [
   // Issue 14: a lesson step in presenter mode on a 1920×1080 projector, answer revealed.
   { name: 'lesson-presenter', viewport: { width: 1920, height: 1080 }, dpr: 1, scheme: 'light', path: '?lesson=overcompensation&step=1&presenter=1', lesson: true },
   { name: 'teaching-schematic', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: '#lab .step-charts' },
+  // The README's "Designing a valve": the map complete, the design for 150–250 N run.
+  { name: 'design-map', viewport: { width: 1280, height: 1000 }, dpr: 1, scheme: 'light', path: '?map=1', design: true },
 ];
 const oi = process.argv.indexOf('--only');
 const only = oi > 0 ? process.argv[oi + 1] : null;
@@ -91,6 +94,13 @@ try {
       await page.setViewportSize(s.viewport);
       await page.waitForTimeout(200);
       void n;
+    }
+    if (s.design) {
+      await page.click('#design-run');
+      await page.waitForFunction(() => document.getElementById('design-result').textContent.includes('gap spread'), null, { timeout: 60_000 });
+      await page.waitForFunction(() => document.body.dataset.mapDoneMs !== undefined, null, { timeout: 60_000 });
+      await page.waitForTimeout(300);
+      await page.locator('#map-panel').evaluate((el) => el.scrollIntoView({ block: 'start' }));
     }
     const file = join(out, `${s.name}.png`);
     await page.screenshot({ path: file, fullPage: !!s.full });

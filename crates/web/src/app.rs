@@ -31,6 +31,8 @@ pub struct Page {
     pub model: Model,
     link: Link,
     frames: Frames,
+    pool: crate::pool::Pool,
+    map_ui: crate::draw_map::MapUi,
 }
 
 impl std::fmt::Debug for Page {
@@ -94,8 +96,15 @@ pub fn start() -> JsResult<()> {
     view::show_link_problems(&ui, &restored.problems, restored.unlisted)?;
     view::controls::show_state(&ui, &model, None);
     dom::set_text(&ui.status, "Starting the model worker…");
+    model.map.pool_size = crate::map::pool_size(window.navigator().hardware_concurrency());
+    if let Some(d) = model.state.design {
+        model.map.design = d.into();
+    }
+    let map_ui = crate::draw_map::MapUi::build(&doc)?;
+    map_ui.show_state(&model);
     let d = Dispatcher::default();
     wire::all(&ui, &d)?;
+    map_ui.wire(&d)?;
     classroom_dom::install(&ui, &d, &model.state.to_query())?;
     let frames = Frames::new(&d);
     *d.0.page.borrow_mut() = Some(Page {
@@ -103,6 +112,8 @@ pub fn start() -> JsResult<()> {
         model,
         link: Link::new(hook.faults),
         frames,
+        pool: crate::pool::Pool::default(),
+        map_ui,
     });
     if hook.faults {
         install_fault_hooks(&d, &hook)?;
@@ -154,7 +165,8 @@ impl Page {
     }
 
     /// Apply the effects of one message, in [`Effects`]' field order.
-    fn apply(&mut self, fx: Effects, d: &Dispatcher) {
+    fn apply(&mut self, mut fx: Effects, d: &Dispatcher) {
+        self.pool.apply(std::mem::take(&mut fx.pool), d);
         if fx.terminate_worker {
             self.link.terminate();
         }
@@ -182,6 +194,12 @@ impl Page {
             view::render(&self.ui, &self.model, r, d);
         }
         draw::draw(&self.ui, &mut self.model, fx.draw);
+        if fx.map_panel {
+            self.map_ui.panels(&self.model);
+        }
+        if fx.draw.map {
+            self.map_ui.draw(&mut self.model);
+        }
         if fx.frame {
             self.frames.request();
         }

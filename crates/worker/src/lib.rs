@@ -10,6 +10,7 @@
 pub mod compute;
 pub mod js;
 pub mod lesson;
+pub mod mapjob;
 pub mod protocol;
 
 pub use compute::{handle, Config};
