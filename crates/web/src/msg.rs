@@ -35,6 +35,8 @@ pub enum Msg {
     Preset(&'static str),
     /// "Reset all".
     ResetAll,
+    /// The film-model select's value (`lumped`, `reynolds`; issue 11).
+    Film(String),
     /// Pointer at backend pixel (`x`, `y`) of steady chart `chart` (hover or press).
     Pointer {
         /// Steady chart index.
@@ -44,6 +46,8 @@ pub enum Msg {
         /// Backend pixel y.
         y: f64,
     },
+    /// Pointer over the pressure map at backend pixel (`x`, `y`); `None`: it left.
+    PressurePointer(Option<(f64, f64)>),
     /// A click on the load chart at backend pixel (`x`, `y`): the operating point moves.
     LoadChartClick {
         /// Backend pixel x.

@@ -128,6 +128,8 @@ pub struct Ui {
     pub presets: Vec<(&'static str, HtmlButtonElement)>,
     /// Description of the active preset.
     pub preset_desc: HtmlElement,
+    /// The film-model select (issue 11).
+    pub film: web_sys::HtmlSelectElement,
     /// Where link problems are listed (each a `role="alert"` paragraph).
     pub link_alerts: HtmlElement,
     /// The worker's error (`role="alert"`), hidden when there is none.
@@ -152,6 +154,23 @@ pub struct Ui {
     pub export_csv: HtmlButtonElement,
     /// The teaching panels.
     pub lab: LabUi,
+    /// The pressure map (issue 11).
+    pub pressure: PressureUi,
+}
+
+/// The pressure map's elements.
+#[derive(Debug, Clone)]
+pub struct PressureUi {
+    /// `#chart-pressure` (carries `data-field-seq`, `data-field-ms`).
+    pub canvas: HtmlCanvasElement,
+    /// What the map shows: the operating point and the 2-D film's totals there.
+    pub summary: HtmlElement,
+    /// The hover readout of p.
+    pub readout: HtmlElement,
+    /// Why there is no map (`role="status"`: the 2-D film places exactly four
+    /// orifices; with the 2-D film the curves' own failure is the worker alert), hidden
+    /// when there is a map.
+    pub note: HtmlElement,
 }
 
 impl Ui {
@@ -192,6 +211,7 @@ impl Ui {
             controls,
             presets,
             preset_desc: by_id(doc, "preset-desc")?,
+            film: by_id(doc, "film")?,
             link_alerts: by_id(doc, "link-alerts")?,
             worker_alert: by_id(doc, "worker-alert")?,
             status: by_id(doc, "status")?,
@@ -210,6 +230,12 @@ impl Ui {
             copy_link: by_id(doc, "copy-link")?,
             share_url: by_id(doc, "share-url")?,
             share_box: by_id(doc, "share")?,
+            pressure: PressureUi {
+                canvas: by_id(doc, "chart-pressure")?,
+                summary: by_id(doc, "pressure-summary")?,
+                readout: by_id(doc, "pressure-readout")?,
+                note: by_id(doc, "pressure-note")?,
+            },
             share_msg: by_id(doc, "share-msg")?,
             export_csv: by_id(doc, "export-csv")?,
             lab: LabUi::build(doc)?,

@@ -4,7 +4,8 @@
 //!
 //! Split by topic: [`controls`] (parameters, presets, the lab's inputs, pins),
 //! [`charts`] (picking, frames, the animation), [`worker`] (requests, answers,
-//! supervision) and [`accept`] (an answer becomes the drawn scene).
+//! supervision), [`accept`] (an answer becomes the drawn scene) and [`pressure`] (the
+//! pressure map's field requests and hover).
 
 mod accept;
 mod charts;
@@ -13,6 +14,7 @@ mod lesson;
 mod map;
 #[cfg(test)]
 mod map_tests;
+mod pressure;
 #[cfg(test)]
 mod tests;
 mod worker;
@@ -38,6 +40,12 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         | Msg::ResetKey(_)
         | Msg::Preset(_)
         | Msg::ResetAll => controls::parameters(m, msg, &mut fx),
+        Msg::Film(v) => {
+            if let Some(f) = aeropad_model::film2d::Film::parse(&v) {
+                m.state.film = f;
+                state_changed(m, &mut fx);
+            }
+        }
         Msg::LoadRange(_)
         | Msg::LoadTyped(_)
         | Msg::StepRange(_)
@@ -55,6 +63,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         | Msg::Resized
         | Msg::Theme(_)
         | Msg::Frame(_) => charts::charts(m, msg, &mut fx),
+        Msg::PressurePointer(at) => pressure::pointer(m, &mut fx, at),
         Msg::UrlDue => {
             m.url_timer = false;
             write_url(m, &mut fx);
@@ -146,5 +155,6 @@ fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
     if std::mem::take(&mut m.lab_dirty) {
         fx.draw.dynstiff = true;
         fx.draw.lab_frame = true;
+        fx.draw.pressure = true;
     }
 }
