@@ -44,7 +44,7 @@ fn steady(ui: &Ui, m: &mut Model, dpr: f64) {
         return;
     };
     let t0 = now_ms();
-    scene.scale = dpr;
+    scene.scale = dpr * m.lesson.chart_zoom();
     scene.dark = m.dark;
     scene.marker = marker;
     scene.load_range = m.state.design.and_then(|d| d.load_range());

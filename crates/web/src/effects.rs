@@ -122,4 +122,6 @@ pub enum Render {
     PressureReadout,
     /// `data-worker-gen` on `<body>`.
     WorkerGen(u32),
+    /// The lesson panel, the highlighted target and presenter mode.
+    Lesson,
 }

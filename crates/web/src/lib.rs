@@ -1,7 +1,7 @@
 //! Aeropad's page (main thread, compiled to wasm by Trunk): parameter controls from the
 //! model's key table, the shareable URL, the link to the model worker, the four steady
 //! charts and the teaching lab (operating point, step-force lab, stability, schematic,
-//! tuning, pins).
+//! tuning, pins), the classroom features and the lessons (guided demos).
 //!
 //! # Map
 //!
@@ -9,7 +9,7 @@
 //! - [`msg`]: [`msg::Msg`], everything that can happen (controls, charts, worker, timers).
 //! - [`model`]: [`model::Model`], the page's whole state as plain data.
 //! - [`update`]: [`update::update`]`(&mut Model, Msg) -> Effects`, the one place logic
-//!   runs (`controls`, `charts`, `worker`, `accept`, `pressure` inside it).
+//!   runs (`controls`, `charts`, `worker`, `accept`, `pressure`, `lesson` inside it).
 //! - [`effects`]: [`effects::Effects`], what the page must do afterwards.
 //! - [`state`] (URL state, pins, the map's view `map`/`dlo`/`dhi`/`dtol`),
 //!   [`schedule`] (request coalescing, watchdog), [`lab`] (lab texts, animation
@@ -18,6 +18,11 @@
 //!   the cells coarse-to-fine, cursor and design inputs; `update::map` drives it.
 //! - [`film`] (the film-model choice, URL `film`), [`pressure`] (the pressure map: the
 //!   operating point on the drawn curve, the newest-only field request slot, its texts).
+//! - [`lesson`]: the lesson shown (issue 14) as plain data, its URL
+//!   (`lesson=&step=&presenter=1`), the presenter keys and presenter mode's chart zoom;
+//!   its messages are `update::lesson`, its text comes from the worker
+//!   (`ToWorker::Lesson`), never from the page.
+//! - [`classroom`]: issue 15 (embed mode, chart tables, live region, SVG export).
 //!
 //! DOM side (thin; each turns events into messages or effects into DOM writes):
 //! - [`app`]: `start()`, the [`app::Dispatcher`] (borrows the page once per message,
@@ -26,10 +31,12 @@
 //!   post, terminate; its events → `Msg` tagged with the worker's number).
 //! - [`timing`]: the one requestAnimationFrame helper (at most one pending frame →
 //!   `Msg::Frame`) and the one timer helper (timeout → a `Msg`).
-//! - [`view`]: each panel's DOM writes (controls, readout, lab panel, pins, alerts).
+//! - [`view`]: each panel's DOM writes (controls, readout, lab panel, pins, alerts;
+//!   `view::lesson`: the lessons panel, the highlighted target, presenter mode).
 //! - [`draw`] (steady charts, canvas sizing), [`draw_lab`] (step charts, schematic,
 //!   dynamic stiffness), [`draw_pressure`] (the pressure map), [`export`] (address bar,
 //!   clipboard, CSV, PNG).
+//! - [`classroom_dom`]: the classroom features' elements and listeners.
 //! - [`ui`] (the elements, controls generated from `KEYS`), [`dom`], [`test_hook`].
 //! - [`pool`]: the map's pool of workers (spawn, post; their events → `Msg::Map`
 //!   tagged with member and start number). [`draw_map`]: `#chart-map`, the map's
@@ -54,7 +61,8 @@
 //! - **a worker message**: a variant in `aeropad_worker::protocol`; its case in
 //!   `update::worker::on_message` (curve requests are posted only through
 //!   `worker::post`, which arms the watchdog; the pressure map's `Field` requests only
-//!   through `update::pressure::post_field`, unwatched, while no curve request is out).
+//!   through `update::pressure::post_field`, unwatched, while no curve request is
+//!   out; a lesson step's `ToWorker::Lesson` from `update::lesson`, also unwatched).
 //!
 //! Test hooks on `<body>`: `data-render-seq` (steady redraws), `data-curves-seq` (steady
 //! redraws that show a new worker answer, not hover/resize/lab redraws),
@@ -80,6 +88,7 @@ pub mod export;
 pub mod film;
 pub mod fmt;
 pub mod lab;
+pub mod lesson;
 pub mod link;
 pub mod map;
 pub mod model;

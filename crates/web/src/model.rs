@@ -117,6 +117,8 @@ pub struct Model {
     pub tune_next: Option<TuneTarget>,
     /// Simulated duration of the step response \[s\].
     pub duration_s: f64,
+    /// The lesson shown (issue 14).
+    pub lesson: crate::lesson::LessonState,
     /// Tables shown, announcement pending ([`crate::classroom`]).
     pub class: crate::classroom::ClassState,
     /// The pressure map's field requests (issue 11).
@@ -178,6 +180,7 @@ impl Model {
             frame_wanted: false,
             tune_next: None,
             duration_s: DEFAULT_DURATION_S,
+            lesson: Default::default(),
             class: Default::default(),
             field: FieldSlot::default(),
             field_for: (Film::Lumped, 0.0, Params::default()),

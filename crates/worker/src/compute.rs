@@ -54,6 +54,13 @@ pub fn handle(msg: &ToWorker, config: Config, clock: &dyn Fn() -> f64) -> Option
             },
         }),
         ToWorker::Field(req) => Some(film::field(req, clock)),
+        ToWorker::Lesson(req) => Some(match crate::lesson::run_lesson(req) {
+            Ok(answer) => FromWorker::Lesson { id: req.id, answer },
+            Err(error) => FromWorker::Failed {
+                id: Some(req.id),
+                error,
+            },
+        }),
         ToWorker::Map(job) => Some(crate::mapjob::run(job, clock)),
         ToWorker::Fault(_) if !config.test_faults => Some(FromWorker::Failed {
             id: None,

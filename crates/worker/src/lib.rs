@@ -10,6 +10,7 @@
 pub mod compute;
 pub mod film;
 pub mod js;
+pub mod lesson;
 pub mod mapjob;
 pub mod packed;
 pub mod protocol;

@@ -1,4 +1,4 @@
-//! Packed transport of traced curves across the worker boundary (protocol version 6,
+//! Packed transport of traced curves across the worker boundary (protocol version 7,
 //! issue 13). A curve's points cross as ONE byte block — [`FIELDS`] little-endian `f64`
 //! per point, row after row — which serde-wasm-bindgen turns into a single `Uint8Array`
 //! instead of ~570 JS objects of 14 properties each; the page decodes it back into

@@ -29,7 +29,11 @@
 //! never goes before the curves (a curve request posted during a field solve waits for
 //! that one solve); only the answer to its newest field request is drawn.
 //!
-//! Version 6 packs every traced curve's points into one byte block (a `Uint8Array` in
+//! Version 6 adds the lessons (issue 14): [`ToWorker::Lesson`] asks for one lesson
+//! step's text, rendered from the model at the step's state, answered by
+//! [`FromWorker::Lesson`] (or [`FromWorker::Failed`] naming the unknown lesson or step).
+//!
+//! Version 7 packs every traced curve's points into one byte block (a `Uint8Array` in
 //! JS, see [`crate::packed`]) instead of one JS object per point; the Rust types are
 //! unchanged.
 //!
@@ -49,7 +53,7 @@ use thiserror::Error;
 
 /// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
 /// worker that speaks another one (a stale cached worker after a deploy).
-pub const PROTOCOL_VERSION: u32 = 6;
+pub const PROTOCOL_VERSION: u32 = 7;
 
 /// Most family members one request may carry (a preset family, later pinned configurations).
 pub const MAX_FAMILY: usize = 12;
@@ -79,6 +83,9 @@ pub enum ToWorker {
     /// Refused with [`FromWorker::Failed`] (`id: None`, [`ErrorKind::Protocol`]) unless
     /// the worker runs under [`TEST_FAULTS_WORKER_NAME`].
     Fault(Fault),
+    /// Version 6: compute a lesson step's text and state (issue 14; answered by
+    /// [`FromWorker::Lesson`]).
+    Lesson(crate::lesson::LessonRequest),
     /// Version 4: a design-map pool job (cells, threshold rows or a design), answered
     /// by [`FromWorker::Map`] (see [`crate::mapjob`]).
     Map(crate::mapjob::MapJob),
@@ -247,6 +254,13 @@ pub enum FromWorker {
     Panicked {
         /// The panic message with its source location (at most [`MAX_PANIC_MESSAGE`] characters).
         message: String,
+    },
+    /// The lesson step of request `id`.
+    Lesson {
+        /// The request's id.
+        id: u64,
+        /// The step's text, numbers and state.
+        answer: crate::lesson::LessonAnswer,
     },
     /// Version 4: the answer to a [`ToWorker::Map`] job.
     Map(crate::mapjob::MapAnswer),

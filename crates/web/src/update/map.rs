@@ -161,7 +161,11 @@ fn worker(m: &mut Model, member: usize, gen: u32, msg: FromWorker, fx: &mut Effe
             m.map.members[member].task = None;
             accept(m, answer, fx);
         }
-        FromWorker::Done { .. } | FromWorker::Failed { .. } | FromWorker::Field { .. } => {
+        // A pool member is never asked for a field or a lesson step; a stray answer frees it.
+        FromWorker::Done { .. }
+        | FromWorker::Failed { .. }
+        | FromWorker::Field { .. }
+        | FromWorker::Lesson { .. } => {
             m.map.members[member].task = None;
         }
     }

@@ -118,6 +118,7 @@ fn post(m: &mut Model, fx: &mut Effects, req: SolveRequest) {
 fn start_worker(m: &mut Model, fx: &mut Effects) {
     m.worker_gen += 1;
     m.worker_alive = true;
+    m.lesson.worker_ready = false;
     fx.spawn_worker = Some(m.worker_gen);
     m.watchdog.started(m.now_ms);
     arm_watchdog(m, fx);
@@ -211,6 +212,7 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
                 return;
             }
             fx.render(Render::Status("Computing…".into()));
+            super::lesson::on_ready(m, fx);
             if let Some(req) = m.scheduler.on_ready() {
                 post(m, fx, req);
             }
@@ -220,6 +222,12 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
             if answered(m, fx, Some(id)) == Verdict::Newest {
                 done(m, fx, id, curves);
             }
+        }
+        FromWorker::Failed {
+            id: Some(id),
+            error,
+        } if m.lesson.pending == Some(id) => {
+            return super::lesson::failed(m, fx, &error);
         }
         FromWorker::Failed { id, error } => {
             m.watchdog.satisfied();
@@ -231,6 +239,7 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
         FromWorker::Field { id, result, ms } => on_field(m, fx, id, result, ms),
         // The worker traps right after reporting its panic: replace it.
         FromWorker::Panicked { message } => return lost(m, fx, Loss::Panicked(message)),
+        FromWorker::Lesson { id, answer } => return super::lesson::answered(m, fx, id, answer),
         FromWorker::Map(_) => {} // pool answers go to update::map, never to this worker
     }
     post_field(m, fx);
