@@ -76,6 +76,8 @@ test('a step beyond what the pad carries ends in an explicit touchdown', async (
   await waitIdle(page);
   await expect(page.locator('#step-predicted')).toContainText('no equilibrium at F + ΔF = 1620 N');
   await expect(page.locator('#step-outcome')).toContainText('touchdown at t = ');
+  // The animation runs only while the lab is on screen (issue 13).
+  await page.locator('#lab').scrollIntoViewIfNeeded();
   await expect(page.locator('#lab')).toHaveAttribute('data-step-state', 'ended', { timeout: 20_000 });
   const s = await sampleCanvas(page, 'chart-step-gap');
   expect(s.colours).toBeGreaterThan(12);
