@@ -88,6 +88,10 @@ pub struct Model {
     pub last_lab_ms: f64,
     /// The lab's charts need redrawing at the next steady redraw.
     pub lab_dirty: bool,
+    /// The pressure map needs redrawing at the next steady redraw (a resize or a theme
+    /// change; a new field answer draws it at once). A new curve answer does not: the
+    /// drawn field stays until its own answer comes (issue 13: no heat map per drag move).
+    pub pressure_dirty: bool,
     /// The drawn curves came without their lab; a complete request follows when idle.
     pub lab_missing: bool,
     /// What the newest request's curves were computed for.
@@ -161,6 +165,7 @@ impl Model {
             last_points: 0,
             last_lab_ms: 0.0,
             lab_dirty: true,
+            pressure_dirty: true,
             lab_missing: false,
             requested_curves: None,
             drawn_curves: None,

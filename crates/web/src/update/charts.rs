@@ -45,11 +45,13 @@ pub(super) fn charts(m: &mut Model, msg: Msg, fx: &mut Effects) {
         }
         Msg::Resized => {
             m.lab_dirty = true;
+            m.pressure_dirty = true;
             schedule_frame(m, fx);
         }
         Msg::Theme(dark) => {
             m.dark = dark;
             m.lab_dirty = true;
+            m.pressure_dirty = true;
             fx.render(Render::Pins);
             schedule_frame(m, fx);
         }

@@ -156,6 +156,8 @@ fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
     if std::mem::take(&mut m.lab_dirty) {
         fx.draw.dynstiff = true;
         fx.draw.lab_frame = true;
+    }
+    if std::mem::take(&mut m.pressure_dirty) {
         fx.draw.pressure = true;
     }
 }

@@ -334,3 +334,39 @@ fn issue11_pressure_field_comes_after_the_curves_and_follows_the_operating_point
     assert!(fx.draw.pressure);
     assert_eq!(m.field_seq, 2);
 }
+
+#[test]
+fn issue13_a_new_curve_answer_leaves_the_pressure_map_as_drawn() {
+    let (mut m, first) = started();
+    let asked = settle_fields(&mut m, &first);
+    let fx = answer_field(&mut m, &asked[0]);
+    assert!(fx.draw.pressure, "a field answer draws the map");
+    // A slider move: its curves are drawn, the heat map is not (its field has not changed).
+    m.now_ms += 5000.0;
+    let km = KEYS.iter().position(|k| k.key == "km").unwrap();
+    let req = only_solve(&update(
+        &mut m,
+        Msg::Range {
+            key: km,
+            value: 2.0e5,
+        },
+    ))
+    .clone();
+    // Its curves, then its lab (each a steady redraw); the new field is not answered here.
+    let mut fx = answer(&mut m, &req);
+    let (mut steady, mut pressure) = (fx.draw.steady, fx.draw.pressure);
+    loop {
+        let Some(next) = fx.solves().next().cloned() else {
+            break;
+        };
+        fx = answer(&mut m, &next);
+        steady |= fx.draw.steady;
+        pressure |= fx.draw.pressure;
+    }
+    assert!(steady && m.lab.is_some(), "the curves and the lab are drawn");
+    assert!(!pressure, "the heat map is not drawn again");
+    // A resize redraws it at the next frame.
+    update(&mut m, Msg::Resized);
+    let fx = update(&mut m, Msg::Frame(1.0e4));
+    assert!(fx.draw.steady && fx.draw.pressure);
+}
