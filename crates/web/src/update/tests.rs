@@ -363,7 +363,10 @@ fn issue13_a_new_curve_answer_leaves_the_pressure_map_as_drawn() {
         steady |= fx.draw.steady;
         pressure |= fx.draw.pressure;
     }
-    assert!(steady && m.lab.is_some(), "the curves and the lab are drawn");
+    assert!(
+        steady && m.lab.is_some(),
+        "the curves and the lab are drawn"
+    );
     assert!(!pressure, "the heat map is not drawn again");
     // A resize redraws it at the next frame.
     update(&mut m, Msg::Resized);
