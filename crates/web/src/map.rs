@@ -157,18 +157,6 @@ impl From<DesignLink> for DesignInputs {
     }
 }
 
-impl DesignInputs {
-    /// The three fields as numbers, when each is a finite number.
-    pub fn parsed(&self) -> Option<DesignLink> {
-        let num = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
-        Some(DesignLink {
-            lo_n: num(&self.lo)?,
-            hi_n: num(&self.hi)?,
-            tol_um: num(&self.tol)?,
-        })
-    }
-}
-
 /// The map's state.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MapModel {
@@ -226,6 +214,9 @@ pub struct MapModel {
     pub design_ms: Option<f64>,
     /// When the design was asked for \[ms\].
     pub design_asked_ms: f64,
+    /// The range and tolerance the running design was asked for (as the fields read
+    /// when the button was pressed; typing meanwhile does not change them).
+    pub design_asked: Option<DesignLink>,
 }
 
 impl MapModel {

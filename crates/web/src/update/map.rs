@@ -9,6 +9,7 @@ use crate::effects::{Effects, Render};
 use crate::map::{map_key, MapMsg, Task, DRAW_INTERVAL_MS};
 use crate::model::Model;
 use crate::msg::Msg;
+use crate::state::DesignLink;
 use aeropad_worker::mapjob::{MapAnswer, MapResult};
 use aeropad_worker::protocol::{FromWorker, PROTOCOL_VERSION};
 
@@ -141,6 +142,11 @@ fn design_run(m: &mut Model, fx: &mut Effects) {
     let job = m.map.next_job();
     m.map.design_job = Some(job);
     m.map.design_asked_ms = m.now_ms;
+    m.map.design_asked = Some(DesignLink {
+        lo_n: lo,
+        hi_n: hi,
+        tol_um,
+    });
     m.map.queue.retain(|t| !matches!(t, Task::Design(..)));
     m.map.queue.push_front(Task::Design(lo, hi, tol * 1e-6));
 }
@@ -197,7 +203,7 @@ fn accept(m: &mut Model, a: MapAnswer, fx: &mut Effects) {
             m.map.design_job = None;
             m.map.design_ms = Some(m.now_ms - m.map.design_asked_ms);
             // The range designed for joins the state: the URL and the load chart's band.
-            m.state.design = m.map.design.parsed();
+            m.state.design = m.map.design_asked.take();
             let (lo, hi) = m
                 .state
                 .design

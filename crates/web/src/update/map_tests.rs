@@ -238,6 +238,8 @@ fn issue10_design_sets_the_sliders_to_the_optimum() {
         })
         .expect("the design is posted first");
     let answer = handle(&ToWorker::Map(*job.1), Config::default(), &|| 0.0).unwrap();
+    // Typing while the design computes does not change the range it answers for.
+    send(&mut m, MapMsg::DesignField(0, "170".into()));
     let gen = m.map.members[job.0].gen;
     send(
         &mut m,
