@@ -179,25 +179,9 @@ fn check_curve(p: &Params, c: &SteadyCurve, passive: bool) -> Result<(), String>
     }
     let le = |a: f64, b: f64| a <= b + 1e-9 * b.abs().max(a.abs());
     for (i, q) in c.points.iter().enumerate() {
-        let finite = [
-            ("p1", q.p1),
-            ("p2", q.p2),
-            ("p0", q.p0),
-            ("h", q.h),
-            ("x", q.x),
-            ("load", q.load),
-            ("flow", q.flow),
-            ("flow_nl_min", q.flow_nl_min),
-            ("k_passive", q.k_passive),
-            ("denominator", q.denominator),
-        ];
-        if let Some((name, v)) = finite.iter().find(|(_, v)| !v.is_finite()) {
-            return Err(format!("point {i}: {name} = {v}"));
-        }
-        for (name, v) in [("stiffness", q.stiffness), ("k_valve", q.k_valve)] {
-            if v.is_nan() || (v.is_infinite() && !q.fold) {
-                return Err(format!("point {i}: {name} = {v} (fold = {})", q.fold));
-            }
+        // NaN nowhere; ±∞ only in the stiffness and the valve's share, at a flagged fold.
+        if let Some((name, v)) = q.non_finite() {
+            return Err(format!("point {i}: {name} = {v} (fold = {})", q.fold));
         }
         if q.fold && q.stiffness.is_finite() {
             return Err(format!(

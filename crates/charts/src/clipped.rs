@@ -15,7 +15,7 @@ pub fn clipped_labels(kind: ChartKind, scene: &Scene, layout: &Layout) -> Vec<St
         .into_iter()
         .flatten()
         .filter(|p| shown(kind, p))
-        .map(|p| chart_xy(kind, p))
+        .map(|p| chart_xy(kind, scene, p))
         .filter(|&(x, y)| !inside(layout, x, y))
         .map(|(_, y)| edge_value(y))
         .collect()

@@ -63,7 +63,7 @@ fn drawn<'a>(
     c.points
         .iter()
         .filter(|p| shown(kind, p) && in_window(scene, p))
-        .map(|p| (chart_xy(kind, p), p))
+        .map(|p| (chart_xy(kind, scene, p), p))
         .filter(|((x, y), _)| x.is_finite() && !y.is_nan())
         .collect()
 }
@@ -132,10 +132,10 @@ fn describe_flow(c: &SteadyCurve, pts: &[((f64, f64), &CurvePoint)]) -> String {
     s
 }
 
-fn describe_membrane(c: &SteadyCurve, pts: &[((f64, f64), &CurvePoint)]) -> String {
+fn describe_membrane(scene: &Scene, c: &SteadyCurve, pts: &[((f64, f64), &CurvePoint)]) -> String {
     let mut s = "Membrane–nozzle distance:".to_string();
     if let Some(p) = c.b.and_then(|i| c.points.get(i)) {
-        let (p1, x) = chart_xy(ChartKind::Membrane, p);
+        let (p1, x) = chart_xy(ChartKind::Membrane, scene, p);
         s += &format!(
             " pinned at {} µm up to P1 = {} MPa (by-pass), then",
             um(x),
@@ -183,7 +183,7 @@ pub fn describe(kind: ChartKind, scene: &Scene) -> String {
     match kind {
         ChartKind::Load => describe_load(scene, c, &pts),
         ChartKind::Flow => describe_flow(c, &pts),
-        ChartKind::Membrane => describe_membrane(c, &pts),
+        ChartKind::Membrane => describe_membrane(scene, c, &pts),
         ChartKind::Stiffness => describe_stiffness(scene, c, &pts),
     }
 }

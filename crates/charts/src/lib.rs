@@ -264,6 +264,10 @@ pub struct Scene {
     /// lumped film's curves when [`Scene::series`] come from the 2-D film), with one
     /// legend entry [`LEGEND_COMPARISON`]. Not used for the axis ranges. Default empty.
     pub comparison: Vec<Series>,
+    /// Gas constant R of the curves' parameters \[J/(kg K)\]: the air-consumption chart
+    /// shows their mass flow in Nl/min of that gas (`params::AIR_CONSUMPTION`). Default
+    /// the parameters' default (air).
+    pub gas_r: f64,
 }
 
 /// Legend text of [`Scene::comparison`].
@@ -283,6 +287,7 @@ impl Default for Scene {
             scale: 1.0,
             title: true,
             comparison: Vec::new(),
+            gas_r: aeropad_model::Params::default().gas_r,
         }
     }
 }

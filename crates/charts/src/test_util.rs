@@ -1,9 +1,11 @@
 //! Constructed curves for the unit tests (numbers chosen by hand, SI inside).
 
-use aeropad_model::{CurvePoint, SteadyCurve, Zone};
+use aeropad_model::params::AIR_CONSUMPTION;
+use aeropad_model::{CurvePoint, Params, SteadyCurve, Zone};
 
 /// A point at gap `h_um` \[µm\] in `zone` with load \[N\] and stiffness \[N/µm\]; the
-/// valve values grow with the load so the membrane and flow charts have data.
+/// valve values grow with the load so the membrane and flow charts have data (the flow
+/// is 0.5 Nl/min of air per µm of gap).
 pub fn point(h_um: f64, zone: Zone, load: f64, k_n_per_um: f64) -> CurvePoint {
     CurvePoint {
         p1: 2e5 + 1e3 * load,
@@ -12,8 +14,7 @@ pub fn point(h_um: f64, zone: Zone, load: f64, k_n_per_um: f64) -> CurvePoint {
         h: h_um * 1e-6,
         x: (10.0 + 0.01 * load) * 1e-6,
         load,
-        flow: 1e-5 * h_um,
-        flow_nl_min: 0.5 * h_um,
+        flow: 0.5 * h_um / AIR_CONSUMPTION.from_si(&Params::default(), 1.0),
         stiffness: k_n_per_um * 1e6,
         k_passive: k_n_per_um * 1e6,
         k_valve: 0.0,

@@ -153,7 +153,7 @@ fn issue12_a_curve_beyond_the_axis_leaves_the_plot_at_the_edge() {
         "leaves and re-enters through the top: {at_top}"
     );
     for i in [60, 69, 71, 80] {
-        let (x, y) = chart_xy(ChartKind::Stiffness, &sc.series[0].curve.points[i]);
+        let (x, y) = chart_xy(ChartKind::Stiffness, &sc, &sc.series[0].curve.points[i]);
         let (px, py) = layout.to_px(x, y);
         assert!(
             all.iter()

@@ -271,7 +271,7 @@ fn marker_is_drawn_where_the_layout_says_when_set() {
     let marker_fill = hex(Theme::LIGHT.marker);
     for kind in ChartKind::ALL {
         let (s, layout) = render_svg_layout(kind, &with, W, H).expect("render");
-        let (x, y) = chart_xy(kind, &m);
+        let (x, y) = chart_xy(kind, &with, &m);
         let (px, py) = layout.to_px(x, y);
         assert!(layout.contains(px, py), "{kind:?}: marker outside the plot");
         let hit = tags(&s, "circle").into_iter().any(|t| {
@@ -302,11 +302,11 @@ fn nearest_finds_the_point_under_the_pointer() {
         .expect("a point above 400 N");
     for kind in ChartKind::ALL {
         let (_, layout) = render_svg_layout(kind, &f.default, W, H).expect("render");
-        let (x, y) = chart_xy(kind, &curve.points[target]);
+        let (x, y) = chart_xy(kind, &f.default, &curve.points[target]);
         let (px, py) = layout.to_px_f(x, y);
         let hit = nearest(kind, &f.default, &layout, px, py).expect("a hit");
         assert!(hit.distance_px < 1.0, "{kind:?}: {hit:?}");
-        let (hx, hy) = chart_xy(kind, &hit.point);
+        let (hx, hy) = chart_xy(kind, &f.default, &hit.point);
         let (qx, qy) = layout.to_px_f(hx, hy);
         assert!((qx - px).abs() < 1.0 && (qy - py).abs() < 1.0);
         // to_data inverts to_px.

@@ -6,7 +6,8 @@
 use crate::error::{finite, not_nan, CliError};
 pub use aeropad_model::export::num;
 use aeropad_model::export::{csv_field, curve_row, CURVE_COLUMNS};
-use aeropad_model::{CurvePoint, SteadyCurve};
+use aeropad_model::params::AIR_CONSUMPTION;
+use aeropad_model::{CurvePoint, Params, SteadyCurve};
 use serde::{Serialize, Serializer};
 use std::io::Write;
 
@@ -54,9 +55,9 @@ pub struct PointRecord {
 }
 
 impl PointRecord {
-    /// Convert a model point (SI) to display units, refusing NaN anywhere and
+    /// Convert a model point (SI) of `params` to display units, refusing NaN anywhere and
     /// infinities anywhere but the stiffness and its valve contribution.
-    pub fn from_point(p: &CurvePoint) -> Result<Self, CliError> {
+    pub fn from_point(params: &Params, p: &CurvePoint) -> Result<Self, CliError> {
         let stiffness = not_nan("stiffness_n_per_um", p.stiffness)? * 1e-6;
         let k_valve = not_nan("k_valve_n_per_um", p.k_valve)? * 1e-6;
         Ok(PointRecord {
@@ -67,7 +68,7 @@ impl PointRecord {
             x_um: finite("x_um", p.x)? * 1e6,
             load_n: finite("load_n", p.load)?,
             flow_kg_s: finite("flow_kg_s", p.flow)?,
-            flow_nl_min: finite("flow_nl_min", p.flow_nl_min)?,
+            flow_nl_min: finite("flow_nl_min", AIR_CONSUMPTION.from_si(params, p.flow))?,
             stiffness_n_per_um: stiffness,
             zone: p.zone.as_str(),
             k_passive_n_per_um: finite("k_passive_n_per_um", p.k_passive)? * 1e-6,
@@ -90,30 +91,31 @@ pub fn finite_or_null<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
 /// The rows of a curve: each point's [`CURVE_COLUMNS`] fields followed by its `stable`
 /// field (`true`/`false` from `stable[i]`, empty where the slice has no flag). Every point
 /// is checked for NaN (via [`PointRecord::from_point`]) before anything is written.
-fn rows(curve: &SteadyCurve, stable: &[bool]) -> Result<Vec<String>, CliError> {
+fn rows(params: &Params, curve: &SteadyCurve, stable: &[bool]) -> Result<Vec<String>, CliError> {
     (0..curve.points.len())
         .map(|i| {
-            PointRecord::from_point(&curve.points[i])?;
+            PointRecord::from_point(params, &curve.points[i])?;
             let st = match stable.get(i) {
                 Some(true) => "true",
                 Some(false) => "false",
                 None => "",
             };
-            Ok(format!("{},{st}", curve_row(curve, i).join(",")))
+            Ok(format!("{},{st}", curve_row(params, curve, i).join(",")))
         })
         .collect()
 }
 
-/// Write `curve` as CSV: the [`csv_header`] line, then one row per point in the
+/// Write `curve` (traced with `params`) as CSV: the [`csv_header`] line, then one row per point in the
 /// curve's order (by P1). `mark` is `B`/`C` at the points B and C, else empty;
 /// `stable` is the dynamic-stability flag of each point (`stable[i]`, see
 /// `aeropad_model::dynamics::stability_along`). Nothing is written if any point holds a NaN.
 pub fn write_curve_csv(
     w: &mut dyn Write,
+    params: &Params,
     curve: &SteadyCurve,
     stable: &[bool],
 ) -> Result<(), CliError> {
-    let rows = rows(curve, stable)?;
+    let rows = rows(params, curve, stable)?;
     writeln!(w, "{}", csv_header())?;
     for row in &rows {
         writeln!(w, "{row}")?;
@@ -121,16 +123,16 @@ pub fn write_curve_csv(
     Ok(())
 }
 
-/// Write several labelled curves (label, curve, stable flags) as one CSV with a leading
+/// Write several labelled curves (label, parameters, curve, stable flags) as one CSV with a leading
 /// `member` column (the label), curve after curve. Nothing is written if any point holds
 /// a NaN.
 pub fn write_family_csv(
     w: &mut dyn Write,
-    curves: &[(String, SteadyCurve, Vec<bool>)],
+    curves: &[(String, Params, SteadyCurve, Vec<bool>)],
 ) -> Result<(), CliError> {
     let all = curves
         .iter()
-        .map(|(label, c, stable)| Ok((csv_field(label), rows(c, stable)?)))
+        .map(|(label, p, c, stable)| Ok((csv_field(label), rows(p, c, stable)?)))
         .collect::<Result<Vec<_>, CliError>>()?;
     writeln!(w, "member,{}", csv_header())?;
     for (label, rows) in &all {
@@ -162,7 +164,6 @@ mod tests {
             x: 30e-6,
             load: 150.0,
             flow: 1.2e-4,
-            flow_nl_min: 6.2,
             stiffness: 4.1e7,
             k_passive: 1.58e7,
             k_valve: 2.52e7,
@@ -199,7 +200,7 @@ mod tests {
         p.k_valve = f64::INFINITY;
         p.denominator = 0.0;
         p.fold = true;
-        let r = PointRecord::from_point(&p).unwrap();
+        let r = PointRecord::from_point(&Params::default(), &p).unwrap();
         let j = serde_json::to_value(&r).unwrap();
         assert!(j["stiffness_n_per_um"].is_null());
         assert!(j["k_valve_n_per_um"].is_null());
@@ -211,14 +212,14 @@ mod tests {
             folds: vec![0],
             ..SteadyCurve::default()
         };
-        let f = curve_row(&curve, 0);
+        let f = curve_row(&Params::default(), &curve, 0);
         assert_eq!(f[8], "inf");
         assert_eq!(f[13], "true");
     }
 
     #[test]
     fn units_and_field_names() {
-        let r = PointRecord::from_point(&point()).unwrap();
+        let r = PointRecord::from_point(&Params::default(), &point()).unwrap();
         let j = serde_json::to_value(&r).unwrap();
         let keys: Vec<&str> = j.as_object().unwrap().keys().map(String::as_str).collect();
         // All curve columns but `mark` (curve-only).
@@ -226,6 +227,12 @@ mod tests {
             assert!(keys.contains(name), "{name}");
         }
         assert_eq!(j["h_um"], 12e-6 * 1e6);
+        let q = AIR_CONSUMPTION.from_si(&Params::default(), 1.2e-4);
+        assert_eq!(j["flow_nl_min"], q);
+        assert!(
+            (q - 6.06).abs() < 0.01,
+            "1.2e-4 kg/s of air is 6.06 Nl/min, got {q}"
+        );
         assert_eq!(j["stiffness_n_per_um"], 4.1e7 * 1e-6);
         assert_eq!(j["zone"], "regulation");
     }
@@ -235,7 +242,7 @@ mod tests {
         let mut p = point();
         p.h = f64::NAN;
         assert!(matches!(
-            PointRecord::from_point(&p),
+            PointRecord::from_point(&Params::default(), &p),
             Err(CliError::NonFinite { field: "h_um" })
         ));
         let mut p = point();
@@ -248,7 +255,7 @@ mod tests {
             ..SteadyCurve::default()
         };
         let mut out = Vec::new();
-        assert!(write_curve_csv(&mut out, &curve, &[true, true]).is_err());
+        assert!(write_curve_csv(&mut out, &Params::default(), &curve, &[true, true]).is_err());
         assert!(out.is_empty());
     }
 
@@ -264,7 +271,12 @@ mod tests {
         let mut out = Vec::new();
         write_family_csv(
             &mut out,
-            &[("k_m = 1e5, x_n = 0".into(), curve, vec![true, false])],
+            &[(
+                "k_m = 1e5, x_n = 0".into(),
+                Params::default(),
+                curve,
+                vec![true, false],
+            )],
         )
         .unwrap();
         let text = String::from_utf8(out).unwrap();

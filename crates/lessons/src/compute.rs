@@ -10,7 +10,7 @@ use aeropad_model::circuit::Circuit;
 use aeropad_model::dynamics::{simulate, stability_at, MassScan, TransientConfig};
 use aeropad_model::linear::partials_at_state;
 use aeropad_model::ode::State;
-use aeropad_model::params::Params;
+use aeropad_model::params::{Params, AIR_CONSUMPTION};
 use aeropad_model::presets;
 use aeropad_model::query::{encode_query, format_number};
 use aeropad_model::roots::brent;
@@ -126,9 +126,9 @@ pub fn compute(setup: &Setup, groups: &BTreeSet<Group>) -> Result<Quantities, St
             },
             e => model_err(e),
         })?;
-        q.insert_point(&op);
+        q.insert_point(p, &op);
         if groups.contains(&Group::Curve) {
-            q.insert_curve(&curve);
+            q.insert_curve(p, &curve);
         }
         if groups.contains(&Group::Stability) {
             match stability_at(p, &op, &MassScan::default()) {
@@ -197,7 +197,7 @@ fn insert_passive(q: &mut Quantities, p: &Params, load: f64, target: f64) {
         Ok(pt) => {
             q.set("passive_h_um", pt.h * 1e6);
             q.set("passive_k_n_per_um", pt.k_passive * 1e-6);
-            q.set("passive_flow_nl_min", pt.flow_nl_min);
+            q.set("passive_flow_nl_min", AIR_CONSUMPTION.from_si(p, pt.flow));
             match passive_point(&c, target) {
                 Ok(after) => {
                     q.set("passive_h_after_um", after.h * 1e6);
@@ -248,7 +248,6 @@ pub fn passive_point(c: &Circuit, load: f64) -> Result<CurvePoint, SolveError> {
         x: 0.0,
         load: s.load,
         flow: s.g,
-        flow_nl_min: c.nl_min(s.g),
         stiffness: lin.k_passive,
         k_passive: lin.k_passive,
         k_valve: 0.0,

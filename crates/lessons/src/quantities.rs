@@ -5,7 +5,7 @@
 //! `insert_*` methods.
 
 use aeropad_model::dynamics::{CriticalMass, Outcome, Stability, Transient};
-use aeropad_model::params::KEYS;
+use aeropad_model::params::{Params, AIR_CONSUMPTION, KEYS};
 use aeropad_model::steady::{CurvePoint, SteadyCurve, Zone};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -181,28 +181,28 @@ impl Quantities {
     }
 
     /// `p_<key>` for every key, in display units.
-    pub fn insert_params(&mut self, p: &aeropad_model::Params) {
+    pub fn insert_params(&mut self, p: &Params) {
         for k in KEYS {
             self.set(&format!("{PARAM_PREFIX}{}", k.key), k.display(p));
         }
     }
 
-    /// The operating point's quantities ([`Group::Point`]).
-    pub fn insert_point(&mut self, p: &CurvePoint) {
+    /// The operating point's quantities ([`Group::Point`]) on the curve of `params`.
+    pub fn insert_point(&mut self, params: &Params, p: &CurvePoint) {
         self.set("load_n", p.load);
         self.set("h_um", p.h * UM);
         self.set("k_n_per_um", p.stiffness * N_PER_UM);
         self.set("k_passive_n_per_um", p.k_passive * N_PER_UM);
         self.set("k_valve_n_per_um", p.k_valve * N_PER_UM);
         self.set("d_kg_per_s_pa", p.denominator);
-        self.set("flow_nl_min", p.flow_nl_min);
+        self.set("flow_nl_min", AIR_CONSUMPTION.from_si(params, p.flow));
         self.set("p1_mpa", p.p1 * 1e-6);
         self.set("x_um", p.x * UM);
         self.word("zone", p.zone.as_str());
     }
 
-    /// The curve's quantities ([`Group::Curve`]).
-    pub fn insert_curve(&mut self, c: &SteadyCurve) {
+    /// The quantities ([`Group::Curve`]) of the curve `c` of `params`.
+    pub fn insert_curve(&mut self, params: &Params, c: &SteadyCurve) {
         let pts = &c.points;
         self.set("max_load_n", c.load_span().1);
         let b = c.b.and_then(|i| pts.get(i));
@@ -222,7 +222,7 @@ impl Quantities {
         }
         match (b, cc) {
             (Some(b), Some(c)) => {
-                self.set("c_flow_nl_min", c.flow_nl_min);
+                self.set("c_flow_nl_min", AIR_CONSUMPTION.from_si(params, c.flow));
                 self.set("regulation_um", (b.h - c.h) * UM);
                 self.set("regulation_n", c.load - b.load);
             }

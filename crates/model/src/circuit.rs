@@ -143,11 +143,6 @@ impl Circuit {
         self.area * h + self.vg
     }
 
-    /// Air consumption in Nl/min (ANR) for a mass flow in kg/s.
-    pub fn nl_min(&self, g: f64) -> f64 {
-        crate::params::flow_nl_min(&self.p, g)
-    }
-
     /// The pad alone fed at P1 with gap h: solves the inner balance n G2 = G3 for P2.
     pub fn pad_state(&self, p1: f64, h: f64) -> Result<PadState, SolveError> {
         let pa = self.p.pa;

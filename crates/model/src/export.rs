@@ -2,6 +2,7 @@
 //! the column names, the full-precision number format and one row per point. Infinite
 //! stiffness (a fold) is written `inf`/`-inf`.
 
+use crate::params::{Params, AIR_CONSUMPTION};
 use crate::steady::SteadyCurve;
 
 /// The curve columns, in order (SI pressures, µm, N, kg/s, Nl/min, N/µm, eq 24 parts).
@@ -14,7 +15,7 @@ pub const CURVE_COLUMNS: [&str; 15] = [
     "x_um",
     "load_n",
     "flow_kg_s",
-    "flow_nl_min",
+    AIR_CONSUMPTION.key,
     "stiffness_n_per_um",
     "zone",
     "k_passive_n_per_um",
@@ -59,8 +60,9 @@ pub fn mark(curve: &SteadyCurve, i: usize) -> &'static str {
     }
 }
 
-/// The [`CURVE_COLUMNS`] fields of point `i` of `curve` (panics if `i` is out of range).
-pub fn curve_row(curve: &SteadyCurve, i: usize) -> [String; 15] {
+/// The [`CURVE_COLUMNS`] fields of point `i` of `curve`, traced with `params` (whose gas
+/// sets the Nl/min of the air consumption); panics if `i` is out of range.
+pub fn curve_row(params: &Params, curve: &SteadyCurve, i: usize) -> [String; 15] {
     let p = &curve.points[i];
     [
         num(p.p1),
@@ -70,7 +72,7 @@ pub fn curve_row(curve: &SteadyCurve, i: usize) -> [String; 15] {
         num(p.x * 1e6),
         num(p.load),
         num(p.flow),
-        num(p.flow_nl_min),
+        num(AIR_CONSUMPTION.from_si(params, p.flow)),
         num(p.stiffness * 1e-6),
         p.zone.as_str().to_string(),
         num(p.k_passive * 1e-6),
@@ -99,14 +101,17 @@ mod tests {
 
     #[test]
     fn rows_carry_units_marks_and_folds() {
-        let c = solve_curve(&Params::default(), &CurveOptions::default()).unwrap();
+        let p = Params::default();
+        let c = solve_curve(&p, &CurveOptions::default()).unwrap();
         let b = c.b.unwrap();
-        let row = curve_row(&c, b);
+        let row = curve_row(&p, &c, b);
         assert_eq!(row[14], "B");
         assert_eq!(row[3].parse::<f64>().unwrap(), c.points[b].h * 1e6);
+        let q = AIR_CONSUMPTION.from_si(&p, c.points[b].flow);
+        assert_eq!(row[7].parse::<f64>().unwrap(), q);
         let f = c.folds[0];
-        assert_eq!(curve_row(&c, f)[8], "inf");
-        assert_eq!(curve_row(&c, f)[13], "true");
+        assert_eq!(curve_row(&p, &c, f)[8], "inf");
+        assert_eq!(curve_row(&p, &c, f)[13], "true");
         assert_eq!(csv_field("a,b"), "\"a,b\"");
         assert_eq!(csv_field("say \"x\""), "\"say \"\"x\"\"\"");
     }

@@ -179,7 +179,7 @@ fn settled_point(c: &Circuit, s: &State) -> CurvePoint {
         g: r.g1,
         load: c.load(s.p0),
     };
-    make_point(c, &state, x, &lin, zone)
+    make_point(&state, x, &lin, zone)
 }
 
 fn finish(

@@ -374,12 +374,45 @@ pub fn key(key: &str) -> Option<&'static Key> {
     KEYS.iter().find(|k| k.key == key)
 }
 
-/// Air consumption in the display unit Nl/min (ANR: 20 °C, 100 kPa) of a mass flow
-/// `g` \[kg/s\] of the gas of `params` (its gas constant `r`): the one conversion of a
-/// flow for the edges (CLI, page, charts), next to the keys' own units.
-pub fn flow_nl_min(params: &Params, g: f64) -> f64 {
-    g / crate::circuit::rho_anr(params.gas_r) * 1e3 * 60.0
+/// A quantity the model reports (an output, not a parameter): its name at the edges and
+/// its display unit, with the one conversion from SI. The output side of [`KEYS`]: model
+/// structs hold SI only; the CLI, the lessons, the page and the charts convert here.
+#[derive(Debug, Clone, Copy)]
+pub struct OutputKey {
+    /// CSV column / JSON field / lesson quantity name, e.g. `flow_nl_min`.
+    pub key: &'static str,
+    /// Symbol, e.g. `Q`.
+    pub symbol: &'static str,
+    /// Short human label.
+    pub label: &'static str,
+    /// Display unit, e.g. `Nl/min`.
+    pub unit: &'static str,
+    /// SI value → display value for a gas of constant `gas_r` \[J/(kg K)\].
+    convert: fn(gas_r: f64, si: f64) -> f64,
 }
+
+impl OutputKey {
+    /// SI → display value for the gas of `params`.
+    pub fn from_si(&self, params: &Params, si: f64) -> f64 {
+        self.from_si_gas(params.gas_r, si)
+    }
+
+    /// SI → display value for a gas of constant `gas_r` \[J/(kg K)\] (where only the gas
+    /// is known, e.g. a chart scene).
+    pub fn from_si_gas(&self, gas_r: f64, si: f64) -> f64 {
+        (self.convert)(gas_r, si)
+    }
+}
+
+/// Air consumption Q: a mass flow \[kg/s\] shown in normal litres per minute (ANR:
+/// 20 °C, 100 kPa), which depend on the gas through its density ρ_ANR = 100 kPa/(R·293.15 K).
+pub const AIR_CONSUMPTION: OutputKey = OutputKey {
+    key: "flow_nl_min",
+    symbol: "Q",
+    label: "air consumption (ANR: 20 °C, 100 kPa)",
+    unit: "Nl/min",
+    convert: |gas_r, g| g / crate::circuit::rho_anr(gas_r) * 1e3 * 60.0,
+};
 
 /// Comma-separated list of all keys (for error messages).
 pub fn known_keys() -> String {
@@ -537,6 +570,26 @@ mod tests {
             ..Params::default()
         };
         assert!(p.validate().is_err());
+    }
+
+    #[test]
+    fn air_consumption_is_normal_litres_per_minute_of_the_gas() {
+        // 1 g/s of air (R = 287) at ANR, ρ = 1.1885 kg/m³: 50.48 Nl/min.
+        let p = Params::default();
+        let q = AIR_CONSUMPTION.from_si(&p, 1e-3);
+        assert!(
+            (q - 1e-3 / (1e5 / (287.0 * 293.15)) * 6e4).abs() < 1e-12,
+            "{q}"
+        );
+        assert!((q - 50.48).abs() < 0.01, "{q}");
+        // A lighter gas (larger R) is less dense at ANR: more litres for the same mass.
+        let light = Params {
+            gas_r: 2.0 * p.gas_r,
+            ..p
+        };
+        assert_eq!(AIR_CONSUMPTION.from_si(&light, 1e-3), 2.0 * q);
+        assert_eq!(AIR_CONSUMPTION.from_si_gas(p.gas_r, 1e-3), q);
+        assert_eq!(AIR_CONSUMPTION.unit, "Nl/min");
     }
 
     #[test]

@@ -32,7 +32,6 @@ fn hand_curve(pts: &[(f64, f64)]) -> SteadyCurve {
             x: 1e-5,
             load,
             flow: 1e-5,
-            flow_nl_min: 0.5,
             stiffness: 1e7,
             k_passive: 1e7,
             k_valve: 0.0,
@@ -309,7 +308,7 @@ fn issue10_reported_spread_is_recomputed_from_the_curve() {
     assert!(d.h_at_min <= g.h_max + 1e-9 && d.h_at_max >= g.h_min - 1e-9);
     let secant = (req.load_max - req.load_min) / (d.h_at_min - d.h_at_max);
     assert_eq!(d.mean_stiffness, secant);
-    assert!(d.flow_nl_min_at_min > 0.0 && d.flow_nl_min_at_max > 0.0);
+    assert!(d.flow_at_min > 0.0 && d.flow_at_max > 0.0);
 }
 
 #[test]

@@ -35,17 +35,7 @@ fn equilibria_at(params: &Params, load: f64) -> usize {
 fn assert_finite(run: &Transient) {
     for s in &run.samples {
         for v in [
-            s.t,
-            s.h,
-            s.v,
-            s.p1,
-            s.p0,
-            s.p2,
-            s.x,
-            s.flow,
-            s.flow_nl_min,
-            s.load,
-            s.f_ext,
+            s.t, s.h, s.v, s.p1, s.p0, s.p2, s.x, s.flow, s.load, s.f_ext,
         ] {
             assert!(v.is_finite(), "non-finite sample {s:?}");
         }

@@ -3,6 +3,7 @@
 
 use aeropad_model::circuit::Circuit;
 use aeropad_model::film2d::*;
+use aeropad_model::params::AIR_CONSUMPTION;
 use aeropad_model::*;
 use std::time::Instant;
 
@@ -266,8 +267,8 @@ fn table_lumped_vs_reynolds_at_045_mpa() {
             "| {h_um} | {:.1} | {:.1} | {:.3} | {:.3} | {:.3} | {:.3} |  ({dt:?})",
             l.load,
             s.load,
-            c.nl_min(l.g),
-            c.nl_min(s.flow),
+            AIR_CONSUMPTION.from_si(&p, l.g),
+            AIR_CONSUMPTION.from_si(&p, s.flow),
             s.l_paper,
             s.l_2d
         );

@@ -214,19 +214,7 @@ fn curve_is_resolved_ordered_and_zoned() {
         assert_eq!(c.points[cc].flow, peak);
         // Every value finite except the stiffness exactly at flagged folds.
         for p in &c.points {
-            let vals = [
-                p.p1,
-                p.p2,
-                p.p0,
-                p.h,
-                p.x,
-                p.load,
-                p.flow,
-                p.flow_nl_min,
-                p.k_passive,
-                p.denominator,
-            ];
-            assert!(vals.iter().all(|v| v.is_finite()), "{p:?}");
+            assert_eq!(p.non_finite(), None, "{p:?}");
             assert_eq!(p.stiffness.is_finite(), !p.fold, "{p:?}");
         }
         for &i in &c.folds {

@@ -365,6 +365,7 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
                 },
                 unstable: l.stability.as_ref().is_ok_and(|s| !s.stable),
                 dark,
+                gas_r: m.lab_params.gas_r,
                 ..StepScene::new(run)
             };
             Some(aeropad_charts::render_step_svg(kind, &scene, w, h))

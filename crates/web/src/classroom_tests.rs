@@ -82,7 +82,6 @@ fn issue15_announcement_names_gap_and_stiffness() {
         x: 20e-6,
         load: 200.0,
         flow: 1e-5,
-        flow_nl_min: 5.0,
         stiffness: 12.5e6,
         k_passive: 10e6,
         k_valve: 2.5e6,

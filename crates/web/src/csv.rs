@@ -3,6 +3,7 @@
 //! curve each row belongs to. Stiffness is `inf` / `-inf` at folds.
 
 use aeropad_model::export::{csv_field, curve_row, CURVE_COLUMNS};
+use aeropad_model::params::Params;
 use aeropad_model::steady::SteadyCurve;
 
 /// The header line (no trailing newline): the model's curve columns, then `series`.
@@ -10,15 +11,19 @@ pub fn header() -> String {
     format!("{},series", CURVE_COLUMNS.join(","))
 }
 
-/// The CSV of `series` (label, curve) in order: a header line, then one line per point.
-pub fn curves_csv<'a>(series: impl IntoIterator<Item = (&'a str, &'a SteadyCurve)>) -> String {
+/// The CSV of `series` (label, curve) of `params` in order: a header line, then one line
+/// per point.
+pub fn curves_csv<'a>(
+    params: &Params,
+    series: impl IntoIterator<Item = (&'a str, &'a SteadyCurve)>,
+) -> String {
     let mut out = String::with_capacity(128 * 1024);
     out.push_str(&header());
     out.push('\n');
     for (label, curve) in series {
         let label = csv_field(label);
         for i in 0..curve.points.len() {
-            out.push_str(&curve_row(curve, i).join(","));
+            out.push_str(&curve_row(params, curve, i).join(","));
             out.push(',');
             out.push_str(&label);
             out.push('\n');
@@ -39,10 +44,13 @@ mod tests {
         let o = CurveOptions::default();
         let valve = solve_curve(&p, &o).unwrap();
         let passive = solve_passive(&p, &o).unwrap();
-        let csv = curves_csv([
-            ("k_m = 1.8e5 N/m, x_n = -20 µm", &valve),
-            ("passive", &passive),
-        ]);
+        let csv = curves_csv(
+            &p,
+            [
+                ("k_m = 1.8e5 N/m, x_n = -20 µm", &valve),
+                ("passive", &passive),
+            ],
+        );
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines[0], header());
         assert_eq!(lines.len(), 1 + valve.points.len() + passive.points.len());

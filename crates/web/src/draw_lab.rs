@@ -114,6 +114,7 @@ fn step_charts(ui: &Ui, m: &Model, l: &LabResult, run: &Transient, unstable: boo
             unstable,
             dark: m.dark,
             scale: dpr * m.lesson.chart_zoom(),
+            gas_r: m.lab_params.gas_r,
             ..StepScene::new(run)
         };
         let Some(root) = canvas_root(canvas, dpr) else {

@@ -12,6 +12,7 @@ use crate::model::Model;
 use crate::msg::Msg;
 use crate::wire::backend_px;
 use aeropad_charts::map::{draw_map, MapScene};
+use aeropad_model::params::AIR_CONSUMPTION;
 use aeropad_model::query::format_number;
 use wasm_bindgen::JsValue;
 use web_sys::{Document, HtmlButtonElement, HtmlCanvasElement, HtmlElement, HtmlInputElement};
@@ -214,6 +215,8 @@ pub fn design_text(map: &MapModel) -> String {
             String::new()
         };
     };
+    // The design belongs to the map's parameters (its flows are Nl/min of their gas).
+    let params = map.for_params.unwrap_or_default();
     format!(
         "For {} – {} N: k_m {} N/m, x_n {} µm · gap spread {} µm ({}) · h {} µm at F_lo, {} µm at F_hi · mean stiffness {} N/µm · flow {} / {} Nl/min",
         format_number(*lo),
@@ -225,7 +228,7 @@ pub fn design_text(map: &MapModel) -> String {
         sig(d.h_at_min * 1e6, 4),
         sig(d.h_at_max * 1e6, 4),
         sig(d.mean_stiffness * 1e-6, 3),
-        sig(d.flow_nl_min_at_min, 3),
-        sig(d.flow_nl_min_at_max, 3),
+        sig(AIR_CONSUMPTION.from_si(&params, d.flow_at_min), 3),
+        sig(AIR_CONSUMPTION.from_si(&params, d.flow_at_max), 3),
     )
 }

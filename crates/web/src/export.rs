@@ -102,7 +102,9 @@ pub fn csv(ui: &Ui, m: &Model) -> JsResult<()> {
     let Some(scene) = m.scene.as_ref() else {
         return Ok(());
     };
+    let params = m.drawn_curves.as_ref().map_or(m.state.params, |(p, _)| *p);
     let text = crate::csv::curves_csv(
+        &params,
         scene
             .series
             .iter()

@@ -303,7 +303,6 @@ mod tests {
             p2: 0.0,
             x: 0.0,
             flow: 0.0,
-            flow_nl_min: 0.0,
             load: 0.0,
             f_ext: 0.0,
         };

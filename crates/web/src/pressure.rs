@@ -8,7 +8,7 @@
 use crate::fmt::sig;
 use aeropad_charts::pressure::{pressure_at, PressureLayout, PressureMap};
 use aeropad_model::film2d::{FieldSolution, Film};
-use aeropad_model::params::{flow_nl_min, Params};
+use aeropad_model::params::{Params, AIR_CONSUMPTION};
 use aeropad_model::steady::{CurvePoint, SteadyCurve};
 use aeropad_worker::protocol::{FieldRequest, WorkerError};
 
@@ -172,7 +172,7 @@ pub fn summary(v: &FieldView) -> String {
          L_2d = {} (paper L(h) = {}); solved in {} ms in the worker.",
         sig(v.load_n, 4),
         sig(s.load, 4),
-        sig(flow_nl_min(&v.params, s.flow), 3),
+        sig(AIR_CONSUMPTION.from_si(&v.params, s.flow), 3),
         sig(s.p2_short * 1e-6, 4),
         sig(s.p2_long * 1e-6, 4),
         sig(s.l_2d, 3),

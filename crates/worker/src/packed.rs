@@ -1,7 +1,7 @@
 //! Packed transport of traced curves across the worker boundary (protocol version 7,
-//! issue 13). A curve's points cross as ONE byte block — [`FIELDS`] little-endian `f64`
+//! issue 13; 13 numbers a point since version 8). A curve's points cross as ONE byte block — [`FIELDS`] little-endian `f64`
 //! per point, row after row — which serde-wasm-bindgen turns into a single `Uint8Array`
-//! instead of ~570 JS objects of 14 properties each; the page decodes it back into
+//! instead of ~570 JS objects of 13 properties each; the page decodes it back into
 //! [`CurvePoint`]s with one copy. Raw `f64` bits keep ±∞ (folds) and NaN exactly.
 //!
 //! Only the encoding changes: the protocol types keep [`SteadyCurve`] (used through
@@ -16,9 +16,13 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 use thiserror::Error;
 
-/// Numbers per packed point: the 12 `f64` fields of [`CurvePoint`] in declaration order,
-/// then the zone (0 bypass, 1 regulation, 2 saturation, 3 passive) and the fold flag (0/1).
-pub const FIELDS: usize = 14;
+/// Numbers per packed point: the 11 `f64` fields of [`CurvePoint`] in declaration order
+/// ([`CurvePoint::numbers`]), then the zone (0 bypass, 1 regulation, 2 saturation,
+/// 3 passive) and the fold flag (0/1).
+pub const FIELDS: usize = CurvePoint::NUMBER_FIELDS.len() + 2;
+
+/// Index of the zone code in a packed point (the fold flag follows it).
+const ZONE: usize = FIELDS - 2;
 
 /// Bytes per packed point.
 pub const POINT_BYTES: usize = FIELDS * 8;
@@ -63,23 +67,8 @@ fn zone_of(code: f64) -> Option<Zone> {
 pub fn pack(points: &[CurvePoint]) -> Vec<u8> {
     let mut out = Vec::with_capacity(points.len() * POINT_BYTES);
     for p in points {
-        let row = [
-            p.p1,
-            p.p2,
-            p.p0,
-            p.h,
-            p.x,
-            p.load,
-            p.flow,
-            p.flow_nl_min,
-            p.stiffness,
-            p.k_passive,
-            p.k_valve,
-            p.denominator,
-            zone_code(p.zone),
-            if p.fold { 1.0 } else { 0.0 },
-        ];
-        for v in row {
+        let tail = [zone_code(p.zone), if p.fold { 1.0 } else { 0.0 }];
+        for v in p.numbers().into_iter().chain(tail) {
             out.extend_from_slice(&v.to_le_bytes());
         }
     }
@@ -98,23 +87,11 @@ pub fn unpack(bytes: &[u8]) -> Result<Vec<CurvePoint>, PackError> {
             // chunks_exact(8) yields 8-byte slices, so the conversion cannot fail.
             *slot = f64::from_le_bytes(b.try_into().unwrap_or([0; 8]));
         }
-        let zone = zone_of(v[12]).ok_or(PackError::Zone { index, code: v[12] })?;
-        points.push(CurvePoint {
-            p1: v[0],
-            p2: v[1],
-            p0: v[2],
-            h: v[3],
-            x: v[4],
-            load: v[5],
-            flow: v[6],
-            flow_nl_min: v[7],
-            stiffness: v[8],
-            k_passive: v[9],
-            k_valve: v[10],
-            denominator: v[11],
-            zone,
-            fold: v[13] != 0.0,
-        });
+        let code = v[ZONE];
+        let zone = zone_of(code).ok_or(PackError::Zone { index, code })?;
+        let mut numbers = [0.0; CurvePoint::NUMBER_FIELDS.len()];
+        numbers.copy_from_slice(&v[..ZONE]);
+        points.push(CurvePoint::from_numbers(numbers, zone, v[ZONE + 1] != 0.0));
     }
     Ok(points)
 }

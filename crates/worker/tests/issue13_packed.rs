@@ -1,34 +1,21 @@
 //! Issue 13: curves cross the worker boundary packed (one byte block of `f64` per curve,
-//! protocol version 7). Native round trips through serde_json, which sees the block as an
+//! protocol version 7; 13 numbers a point since version 8). Native round trips through serde_json, which sees the block as an
 //! array of bytes exactly as serde-wasm-bindgen sees a `Uint8Array`.
 
 use aeropad_model::params::Params;
 use aeropad_model::steady::{CurvePoint, Zone};
-use aeropad_worker::packed::{pack, unpack, PackError, POINT_BYTES};
+use aeropad_worker::packed::{pack, unpack, PackError, FIELDS, POINT_BYTES};
 use aeropad_worker::protocol::{FromWorker, SolveRequest, ToWorker};
 use aeropad_worker::{handle, Config};
+
+mod common;
 
 fn answer_to(req: SolveRequest) -> FromWorker {
     handle(&ToWorker::Solve(req), Config::default(), &|| 0.0).expect("an answer")
 }
 
 fn fold_point(stiffness: f64) -> CurvePoint {
-    CurvePoint {
-        p1: 3.1e5,
-        p2: 2.9e5,
-        p0: 2.2e5,
-        h: 11.5e-6,
-        x: -3.25e-6,
-        load: 212.5,
-        flow: 1.25e-5,
-        flow_nl_min: 0.62,
-        stiffness,
-        k_passive: 2.0e7,
-        k_valve: stiffness,
-        denominator: 0.0,
-        zone: Zone::Saturation,
-        fold: true,
-    }
+    common::point(stiffness, true, Zone::Saturation)
 }
 
 #[test]
@@ -77,7 +64,8 @@ fn issue13_malformed_blocks_are_typed_errors() {
         Err(PackError::Length(POINT_BYTES - 1))
     );
     let mut bad_zone = good.clone();
-    bad_zone[12 * 8..13 * 8].copy_from_slice(&7.0f64.to_le_bytes());
+    let zone = FIELDS - 2; // the zone code follows the point's numbers
+    bad_zone[zone * 8..(zone + 1) * 8].copy_from_slice(&7.0f64.to_le_bytes());
     assert!(matches!(
         unpack(&bad_zone),
         Err(PackError::Zone { index: 0, code }) if code == 7.0

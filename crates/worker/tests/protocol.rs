@@ -37,23 +37,10 @@ where
     from_js(to_js(msg).expect("serialises")).expect("deserialises")
 }
 
+mod common;
+
 fn point(stiffness: f64, fold: bool) -> CurvePoint {
-    CurvePoint {
-        p1: 3.1e5,
-        p2: 2.9e5,
-        p0: 2.2e5,
-        h: 11.5e-6,
-        x: -3.25e-6,
-        load: 212.5,
-        flow: 1.25e-5,
-        flow_nl_min: 0.62,
-        stiffness,
-        k_passive: 2.0e7,
-        k_valve: if fold { stiffness } else { -4.5e6 },
-        denominator: if fold { 0.0 } else { -1.5e-11 },
-        zone: Zone::Regulation,
-        fold,
-    }
+    common::point(stiffness, fold, Zone::Regulation)
 }
 
 #[wasm_bindgen_test]

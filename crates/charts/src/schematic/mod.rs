@@ -129,7 +129,7 @@ impl SchematicScene {
             h_max: DEFAULT_H_MAX,
             h_contact: params.h_contact,
             flow_ref: None,
-            nl_min_per_kg_s: c.nl_min(1.0),
+            nl_min_per_kg_s: aeropad_model::params::AIR_CONSUMPTION.from_si(params, 1.0),
             dark: false,
             scale: 1.0,
             title: true,

@@ -13,7 +13,7 @@ const WIDTH: f64 = 1.4;
 pub(crate) fn add_comparison(b: &Build<'_>, fig: &mut Figure) {
     for s in &b.scene.comparison {
         fig.lines.push(Line {
-            points: line_points(b.kind, &s.curve, b.y_span),
+            points: line_points(b.kind, b.scene, &s.curve, b.y_span),
             color: b.theme.series(s.color),
             alpha: 0.9,
             width: WIDTH,

@@ -11,12 +11,17 @@ use crate::figure::{
 /// The chart's line through a curve: display coordinates, broken (NaN) where the
 /// stiffness jumps through infinity between two points (a fold with no exact point)
 /// or jumps at a zone boundary (the corner at B).
-pub(crate) fn line_points(kind: ChartKind, c: &SteadyCurve, y_span: f64) -> Vec<(f64, f64)> {
+pub(crate) fn line_points(
+    kind: ChartKind,
+    scene: &Scene,
+    c: &SteadyCurve,
+    y_span: f64,
+) -> Vec<(f64, f64)> {
     let mut out = Vec::with_capacity(c.points.len() + 4);
     let mut prev: Option<(f64, f64)> = None;
     let mut prev_zone: Option<Zone> = None;
     for p in c.points.iter().filter(|p| shown(kind, p)) {
-        let q = chart_xy(kind, p);
+        let q = chart_xy(kind, scene, p);
         if kind == ChartKind::Stiffness {
             if let Some(a) = prev {
                 let through_infinity =
@@ -169,7 +174,7 @@ pub(crate) fn add_passive(b: &Build<'_>, fig: &mut Figure) {
     let theme = &b.theme;
     if let (Some(p), true) = (&scene.passive, kind != ChartKind::Membrane) {
         fig.lines.push(Line {
-            points: line_points(kind, p, y_span),
+            points: line_points(kind, b.scene, p, y_span),
             color: theme.passive,
             alpha: 1.0,
             width: 1.6,
@@ -190,7 +195,7 @@ pub(crate) fn add_negative(b: &Build<'_>, fig: &mut Figure) -> bool {
             let pts: Vec<(f64, f64)> = s.curve.points[a..=b]
                 .iter()
                 .filter(|p| shown(kind, p))
-                .map(|p| chart_xy(kind, p))
+                .map(|p| chart_xy(kind, scene, p))
                 .collect();
             fig.lines.push(Line {
                 points: pts,
@@ -213,7 +218,7 @@ pub(crate) fn add_series(b: &Build<'_>, fig: &mut Figure) {
     for &i in order {
         let s = &scene.series[i];
         fig.lines.push(Line {
-            points: line_points(kind, &s.curve, y_span),
+            points: line_points(kind, b.scene, &s.curve, y_span),
             color: theme.series(s.color),
             alpha: 1.0,
             width: b.line_w(i),
@@ -248,7 +253,7 @@ pub(crate) fn add_unstable(b: &Build<'_>, fig: &mut Figure) -> bool {
                     folds: Vec::new(),
                     ..SteadyCurve::default()
                 };
-                let pts = line_points(kind, &piece, y_span);
+                let pts = line_points(kind, scene, &piece, y_span);
                 if pts.iter().any(|p| p.0.is_finite()) {
                     any_unstable = true;
                 }
@@ -282,7 +287,7 @@ pub(crate) fn add_folds(b: &Build<'_>, fig: &mut Figure) -> bool {
                 continue;
             }
             any_fold = true;
-            let at = chart_xy(kind, p);
+            let at = chart_xy(kind, scene, p);
             if kind == ChartKind::Stiffness {
                 fig.ref_lines
                     .push(RefLine::vertical(at.0, theme.fold, 0.45, 1.0, Dash::Dotted));
@@ -323,7 +328,7 @@ pub(crate) fn add_b_c(b: &Build<'_>, fig: &mut Figure) {
                 continue;
             }
             fig.markers.push(Marker {
-                at: chart_xy(kind, p),
+                at: chart_xy(kind, scene, p),
                 shape: Shape::Circle,
                 size: 3.5,
                 fill: Some(theme.background),
@@ -345,7 +350,7 @@ pub(crate) fn add_points(b: &Build<'_>, fig: &mut Figure) {
     if let Some(m) = &scene.operating {
         if shown(kind, m) {
             fig.markers.push(Marker {
-                at: chart_xy(kind, m),
+                at: chart_xy(kind, scene, m),
                 shape: Shape::Target,
                 size: 8.0,
                 fill: None,
@@ -362,7 +367,7 @@ pub(crate) fn add_points(b: &Build<'_>, fig: &mut Figure) {
     if let Some(m) = &scene.marker {
         if shown(kind, m) {
             fig.markers.push(Marker {
-                at: chart_xy(kind, m),
+                at: chart_xy(kind, scene, m),
                 shape: Shape::Circle,
                 size: 4.5,
                 fill: Some(theme.marker),

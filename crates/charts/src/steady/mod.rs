@@ -18,14 +18,16 @@ use crate::figure::{Axis, Dash, Figure, RefLine};
 use crate::render::Render;
 use crate::theme::Theme;
 use crate::{ChartError, ChartKind, Scene};
+use aeropad_model::params::AIR_CONSUMPTION;
 use aeropad_model::{CurvePoint, SteadyCurve, Zone};
 
-/// Display coordinates of point `p` in chart `kind`: µm, N, Nl/min, MPa, N/µm.
-/// The stiffness is ±∞ at a fold (the caller clamps it to the plot edge).
-pub fn chart_xy(kind: ChartKind, p: &CurvePoint) -> (f64, f64) {
+/// Display coordinates of point `p` of `scene` in chart `kind`: µm, N, Nl/min (for the
+/// scene's gas), MPa, N/µm. The stiffness is ±∞ at a fold (the caller clamps it to the
+/// plot edge).
+pub fn chart_xy(kind: ChartKind, scene: &Scene, p: &CurvePoint) -> (f64, f64) {
     match kind {
         ChartKind::Load => (p.h * 1e6, p.load),
-        ChartKind::Flow => (p.h * 1e6, p.flow_nl_min),
+        ChartKind::Flow => (p.h * 1e6, AIR_CONSUMPTION.from_si_gas(scene.gas_r, p.flow)),
         ChartKind::Membrane => (p.p1 * 1e-6, p.x * 1e6),
         ChartKind::Stiffness => (p.h * 1e6, p.stiffness * 1e-6),
     }
@@ -326,7 +328,7 @@ pub fn nearest(kind: ChartKind, scene: &Scene, layout: &Layout, px: f64, py: f64
             if !(shown(kind, p) && in_window(scene, p)) {
                 continue;
             }
-            let (x, y) = chart_xy(kind, p);
+            let (x, y) = chart_xy(kind, scene, p);
             if x.is_nan() || y.is_nan() {
                 continue;
             }
@@ -371,11 +373,13 @@ mod tests {
         let c = &scene.series[0].curve;
         let (_, y) = ranges(ChartKind::Stiffness, &scene).expect("ranges");
         // The negative branch starts at B with k(B) < 0: it must be on the chart.
-        let kb = chart_xy(ChartKind::Stiffness, &c.points[c.b.expect("B")]).1;
+        let kb = chart_xy(ChartKind::Stiffness, &scene, &c.points[c.b.expect("B")]).1;
         assert!(kb < 0.0 && y.min < kb, "k(B) = {kb}, axis {y:?}");
         // Next to the fold |k| is orders of magnitude larger: clipped, not scaled to.
         let f = c.folds[0];
-        let k_next = chart_xy(ChartKind::Stiffness, &c.points[f + 1]).1.abs();
+        let k_next = chart_xy(ChartKind::Stiffness, &scene, &c.points[f + 1])
+            .1
+            .abs();
         assert!(k_next > 10.0 * y.max.max(-y.min), "{k_next} vs {y:?}");
         // Most of the curve (by gap) lies inside the axis.
         let inside = c

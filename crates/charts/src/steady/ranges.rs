@@ -86,7 +86,7 @@ pub(crate) fn gap_weighted(
             shown(kind, p) && in_window(scene, p)
         })
         .filter_map(|i| {
-            let (x, y) = chart_xy(kind, &c.points[i]);
+            let (x, y) = chart_xy(kind, scene, &c.points[i]);
             if !(x.is_finite() && y.is_finite()) {
                 return None;
             }

@@ -104,9 +104,9 @@ pub(super) fn add_trajectory(r: &Run<'_>, fig: &mut Figure) {
     let mut pts: Vec<(f64, f64)> = samples
         .iter()
         .take_while(|s| now.is_none_or(|tn| s.t <= tn))
-        .map(|s| (s.t * 1e3, kind.of_sample(s)))
+        .map(|s| (s.t * 1e3, kind.of_sample(r.scene.gas_r, s)))
         .collect();
-    let now_value = now.map(|tn| value_at(kind, samples, tn));
+    let now_value = now.map(|tn| value_at(kind, r.scene.gas_r, samples, tn));
     if let (Some(tn), Some(v)) = (now, now_value) {
         if pts.last().is_none_or(|p| p.0 < tn * 1e3) {
             pts.push((tn * 1e3, v));
@@ -123,7 +123,7 @@ pub(super) fn add_trajectory(r: &Run<'_>, fig: &mut Figure) {
     // Touchdown / lift-off point, then the moving dot on top.
     if let (Some(te), true) = (t_event, event_reached) {
         fig.markers.push(Marker {
-            at: (te * 1e3, kind.of_sample(last)),
+            at: (te * 1e3, kind.of_sample(r.scene.gas_r, last)),
             shape: Shape::Diamond,
             size: 4.5,
             fill: Some(theme.unstable),
@@ -192,7 +192,7 @@ pub(super) fn add_notes(r: &Run<'_>, fig: &mut Figure) {
         });
     }
     if event_reached {
-        let event_pos = t_event.map(|te| (te * 1e3, kind.of_sample(last)));
+        let event_pos = t_event.map(|te| (te * 1e3, kind.of_sample(scene.gas_r, last)));
         match outcome {
             Outcome::Touchdown { t } => fig.notes.push(Note {
                 text: format!("touchdown at t = {} ms", num(t * 1e3, 2)),

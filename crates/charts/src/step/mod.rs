@@ -15,6 +15,7 @@ use crate::render::Render;
 use crate::theme::Theme;
 use crate::ChartError;
 use aeropad_model::dynamics::{Outcome, Sample, Transient};
+use aeropad_model::params::AIR_CONSUMPTION;
 use aeropad_model::CurvePoint;
 use plotters::style::RGBColor;
 
@@ -62,23 +63,24 @@ impl StepKind {
             .find(|k| k.name() == name || k.element_id() == name)
     }
 
-    /// This chart's quantity of a sample, in display units (µm, MPa, µm, Nl/min).
-    pub fn of_sample(self, s: &Sample) -> f64 {
-        self.pick(s.h, s.p1, s.x, s.flow_nl_min)
+    /// This chart's quantity of a sample, in display units (µm, MPa, µm, Nl/min of the
+    /// gas of constant `gas_r`).
+    pub fn of_sample(self, gas_r: f64, s: &Sample) -> f64 {
+        self.pick(gas_r, s.h, s.p1, s.x, s.flow)
     }
 
     /// This chart's quantity at a steady point, in display units.
-    pub fn of_point(self, p: &CurvePoint) -> f64 {
-        self.pick(p.h, p.p1, p.x, p.flow_nl_min)
+    pub fn of_point(self, gas_r: f64, p: &CurvePoint) -> f64 {
+        self.pick(gas_r, p.h, p.p1, p.x, p.flow)
     }
 
-    /// This chart's one of gap h \[m\], P1 \[Pa\], x \[m\] and flow \[Nl/min\], in display units.
-    fn pick(self, h: f64, p1: f64, x: f64, flow_nl_min: f64) -> f64 {
+    /// This chart's one of gap h \[m\], P1 \[Pa\], x \[m\] and flow \[kg/s\], in display units.
+    fn pick(self, gas_r: f64, h: f64, p1: f64, x: f64, flow: f64) -> f64 {
         match self {
             StepKind::Gap => h * 1e6,
             StepKind::P1 => p1 * 1e-6,
             StepKind::X => x * 1e6,
-            StepKind::Flow => flow_nl_min,
+            StepKind::Flow => AIR_CONSUMPTION.from_si_gas(gas_r, flow),
         }
     }
 
@@ -174,6 +176,9 @@ pub struct StepScene<'a> {
     pub scale: f64,
     /// Draw the title inside the drawing.
     pub title: bool,
+    /// Gas constant R of the run's parameters \[J/(kg K)\]: the flow chart shows Nl/min
+    /// of that gas (see [`crate::Scene::gas_r`]).
+    pub gas_r: f64,
 }
 
 impl<'a> StepScene<'a> {
@@ -189,6 +194,7 @@ impl<'a> StepScene<'a> {
             dark: false,
             scale: 1.0,
             title: true,
+            gas_r: aeropad_model::Params::default().gas_r,
         }
     }
 }
@@ -208,13 +214,13 @@ fn signed_n(v: f64) -> String {
 }
 
 /// The sample values at time `t` \[s\], linearly interpolated (clamped to the run).
-fn value_at(kind: StepKind, samples: &[Sample], t: f64) -> f64 {
+fn value_at(kind: StepKind, gas_r: f64, samples: &[Sample], t: f64) -> f64 {
     let i = samples.partition_point(|s| s.t <= t);
     if i == 0 {
-        return kind.of_sample(&samples[0]);
+        return kind.of_sample(gas_r, &samples[0]);
     }
     if i >= samples.len() {
-        return kind.of_sample(&samples[samples.len() - 1]);
+        return kind.of_sample(gas_r, &samples[samples.len() - 1]);
     }
     let (a, b) = (&samples[i - 1], &samples[i]);
     let w = if b.t > a.t {
@@ -222,7 +228,7 @@ fn value_at(kind: StepKind, samples: &[Sample], t: f64) -> f64 {
     } else {
         1.0
     };
-    let (va, vb) = (kind.of_sample(a), kind.of_sample(b));
+    let (va, vb) = (kind.of_sample(gas_r, a), kind.of_sample(gas_r, b));
     va + w * (vb - va)
 }
 
@@ -354,10 +360,10 @@ impl<'a> Run<'a> {
             _ => None,
         };
         let predicted = match scene.prediction {
-            Prediction::Steady(p) => Some(kind.of_point(&p)).filter(|v| v.is_finite()),
+            Prediction::Steady(p) => Some(kind.of_point(scene.gas_r, &p)).filter(|v| v.is_finite()),
             _ => None,
         };
-        let initial = kind.of_sample(first);
+        let initial = kind.of_sample(scene.gas_r, first);
         let touchdown = matches!(outcome, Outcome::Touchdown { .. });
         let (load_before, load_after) = (first.load, first.f_ext);
         Ok(Run {
@@ -399,7 +405,7 @@ fn value_range(r: &Run<'_>) -> Result<AxisRange, ChartError> {
     } = *r;
     let mut values: Vec<f64> = samples
         .iter()
-        .map(|s| kind.of_sample(s))
+        .map(|s| kind.of_sample(r.scene.gas_r, s))
         .filter(|v| v.is_finite())
         .collect();
     values.extend(predicted);

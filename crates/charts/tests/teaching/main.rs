@@ -13,6 +13,7 @@ use aeropad_model::dynamics::{
     dynamic_stiffness, stability_along, stability_at, step_response, DynStiffConfig,
     DynamicStiffness, MassScan, Outcome, Transient, TransientConfig,
 };
+use aeropad_model::params::AIR_CONSUMPTION;
 use aeropad_model::{point_at_load, presets, solve_curve, CurveOptions, Params, SteadyCurve};
 use std::sync::OnceLock;
 

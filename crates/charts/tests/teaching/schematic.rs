@@ -17,13 +17,14 @@ fn schematic_of_the_operating_point_shows_values_scales_and_colours() {
     let (svg, info) = schematic_svg(&sc, 760, 460);
     let t = texts(&svg);
     let p = &f.start;
+    let nl_min = AIR_CONSUMPTION.from_si(&f.params, p.flow);
     for (name, value) in [
         ("P1", format!("{} MPa", num(p.p1 * 1e-6, 4))),
         ("P0", format!("{} MPa", num(p.p0 * 1e-6, 4))),
         ("x", format!("{} µm", num(p.x * 1e6, 2))),
         ("h", format!("{} µm", num(p.h * 1e6, 2))),
-        ("Q = G1", format!("{} Nl/min", num(p.flow_nl_min, 3))),
-        ("G3", format!("{} Nl/min", num(p.flow_nl_min, 3))),
+        ("Q = G1", format!("{} Nl/min", num(nl_min, 3))),
+        ("G3", format!("{} Nl/min", num(nl_min, 3))),
     ] {
         assert!(t.contains(&name.to_string()), "no {name:?} in {t:?}");
         assert!(t.contains(&value), "no {value:?} in {t:?}");

@@ -110,7 +110,7 @@ fn operating_point_is_a_ring_distinct_from_the_hover_marker() {
     for kind in ChartKind::ALL {
         let (svg, layout) = render_svg_layout(kind, &scene, 640, 420).expect("render");
         assert!(has_text(&svg, LEGEND_OPERATING), "{kind:?}");
-        let (x, y) = chart_xy(kind, &f.start);
+        let (x, y) = chart_xy(kind, &scene, &f.start);
         let (mut px, mut py) = layout.to_px(x, y);
         // Outside the axis (k = −97 N/µm on the stiffness chart) it sits on the edge.
         let r = layout.plot;
@@ -129,7 +129,7 @@ fn operating_point_is_a_ring_distinct_from_the_hover_marker() {
             "{kind:?}: no ring near ({px}, {py}): {rings:?}"
         );
         // The hover marker is still a filled disc.
-        let (hx, hy) = chart_xy(kind, &hover);
+        let (hx, hy) = chart_xy(kind, &scene, &hover);
         let (hpx, hpy) = layout.to_px(hx, hy);
         let marker = hex(Theme::LIGHT.marker);
         if layout.contains(hpx, hpy) {

@@ -51,8 +51,8 @@ fn step_charts_have_units_title_legend_and_the_prediction() {
             StepKind::Flow => 3,
         };
         let unit = kind.unit();
-        let before = kind.of_sample(&f.run.samples[0]);
-        let after = kind.of_point(&f.prediction);
+        let before = kind.of_sample(f.params.gas_r, &f.run.samples[0]);
+        let after = kind.of_point(f.params.gas_r, &f.prediction);
         assert!(
             has_text(
                 &svg,

@@ -72,7 +72,7 @@ impl CurveArgs {
                         eprintln!("note ({label}): {note}");
                     }
                     let stable = stable_flags(&p, &curve)?;
-                    Ok((label, curve, stable))
+                    Ok((label, p, curve, stable))
                 })
                 .collect::<Result<Vec<_>, CliError>>()?;
             write_family_csv(out, &curves)
@@ -82,7 +82,7 @@ impl CurveArgs {
             if let Some(note) = &curve.note {
                 eprintln!("note: {note}");
             }
-            write_curve_csv(out, &curve, &stable_flags(&params, &curve)?)
+            write_curve_csv(out, &params, &curve, &stable_flags(&params, &curve)?)
         }
     }
 

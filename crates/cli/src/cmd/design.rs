@@ -6,6 +6,7 @@ use crate::args::{finite_f64, ParamFlags};
 use crate::error::{finite, CliError};
 use crate::output::{finite_or_null, write_json};
 use aeropad_model::design::{design, Design, DesignError, DesignRequest};
+use aeropad_model::params::{Params, AIR_CONSUMPTION};
 use clap::Args;
 use serde::Serialize;
 use std::io::Write;
@@ -60,9 +61,15 @@ pub struct DesignRecord {
 }
 
 impl DesignRecord {
-    /// The record of a design for `req` (tolerance as given, in µm), refusing NaN or
-    /// infinite fields (but the secant).
-    pub fn new(d: &Design, req: &DesignRequest, tol_um: f64) -> Result<DesignRecord, CliError> {
+    /// The record of a design of `params` for `req` (tolerance as given, in µm), refusing
+    /// NaN or infinite fields (but the secant).
+    pub fn new(
+        params: &Params,
+        d: &Design,
+        req: &DesignRequest,
+        tol_um: f64,
+    ) -> Result<DesignRecord, CliError> {
+        let nl_min = |field, g| finite(field, AIR_CONSUMPTION.from_si(params, g));
         if d.mean_stiffness.is_nan() {
             return Err(CliError::NonFinite {
                 field: "mean_stiffness_n_per_um",
@@ -75,8 +82,8 @@ impl DesignRecord {
             h_at_min_um: finite("h_at_min_um", d.h_at_min * 1e6)?,
             h_at_max_um: finite("h_at_max_um", d.h_at_max * 1e6)?,
             mean_stiffness_n_per_um: d.mean_stiffness * 1e-6,
-            flow_nl_min_at_min: finite("flow_nl_min_at_min", d.flow_nl_min_at_min)?,
-            flow_nl_min_at_max: finite("flow_nl_min_at_max", d.flow_nl_min_at_max)?,
+            flow_nl_min_at_min: nl_min("flow_nl_min_at_min", d.flow_at_min)?,
+            flow_nl_min_at_max: nl_min("flow_nl_min_at_max", d.flow_at_max)?,
             meets_tolerance: d.meets_tolerance,
             load_min_n: req.load_min,
             load_max_n: req.load_max,
@@ -116,6 +123,6 @@ impl DesignArgs {
                 rule: e.to_string(),
             },
         })?;
-        write_json(out, &DesignRecord::new(&d, &req, self.tol_um)?)
+        write_json(out, &DesignRecord::new(&params, &d, &req, self.tol_um)?)
     }
 }

@@ -6,6 +6,7 @@ use crate::args::{finite_f64, ParamFlags};
 use crate::error::CliError;
 use crate::output::write_json;
 use aeropad_model::film2d::{solve_field, FieldSolution, Film, Film2dError};
+use aeropad_model::params::AIR_CONSUMPTION;
 use clap::Args;
 use serde::Serialize;
 use std::io::Write;
@@ -99,11 +100,10 @@ impl FieldArgs {
         if self.grid {
             return write_grid(out, &s);
         }
-        let c = aeropad_model::circuit::Circuit::new(&params)?;
         let rec = FieldRecord {
             load_n: crate::error::finite("load_n", s.load)?,
             flow_kg_s: crate::error::finite("flow_kg_s", s.flow)?,
-            flow_nl_min: c.nl_min(s.flow),
+            flow_nl_min: AIR_CONSUMPTION.from_si(&params, s.flow),
             p2_short_pa: s.p2_short,
             p2_long_pa: s.p2_long,
             p0_mean_pa: s.p0_mean,

@@ -30,6 +30,6 @@ impl PointArgs {
             },
             e => CliError::Solve(e),
         })?;
-        write_json(out, &PointRecord::from_point(&p)?)
+        write_json(out, &PointRecord::from_point(&params, &p)?)
     }
 }

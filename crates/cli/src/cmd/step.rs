@@ -8,6 +8,7 @@ use crate::output::num;
 use aeropad_model::dynamics::{
     step_response, DynamicsError, Method, Outcome, Sample, TransientConfig,
 };
+use aeropad_model::params::{Params, AIR_CONSUMPTION};
 use aeropad_model::SolveError;
 use clap::{Args, ValueEnum};
 use std::io::Write;
@@ -101,14 +102,14 @@ fn flag_of(field: &str) -> &'static str {
     }
 }
 
-fn row(s: &Sample) -> Result<String, CliError> {
+fn row(params: &Params, s: &Sample) -> Result<String, CliError> {
     let fields = [
         finite("t_s", s.t)?,
         finite("h_um", s.h)? * 1e6,
         finite("p1_pa", s.p1)?,
         finite("p0_pa", s.p0)?,
         finite("x_um", s.x)? * 1e6,
-        finite("flow_nl_min", s.flow_nl_min)?,
+        finite("flow_nl_min", AIR_CONSUMPTION.from_si(params, s.flow))?,
         finite("p2_pa", s.p2)?,
         finite("load_n", s.load)?,
         finite("f_ext_n", s.f_ext)?,
@@ -132,7 +133,11 @@ impl StepArgs {
             ..TransientConfig::default()
         };
         let (_, run) = step_response(&params, self.load, self.step, &cfg).map_err(cli_error)?;
-        let rows = run.samples.iter().map(row).collect::<Result<Vec<_>, _>>()?;
+        let rows = run
+            .samples
+            .iter()
+            .map(|s| row(&params, s))
+            .collect::<Result<Vec<_>, _>>()?;
         writeln!(out, "{}", STEP_HEADER.join(","))?;
         for r in &rows {
             writeln!(out, "{r}")?;

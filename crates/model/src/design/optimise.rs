@@ -74,10 +74,6 @@ pub struct Design {
     pub flow_at_min: f64,
     /// Air consumption at F_hi \[kg/s\].
     pub flow_at_max: f64,
-    /// Air consumption at F_lo \[Nl/min ANR\].
-    pub flow_nl_min_at_min: f64,
-    /// Air consumption at F_hi \[Nl/min ANR\].
-    pub flow_nl_min_at_max: f64,
     /// spread ≤ tol.
     pub meets_tolerance: bool,
     /// Curves traced by the search.
@@ -313,8 +309,6 @@ fn report(
         mean_stiffness: (req.load_max - req.load_min) / (lo.h - hi.h),
         flow_at_min: lo.flow,
         flow_at_max: hi.flow,
-        flow_nl_min_at_min: lo.flow_nl_min,
-        flow_nl_min_at_max: hi.flow_nl_min,
         meets_tolerance: spread <= req.tol,
         curves,
     })

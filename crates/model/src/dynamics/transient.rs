@@ -170,8 +170,6 @@ pub struct Sample {
     pub x: f64,
     /// Supply flow through the valve nozzle, G1 \[kg/s\].
     pub flow: f64,
-    /// The same in Nl/min (ANR).
-    pub flow_nl_min: f64,
     /// Air-film force F(P0) \[N\] (eq 13).
     pub load: f64,
     /// External load \[N\] (pressing down; constant after the step).
@@ -225,7 +223,6 @@ fn sample(c: &Circuit, t: f64, s: &State, f_ext: f64) -> Sample {
         p2: r.p2,
         x: r.x,
         flow: r.g1,
-        flow_nl_min: c.nl_min(r.g1),
         load: r.load,
         f_ext,
     }

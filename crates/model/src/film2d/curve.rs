@@ -251,7 +251,6 @@ impl FilmCurve {
             x,
             load,
             flow: g1,
-            flow_nl_min: c.nl_min(g1),
             stiffness: -df_dh + k_valve,
             k_passive: -df_dh,
             k_valve,

@@ -57,10 +57,9 @@ pub struct CurvePoint {
     pub x: f64,
     /// Load capacity \[N\].
     pub load: f64,
-    /// Air consumption G1 = n G2 = G3 \[kg/s\].
+    /// Air consumption G1 = n G2 = G3 \[kg/s\] (shown in Nl/min through
+    /// [`crate::params::AIR_CONSUMPTION`]).
     pub flow: f64,
-    /// Air consumption \[Nl/min ANR\].
-    pub flow_nl_min: f64,
     /// Static stiffness k = −dF/dh along the curve \[N/m\]; ±∞ exactly at a fold.
     pub stiffness: f64,
     /// Passive contribution −∂F/∂h \[N/m\].
@@ -185,7 +184,7 @@ impl Tracer {
             });
         }
         let zone = if reg { Zone::Regulation } else { Zone::Bypass };
-        Ok(make_point(c, &s, x, &lin, zone))
+        Ok(make_point(&s, x, &lin, zone))
     }
 
     fn node(&self, u: f64, h_guess: f64, regulating: Option<bool>) -> Result<Node, SolveError> {
@@ -357,13 +356,7 @@ pub(crate) fn classify_zones(
 
 /// The curve point of a solved pad state with membrane position `x`, its linearisation
 /// and zone (not a fold; the caller marks folds).
-pub(crate) fn make_point(
-    c: &Circuit,
-    s: &PadState,
-    x: f64,
-    lin: &Partials,
-    zone: Zone,
-) -> CurvePoint {
+pub(crate) fn make_point(s: &PadState, x: f64, lin: &Partials, zone: Zone) -> CurvePoint {
     CurvePoint {
         p1: s.p1,
         p2: s.p2,
@@ -372,7 +365,6 @@ pub(crate) fn make_point(
         x,
         load: s.load,
         flow: s.g,
-        flow_nl_min: c.nl_min(s.g),
         stiffness: lin.k,
         k_passive: lin.k_passive,
         k_valve: lin.k_valve,
@@ -400,6 +392,58 @@ pub struct Balance {
 }
 
 impl CurvePoint {
+    /// Names of the `f64` fields, in declaration order: the order of [`CurvePoint::numbers`].
+    pub const NUMBER_FIELDS: [&'static str; 11] = [
+        "p1",
+        "p2",
+        "p0",
+        "h",
+        "x",
+        "load",
+        "flow",
+        "stiffness",
+        "k_passive",
+        "k_valve",
+        "denominator",
+    ];
+
+    /// The `f64` fields in declaration order ([`CurvePoint::NUMBER_FIELDS`]).
+    pub fn numbers(&self) -> [f64; 11] {
+        [
+            self.p1,
+            self.p2,
+            self.p0,
+            self.h,
+            self.x,
+            self.load,
+            self.flow,
+            self.stiffness,
+            self.k_passive,
+            self.k_valve,
+            self.denominator,
+        ]
+    }
+
+    /// The point with [`CurvePoint::numbers`] `v`, its zone and fold flag.
+    pub fn from_numbers(v: [f64; 11], zone: Zone, fold: bool) -> CurvePoint {
+        let [p1, p2, p0, h, x, load, flow, stiffness, k_passive, k_valve, denominator] = v;
+        CurvePoint {
+            p1,
+            p2,
+            p0,
+            h,
+            x,
+            load,
+            flow,
+            stiffness,
+            k_passive,
+            k_valve,
+            denominator,
+            zone,
+            fold,
+        }
+    }
+
     /// Forward mass balance of this point (valve-fed points; `c` built from the same parameters).
     pub fn balance(&self, c: &Circuit) -> Balance {
         let g1 = c.g1(self.p1, self.x).g;
@@ -416,23 +460,20 @@ impl CurvePoint {
         }
     }
 
-    /// Every value finite, except the stiffness exactly at a flagged fold (±∞).
+    /// The first of [`CurvePoint::numbers`] that is not finite where it must be: every
+    /// number but the stiffness and the valve's share, which are ±∞ at a flagged fold.
+    pub fn non_finite(&self) -> Option<(&'static str, f64)> {
+        let may_be_infinite = |name| self.fold && (name == "stiffness" || name == "k_valve");
+        Self::NUMBER_FIELDS
+            .into_iter()
+            .zip(self.numbers())
+            .find(|&(name, v)| v.is_nan() || (v.is_infinite() && !may_be_infinite(name)))
+    }
+
+    /// Every value finite, except the stiffness (and the valve's share) exactly at a
+    /// flagged fold (±∞).
     pub fn is_finite_except_fold(&self) -> bool {
-        let vals = [
-            self.p1,
-            self.p2,
-            self.p0,
-            self.h,
-            self.x,
-            self.load,
-            self.flow,
-            self.flow_nl_min,
-            self.k_passive,
-            self.denominator,
-        ];
-        vals.iter().all(|v| v.is_finite())
-            && (self.stiffness.is_finite() || (self.fold && self.stiffness.is_infinite()))
-            && (self.k_valve.is_finite() || self.fold)
+        self.non_finite().is_none()
     }
 }
 
@@ -472,7 +513,7 @@ pub fn solve_passive(params: &Params, opts: &CurveOptions) -> Result<SteadyCurve
         let h = (hi + (lo - hi) * i as f64 / (n - 1) as f64).exp();
         let s = c.pad_state(params.ps, h)?;
         let lin = partials_at_state(&c, params.ps, s.p2, h, params.xbp, false);
-        let mut pt = make_point(&c, &s, 0.0, &lin, Zone::Passive);
+        let mut pt = make_point(&s, 0.0, &lin, Zone::Passive);
         // No valve: the stiffness is the pad's own.
         pt.stiffness = lin.k_passive;
         pt.k_valve = 0.0;
@@ -542,4 +583,40 @@ pub fn point_on_curve(
         a.zone
     };
     Ok(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_round_trip_and_only_a_fold_may_be_infinite() {
+        let p = solve_curve(&Params::default(), &CurveOptions::default()).unwrap();
+        let fold = p.points[p.folds[0]];
+        assert!(fold.stiffness.is_infinite());
+        assert_eq!(
+            CurvePoint::from_numbers(fold.numbers(), fold.zone, fold.fold),
+            fold
+        );
+        assert_eq!(fold.non_finite(), None);
+        let unflagged = CurvePoint {
+            fold: false,
+            ..fold
+        };
+        assert_eq!(
+            unflagged.non_finite().map(|(name, _)| name),
+            Some("stiffness")
+        );
+        let nan = CurvePoint {
+            k_valve: f64::NAN,
+            ..fold
+        };
+        assert_eq!(nan.non_finite().map(|(name, _)| name), Some("k_valve"));
+        let bad_load = CurvePoint {
+            load: f64::INFINITY,
+            ..fold
+        };
+        assert_eq!(bad_load.non_finite(), Some(("load", f64::INFINITY)));
+        assert!(!bad_load.is_finite_except_fold());
+    }
 }

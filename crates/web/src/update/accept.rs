@@ -51,6 +51,10 @@ pub(super) fn accept(m: &mut Model, fx: &mut Effects, curves: Curves) {
         operating: lab.as_ref().map(|l| l.operating),
         stability,
         comparison,
+        gas_r: m
+            .requested_curves
+            .as_ref()
+            .map_or(m.state.params.gas_r, |(p, _)| p.gas_r),
         ..Scene::default()
     };
     // Without a lab (curves-only answer during a drag) the previous lab stays on its

@@ -4,17 +4,18 @@ use crate::dom::set_text;
 use crate::fmt::sig;
 use crate::model::Model;
 use crate::ui::Readout;
+use aeropad_model::params::AIR_CONSUMPTION;
 use aeropad_model::steady::Zone;
 
 /// Show the picked point (dashes when none is picked).
 pub fn show(r: &Readout, m: &Model) {
-    let (label, p) = match (m.picked, m.picked_point(), m.scene.as_ref()) {
+    let (label, p, gas_r) = match (m.picked, m.picked_point(), m.scene.as_ref()) {
         (Some(pk), Some(p), Some(scene)) => {
             let label = match pk.series {
                 Some(i) => scene.series[i].label.clone(),
                 None => aeropad_charts::LEGEND_PASSIVE.to_string(),
             };
-            (label, p)
+            (label, p, scene.gas_r)
         }
         _ => {
             for el in [&r.series, &r.h, &r.load, &r.k, &r.q, &r.p1, &r.x, &r.zone] {
@@ -27,7 +28,13 @@ pub fn show(r: &Readout, m: &Model) {
     set_text(&r.h, &format!("{} µm", sig(p.h * 1e6, 4)));
     set_text(&r.load, &format!("{} N", sig(p.load, 4)));
     set_text(&r.k, &format!("{} N/µm", sig(p.stiffness * 1e-6, 4)));
-    set_text(&r.q, &format!("{} Nl/min", sig(p.flow_nl_min, 4)));
+    set_text(
+        &r.q,
+        &format!(
+            "{} Nl/min",
+            sig(AIR_CONSUMPTION.from_si_gas(gas_r, p.flow), 4)
+        ),
+    );
     set_text(&r.p1, &format!("{} MPa", sig(p.p1 * 1e-6, 4)));
     if p.zone == Zone::Passive {
         set_text(&r.x, "— (no valve)");
