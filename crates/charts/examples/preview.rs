@@ -9,8 +9,8 @@
 //! converted to PNG.
 
 use aeropad_charts::{
-    render_dynamic_stiffness_svg, render_schematic_svg, render_step_svg, render_svg, ChartKind,
-    DynStiffScene, Prediction, Scene, SchematicScene, Series, StabilityMarks, StepKind, StepScene,
+    render_chart_svg, render_svg, ChartKind, DynStiffScene, Prediction, Scene, SchematicScene,
+    Series, StabilityMarks, StepKind, StepScene,
 };
 use aeropad_model::dynamics::{
     dynamic_stiffness, stability_along, stability_at, step_response, DynStiffConfig, MassScan,
@@ -21,6 +21,23 @@ use aeropad_model::{
 };
 use std::error::Error;
 use std::path::{Path, PathBuf};
+
+/// The phone (a 390 px phone at devicePixelRatio 2) and dark-theme variants of scene
+/// `$base` of type `$T` (`$base` is evaluated once per variant).
+macro_rules! phone_and_dark {
+    ($T:ident, $base:expr) => {
+        (
+            $T {
+                scale: 2.0,
+                ..$base
+            },
+            $T {
+                dark: true,
+                ..$base
+            },
+        )
+    };
+}
 
 fn scene_of(name: &str) -> Result<Scene, Box<dyn Error>> {
     let opts = CurveOptions::default();
@@ -87,15 +104,7 @@ fn main() -> Result<(), Box<dyn Error>> {
             std::fs::write(out.join(format!("{name}-{}.svg", kind.name())), svg)?;
         }
         if name == "default" || name == "fig7" {
-            // A 390 px phone at devicePixelRatio 2, and the dark theme.
-            let phone = Scene {
-                scale: 2.0,
-                ..scene.clone()
-            };
-            let dark = Scene {
-                dark: true,
-                ..scene.clone()
-            };
+            let (phone, dark) = phone_and_dark!(Scene, scene.clone());
             for kind in ChartKind::ALL {
                 std::fs::write(
                     out.join(format!("{name}-{}-phone.svg", kind.name())),
@@ -177,7 +186,7 @@ fn teaching(out: &Path) -> Result<(), Box<dyn Error>> {
     };
     for kind in [StepKind::Gap, StepKind::P1] {
         let name = format!("step-{}-touchdown.svg", kind.name());
-        save(out, &name, render_step_svg(kind, &td, 640, 360)?)?;
+        save(out, &name, render_svg(kind, &td, 640, 360)?)?;
     }
     // A step no equilibrium carries.
     let big = 1200.0;
@@ -190,7 +199,7 @@ fn teaching(out: &Path) -> Result<(), Box<dyn Error>> {
     save(
         out,
         "step-gap-noeq.svg",
-        render_step_svg(StepKind::Gap, &none, 640, 360)?,
+        render_svg(StepKind::Gap, &none, 640, 360)?,
     )?;
     teach_dynstiff(out, &p, &start)?;
     let touchdown = SchematicScene {
@@ -255,14 +264,7 @@ fn teach_steps(
         t_now_s: Some(0.012),
         ..whole.clone()
     };
-    let phone = StepScene {
-        scale: 2.0,
-        ..mid.clone()
-    };
-    let dark = StepScene {
-        dark: true,
-        ..mid.clone()
-    };
+    let (phone, dark) = phone_and_dark!(StepScene, mid.clone());
     let shots = [
         ("whole", &whole, 640, 360),
         ("mid", &mid, 640, 360),
@@ -275,7 +277,7 @@ fn teach_steps(
             save(
                 out,
                 &format!("step-{k}-{tag}.svg"),
-                render_step_svg(kind, sc, w, h)?,
+                render_svg(kind, sc, w, h)?,
             )?;
         }
     }
@@ -286,28 +288,17 @@ fn teach_steps(
 fn teach_dynstiff(out: &Path, p: &Params, start: &CurvePoint) -> Result<(), Box<dyn Error>> {
     let ds = dynamic_stiffness(p, start, &DynStiffConfig::default())?;
     let dsc = DynStiffScene::new(&ds);
-    let phone = DynStiffScene {
-        scale: 2.0,
-        ..dsc.clone()
-    };
-    let dark = DynStiffScene {
-        dark: true,
-        ..dsc.clone()
-    };
-    save(
-        out,
-        "dynstiff.svg",
-        render_dynamic_stiffness_svg(&dsc, 640, 520)?,
-    )?;
+    let (phone, dark) = phone_and_dark!(DynStiffScene, dsc.clone());
+    save(out, "dynstiff.svg", render_chart_svg(&dsc, 640, 520)?.0)?;
     save(
         out,
         "dynstiff-phone.svg",
-        render_dynamic_stiffness_svg(&phone, 780, 900)?,
+        render_chart_svg(&phone, 780, 900)?.0,
     )?;
     save(
         out,
         "dynstiff-dark.svg",
-        render_dynamic_stiffness_svg(&dark, 640, 520)?,
+        render_chart_svg(&dark, 640, 520)?.0,
     )
 }
 
@@ -330,14 +321,7 @@ fn teach_schematic(
         flow_ref: Some(start.flow * 1.6),
         ..SchematicScene::from_sample(p, &sample)?
     };
-    let phone = SchematicScene {
-        scale: 2.0,
-        ..steady
-    };
-    let dark = SchematicScene {
-        dark: true,
-        ..steady
-    };
+    let (phone, dark) = phone_and_dark!(SchematicScene, steady);
     let shots: [(&str, SchematicScene, u32, u32); 5] = [
         ("schematic.svg", steady, 760, 460),
         ("schematic-sample.svg", moving, 760, 460),
@@ -346,7 +330,7 @@ fn teach_schematic(
         ("schematic-touchdown.svg", touchdown, 760, 460),
     ];
     for (name, sc, w, h) in shots {
-        save(out, name, render_schematic_svg(&sc, w, h)?)?;
+        save(out, name, render_chart_svg(&sc, w, h)?.0)?;
     }
     Ok(())
 }

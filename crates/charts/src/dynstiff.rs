@@ -371,14 +371,8 @@ fn offset(l: Layout, dy: i32) -> Layout {
 }
 
 /// Draw the dynamic stiffness chart on `root` (the whole area is used and cleared):
-/// |K| above, phase below, both over the same frequency axis, lined up.
-pub fn draw_dynamic_stiffness<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    scene: &DynStiffScene,
-) -> Result<DynStiffLayout, ChartError> {
-    draw_styled(root, scene, &scene.view().style(1.0))
-}
-
+/// |K| above, phase below, both over the same frequency axis, lined up; the page
+/// calls it through [`crate::draw_chart`].
 pub(crate) fn draw_styled<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     scene: &DynStiffScene,

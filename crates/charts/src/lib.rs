@@ -26,9 +26,14 @@
 //! - Out of range: a marker beyond an axis sits at the plot edge with an arrow
 //!   pointing out and its true value ("−97"); a curve beyond an axis leaves the plot
 //!   (clipped at the frame, never squashed).
-//! - SVG export: [`render_svg`]`(kind, &scene, w, h)`, [`render_step_svg`],
-//!   [`render_dynamic_stiffness_svg`], [`render_schematic_svg`] → `Result<String, _>`
-//!   (the `*_layout` / `*_info` variants also return the layout).
+//! - SVG export: [`render_svg`]`(kind, &scene, w, h)` → `Result<String, _>` for the
+//!   steady and step charts ([`render_svg_layout`] also returns the layout);
+//!   [`render_chart_svg`]`(&scene, w, h)` for the single drawings (design map,
+//!   schematic, dynamic stiffness) → the document and the drawing's layout or info.
+//! - Two kinds of scene: [`Figures`] ([`Scene`], [`StepScene`]) are drawn as one of
+//!   their chart kinds by [`draw`] / [`render_svg`]; a [`Chart`] ([`map::MapScene`],
+//!   [`SchematicScene`], [`DynStiffScene`]) is one drawing, by [`draw_chart`] /
+//!   [`render_chart_svg`].
 //! - Accessibility: [`describe`]`(kind, &scene)` is a sentence from the data, e.g.
 //!   "Load capacity: by-pass above 10.9 µm, regulation from 10.9 to 8.2 µm with
 //!   negative stiffness between 10.2 and 9.1 µm, saturation below 8.2 µm; maximum
@@ -69,7 +74,7 @@
 //!
 //! # Step-force lab ([`step`])
 //!
-//! [`draw_step`]`(root, `[`StepKind`]`::{Gap, P1, X, Flow}, &`[`StepScene`]`)` draws
+//! [`draw`]`(root, `[`StepKind`]`::{Gap, P1, X, Flow}, &`[`StepScene`]`)` draws
 //! h \[µm\], P1 \[MPa\], x \[µm\] or Q \[Nl/min\] against t \[ms\] from a
 //! `dynamics::Transient`. `StepScene { t_now_s: Some(t), prediction, unstable, .. }`
 //! (start from [`StepScene::new`]`(&run)`): the axes span the whole run (they do not
@@ -84,7 +89,7 @@
 //!
 //! # Dynamic stiffness ([`dynstiff`])
 //!
-//! [`draw_dynamic_stiffness`]`(root, &`[`DynStiffScene`]`)`: |K| \[N/µm\] (log axis
+//! [`draw_chart`]`(root, &`[`DynStiffScene`]`)`: |K| \[N/µm\] (log axis
 //! when it spans more than ×4) above the phase \[deg, 45° ticks\], both over log
 //! frequency with lined-up axes; dashed |k_static| and dotted film K∞ reference lines
 //! when supplied ([`DynStiffScene::new`] takes both from the sweep). Returns a
@@ -92,7 +97,7 @@
 //!
 //! # Schematic ([`schematic`])
 //!
-//! [`draw_schematic`]`(root, &`[`SchematicScene`]`)`: a section of valve and pad,
+//! [`draw_chart`]`(root, &`[`SchematicScene`]`)`: a section of valve and pad,
 //! pressures as colour (YlGnBu from Pa to Ps, with a colour bar marking P1 and P0),
 //! flows G1, G2 (per orifice), G3 as arrows of thickness ∝ mass flow (scale fixed by
 //! `flow_ref`), x and h exaggerated by the printed factors ("x ×20", "gap h ×100"),
@@ -127,16 +132,13 @@ pub use aeropad_model::{CurvePoint, SteadyCurve};
 pub use axis::{AxisRange, AxisScale, Layout, PixelRect};
 pub use clipped::clipped_labels;
 pub use describe::{describe, table, Table};
-pub use dynstiff::{
-    draw_dynamic_stiffness, DynStiffLayout, DynStiffScene, LEGEND_MAGNITUDE, LEGEND_PHASE,
-};
+pub use dynstiff::{DynStiffLayout, DynStiffScene, LEGEND_MAGNITUDE, LEGEND_PHASE};
 pub use figure::{draw_figure, Figure, Style};
 pub use render::{
-    render_dynamic_stiffness_svg, render_dynamic_stiffness_svg_layout, render_figure_svg,
-    render_schematic_svg, render_schematic_svg_info, render_step_svg, render_step_svg_layout,
-    render_svg, render_svg_layout, Render, View,
+    draw, draw_chart, render_chart_svg, render_figure_svg, render_svg, render_svg_layout, Chart,
+    Figures, Render, View,
 };
-pub use schematic::{draw_schematic, pressure_color, SchematicInfo, SchematicScene};
+pub use schematic::{pressure_color, SchematicInfo, SchematicScene};
 pub use steady::{
     chart_xy, legend_unstable, nearest, Hit, LEGEND_FOLD, LEGEND_NEGATIVE, LEGEND_OPERATING,
     LEGEND_PASSIVE,
@@ -371,26 +373,6 @@ pub enum ChartError {
     /// The drawing backend failed (canvas / SVG error text).
     #[error("drawing backend: {0}")]
     Backend(String),
-}
-
-/// Draw chart `kind` of `scene` on `root` (the whole area is used and cleared).
-pub fn draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    kind: ChartKind,
-    scene: &Scene,
-) -> Result<Layout, ChartError> {
-    let fig = steady::figure(kind, scene)?;
-    draw_figure(root, &fig, &scene.view().style(1.0))
-}
-
-/// Draw step-response chart `kind` of `scene` on `root` (the whole area is used).
-pub fn draw_step<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    kind: StepKind,
-    scene: &StepScene,
-) -> Result<Layout, ChartError> {
-    let fig = step::figure(kind, scene)?;
-    draw_figure(root, &fig, &scene.view().style(1.0))
 }
 
 /// Clear `root` and write `message` centred on it, in the scene's theme and scale.

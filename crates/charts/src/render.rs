@@ -3,12 +3,13 @@
 //! it runs in the page too: the SVG download is drawn by the same code as the canvas).
 
 use crate::figure::{draw_figure, Figure, Style};
+use crate::map::{self, MapLayout, MapScene};
 use crate::step::{self, StepKind, StepScene};
 use crate::{dynstiff, schematic, steady};
 use crate::{ChartError, ChartKind, DynStiffLayout, DynStiffScene, Layout, Scene};
 use crate::{SchematicInfo, SchematicScene, Theme};
 use plotters::coord::Shift;
-use plotters::prelude::{DrawingArea, IntoDrawingArea, SVGBackend};
+use plotters::prelude::{DrawingArea, DrawingBackend, IntoDrawingArea, SVGBackend};
 
 /// How a drawing looks, independent of what it shows: every scene type carries these
 /// three fields and hands them over through [`Render::view`].
@@ -68,7 +69,71 @@ macro_rules! impl_render {
         }
     )*};
 }
-impl_render!(Scene, StepScene<'_>, DynStiffScene<'_>, SchematicScene);
+impl_render!(
+    Scene,
+    StepScene<'_>,
+    DynStiffScene<'_>,
+    SchematicScene,
+    MapScene
+);
+
+/// A scene drawn as one of several [`Figure`]s, chosen by its `Kind`: the steady
+/// charts ([`Scene`], [`ChartKind`]) and the step lab ([`StepScene`], [`StepKind`]).
+pub trait Figures: Render {
+    /// Which of the scene's charts.
+    type Kind: Copy;
+    /// The figure of chart `kind`.
+    fn figure(&self, kind: Self::Kind) -> Result<Figure, ChartError>;
+}
+
+impl Figures for Scene {
+    type Kind = ChartKind;
+    fn figure(&self, kind: ChartKind) -> Result<Figure, ChartError> {
+        steady::figure(kind, self)
+    }
+}
+
+impl Figures for StepScene<'_> {
+    type Kind = StepKind;
+    fn figure(&self, kind: StepKind) -> Result<Figure, ChartError> {
+        step::figure(kind, self)
+    }
+}
+
+/// A scene that is one drawing of its own make (not a [`Figure`]): the design map, the
+/// schematic, the dynamic stiffness chart.
+pub trait Chart {
+    /// What the drawing reports back: its layout, or the scales it used.
+    type Info;
+    /// Draw on `root` (the whole area is used and cleared); `font_factor` corrects the
+    /// backend's text size (1 on a canvas, [`SVG_FONT_FACTOR`] in SVG).
+    fn draw_on<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        font_factor: f64,
+    ) -> Result<Self::Info, ChartError>;
+}
+
+/// Each single drawing is drawn by its module's `draw_styled(root, scene, &style)`.
+macro_rules! impl_chart {
+    ($($t:ty => $module:ident, $info:ty);* $(;)?) => {$(
+        impl Chart for $t {
+            type Info = $info;
+            fn draw_on<DB: DrawingBackend>(
+                &self,
+                root: &DrawingArea<DB, Shift>,
+                font_factor: f64,
+            ) -> Result<$info, ChartError> {
+                $module::draw_styled(root, self, &self.view().style(font_factor))
+            }
+        }
+    )*};
+}
+impl_chart!(
+    MapScene => map, MapLayout;
+    SchematicScene => schematic, SchematicInfo;
+    DynStiffScene<'_> => dynstiff, DynStiffLayout;
+);
 
 /// plotters-svg writes `font-size = size / 1.24`; this undoes it so SVG text has the
 /// size the canvas gets.
@@ -76,11 +141,11 @@ pub const SVG_FONT_FACTOR: f64 = 1.24;
 
 /// Run `draw` on a fresh SVG drawing of `width` × `height` px; the document and what
 /// `draw` returned.
-fn svg_with<T>(
+pub(crate) fn svg_with<T, E>(
     width: u32,
     height: u32,
-    draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<T, ChartError>,
-) -> Result<(String, T), ChartError> {
+    draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<T, E>,
+) -> Result<(String, T), E> {
     let mut buf = String::new();
     let out = {
         let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
@@ -89,22 +154,31 @@ fn svg_with<T>(
     Ok((buf, out))
 }
 
+/// Draw chart `kind` of `scene` on `root` (the whole area is used and cleared).
+pub fn draw<DB: DrawingBackend, S: Figures>(
+    root: &DrawingArea<DB, Shift>,
+    kind: S::Kind,
+    scene: &S,
+) -> Result<Layout, ChartError> {
+    draw_figure(root, &scene.figure(kind)?, &scene.view().style(1.0))
+}
+
 /// Chart `kind` of `scene` as an SVG document of `width` × `height` px, with its layout.
-pub fn render_svg_layout(
-    kind: ChartKind,
-    scene: &Scene,
+pub fn render_svg_layout<S: Figures>(
+    kind: S::Kind,
+    scene: &S,
     width: u32,
     height: u32,
 ) -> Result<(String, Layout), ChartError> {
-    let fig = steady::figure(kind, scene)?;
+    let fig = scene.figure(kind)?;
     render_figure_svg(&fig, &scene.view().style(SVG_FONT_FACTOR), width, height)
 }
 
 /// Chart `kind` of `scene` as an SVG document of `width` × `height` px (the same
-/// drawing as [`crate::draw`] on a canvas of that size).
-pub fn render_svg(
-    kind: ChartKind,
-    scene: &Scene,
+/// drawing as [`draw`] on a canvas of that size).
+pub fn render_svg<S: Figures>(
+    kind: S::Kind,
+    scene: &S,
     width: u32,
     height: u32,
 ) -> Result<String, ChartError> {
@@ -125,64 +199,21 @@ pub fn render_figure_svg(
     svg_with(width, height, |root| draw_figure(root, fig, &style))
 }
 
-/// Step chart `kind` of `scene` as an SVG document, with its layout.
-pub fn render_step_svg_layout(
-    kind: StepKind,
-    scene: &StepScene,
-    width: u32,
-    height: u32,
-) -> Result<(String, Layout), ChartError> {
-    let fig = step::figure(kind, scene)?;
-    render_figure_svg(&fig, &scene.view().style(SVG_FONT_FACTOR), width, height)
+/// Draw `chart` on `root` (the whole area is used and cleared): the canvas drawing of
+/// the design map, the schematic or the dynamic stiffness chart.
+pub fn draw_chart<DB: DrawingBackend, C: Chart>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &C,
+) -> Result<C::Info, ChartError> {
+    chart.draw_on(root, 1.0)
 }
 
-/// Step chart `kind` of `scene` as an SVG document of `width` × `height` px.
-pub fn render_step_svg(
-    kind: StepKind,
-    scene: &StepScene,
+/// `chart` as an SVG document of `width` × `height` px, with what the drawing reports
+/// (the same drawing as [`draw_chart`] on a canvas of that size).
+pub fn render_chart_svg<C: Chart>(
+    chart: &C,
     width: u32,
     height: u32,
-) -> Result<String, ChartError> {
-    render_step_svg_layout(kind, scene, width, height).map(|(svg, _)| svg)
-}
-
-/// The dynamic stiffness chart as an SVG document, with its panel layouts.
-pub fn render_dynamic_stiffness_svg_layout(
-    scene: &DynStiffScene,
-    width: u32,
-    height: u32,
-) -> Result<(String, DynStiffLayout), ChartError> {
-    let style = scene.view().style(SVG_FONT_FACTOR);
-    svg_with(width, height, |root| {
-        dynstiff::draw_styled(root, scene, &style)
-    })
-}
-
-/// The dynamic stiffness chart as an SVG document of `width` × `height` px.
-pub fn render_dynamic_stiffness_svg(
-    scene: &DynStiffScene,
-    width: u32,
-    height: u32,
-) -> Result<String, ChartError> {
-    render_dynamic_stiffness_svg_layout(scene, width, height).map(|(svg, _)| svg)
-}
-
-/// The schematic as an SVG document, with the scales it used.
-pub fn render_schematic_svg_info(
-    scene: &SchematicScene,
-    width: u32,
-    height: u32,
-) -> Result<(String, SchematicInfo), ChartError> {
-    svg_with(width, height, |root| {
-        schematic::draw_with(root, scene, SVG_FONT_FACTOR)
-    })
-}
-
-/// The schematic as an SVG document of `width` × `height` px.
-pub fn render_schematic_svg(
-    scene: &SchematicScene,
-    width: u32,
-    height: u32,
-) -> Result<String, ChartError> {
-    render_schematic_svg_info(scene, width, height).map(|(svg, _)| svg)
+) -> Result<(String, C::Info), ChartError> {
+    svg_with(width, height, |root| chart.draw_on(root, SVG_FONT_FACTOR))
 }

@@ -3,8 +3,9 @@
 mod common;
 
 use aeropad_charts::map::{
-    render_map_svg, MapScene, COLORBAR_LABEL, LEGEND_CURRENT, LEGEND_OPTIMUM, LEGEND_THRESHOLD,
+    MapScene, COLORBAR_LABEL, LEGEND_CURRENT, LEGEND_OPTIMUM, LEGEND_THRESHOLD,
 };
+use aeropad_charts::render_chart_svg;
 use aeropad_model::design::{Class, FlatBand, GapRange, MapCell, MapSpec};
 use common::{attr, tags, texts};
 
@@ -51,7 +52,7 @@ fn fill_of(tag: &str) -> Option<String> {
 
 #[test]
 fn issue10_map_draws_cells_legend_and_colour_bar() {
-    let (svg, layout) = render_map_svg(&scene(), 640, 480).expect("drawn");
+    let (svg, layout) = render_chart_svg(&scene(), 640, 480).expect("drawn");
     let t = texts(&svg);
     for label in [
         "none",
@@ -97,7 +98,7 @@ fn issue10_map_draws_cells_legend_and_colour_bar() {
 
 #[test]
 fn issue10_pick_maps_pixels_to_cells_and_back() {
-    let (_, layout) = render_map_svg(&scene(), 640, 480).unwrap();
+    let (_, layout) = render_chart_svg(&scene(), 640, 480).unwrap();
     for (i, j) in [(0, 0), (3, 5), (7, 7)] {
         let (l, t, r, b) = layout.cell_rect(i, j);
         assert_eq!(layout.pick(0.5 * (l + r), 0.5 * (t + b)), Some((i, j)));
@@ -124,11 +125,11 @@ fn missing_cells_show_their_coarse_parent() {
     assert_eq!(partial.shown(6, 5), partial.cells[4 * 8 + 4].as_ref());
     assert_eq!(partial.shown(1, 3), partial.cells[0].as_ref());
     assert_eq!(partial.done(), 4);
-    assert!(render_map_svg(&partial, 640, 480).is_ok());
+    assert!(render_chart_svg(&partial, 640, 480).is_ok());
     let empty = MapScene::new(full.spec);
     assert!(empty.shown(3, 3).is_none());
     assert!(
-        render_map_svg(&empty, 640, 480).is_ok(),
+        render_chart_svg(&empty, 640, 480).is_ok(),
         "an empty map still draws its axes"
     );
 }
@@ -137,11 +138,11 @@ fn missing_cells_show_their_coarse_parent() {
 fn bad_scenes_are_errors() {
     let mut s = scene();
     s.cells.pop();
-    assert!(render_map_svg(&s, 640, 480).is_err());
+    assert!(render_chart_svg(&s, 640, 480).is_err());
     let mut s = scene();
     s.scale = 0.0;
-    assert!(render_map_svg(&s, 640, 480).is_err());
-    assert!(render_map_svg(&scene(), 100, 60).is_err());
+    assert!(render_chart_svg(&s, 640, 480).is_err());
+    assert!(render_chart_svg(&scene(), 100, 60).is_err());
 }
 
 /// Writes the map of the default parameters to `$AEROPAD_MAP_SVG` (a preview, not a
@@ -162,7 +163,7 @@ fn preview_default_map() {
     s.current = Some((p.km, p.xn));
     let d = design(&p, &DesignRequest::default()).unwrap();
     s.optimum = Some((d.km, d.xn));
-    let (svg, _) = render_map_svg(&s, 720, 540).unwrap();
+    let (svg, _) = render_chart_svg(&s, 720, 540).unwrap();
     if let Ok(path) = std::env::var("AEROPAD_MAP_SVG") {
         std::fs::write(path, svg).unwrap();
     }

@@ -367,7 +367,7 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
                 dark,
                 ..StepScene::new(run)
             };
-            Some(aeropad_charts::render_step_svg(kind, &scene, w, h))
+            Some(aeropad_charts::render_svg(kind, &scene, w, h))
         }
         SvgChart::DynStiff => {
             let sweep = m.lab.as_ref()?.dynamic_stiffness.as_ref()?.as_ref().ok()?;
@@ -376,7 +376,7 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
                 dark,
                 ..DynStiffScene::new(sweep)
             };
-            Some(aeropad_charts::render_dynamic_stiffness_svg(&scene, w, h))
+            Some(aeropad_charts::render_chart_svg(&scene, w, h).map(|(svg, _)| svg))
         }
         SvgChart::Schematic => {
             let l = m.lab.as_ref()?;
@@ -386,11 +386,12 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
                 Err(_) => aeropad_charts::SchematicScene::from_point(&m.lab_params, &l.operating),
             };
             Some(scene.and_then(|sc| {
-                aeropad_charts::render_schematic_svg(
+                aeropad_charts::render_chart_svg(
                     &aeropad_charts::SchematicScene { dark, ..sc },
                     w,
                     h,
                 )
+                .map(|(svg, _)| svg)
             }))
         }
     }

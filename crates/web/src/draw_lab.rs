@@ -26,7 +26,7 @@ pub fn dynstiff(ui: &Ui, m: &Model, dpr: f64) {
                 scale: dpr * m.lesson.chart_zoom(),
                 ..DynStiffScene::new(sweep)
             };
-            if let Err(e) = aeropad_charts::draw_dynamic_stiffness(&root, &scene) {
+            if let Err(e) = aeropad_charts::draw_chart(&root, &scene) {
                 canvas_message(canvas, &e.to_string(), m.dark, dpr);
             }
         }
@@ -119,7 +119,7 @@ fn step_charts(ui: &Ui, m: &Model, l: &LabResult, run: &Transient, unstable: boo
         let Some(root) = canvas_root(canvas, dpr) else {
             continue;
         };
-        if let Err(e) = aeropad_charts::draw_step(&root, kind, &scene) {
+        if let Err(e) = aeropad_charts::draw(&root, kind, &scene) {
             canvas_message(canvas, &e.to_string(), m.dark, dpr);
         }
     }
@@ -165,7 +165,7 @@ fn schematic(ui: &Ui, m: &Model, scene: Result<SchematicScene, ChartError>, dpr:
             scale: dpr * m.lesson.chart_zoom(),
             ..sc
         };
-        aeropad_charts::draw_schematic(&root, &sc).map(|_| ())
+        aeropad_charts::draw_chart(&root, &sc).map(|_| ())
     });
     if let Err(e) = result {
         canvas_message(canvas, &format!("Schematic: {e}"), m.dark, dpr);

@@ -11,7 +11,7 @@ use crate::map::{MapModel, MapMsg};
 use crate::model::Model;
 use crate::msg::Msg;
 use crate::wire::backend_px;
-use aeropad_charts::map::{draw_map, MapScene};
+use aeropad_charts::map::MapScene;
 use aeropad_model::query::format_number;
 use wasm_bindgen::JsValue;
 use web_sys::{Document, HtmlButtonElement, HtmlCanvasElement, HtmlElement, HtmlInputElement};
@@ -120,7 +120,7 @@ impl MapUi {
             scale: dpr,
             ..MapScene::new(spec)
         };
-        match draw_map(&root, &scene) {
+        match aeropad_charts::draw_chart(&root, &scene) {
             Ok(layout) => m.map.layout = Some(layout),
             Err(e) => log_error("cannot draw the map", &JsValue::from_str(&e.to_string())),
         }

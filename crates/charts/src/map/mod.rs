@@ -4,7 +4,7 @@
 //! axis, x_n linear. Generic over [`DrawingBackend`].
 //!
 //! Build a [`MapScene`] (cells as they arrive: a missing cell is drawn with its nearest
-//! coarser parent, see `aeropad_model::design::coarse_to_fine`), call [`draw_map`],
+//! coarser parent, see `aeropad_model::design::coarse_to_fine`), call [`crate::draw_chart`],
 //! keep the returned [`MapLayout`] and use [`MapLayout::pick`] for hover and click
 //! (pixel → cell, pure). Moving the crosshair only needs a redraw, not new cells.
 
@@ -231,42 +231,16 @@ fn frame(scene: &MapScene) -> Result<Figure, ChartError> {
     Ok(fig)
 }
 
-/// Draw the map on `root` (the whole area is used and cleared).
-pub fn draw_map<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    scene: &MapScene,
-) -> Result<MapLayout, ChartError> {
-    draw_styled(root, scene, 1.0)
-}
-
+/// Draw the map on `root` in `style` (the whole area is used and cleared); the page
+/// calls it through [`crate::draw_chart`], SVG through [`crate::render_chart_svg`].
 pub(crate) fn draw_styled<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     scene: &MapScene,
-    font_factor: f64,
+    style: &Style,
 ) -> Result<MapLayout, ChartError> {
     check(scene)?;
-    let style = Style {
-        scale: scene.scale,
-        theme: Theme::new(scene.dark),
-        font_factor,
-    };
     let fig = frame(scene)?;
-    let layout = paint::paint(root, scene, &fig, &style)?;
+    let layout = paint::paint(root, scene, &fig, style)?;
     root.present().map_err(crate::figure::backend_err)?;
     Ok(layout)
-}
-
-/// The map as an SVG document of `width` × `height` px, with its layout.
-pub fn render_map_svg(
-    scene: &MapScene,
-    width: u32,
-    height: u32,
-) -> Result<(String, MapLayout), ChartError> {
-    use plotters::prelude::{IntoDrawingArea, SVGBackend};
-    let mut buf = String::new();
-    let layout = {
-        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
-        draw_styled(&root, scene, 1.24)?
-    };
-    Ok((buf, layout))
 }

@@ -72,9 +72,15 @@ pub(super) fn paint<DB: DrawingBackend>(
         spec: scene.spec,
     };
     let max_band = scene.max_band();
-    cells(root, scene, &layout, max_band, &style.theme)?;
-    threshold(root, scene, &layout, style)?;
-    marks(root, scene, &layout, style)?;
+    let map = Painter {
+        root,
+        scene,
+        layout,
+        style,
+    };
+    map.cells(max_band)?;
+    map.threshold()?;
+    map.marks()?;
     let p = layout.plot;
     let frame = ShapeStyle {
         color: style.theme.axis.to_rgba(),
@@ -86,88 +92,92 @@ pub(super) fn paint<DB: DrawingBackend>(
         frame,
     ))
     .map_err(backend_err)?;
-    colour_bar(root, &layout, max_band, style, w - bar_w)?;
+    map.colour_bar(max_band, w - bar_w)?;
     Ok(layout)
 }
 
-fn cells<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    scene: &MapScene,
-    layout: &MapLayout,
-    max_band: f64,
-    theme: &Theme,
-) -> R {
-    let n = scene.spec.n;
-    for j in 0..n {
-        for i in 0..n {
-            let Some(c) = scene.shown(i, j) else { continue };
-            let t = if max_band > 0.0 {
-                c.band_width() / max_band
-            } else {
-                0.0
-            };
-            let (l, t_, r, b) = layout.cell_rect(i, j);
-            let st = shaded(c.class, t, theme).filled();
-            root.draw(&Rectangle::new([ip((l, t_)), ip((r, b))], st))
-                .map_err(backend_err)?;
-        }
-    }
-    Ok(())
+/// What every layer of one map is painted with: the area, the scene, where the plot
+/// went and the style.
+struct Painter<'a, DB: DrawingBackend> {
+    root: &'a DrawingArea<DB, Shift>,
+    scene: &'a MapScene,
+    layout: MapLayout,
+    style: &'a Style,
 }
 
-/// The threshold polyline, cut where tune found nothing and clipped to the plot's
-/// left and right edges (k_m outside the slider range).
-fn threshold<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    scene: &MapScene,
-    layout: &MapLayout,
-    style: &Style,
-) -> R {
-    let s = style.scale;
-    let (l, r) = (layout.plot.left as f64, layout.plot.right as f64);
-    let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
-    let mut prev: Option<(f64, f64)> = None;
-    for &(xn, km) in &scene.threshold {
-        let Some(km) = km.filter(|k| k.is_finite() && *k > 0.0) else {
-            runs.push(Vec::new());
-            prev = None;
-            continue;
-        };
-        let q = layout.to_px(km, xn);
-        if let Some(p) = prev {
-            if let Some((a, b)) = clip_x(p, q, l, r) {
-                let run = runs
-                    .last_mut()
-                    .unwrap_or_else(|| unreachable!("never empty"));
-                if run.last() != Some(&a) {
-                    if !run.is_empty() {
-                        runs.push(Vec::new());
-                    }
-                    runs.last_mut().unwrap_or_else(|| unreachable!()).push(a);
-                }
-                runs.last_mut().unwrap_or_else(|| unreachable!()).push(b);
+impl<DB: DrawingBackend> Painter<'_, DB> {
+    /// The cells, each in its class colour shaded by its band width over `max_band`.
+    fn cells(&self, max_band: f64) -> R {
+        let (root, scene, layout, style) = (self.root, self.scene, &self.layout, self.style);
+        let theme = &style.theme;
+        let n = scene.spec.n;
+        for j in 0..n {
+            for i in 0..n {
+                let Some(c) = scene.shown(i, j) else { continue };
+                let t = if max_band > 0.0 {
+                    c.band_width() / max_band
+                } else {
+                    0.0
+                };
+                let (l, t_, r, b) = layout.cell_rect(i, j);
+                let st = shaded(c.class, t, theme).filled();
+                root.draw(&Rectangle::new([ip((l, t_)), ip((r, b))], st))
+                    .map_err(backend_err)?;
             }
         }
-        prev = Some(q);
+        Ok(())
     }
-    let halo = ShapeStyle {
-        color: style.theme.background.to_rgba(),
-        filled: false,
-        stroke_width: (4.5 * s).round().max(1.0) as u32,
-    };
-    let core = ShapeStyle {
-        color: style.theme.fold.to_rgba(),
-        filled: false,
-        stroke_width: (2.0 * s).round().max(1.0) as u32,
-    };
-    for run in runs.iter().filter(|r| r.len() >= 2) {
-        let pts: Vec<(i32, i32)> = run.iter().copied().map(ip).collect();
-        root.draw(&PathElement::new(pts.clone(), halo))
-            .map_err(backend_err)?;
-        root.draw(&PathElement::new(pts, core))
-            .map_err(backend_err)?;
+
+    /// The threshold polyline, cut where tune found nothing and clipped to the plot's
+    /// left and right edges (k_m outside the slider range).
+    fn threshold(&self) -> R {
+        let (root, scene, layout, style) = (self.root, self.scene, &self.layout, self.style);
+        let s = style.scale;
+        let (l, r) = (layout.plot.left as f64, layout.plot.right as f64);
+        let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+        let mut prev: Option<(f64, f64)> = None;
+        for &(xn, km) in &scene.threshold {
+            let Some(km) = km.filter(|k| k.is_finite() && *k > 0.0) else {
+                runs.push(Vec::new());
+                prev = None;
+                continue;
+            };
+            let q = layout.to_px(km, xn);
+            if let Some(p) = prev {
+                if let Some((a, b)) = clip_x(p, q, l, r) {
+                    let run = runs
+                        .last_mut()
+                        .unwrap_or_else(|| unreachable!("never empty"));
+                    if run.last() != Some(&a) {
+                        if !run.is_empty() {
+                            runs.push(Vec::new());
+                        }
+                        runs.last_mut().unwrap_or_else(|| unreachable!()).push(a);
+                    }
+                    runs.last_mut().unwrap_or_else(|| unreachable!()).push(b);
+                }
+            }
+            prev = Some(q);
+        }
+        let halo = ShapeStyle {
+            color: style.theme.background.to_rgba(),
+            filled: false,
+            stroke_width: (4.5 * s).round().max(1.0) as u32,
+        };
+        let core = ShapeStyle {
+            color: style.theme.fold.to_rgba(),
+            filled: false,
+            stroke_width: (2.0 * s).round().max(1.0) as u32,
+        };
+        for run in runs.iter().filter(|r| r.len() >= 2) {
+            let pts: Vec<(i32, i32)> = run.iter().copied().map(ip).collect();
+            root.draw(&PathElement::new(pts.clone(), halo))
+                .map_err(backend_err)?;
+            root.draw(&PathElement::new(pts, core))
+                .map_err(backend_err)?;
+        }
+        Ok(())
     }
-    Ok(())
 }
 
 /// The part of segment p → q with l ≤ x ≤ r.
@@ -187,65 +197,63 @@ fn clip_x(p: (f64, f64), q: (f64, f64), l: f64, r: f64) -> Option<((f64, f64), (
     Some(((a, at(a)), (b, at(b))))
 }
 
-/// Crosshair at the current setting and the optimum diamond.
-fn marks<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    scene: &MapScene,
-    layout: &MapLayout,
-    style: &Style,
-) -> R {
-    let s = style.scale;
-    let th = &style.theme;
-    let p = layout.plot;
-    let inside = |(x, y): (f64, f64)| {
-        x >= p.left as f64 && x <= p.right as f64 && y >= p.top as f64 && y <= p.bottom as f64
-    };
-    if let Some((km, xn)) = scene.current {
-        let c = layout.to_px(km, xn);
-        if inside(c) {
-            let thin = ShapeStyle {
-                color: th.operating.mix(0.7),
-                filled: false,
-                stroke_width: s.round().max(1.0) as u32,
-            };
-            let (cx, cy) = ip(c);
-            for seg in [[(p.left, cy), (p.right, cy)], [(cx, p.top), (cx, p.bottom)]] {
-                root.draw(&PathElement::new(seg.to_vec(), thin))
+impl<DB: DrawingBackend> Painter<'_, DB> {
+    /// Crosshair at the current setting and the optimum diamond.
+    fn marks(&self) -> R {
+        let (root, scene, layout, style) = (self.root, self.scene, &self.layout, self.style);
+        let s = style.scale;
+        let th = &style.theme;
+        let p = layout.plot;
+        let inside = |(x, y): (f64, f64)| {
+            x >= p.left as f64 && x <= p.right as f64 && y >= p.top as f64 && y <= p.bottom as f64
+        };
+        if let Some((km, xn)) = scene.current {
+            let c = layout.to_px(km, xn);
+            if inside(c) {
+                let thin = ShapeStyle {
+                    color: th.operating.mix(0.7),
+                    filled: false,
+                    stroke_width: s.round().max(1.0) as u32,
+                };
+                let (cx, cy) = ip(c);
+                for seg in [[(p.left, cy), (p.right, cy)], [(cx, p.top), (cx, p.bottom)]] {
+                    root.draw(&PathElement::new(seg.to_vec(), thin))
+                        .map_err(backend_err)?;
+                }
+                let ring = ShapeStyle {
+                    color: th.operating.to_rgba(),
+                    filled: false,
+                    stroke_width: (2.0 * s).round().max(1.0) as u32,
+                };
+                root.draw(&Circle::new((cx, cy), (8.0 * s).round() as i32, ring))
                     .map_err(backend_err)?;
             }
-            let ring = ShapeStyle {
-                color: th.operating.to_rgba(),
-                filled: false,
-                stroke_width: (2.0 * s).round().max(1.0) as u32,
-            };
-            root.draw(&Circle::new((cx, cy), (8.0 * s).round() as i32, ring))
-                .map_err(backend_err)?;
         }
-    }
-    if let Some((km, xn)) = scene.optimum {
-        let (x, y) = layout.to_px(km, xn);
-        if inside((x, y)) {
-            let d = 8.0 * s;
-            let pts = vec![
-                ip((x, y - d)),
-                ip((x + d, y)),
-                ip((x, y + d)),
-                ip((x - d, y)),
-            ];
-            root.draw(&Polygon::new(pts.clone(), th.marker.filled()))
-                .map_err(backend_err)?;
-            let mut closed = pts;
-            closed.push(closed[0]);
-            let edge = ShapeStyle {
-                color: th.background.to_rgba(),
-                filled: false,
-                stroke_width: (1.5 * s).round().max(1.0) as u32,
-            };
-            root.draw(&PathElement::new(closed, edge))
-                .map_err(backend_err)?;
+        if let Some((km, xn)) = scene.optimum {
+            let (x, y) = layout.to_px(km, xn);
+            if inside((x, y)) {
+                let d = 8.0 * s;
+                let pts = vec![
+                    ip((x, y - d)),
+                    ip((x + d, y)),
+                    ip((x, y + d)),
+                    ip((x - d, y)),
+                ];
+                root.draw(&Polygon::new(pts.clone(), th.marker.filled()))
+                    .map_err(backend_err)?;
+                let mut closed = pts;
+                closed.push(closed[0]);
+                let edge = ShapeStyle {
+                    color: th.background.to_rgba(),
+                    filled: false,
+                    stroke_width: (1.5 * s).round().max(1.0) as u32,
+                };
+                root.draw(&PathElement::new(closed, edge))
+                    .map_err(backend_err)?;
+            }
         }
+        Ok(())
     }
-    Ok(())
 }
 
 fn text_style(style: &Style, size: f64, color: RGBColor, pos: Pos) -> TextStyle<'static> {
@@ -261,56 +269,54 @@ fn text_style(style: &Style, size: f64, color: RGBColor, pos: Pos) -> TextStyle<
     }
 }
 
-/// The colour bar: band width from 0 to the largest band, in the compensated colour.
-fn colour_bar<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    layout: &MapLayout,
-    max_band: f64,
-    style: &Style,
-    x0: u32,
-) -> R {
-    let s = style.scale;
-    let th = &style.theme;
-    let p = layout.plot;
-    let (bl, br) = (x0 as f64 + 8.0 * s, x0 as f64 + 22.0 * s);
-    let (top, bottom) = (p.top as f64, p.bottom as f64);
-    let steps = 32;
-    for k in 0..steps {
-        let t = (k as f64 + 0.5) / steps as f64;
-        let y1 = bottom - (bottom - top) * k as f64 / steps as f64;
-        let y0 = bottom - (bottom - top) * (k + 1) as f64 / steps as f64;
-        let c = shaded(Class::Compensated, t, th);
-        root.draw(&Rectangle::new([ip((bl, y0)), ip((br, y1))], c.filled()))
+impl<DB: DrawingBackend> Painter<'_, DB> {
+    /// The colour bar at `x0`: band width from 0 to the largest band `max_band`, in the
+    /// compensated colour.
+    fn colour_bar(&self, max_band: f64, x0: u32) -> R {
+        let (root, layout, style) = (self.root, &self.layout, self.style);
+        let s = style.scale;
+        let th = &style.theme;
+        let p = layout.plot;
+        let (bl, br) = (x0 as f64 + 8.0 * s, x0 as f64 + 22.0 * s);
+        let (top, bottom) = (p.top as f64, p.bottom as f64);
+        let steps = 32;
+        for k in 0..steps {
+            let t = (k as f64 + 0.5) / steps as f64;
+            let y1 = bottom - (bottom - top) * k as f64 / steps as f64;
+            let y0 = bottom - (bottom - top) * (k + 1) as f64 / steps as f64;
+            let c = shaded(Class::Compensated, t, th);
+            root.draw(&Rectangle::new([ip((bl, y0)), ip((br, y1))], c.filled()))
+                .map_err(backend_err)?;
+        }
+        let edge = ShapeStyle {
+            color: th.axis.to_rgba(),
+            filled: false,
+            stroke_width: s.round().max(1.0) as u32,
+        };
+        root.draw(&Rectangle::new([ip((bl, top)), ip((br, bottom))], edge))
             .map_err(backend_err)?;
-    }
-    let edge = ShapeStyle {
-        color: th.axis.to_rgba(),
-        filled: false,
-        stroke_width: s.round().max(1.0) as u32,
-    };
-    root.draw(&Rectangle::new([ip((bl, top)), ip((br, bottom))], edge))
+        let ticks: Vec<f64> = if max_band > 0.0 {
+            vec![0.0, 0.5 * max_band, max_band]
+        } else {
+            vec![0.0]
+        };
+        for v in ticks {
+            let frac = if max_band > 0.0 { v / max_band } else { 0.0 };
+            let y = bottom - frac * (bottom - top);
+            let st = text_style(style, 10.0, th.text, Pos::new(HPos::Left, VPos::Center));
+            root.draw(&Text::new(band_label(v), ip((br + 3.0 * s, y)), st))
+                .map_err(backend_err)?;
+        }
+        let st = text_style(style, 10.0, th.muted, Pos::new(HPos::Right, VPos::Bottom));
+        let right = x0 as f64 + BAR_COLUMN * s - 2.0 * s;
+        root.draw(&Text::new(
+            COLORBAR_LABEL.to_string(),
+            ip((right, top - 4.0 * s)),
+            st,
+        ))
         .map_err(backend_err)?;
-    let ticks: Vec<f64> = if max_band > 0.0 {
-        vec![0.0, 0.5 * max_band, max_band]
-    } else {
-        vec![0.0]
-    };
-    for v in ticks {
-        let frac = if max_band > 0.0 { v / max_band } else { 0.0 };
-        let y = bottom - frac * (bottom - top);
-        let st = text_style(style, 10.0, th.text, Pos::new(HPos::Left, VPos::Center));
-        root.draw(&Text::new(band_label(v), ip((br + 3.0 * s, y)), st))
-            .map_err(backend_err)?;
+        Ok(())
     }
-    let st = text_style(style, 10.0, th.muted, Pos::new(HPos::Right, VPos::Bottom));
-    let right = x0 as f64 + BAR_COLUMN * s - 2.0 * s;
-    root.draw(&Text::new(
-        COLORBAR_LABEL.to_string(),
-        ip((right, top - 4.0 * s)),
-        st,
-    ))
-    .map_err(backend_err)?;
-    Ok(())
 }
 
 /// A colour-bar label: whole newtons from 10 N up, one decimal below.

@@ -369,13 +369,9 @@ pub fn render_pressure_svg(
     width: u32,
     height: u32,
 ) -> Result<(String, PressureLayout), PressureError> {
-    use plotters::prelude::{IntoDrawingArea, SVGBackend};
-    let mut buf = String::new();
-    let layout = {
-        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
-        let l = draw_pressure(&root, map)?;
+    crate::render::svg_with(width, height, |root| {
+        let layout = draw_pressure(root, map)?;
         root.present().map_err(backend)?;
-        l
-    };
-    Ok((buf, layout))
+        Ok(layout)
+    })
 }

@@ -17,6 +17,7 @@ mod valve;
 
 pub use colors::pressure_color;
 
+use crate::figure::Style;
 use crate::pen::{backend_err, Pen};
 use crate::render::Render;
 use crate::ChartError;
@@ -178,64 +179,64 @@ impl SchematicScene {
     }
 
     fn validate(&self) -> Result<(), ChartError> {
+        use Rule::{Finite, NonNegative, Positive};
         self.view().check_scale()?;
-        let finite = [
-            ("ps", self.ps),
-            ("pa", self.pa),
-            ("p1", self.p1),
-            ("p2", self.p2),
-            ("p0", self.p0),
-            ("x", self.x),
-            ("xn", self.xn),
-            ("xbp", self.xbp),
-            ("g1", self.g1),
-            ("g2", self.g2),
-            ("g3", self.g3),
-            ("load", self.load),
+        let values = [
+            ("ps", self.ps, Finite),
+            ("pa", self.pa, Finite),
+            ("p1", self.p1, Finite),
+            ("p2", self.p2, Finite),
+            ("p0", self.p0, Finite),
+            ("x", self.x, Finite),
+            ("xn", self.xn, Finite),
+            ("xbp", self.xbp, Finite),
+            ("g1", self.g1, Finite),
+            ("g2", self.g2, Finite),
+            ("g3", self.g3, Finite),
+            ("load", self.load, Finite),
+            ("pa", self.pa, Positive),
+            ("membrane_diameter", self.membrane_diameter, Positive),
+            ("nozzle_diameter", self.nozzle_diameter, Positive),
+            ("pad_length", self.pad_length, Positive),
+            ("groove_length", self.groove_length, Positive),
+            ("orifice_diameter", self.orifice_diameter, Positive),
+            ("x_max", self.x_max, Positive),
+            ("h_max", self.h_max, Positive),
+            ("nl_min_per_kg_s", self.nl_min_per_kg_s, Positive),
         ];
-        for (field, value) in finite {
-            check(value.is_finite(), field, value, "must be finite")?;
-        }
-        let positive = [
-            ("pa", self.pa),
-            ("membrane_diameter", self.membrane_diameter),
-            ("nozzle_diameter", self.nozzle_diameter),
-            ("pad_length", self.pad_length),
-            ("groove_length", self.groove_length),
-            ("orifice_diameter", self.orifice_diameter),
-            ("x_max", self.x_max),
-            ("h_max", self.h_max),
-            ("nl_min_per_kg_s", self.nl_min_per_kg_s),
-        ];
-        for (field, value) in positive {
-            check(
-                value.is_finite() && value > 0.0,
-                field,
-                value,
-                "must be positive and finite",
-            )?;
+        for (field, value, rule) in values {
+            rule.check(field, value)?;
         }
         check(self.ps > self.pa, "ps", self.ps, "must exceed pa")?;
-        for (field, value) in [("h", self.h), ("h_contact", self.h_contact)] {
-            check(
-                value.is_finite() && value >= 0.0,
-                field,
-                value,
-                "must be ≥ 0 and finite",
-            )?;
-        }
+        NonNegative.check("h", self.h)?;
+        NonNegative.check("h_contact", self.h_contact)?;
         check(self.x >= 0.0, "x", self.x, "must be ≥ 0")?;
         let (a, len) = (self.groove_length, self.pad_length);
         check(a < len, "groove_length", a, "must be below pad_length")?;
         if let Some(g) = self.flow_ref {
-            check(
-                g.is_finite() && g > 0.0,
-                "flow_ref",
-                g,
-                "must be positive and finite",
-            )?;
+            Positive.check("flow_ref", g)?;
         }
         Ok(())
+    }
+}
+
+/// What a scene value must be.
+#[derive(Debug, Clone, Copy)]
+enum Rule {
+    Finite,
+    Positive,
+    NonNegative,
+}
+
+impl Rule {
+    /// [`ChartError::BadValue`] naming `field` unless `value` keeps the rule.
+    fn check(self, field: &'static str, value: f64) -> Result<(), ChartError> {
+        let (ok, text) = match self {
+            Rule::Finite => (value.is_finite(), "must be finite"),
+            Rule::Positive => (value > 0.0, "must be positive and finite"),
+            Rule::NonNegative => (value >= 0.0, "must be ≥ 0 and finite"),
+        };
+        check(ok && value.is_finite(), field, value, text)
     }
 }
 
@@ -259,19 +260,12 @@ pub struct SchematicInfo {
     pub gap_clipped: bool,
 }
 
-/// Draw the schematic of `scene` on `root` (the whole area is used and cleared).
-pub fn draw_schematic<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    scene: &SchematicScene,
-) -> Result<SchematicInfo, ChartError> {
-    draw_with(root, scene, 1.0)
-}
-
-/// Draw the schematic with font correction `font_factor` (1 on a canvas).
-pub(crate) fn draw_with<DB: DrawingBackend>(
+/// Draw the schematic of `sc` on `root` in `style` (the whole area is used and
+/// cleared); the page calls it through [`crate::draw_chart`].
+pub(crate) fn draw_styled<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     sc: &SchematicScene,
-    font_factor: f64,
+    style: &Style,
 ) -> Result<SchematicInfo, ChartError> {
     sc.validate()?;
     let s = sc.scale;
@@ -284,10 +278,9 @@ pub(crate) fn draw_with<DB: DrawingBackend>(
             scale: s,
         });
     }
-    let style = sc.view().style(font_factor);
     let pen = Pen {
         root,
-        style: &style,
+        style,
         unit: s,
     };
     let c = Ctx::new(pen, sc, w, h)?;

@@ -6,7 +6,7 @@ use super::*;
 fn dynamic_stiffness_chart_has_both_panels_lined_up_with_limits() {
     let f = fx();
     let scene = DynStiffScene::new(&f.sweep);
-    let (svg, layout) = render_dynamic_stiffness_svg_layout(&scene, 640, 520).expect("render");
+    let (svg, layout) = render_chart_svg(&scene, 640, 520).expect("render");
     for label in [
         "dynamic stiffness |K| [N/µm]",
         "phase of K [deg]",
@@ -78,20 +78,20 @@ fn dynamic_stiffness_without_limits_and_odd_inputs() {
         k_film: None,
         ..DynStiffScene::new(&f.sweep)
     };
-    let (svg, _) = render_dynamic_stiffness_svg_layout(&bare, 640, 520).expect("render");
+    let (svg, _) = render_chart_svg(&bare, 640, 520).expect("render");
     assert!(!texts(&svg).iter().any(|t| t.contains("static stiffness")));
     let fold = DynStiffScene {
         k_static: Some(f64::INFINITY),
         ..DynStiffScene::new(&f.sweep)
     };
-    let (svg, _) = render_dynamic_stiffness_svg_layout(&fold, 640, 520).expect("fold");
+    let (svg, _) = render_chart_svg(&fold, 640, 520).expect("fold");
     assert!(has_text(&svg, "static stiffness: infinite (fold)"));
     let nan = DynStiffScene {
         k_film: Some(f64::NAN),
         ..DynStiffScene::new(&f.sweep)
     };
     assert!(matches!(
-        render_dynamic_stiffness_svg_layout(&nan, 640, 520),
+        render_chart_svg(&nan, 640, 520),
         Err(ChartError::BadValue {
             field: "k_film",
             ..
@@ -102,7 +102,7 @@ fn dynamic_stiffness_without_limits_and_odd_inputs() {
         ..DynStiffScene::new(&f.sweep)
     };
     assert_eq!(
-        render_dynamic_stiffness_svg_layout(&empty, 640, 520).map(|_| ()),
+        render_chart_svg(&empty, 640, 520).map(|_| ()),
         Err(ChartError::NoSamples)
     );
     let mut zero = f.sweep.points.clone();
@@ -114,11 +114,11 @@ fn dynamic_stiffness_without_limits_and_odd_inputs() {
         ..DynStiffScene::new(&f.sweep)
     };
     assert_eq!(
-        render_dynamic_stiffness_svg_layout(&zero_scene, 640, 520).map(|_| ()),
+        render_chart_svg(&zero_scene, 640, 520).map(|_| ()),
         Err(ChartError::NoSamples)
     );
     assert!(matches!(
-        render_dynamic_stiffness_svg_layout(&DynStiffScene::new(&f.sweep), 120, 90),
+        render_chart_svg(&DynStiffScene::new(&f.sweep), 120, 90),
         Err(ChartError::AreaTooSmall { .. })
     ));
     // One point, flat magnitude: drawn on a linear axis.
@@ -128,7 +128,7 @@ fn dynamic_stiffness_without_limits_and_odd_inputs() {
         k_film: None,
         ..DynStiffScene::new(&f.sweep)
     };
-    let (svg, l) = render_dynamic_stiffness_svg_layout(&one, 640, 520).expect("one point");
+    let (svg, l) = render_chart_svg(&one, 640, 520).expect("one point");
     assert!(finite_attributes(&svg));
     assert_eq!(l.magnitude.y.scale, aeropad_charts::AxisScale::Linear);
     // Phone size.
@@ -136,7 +136,7 @@ fn dynamic_stiffness_without_limits_and_odd_inputs() {
         scale: 2.0,
         ..DynStiffScene::new(&f.sweep)
     };
-    let (svg, l) = render_dynamic_stiffness_svg_layout(&phone, 780, 900).expect("phone");
+    let (svg, l) = render_chart_svg(&phone, 780, 900).expect("phone");
     assert!(l.phase.plot.height() > 150);
     assert!(texts(&svg)
         .iter()

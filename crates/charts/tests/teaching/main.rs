@@ -4,9 +4,8 @@
 //! schematic, and the operating point and unstable stretches on the steady charts.
 
 use aeropad_charts::{
-    chart_xy, legend_unstable, pressure_color, render_dynamic_stiffness_svg_layout,
-    render_schematic_svg_info, render_step_svg_layout, render_svg, render_svg_layout, ChartError,
-    ChartKind, CurvePoint, DynStiffScene, Prediction, Scene, SchematicScene, Series,
+    chart_xy, legend_unstable, pressure_color, render_chart_svg, render_svg, render_svg_layout,
+    ChartError, ChartKind, CurvePoint, DynStiffScene, Prediction, Scene, SchematicScene, Series,
     StabilityMarks, StepKind, StepScene, Theme, LEGEND_OPERATING, NOTE_UNSTABLE,
 };
 use aeropad_model::dynamics::{
@@ -111,7 +110,7 @@ fn step_scene(run: &Transient) -> StepScene<'_> {
 }
 
 fn step_svg(kind: StepKind, scene: &StepScene) -> String {
-    render_step_svg_layout(kind, scene, 640, 360)
+    render_svg_layout(kind, scene, 640, 360)
         .unwrap_or_else(|e| panic!("{kind:?}: {e}"))
         .0
 }

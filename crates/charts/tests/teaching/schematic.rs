@@ -7,7 +7,7 @@ fn schematic_svg(
     w: u32,
     h: u32,
 ) -> (String, aeropad_charts::SchematicInfo) {
-    render_schematic_svg_info(scene, w, h).unwrap_or_else(|e| panic!("{e}"))
+    render_chart_svg(scene, w, h).unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
@@ -174,13 +174,13 @@ fn schematic_odd_inputs_are_errors_not_panics() {
         ),
     ];
     for (bad, field) in cases {
-        match render_schematic_svg_info(&bad, 760, 460) {
+        match render_chart_svg(&bad, 760, 460) {
             Err(ChartError::BadValue { field: got, .. }) => assert_eq!(got, field),
             other => panic!("{field}: {:?}", other.map(|r| r.1)),
         }
     }
     assert!(matches!(
-        render_schematic_svg_info(&sc, 200, 150),
+        render_chart_svg(&sc, 200, 150),
         Err(ChartError::AreaTooSmall { .. })
     ));
     let bad_params = Params {

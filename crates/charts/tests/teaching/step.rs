@@ -82,7 +82,7 @@ fn step_charts_have_units_title_legend_and_the_prediction() {
 fn the_prediction_is_a_dashed_line_at_the_predicted_value() {
     let f = fx();
     let scene = step_scene(&f.run);
-    let (svg, layout) = render_step_svg_layout(StepKind::Gap, &scene, 640, 360).expect("render");
+    let (svg, layout) = render_svg_layout(StepKind::Gap, &scene, 640, 360).expect("render");
     let (_, py) = layout.to_px(0.0, f.prediction.h * 1e6);
     let dash_color = hex(Theme::LIGHT.text);
     let dashes = dashes_at(&svg, &dash_color, py);
@@ -111,15 +111,14 @@ fn the_clock_draws_a_partial_trajectory_with_a_moving_dot() {
             .max()
             .unwrap_or(i32::MIN)
     };
-    let (full_svg, layout) =
-        render_step_svg_layout(StepKind::Gap, &whole, 640, 360).expect("whole");
+    let (full_svg, layout) = render_svg_layout(StepKind::Gap, &whole, 640, 360).expect("whole");
     let mut last_end = i32::MIN;
     for t_ms in [2.0, 12.0, 30.0] {
         let scene = StepScene {
             t_now_s: Some(t_ms * 1e-3),
             ..whole.clone()
         };
-        let (svg, l2) = render_step_svg_layout(StepKind::Gap, &scene, 640, 360).expect("mid");
+        let (svg, l2) = render_svg_layout(StepKind::Gap, &scene, 640, 360).expect("mid");
         assert_eq!(
             l2, layout,
             "the axes must not move while the animation plays"
@@ -199,7 +198,7 @@ fn touchdown_is_annotated_once_the_clock_reaches_it() {
         );
     }
     // The contact line on the gap chart: a solid red horizontal line at h_c.
-    let (svg, layout) = render_step_svg_layout(StepKind::Gap, &scene, 640, 360).expect("render");
+    let (svg, layout) = render_svg_layout(StepKind::Gap, &scene, 640, 360).expect("render");
     let (_, py) = layout.to_px(0.0, f.params.h_contact * 1e6);
     let red = hex(Theme::LIGHT.unstable);
     assert!(tags(&svg, "polyline").iter().any(|t| {
@@ -260,7 +259,7 @@ fn step_chart_odd_inputs_are_errors_not_panics() {
         (StepKind::Gap, &nan, "t_now_s"),
         (StepKind::P1, &dur, "duration_s"),
     ] {
-        let got = render_step_svg_layout(kind, scene, 640, 360);
+        let got = render_svg_layout(kind, scene, 640, 360);
         assert!(
             matches!(got, Err(ChartError::BadValue { field, .. }) if field == want),
             "{want}: {:?}",
@@ -272,11 +271,11 @@ fn step_chart_odd_inputs_are_errors_not_panics() {
         ..base.clone()
     };
     assert_eq!(
-        render_step_svg_layout(StepKind::X, &scale, 640, 360),
+        render_svg_layout(StepKind::X, &scale, 640, 360),
         Err(ChartError::BadScale(0.0))
     );
     assert!(matches!(
-        render_step_svg_layout(StepKind::Flow, &base, 50, 40),
+        render_svg_layout(StepKind::Flow, &base, 50, 40),
         Err(ChartError::AreaTooSmall { .. })
     ));
     let empty = Transient {
@@ -284,7 +283,7 @@ fn step_chart_odd_inputs_are_errors_not_panics() {
         ..f.run.clone()
     };
     assert_eq!(
-        render_step_svg_layout(StepKind::Gap, &StepScene::new(&empty), 640, 360),
+        render_svg_layout(StepKind::Gap, &StepScene::new(&empty), 640, 360),
         Err(ChartError::NoSamples)
     );
     // A run stopped at t = 0 (one sample) and a sample with NaN values still draw.
@@ -318,13 +317,13 @@ fn step_charts_render_on_a_phone_and_in_the_dark() {
         ..phone.clone()
     };
     for kind in StepKind::ALL {
-        let (svg, layout) = render_step_svg_layout(kind, &phone, 780, 560).expect("phone");
+        let (svg, layout) = render_svg_layout(kind, &phone, 780, 560).expect("phone");
         assert!(
             layout.plot.width() > 500 && layout.plot.height() > 200,
             "{kind:?}"
         );
         assert!(texts(&svg).iter().any(|t| t.starts_with("prediction: ")));
-        let (svg, _) = render_step_svg_layout(kind, &dark, 780, 560).expect("dark");
+        let (svg, _) = render_svg_layout(kind, &dark, 780, 560).expect("dark");
         let bg = hex(Theme::DARK.background);
         assert!(tags(&svg, "rect")
             .iter()
