@@ -403,16 +403,11 @@ mod tests {
 
     #[test]
     fn layout_round_trips() {
-        let l = Layout {
-            plot: PixelRect {
-                left: 50,
-                top: 10,
-                right: 450,
-                bottom: 310,
-            },
-            x: AxisRange::new("x", 0.0, 40.0, AxisScale::Linear).unwrap(),
-            y: AxisRange::new("y", 1.0, 1000.0, AxisScale::Log10).unwrap(),
-        };
+        let l = crate::test_util::layout(
+            [50, 10, 450, 310],
+            (0.0, 40.0, AxisScale::Linear),
+            (1.0, 1000.0, AxisScale::Log10),
+        );
         assert_eq!(l.to_px(0.0, 1.0), (50, 310));
         assert_eq!(l.to_px(40.0, 1000.0), (450, 10));
         assert_eq!(l.to_px(20.0, 10f64.powf(1.5)), (250, 160));

@@ -1,6 +1,23 @@
 //! Constructed curves for the unit tests (numbers chosen by hand, SI inside).
 
+use crate::axis::{AxisRange, AxisScale, Layout, PixelRect};
 use aeropad_model::{CurvePoint, SteadyCurve, Zone};
+
+/// A layout with the plot at `[left, top, right, bottom]` \[px\] over the data ranges
+/// `x` and `y` (lo, hi, scale).
+pub fn layout(plot: [i32; 4], x: (f64, f64, AxisScale), y: (f64, f64, AxisScale)) -> Layout {
+    let [left, top, right, bottom] = plot;
+    Layout {
+        plot: PixelRect {
+            left,
+            top,
+            right,
+            bottom,
+        },
+        x: AxisRange::new("x", x.0, x.1, x.2).unwrap(),
+        y: AxisRange::new("y", y.0, y.1, y.2).unwrap(),
+    }
+}
 
 /// A point at gap `h_um` \[µm\] in `zone` with load \[N\] and stiffness \[N/µm\]; the
 /// valve values grow with the load so the membrane and flow charts have data.

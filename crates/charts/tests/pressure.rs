@@ -11,16 +11,8 @@ fn map() -> PressureMap {
     let p = Params::default();
     let s = solve_field(&p, 0.45e6, 12e-6, 0.5e-3).expect("field");
     PressureMap {
-        nx: s.nodes.0,
-        ny: s.nodes.1,
-        cell_m: s.cell,
-        p_pa: s.p.clone(),
-        pa_pa: p.pa,
         p_top_pa: Some(0.45e6),
-        loop_m: (p.sup_a, p.sup_b),
-        orifice_d_m: p.dp,
-        scale: 1.0,
-        dark: false,
+        ..PressureMap::from_field(&s, &p)
     }
 }
 

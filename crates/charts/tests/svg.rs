@@ -9,7 +9,7 @@ use aeropad_model::{presets, solve_curve, solve_passive, CurveOptions, Params};
 use std::sync::OnceLock;
 
 mod common;
-use common::{attr, hex, tags, texts};
+use common::{attr, has_fill, hex, tags, texts};
 
 const W: u32 = 640;
 const H: u32 = 420;
@@ -245,13 +245,7 @@ fn zones_and_b_c_are_labelled() {
     let load = svg(ChartKind::Load, &f.default);
     let theme = Theme::LIGHT;
     for c in theme.zones {
-        assert!(
-            tags(&load, "rect")
-                .iter()
-                .any(|t| attr(t, "fill") == Some(hex(c).as_str())),
-            "no band in {}",
-            hex(c)
-        );
+        assert!(has_fill(&load, "rect", c), "no band in {}", hex(c));
     }
 }
 
@@ -373,11 +367,8 @@ fn phone_size_at_scale_two_and_dark_theme_render() {
                     && attr(t, "stroke-width") == Some("4"))
         );
         let d = svg(kind, &dark);
-        let bg = hex(Theme::DARK.background);
         assert!(
-            tags(&d, "rect")
-                .iter()
-                .any(|t| attr(t, "fill") == Some(bg.as_str())),
+            has_fill(&d, "rect", Theme::DARK.background),
             "{kind:?}: dark background"
         );
     }
@@ -500,8 +491,5 @@ fn odd_but_drawable_inputs_render() {
     );
     // A lone point is still visible (a dot in the series colour).
     let s = render_svg(ChartKind::Load, &single, W, H).expect("single");
-    let c = hex(Theme::LIGHT.series(0));
-    assert!(tags(&s, "circle")
-        .iter()
-        .any(|t| attr(t, "fill") == Some(c.as_str())));
+    assert!(has_fill(&s, "circle", Theme::LIGHT.series(0)));
 }

@@ -47,6 +47,14 @@ pub enum LinkError {
 }
 
 impl LessonLink {
+    /// Step `step` (from 1) of lesson `lesson`.
+    pub fn new(lesson: &str, step: usize) -> LessonLink {
+        LessonLink {
+            lesson: lesson.into(),
+            step,
+        }
+    }
+
     /// The lesson link in `query` (with or without `?`): `Ok(None)` if it has no
     /// `lesson` key (the free app); other keys are ignored.
     pub fn parse(query: &str) -> Result<Option<Self>, LinkError> {
@@ -105,31 +113,24 @@ impl LessonLink {
 mod tests {
     use super::*;
 
-    fn link(lesson: &str, step: usize) -> LessonLink {
-        LessonLink {
-            lesson: lesson.into(),
-            step,
-        }
-    }
-
     #[test]
     fn parses_and_formats() {
         assert_eq!(
             LessonLink::parse("?lesson=overcompensation&step=3"),
-            Ok(Some(link("overcompensation", 3)))
+            Ok(Some(LessonLink::new("overcompensation", 3)))
         );
         assert_eq!(
             LessonLink::parse("step=2&lesson=tuning"),
-            Ok(Some(link("tuning", 2)))
+            Ok(Some(LessonLink::new("tuning", 2)))
         );
         assert_eq!(
             LessonLink::parse("lesson=tuning"),
-            Ok(Some(link("tuning", 1)))
+            Ok(Some(LessonLink::new("tuning", 1)))
         );
         // The free app's `step` (the lab's load step) without a lesson is not ours.
         assert_eq!(LessonLink::parse("?preset=fig11&step=-20"), Ok(None));
         assert_eq!(LessonLink::parse(""), Ok(None));
-        let l = link("why-a-valve", 4);
+        let l = LessonLink::new("why-a-valve", 4);
         assert_eq!(l.to_query(), "lesson=why-a-valve&step=4");
         assert_eq!(LessonLink::parse(&l.to_query()), Ok(Some(l)));
     }

@@ -10,22 +10,19 @@ pub fn restore_film(extras: &[(String, String)], problems: &mut Vec<LinkProblem>
     let mut film = None;
     for (_, v) in extras.iter().filter(|(k, _)| k == "film") {
         if film.is_some() {
-            problems.push(LinkProblem {
-                key: "film".into(),
-                message: "Link: `film` is given more than once; using the first.".into(),
-            });
+            problems.push(LinkProblem::repeated("film"));
             continue;
         }
         match Film::parse(v) {
             Some(f) => film = Some(f),
             None => {
-                problems.push(LinkProblem {
-                    key: "film".into(),
-                    message: format!(
-                        "Link: unknown film model `{}` (known: lumped, reynolds); using lumped.",
-                        v.chars().take(40).collect::<String>()
-                    ),
-                });
+                problems.push(LinkProblem::unknown(
+                    "film",
+                    "film model",
+                    v,
+                    "lumped, reynolds",
+                    "using lumped",
+                ));
                 film = Some(Film::Lumped);
             }
         }

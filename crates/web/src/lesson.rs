@@ -73,10 +73,9 @@ impl LessonState {
     pub fn moved(&self, by: isize) -> Option<LessonLink> {
         let l = self.link.as_ref()?;
         let step = l.step.checked_add_signed(by)?;
-        (1..=self.count).contains(&step).then(|| LessonLink {
-            lesson: l.lesson.clone(),
-            step,
-        })
+        (1..=self.count)
+            .contains(&step)
+            .then(|| LessonLink::new(&l.lesson, step))
     }
 
     /// The charts' zoom: [`PRESENTER_CHART_ZOOM`] in presenter mode inside a lesson.
@@ -142,18 +141,11 @@ mod tests {
     use super::*;
     use crate::msg::LessonMsg;
 
-    fn link(lesson: &str, step: usize) -> LessonLink {
-        LessonLink {
-            lesson: lesson.into(),
-            step,
-        }
-    }
-
     #[test]
     fn issue14_lesson_url_carries_lesson_step_and_presenter() {
         let mut s = LessonState::default();
         assert_eq!(s.query(), None);
-        s.open(link("overcompensation", 2)).unwrap();
+        s.open(LessonLink::new("overcompensation", 2)).unwrap();
         assert_eq!(s.query().unwrap(), "lesson=overcompensation&step=2");
         assert_eq!(s.chart_zoom(), 1.0);
         s.presenter = true;
@@ -162,7 +154,7 @@ mod tests {
         assert!(presenter_in(&q));
         assert_eq!(
             LessonLink::parse(&q).unwrap(),
-            Some(link("overcompensation", 2))
+            Some(LessonLink::new("overcompensation", 2))
         );
     }
 
@@ -176,9 +168,9 @@ mod tests {
     #[test]
     fn issue14_unknown_lesson_or_step_is_named() {
         let mut s = LessonState::default();
-        let e = s.open(link("nope", 1)).unwrap_err();
+        let e = s.open(LessonLink::new("nope", 1)).unwrap_err();
         assert!(e.contains("nope"), "{e}");
-        let e = s.open(link("tuning", 42)).unwrap_err();
+        let e = s.open(LessonLink::new("tuning", 42)).unwrap_err();
         assert!(e.contains("42"), "{e}");
         assert_eq!(s.link, None);
     }
@@ -186,10 +178,10 @@ mod tests {
     #[test]
     fn issue14_steps_move_within_the_lesson() {
         let mut s = LessonState::default();
-        s.open(link("why-a-valve", 1)).unwrap();
+        s.open(LessonLink::new("why-a-valve", 1)).unwrap();
         assert_eq!(s.moved(-1), None);
-        assert_eq!(s.moved(1), Some(link("why-a-valve", 2)));
-        s.open(link("why-a-valve", s.count)).unwrap();
+        assert_eq!(s.moved(1), Some(LessonLink::new("why-a-valve", 2)));
+        s.open(LessonLink::new("why-a-valve", s.count)).unwrap();
         assert_eq!(s.moved(1), None);
     }
 

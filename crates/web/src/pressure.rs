@@ -139,16 +139,9 @@ pub fn operating_key(
 /// The chart's input: the quarter field, the colour bar from Pa to P1.
 pub fn map_of(sol: &FieldSolution, params: &Params, dark: bool, scale: f64) -> PressureMap {
     PressureMap {
-        nx: sol.nodes.0,
-        ny: sol.nodes.1,
-        cell_m: sol.cell,
-        p_pa: sol.p.clone(),
-        pa_pa: params.pa,
-        p_top_pa: Some(sol.p1),
-        loop_m: (params.sup_a, params.sup_b),
-        orifice_d_m: params.dp,
         scale,
         dark,
+        ..PressureMap::from_field(sol, params)
     }
 }
 

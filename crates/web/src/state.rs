@@ -103,6 +103,28 @@ pub struct LinkProblem {
     pub message: String,
 }
 
+impl LinkProblem {
+    /// `key` is given again: the first is used.
+    pub fn repeated(key: &str) -> LinkProblem {
+        LinkProblem {
+            key: key.into(),
+            message: format!("Link: `{key}` is given more than once; using the first."),
+        }
+    }
+
+    /// `key` names an unknown `what` (the first 40 characters of `given` are quoted):
+    /// the `known` ones are listed and what the page does `instead` is said.
+    pub fn unknown(key: &str, what: &str, given: &str, known: &str, instead: &str) -> LinkProblem {
+        LinkProblem {
+            key: key.into(),
+            message: format!(
+                "Link: unknown {what} `{}` (known: {known}); {instead}.",
+                given.chars().take(40).collect::<String>()
+            ),
+        }
+    }
+}
+
 /// The state a query string restores, and what was wrong with it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Restored {
@@ -224,65 +246,21 @@ impl PageState {
         let codec_total = q.total_errors;
         let (load_n, step_n, pins, lab_problems) = restore_lab(&q.extras);
         let mut problems: Vec<LinkProblem> = q.errors.iter().map(codec_problem).collect();
-        let mut preset = None;
-        for (i, (_, name)) in q.extras.iter().filter(|(k, _)| k == "preset").enumerate() {
-            if i > 0 {
-                problems.push(LinkProblem {
-                    key: "preset".into(),
-                    message: "Link: `preset` is given more than once; using the first.".into(),
-                });
-                break;
-            }
-            match presets::preset(name) {
-                Some(p) => preset = Some(p),
-                None => problems.push(LinkProblem {
-                    key: "preset".into(),
-                    message: format!(
-                        "Link: unknown preset `{}` (known: {}); ignored.",
-                        name.chars().take(40).collect::<String>(),
-                        presets::NAMES.join(", ")
-                    ),
-                }),
-            }
-        }
+        let preset = restore_preset(&q.extras, &mut problems);
         problems.extend(lab_problems);
         let (map, design, design_problems) = state_design::restore_design(&q.extras);
         problems.extend(design_problems);
         let film = crate::film::restore_film(&q.extras, &mut problems);
-        let Some(preset) = preset else {
-            let state = PageState {
-                params: q.params,
-                preset: None,
-                load_n,
-                step_n,
-                pins,
-                map,
-                design,
-                film,
-            };
-            return (state, problems, codec_listed, codec_total);
+        let (params, preset) = match preset {
+            Some(preset) => (
+                preset_params(query, &q, &preset, &mut problems),
+                Some(preset.name),
+            ),
+            None => (q.params, None),
         };
-        // Start from the preset; copy every key the link gave validly.
-        let bad: Vec<&str> = q.errors.iter().map(|e| e.key()).collect();
-        let mut p = preset.params;
-        for k in explicit_keys(query) {
-            if !bad.contains(&k.key) {
-                (k.set)(&mut p, (k.get)(&q.params));
-            }
-        }
-        if same_configuration(&p, &preset.params) {
-            // The link names the preset's own values: use them bit for bit.
-            p = preset.params;
-        } else if let Err(e) = p.validate() {
-            problems.push(LinkProblem {
-                key: e.key().to_string(),
-                message: format!("Link: {e}; using the preset {} as it is.", preset.name),
-            });
-            p = preset.params;
-        }
         let state = PageState {
-            params: p,
-            preset: Some(preset.name),
+            params,
+            preset,
             load_n,
             step_n,
             pins,
@@ -292,6 +270,52 @@ impl PageState {
         };
         (state, problems, codec_listed, codec_total)
     }
+}
+
+/// The link's preset: the first `preset` entry, if it names one (a repeated or unknown
+/// one is a problem).
+fn restore_preset(extras: &[(String, String)], problems: &mut Vec<LinkProblem>) -> Option<Preset> {
+    let mut names = extras.iter().filter(|(k, _)| k == "preset").map(|(_, v)| v);
+    let name = names.next()?;
+    let preset = presets::preset(name);
+    if preset.is_none() {
+        let known = presets::NAMES.join(", ");
+        problems.push(LinkProblem::unknown(
+            "preset", "preset", name, &known, "ignored",
+        ));
+    }
+    if names.next().is_some() {
+        problems.push(LinkProblem::repeated("preset"));
+    }
+    preset
+}
+
+/// The parameters of a link that names `preset`: the preset's, with every key the link
+/// gave validly copied over (a combination that does not validate keeps the preset).
+fn preset_params(
+    query: &str,
+    q: &aeropad_model::query::Query,
+    preset: &Preset,
+    problems: &mut Vec<LinkProblem>,
+) -> Params {
+    let bad: Vec<&str> = q.errors.iter().map(|e| e.key()).collect();
+    let mut p = preset.params;
+    for k in explicit_keys(query) {
+        if !bad.contains(&k.key) {
+            (k.set)(&mut p, (k.get)(&q.params));
+        }
+    }
+    if same_configuration(&p, &preset.params) {
+        // The link names the preset's own values: use them bit for bit.
+        p = preset.params;
+    } else if let Err(e) = p.validate() {
+        problems.push(LinkProblem {
+            key: e.key().to_string(),
+            message: format!("Link: {e}; using the preset {} as it is.", preset.name),
+        });
+        p = preset.params;
+    }
+    p
 }
 
 /// A problem the query codec found, with what the page does instead.
@@ -344,10 +368,7 @@ fn restore_lab(extras: &[(String, String)]) -> LabExtras {
                     &mut step_n
                 };
                 if slot.is_some() {
-                    problems.push(LinkProblem {
-                        key: k.clone(),
-                        message: format!("Link: `{k}` is given more than once; using the first."),
-                    });
+                    problems.push(LinkProblem::repeated(k));
                     continue;
                 }
                 match force_extra(k, v) {

@@ -64,10 +64,7 @@ pub(super) fn restore_design(
             continue;
         };
         if seen.contains(&key) {
-            problems.push(LinkProblem {
-                key: key.into(),
-                message: format!("Link: `{key}` is given more than once; using the first."),
-            });
+            problems.push(LinkProblem::repeated(key));
             continue;
         }
         seen.push(key);

@@ -1,6 +1,13 @@
 //! Tests of the page state: the URL round trip, link problems, pins and fields.
 use super::*;
 
+/// `problem`'s message says each of `parts`.
+fn assert_says(problem: &LinkProblem, parts: &[&str]) {
+    for part in parts {
+        assert!(problem.message.contains(part), "{part:?} in {problem:?}");
+    }
+}
+
 #[test]
 fn defaults_have_an_empty_query() {
     assert_eq!(PageState::default().to_query(), "");
@@ -49,17 +56,8 @@ fn bad_values_and_keys_are_named_and_use_defaults() {
     assert!((r.state.params.xn + 25e-6).abs() < 1e-18);
     let keys: Vec<&str> = r.problems.iter().map(|p| p.key.as_str()).collect();
     assert_eq!(keys, ["km", "bogus"]);
-    assert!(
-        r.problems[0].message.contains("`km`"),
-        "{}",
-        r.problems[0].message
-    );
-    assert!(
-        r.problems[0].message.contains("default 180000 N/m"),
-        "{}",
-        r.problems[0].message
-    );
-    assert!(r.problems[1].message.contains("bogus"));
+    assert_says(&r.problems[0], &["`km`", "default 180000 N/m"]);
+    assert_says(&r.problems[1], &["bogus"]);
     assert!(r.problems[1].message.ends_with("ignored."));
 }
 
@@ -154,16 +152,7 @@ fn bad_pins_and_forces_are_named_and_ignored() {
     let keys: Vec<&str> = r.problems.iter().map(|p| p.key.as_str()).collect();
     // The second `load` is taken: the first was not a force.
     assert_eq!(keys, ["load", "step", "pin"], "{:?}", r.problems);
-    assert!(
-        r.problems[2].message.contains("pin 1"),
-        "{}",
-        r.problems[2].message
-    );
-    assert!(
-        r.problems[2].message.contains("`km`"),
-        "{}",
-        r.problems[2].message
-    );
+    assert_says(&r.problems[2], &["pin 1", "`km`"]);
     assert_eq!(r.state.pins.len(), 1);
     assert_eq!(r.state.load_n, Some(5.0));
     assert_eq!(r.state.step_n, None);
@@ -229,11 +218,7 @@ fn issue10_a_bad_map_or_design_entry_is_named_and_ignored() {
     let r = PageState::from_query("map=yes&dlo=abc&dtol=-1&dhi=200&dhi=300");
     let keys: Vec<&str> = r.problems.iter().map(|p| p.key.as_str()).collect();
     assert_eq!(keys, ["map", "dlo", "dtol", "dhi"], "{:?}", r.problems);
-    assert!(
-        r.problems[2].message.contains("tolerance"),
-        "{:?}",
-        r.problems[2]
-    );
+    assert_says(&r.problems[2], &["tolerance"]);
     assert!(!r.state.map);
     let d = r.state.design.expect("dhi is good");
     assert_eq!((d.lo_n, d.hi_n, d.tol_um), (150.0, 200.0, 0.2));

@@ -107,19 +107,11 @@ fn clip_segment(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::axis::{AxisRange, AxisScale, PixelRect};
+    use crate::axis::AxisScale::Linear;
+    use crate::test_util;
 
     fn layout() -> Layout {
-        Layout {
-            plot: PixelRect {
-                left: 0,
-                top: 0,
-                right: 100,
-                bottom: 100,
-            },
-            x: AxisRange::new("x", 0.0, 10.0, AxisScale::Linear).unwrap(),
-            y: AxisRange::new("y", 0.0, 10.0, AxisScale::Linear).unwrap(),
-        }
+        test_util::layout([0, 0, 100, 100], (0.0, 10.0, Linear), (0.0, 10.0, Linear))
     }
 
     #[test]

@@ -235,6 +235,38 @@ pub struct LegendEntry {
     pub dimmed: bool,
 }
 
+impl LegendEntry {
+    /// A marker `shape` filled with `fill` and outlined in `stroke` (no short text, not
+    /// dimmed).
+    pub fn marker(
+        label: &str,
+        shape: Shape,
+        fill: Option<RGBColor>,
+        stroke: Option<RGBColor>,
+    ) -> LegendEntry {
+        let swatch = Swatch::Marker {
+            shape,
+            fill,
+            stroke,
+        };
+        LegendEntry::of(label, swatch)
+    }
+
+    /// A line of `color`, `width` \[CSS px\] and `dash` (no short text, not dimmed).
+    pub fn line(label: &str, color: RGBColor, width: f64, dash: Dash) -> LegendEntry {
+        LegendEntry::of(label, Swatch::Line { color, width, dash })
+    }
+
+    fn of(label: &str, swatch: Swatch) -> LegendEntry {
+        LegendEntry {
+            label: label.into(),
+            short_label: None,
+            swatch,
+            dimmed: false,
+        }
+    }
+}
+
 /// The full description of one chart.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Figure {

@@ -11,14 +11,13 @@
 mod paint;
 
 use crate::axis::{AxisRange, AxisScale, PixelRect};
-use crate::figure::{Axis, Dash, Figure, LegendEntry, Shape, Style, Swatch};
+use crate::figure::{Axis, Dash, Figure, LegendEntry, Shape, Style};
 use crate::theme::Theme;
 use crate::ChartError;
 use aeropad_model::design::{Class, MapCell, MapSpec};
 use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
 use plotters::prelude::DrawingBackend;
-use plotters::style::RGBColor;
 
 pub use paint::class_color;
 
@@ -185,48 +184,32 @@ fn frame(scene: &MapScene) -> Result<Figure, ChartError> {
     }
     let theme = Theme::new(scene.dark);
     for class in Class::ALL {
-        fig.legend.push(LegendEntry {
-            label: class.as_str().into(),
-            short_label: None,
-            swatch: Swatch::Marker {
-                shape: Shape::Square,
-                fill: Some(class_color(class, &theme)),
-                stroke: None,
-            },
-            dimmed: false,
-        });
+        let fill = Some(class_color(class, &theme));
+        fig.legend.push(LegendEntry::marker(
+            class.as_str(),
+            Shape::Square,
+            fill,
+            None,
+        ));
     }
-    let line = |label: &str, color: RGBColor, dash: Dash| LegendEntry {
-        label: label.into(),
-        short_label: None,
-        swatch: Swatch::Line {
-            color,
-            width: 2.0,
-            dash,
-        },
-        dimmed: false,
-    };
-    fig.legend
-        .push(line(LEGEND_THRESHOLD, theme.fold, Dash::Solid));
+    fig.legend.push(LegendEntry::line(
+        LEGEND_THRESHOLD,
+        theme.fold,
+        2.0,
+        Dash::Solid,
+    ));
+    let current = LegendEntry::marker(LEGEND_CURRENT, Shape::Target, None, Some(theme.operating));
     fig.legend.push(LegendEntry {
-        label: LEGEND_CURRENT.into(),
         short_label: Some("current".into()),
-        swatch: Swatch::Marker {
-            shape: Shape::Target,
-            fill: None,
-            stroke: Some(theme.operating),
-        },
         dimmed: scene.current.is_none(),
+        ..current
     });
+    let (fill, stroke) = (Some(theme.marker), Some(theme.background));
+    let optimum = LegendEntry::marker(LEGEND_OPTIMUM, Shape::Diamond, fill, stroke);
     fig.legend.push(LegendEntry {
-        label: LEGEND_OPTIMUM.into(),
         short_label: Some("optimum".into()),
-        swatch: Swatch::Marker {
-            shape: Shape::Diamond,
-            fill: Some(theme.marker),
-            stroke: Some(theme.background),
-        },
         dimmed: scene.optimum.is_none(),
+        ..optimum
     });
     Ok(fig)
 }

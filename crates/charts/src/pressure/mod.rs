@@ -7,6 +7,8 @@
 //! in Pa, geometry in m): the page converts the model's field into it.
 
 use crate::schematic::pressure_color;
+use aeropad_model::film2d::FieldSolution;
+use aeropad_model::Params;
 use plotters::coord::Shift;
 use plotters::prelude::{Circle, DrawingArea, DrawingBackend, PathElement, Rectangle};
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -95,6 +97,23 @@ impl PressureLayout {
 }
 
 impl PressureMap {
+    /// The map of a 2-D film solution `sol` of the pad `params`: the quarter field, the
+    /// colour bar from Pa to the solution's P1, light, at scale 1.
+    pub fn from_field(sol: &FieldSolution, params: &Params) -> PressureMap {
+        PressureMap {
+            nx: sol.nodes.0,
+            ny: sol.nodes.1,
+            cell_m: sol.cell,
+            p_pa: sol.p.clone(),
+            pa_pa: params.pa,
+            p_top_pa: Some(sol.p1),
+            loop_m: (params.sup_a, params.sup_b),
+            orifice_d_m: params.dp,
+            scale: 1.0,
+            dark: false,
+        }
+    }
+
     /// Pad half-lengths A/2, B/2 \[m\].
     pub fn half(&self) -> (f64, f64) {
         (

@@ -56,3 +56,11 @@ pub fn points(tag: &str) -> Vec<(i32, i32)> {
 pub fn hex(c: plotters::style::RGBColor) -> String {
     format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
 }
+
+/// Some element named `name` is filled with `color`.
+pub fn has_fill(svg: &str, name: &str, color: plotters::style::RGBColor) -> bool {
+    let c = hex(color);
+    tags(svg, name)
+        .iter()
+        .any(|t| attr(t, "fill") == Some(c.as_str()))
+}

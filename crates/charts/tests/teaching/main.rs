@@ -22,7 +22,7 @@ mod schematic;
 mod steady;
 mod step;
 
-use common::{attr, hex, points, tags, texts};
+use common::{attr, has_fill, hex, points, tags, texts};
 
 const LOAD: f64 = 120.0;
 const STEP: f64 = -20.0;

@@ -137,9 +137,7 @@ fn schematic_at_touchdown_phone_and_dark() {
         }
     }
     let (dark, _) = schematic_svg(&SchematicScene { dark: true, ..sc }, 760, 460);
-    assert!(tags(&dark, "rect")
-        .iter()
-        .any(|t| attr(t, "fill") == Some(hex(Theme::DARK.background).as_str())));
+    assert!(has_fill(&dark, "rect", Theme::DARK.background));
     assert!(g1_thickness(&dark, true) > 0);
 }
 

@@ -189,11 +189,8 @@ fn touchdown_is_annotated_once_the_clock_reaches_it() {
         assert!(has_text(&svg, &note), "{kind:?}: {:?}", texts(&svg));
         assert!(has_text(&svg, NOTE_UNSTABLE), "{kind:?}");
         // The event: a red diamond.
-        let red = hex(Theme::LIGHT.unstable);
         assert!(
-            tags(&svg, "polygon")
-                .iter()
-                .any(|p| attr(p, "fill") == Some(red.as_str())),
+            has_fill(&svg, "polygon", Theme::LIGHT.unstable),
             "{kind:?}: no touchdown marker"
         );
     }
@@ -324,10 +321,7 @@ fn step_charts_render_on_a_phone_and_in_the_dark() {
         );
         assert!(texts(&svg).iter().any(|t| t.starts_with("prediction: ")));
         let (svg, _) = render_svg_layout(kind, &dark, 780, 560).expect("dark");
-        let bg = hex(Theme::DARK.background);
-        assert!(tags(&svg, "rect")
-            .iter()
-            .any(|t| attr(t, "fill") == Some(bg.as_str())));
+        assert!(has_fill(&svg, "rect", Theme::DARK.background));
     }
 }
 

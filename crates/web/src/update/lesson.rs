@@ -143,23 +143,13 @@ mod tests {
     /// The worker's answer to `req`, delivered to the page.
     fn answer(m: &mut Model, req: &ToWorker) -> crate::effects::Effects {
         let msg = handle(req, Config::default(), &|| 0.0).expect("an answer");
-        let gen = m.worker_gen;
-        update(
-            m,
-            Msg::Worker {
-                gen,
-                msg: Box::new(msg),
-            },
-        )
+        crate::update::tests::from_worker(m, msg)
     }
 
     #[test]
     fn issue14_a_step_is_computed_in_the_worker_and_sets_the_page_state() {
         let mut m = Model::new(PageState::default(), false, Watchdog::new(5000.0, 5000.0));
-        let link = LessonLink {
-            lesson: "overcompensation".into(),
-            step: 2,
-        };
+        let link = LessonLink::new("overcompensation", 2);
         let fx = update(&mut m, Msg::Lesson(LessonMsg::Open(link)));
         assert!(
             fx.post.is_empty(),

@@ -17,6 +17,18 @@ fn send(m: &mut Model, msg: MapMsg) -> Effects {
     update(m, Msg::Map(msg))
 }
 
+/// `msg` from pool member `member` (start `gen`).
+fn from_member(m: &mut Model, member: usize, gen: u32, msg: FromWorker) -> Effects {
+    let msg = Box::new(msg);
+    send(m, MapMsg::Worker { member, gen, msg })
+}
+
+/// Pool member `member` (start `gen`) says `Ready`.
+fn ready(m: &mut Model, member: usize, gen: u32) -> Effects {
+    let protocol = PROTOCOL_VERSION;
+    from_member(m, member, gen, FromWorker::Ready { protocol })
+}
+
 /// A page with the map shown and every pool member ready; the jobs posted by then.
 fn shown() -> (Model, Vec<PoolFx>) {
     let mut m = Model::new(PageState::default(), false, Watchdog::default());
@@ -33,18 +45,7 @@ fn shown() -> (Model, Vec<PoolFx>) {
     assert_eq!(spawns.len(), 2, "two members start");
     let mut posts = Vec::new();
     for (member, gen) in spawns {
-        let ready = FromWorker::Ready {
-            protocol: PROTOCOL_VERSION,
-        };
-        let fx = send(
-            &mut m,
-            MapMsg::Worker {
-                member,
-                gen,
-                msg: Box::new(ready),
-            },
-        );
-        posts.extend(fx.pool);
+        posts.extend(ready(&mut m, member, gen).pool);
     }
     (m, posts)
 }
@@ -58,15 +59,7 @@ fn run_all(m: &mut Model, mut posts: Vec<PoolFx>, limit: usize) -> usize {
         };
         let answer = handle(&ToWorker::Map(*job), Config::default(), &|| 0.0).unwrap();
         let gen = m.map.members[member].gen;
-        let fx = send(
-            m,
-            MapMsg::Worker {
-                member,
-                gen,
-                msg: Box::new(answer),
-            },
-        );
-        posts.extend(fx.pool);
+        posts.extend(from_member(m, member, gen, answer).pool);
         answered += 1;
         if answered >= limit {
             break;
@@ -153,17 +146,7 @@ fn issue10_a_lost_member_is_restarted_and_its_cells_recomputed() {
         "the member starts again"
     );
     let new_gen = m.map.members[member].gen;
-    let ready = FromWorker::Ready {
-        protocol: PROTOCOL_VERSION,
-    };
-    let fx = send(
-        &mut m,
-        MapMsg::Worker {
-            member,
-            gen: new_gen,
-            msg: Box::new(ready),
-        },
-    );
+    let fx = ready(&mut m, member, new_gen);
     let again = fx
         .pool
         .iter()
@@ -241,14 +224,7 @@ fn issue10_design_sets_the_sliders_to_the_optimum() {
     // Typing while the design computes does not change the range it answers for.
     send(&mut m, MapMsg::DesignField(0, "170".into()));
     let gen = m.map.members[job.0].gen;
-    send(
-        &mut m,
-        MapMsg::Worker {
-            member: job.0,
-            gen,
-            msg: Box::new(answer),
-        },
-    );
+    from_member(&mut m, job.0, gen, answer);
     let (d, lo, hi) = m.map.result.expect("a design");
     assert_eq!((lo, hi), (150.0, 250.0));
     assert_eq!((m.state.params.km, m.state.params.xn), (d.km, d.xn));

@@ -31,10 +31,16 @@ fn ready(m: &mut Model) -> Effects {
     let msg = FromWorker::Ready {
         protocol: PROTOCOL_VERSION,
     };
+    from_worker(m, msg)
+}
+
+/// `msg` from the page's current worker, delivered to the page.
+pub(super) fn from_worker(m: &mut Model, msg: FromWorker) -> Effects {
+    let gen = m.worker_gen;
     update(
         m,
         Msg::Worker {
-            gen: m.worker_gen,
+            gen,
             msg: Box::new(msg),
         },
     )
@@ -292,14 +298,7 @@ fn settle_fields(m: &mut Model, req: &SolveRequest) -> Vec<aeropad_worker::proto
 
 fn answer_field(m: &mut Model, req: &aeropad_worker::protocol::FieldRequest) -> Effects {
     let msg = handle(&ToWorker::Field(*req), Config::default(), &|| 0.0).unwrap();
-    let gen = m.worker_gen;
-    update(
-        m,
-        Msg::Worker {
-            gen,
-            msg: Box::new(msg),
-        },
-    )
+    from_worker(m, msg)
 }
 
 #[test]
