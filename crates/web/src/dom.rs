@@ -45,9 +45,21 @@ pub fn append_text(doc: &Document, parent: &Element, text: &str) -> JsResult<()>
     Ok(())
 }
 
-/// Replace the content of `el` by plain text.
+/// Replace the content of `el` by plain text (left alone when it already is that text:
+/// a write would invalidate the layout for nothing, and every drag move writes the
+/// same labels again; issue 13).
 pub fn set_text(el: &Element, text: &str) {
-    el.set_text_content(Some(text));
+    if el.text_content().as_deref() != Some(text) {
+        el.set_text_content(Some(text));
+    }
+}
+
+/// Set attribute `name` of `el` to `value`, unless it already has it (as [`set_text`]).
+pub fn set_attr(el: &Element, name: &str, value: &str) {
+    if el.get_attribute(name).as_deref() != Some(value) {
+        // Only fails for an invalid attribute name, which the callers never pass.
+        let _ = el.set_attribute(name, value);
+    }
 }
 
 /// Listen to `event` on `target` for the page's lifetime.

@@ -62,12 +62,9 @@ fn steady(ui: &Ui, m: &mut Model, dpr: f64) {
     crate::classroom_dom::after_steady(ui, m);
     let draw_ms = now_ms() - t0;
     // The worker's times of the drawn answer, for scripts/web-bench-film.mjs.
-    let _ = ui
-        .status
-        .set_attribute("data-worker-ms", &format!("{:.1}", m.last_worker_ms));
-    let _ = ui
-        .status
-        .set_attribute("data-primary-ms", &format!("{:.1}", m.last_primary_ms));
+    let (worker_ms, primary_ms) = (m.last_worker_ms, m.last_primary_ms);
+    dom::set_attr(&ui.status, "data-worker-ms", &format!("{worker_ms:.1}"));
+    dom::set_attr(&ui.status, "data-primary-ms", &format!("{primary_ms:.1}"));
     set_text(
         &ui.status,
         &format!(
@@ -91,9 +88,9 @@ fn clipped_hook(
     layout: Option<&Layout>,
 ) {
     let labels = layout.map_or_else(Vec::new, |l| aeropad_charts::clipped_labels(kind, scene, l));
-    let _ = canvas.set_attribute("data-clipped", &labels.join("|"));
+    dom::set_attr(canvas, "data-clipped", &labels.join("|"));
     let drawn = if layout.is_some() { "chart" } else { "message" };
-    let _ = canvas.set_attribute("data-drawn", drawn);
+    dom::set_attr(canvas, "data-drawn", drawn);
 }
 
 /// The primary curve's note (one physical sentence) in `#curve-note`, hidden without one.

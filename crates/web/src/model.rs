@@ -92,8 +92,11 @@ pub struct Model {
     /// change; a new field answer draws it at once). A new curve answer does not: the
     /// drawn field stays until its own answer comes (issue 13: no heat map per drag move).
     pub pressure_dirty: bool,
-    /// The drawn curves came without their lab; a complete request follows when idle.
+    /// The drawn curves came without their lab; a complete request follows when idle
+    /// and the drag has paused ([`Model::settle`]).
     pub lab_missing: bool,
+    /// Whether a drag goes on: the lab and the pressure field wait for it to pause.
+    pub settle: crate::schedule::Settle,
     /// What the newest request's curves were computed for.
     pub requested_curves: Option<CurvesKey>,
     /// What the drawn curves were computed for.
@@ -167,6 +170,7 @@ impl Model {
             lab_dirty: true,
             pressure_dirty: true,
             lab_missing: false,
+            settle: Default::default(),
             requested_curves: None,
             drawn_curves: None,
             drawn_passive: None,

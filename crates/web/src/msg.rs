@@ -98,6 +98,9 @@ pub enum Msg {
     LabOnScreen(bool),
     /// The URL throttle's timer fired.
     UrlDue,
+    /// The drag-pause timer fired: the lab and the pressure field may be asked for
+    /// ([`crate::schedule::Settle`]).
+    Settled,
     /// The watchdog timer armed to fire at `fire_at` \[ms\] fired.
     WatchdogDue {
         /// When it was armed to fire \[ms\].

@@ -60,6 +60,11 @@ impl FieldSlot {
         true
     }
 
+    /// Whether a field waits to be posted (none in flight).
+    pub fn is_wanted(&self) -> bool {
+        self.wanted.is_some() && self.in_flight.is_none()
+    }
+
     /// The request to post now, if one is wanted, none is in flight and the curves'
     /// worker is idle (`busy`: a curve request is in flight or waiting).
     pub fn take(&mut self, busy: bool) -> Option<FieldRequest> {

@@ -261,6 +261,44 @@ impl Watchdog {
     }
 }
 
+/// How long the curves must stand still before the lab and the pressure field are asked
+/// for \[ms\] (issue 13). The worker cannot be pre-empted: a lab or a field posted between
+/// two moves of a drag (tens of ms) would hold back the next move's curves. Inputs of a
+/// drag come every 16–35 ms, so a pause of this length ends the drag.
+pub const SETTLE_MS: f64 = 150.0;
+
+/// Whether a drag goes on: the time of the last move that changed the curves, and the
+/// one timer that says when the pause is long enough. Pure; times in ms.
+#[derive(Debug, Default, Clone, Copy, PartialEq)]
+pub struct Settle {
+    moved_at: Option<f64>,
+    timer: bool,
+}
+
+impl Settle {
+    /// The curves changed at `now` (a move of a drag).
+    pub fn moved(&mut self, now: f64) {
+        self.moved_at = Some(now);
+    }
+
+    /// How long to wait from `now` until the curves have stood still [`SETTLE_MS`]
+    /// (`None`: they have, the lab and the field may go).
+    pub fn wait_ms(&self, now: f64) -> Option<f64> {
+        let since = now - self.moved_at?;
+        (since < SETTLE_MS).then(|| (SETTLE_MS - since).ceil().max(1.0))
+    }
+
+    /// Arm the timer for a wait (`false`: one is already armed, do not start another).
+    pub fn arm(&mut self) -> bool {
+        !std::mem::replace(&mut self.timer, true)
+    }
+
+    /// The armed timer fired.
+    pub fn fired(&mut self) {
+        self.timer = false;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -428,5 +466,20 @@ mod tests {
         assert_eq!(w.overdue(34_999.0), None);
         assert_eq!(w.overdue(35_000.0), Some(Awaited::Answer(9)));
         assert_eq!(w.budget_ms(), 25_000.0);
+    }
+
+    #[test]
+    fn a_drag_settles_only_after_a_pause_of_settle_ms() {
+        let mut s = Settle::default();
+        assert_eq!(s.wait_ms(0.0), None, "nothing moved yet: settled");
+        s.moved(1_000.0);
+        assert_eq!(s.wait_ms(1_016.0), Some(SETTLE_MS - 16.0));
+        s.moved(1_016.0); // the drag goes on: the pause starts again
+        assert_eq!(s.wait_ms(1_100.0), Some(SETTLE_MS - 84.0));
+        assert_eq!(s.wait_ms(1_016.0 + SETTLE_MS), None);
+        assert!(s.arm(), "the first wait arms a timer");
+        assert!(!s.arm(), "a second wait does not start another");
+        s.fired();
+        assert!(s.arm());
     }
 }

@@ -2,7 +2,7 @@
 //! labelled slider + number field + reset button per row of
 //! [`aeropad_model::params::KEYS`], generated from the table (label, unit, range, step).
 
-use crate::dom::{append_text, by_id, create, JsResult};
+use crate::dom::{self, append_text, by_id, create, JsResult};
 use crate::state::unit_suffix;
 use aeropad_charts::ChartKind;
 use aeropad_model::params::{Group, Key, Params, KEYS};
@@ -433,23 +433,25 @@ impl Control {
     /// Show `params`' value of this key in both fields (the slider's range is widened to
     /// hold a value outside its usual span; `keep_number` leaves the field being typed in alone).
     pub fn show(&self, params: &Params, keep_number: bool) {
+        // Each write only when it changes something: a drag move shows every control
+        // again, and ~10 DOM writes × 15 controls per move cost more than its curves.
         let v = self.key.display(params);
         let (lo, hi) = slider_bounds(self.key, v);
-        self.range.set_min(&format_number(lo));
-        self.range.set_max(&format_number(hi));
+        dom::set_attr(&self.range, "min", &format_number(lo));
+        dom::set_attr(&self.range, "max", &format_number(hi));
         let text = format_number(v);
-        self.range.set_value(&text);
+        if self.range.value() != text {
+            self.range.set_value(&text);
+        }
         let valuetext = format!("{text}{}", unit_suffix(self.key.unit));
-        // Only fails for a detached element; the text is then simply not announced.
-        let _ = self.range.set_attribute("aria-valuetext", &valuetext);
-        if !keep_number {
+        dom::set_attr(&self.range, "aria-valuetext", &valuetext);
+        if !keep_number && self.number.value() != text {
             self.number.set_value(&text);
         }
         // Dimmed, not disabled: a disabled button would drop the keyboard focus just used to press it.
         let at_default = format_number(self.key.default_display()) == text;
-        let _ = self
-            .reset
-            .set_attribute("data-at-default", if at_default { "true" } else { "false" });
+        let flag = if at_default { "true" } else { "false" };
+        dom::set_attr(&self.reset, "data-at-default", flag);
     }
 
     /// Show or clear this field's error.

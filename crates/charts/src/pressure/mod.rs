@@ -130,9 +130,14 @@ impl PressureMap {
 /// Pressure at pad point (x, y) \[m\] by bilinear interpolation (mirrored quarter);
 /// `None` off the pad or for a malformed map.
 pub fn pressure_at(map: &PressureMap, x: f64, y: f64) -> Option<f64> {
-    if map.validate().is_err() {
-        return None;
-    }
+    map.validate().ok()?;
+    interpolate(map, x, y)
+}
+
+/// [`pressure_at`] for a map already validated: the heat map calls it once a block, so
+/// it must not walk the whole field again each time (issue 13: a 160-block-wide map
+/// validated per block cost ~200 ms a paint).
+fn interpolate(map: &PressureMap, x: f64, y: f64) -> Option<f64> {
     let (ax, ay) = (x.abs() / map.cell_m, y.abs() / map.cell_m);
     let (mx, my) = ((map.nx - 1) as f64, (map.ny - 1) as f64);
     if !(ax <= mx * (1.0 + 1e-12) && ay <= my * (1.0 + 1e-12)) {
@@ -264,7 +269,7 @@ fn heat_map<DB: DrawingBackend>(
             let Some((x, y)) = layout.to_xy(0.5 * (x0 + x1), 0.5 * (y0 + y1)) else {
                 continue;
             };
-            let p = pressure_at(map, x, y).unwrap_or(lo);
+            let p = interpolate(map, x, y).unwrap_or(lo);
             let col = pressure_color((p - lo) / (hi - lo));
             root.draw(&Rectangle::new(
                 [(x0 as i32, y0 as i32), (x1.ceil() as i32, y1.ceil() as i32)],

@@ -77,6 +77,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         Msg::ExportPng(n) => fx.export_png = Some(n),
         Msg::Classroom(c) => crate::classroom::update(m, c, &mut fx),
         Msg::WatchdogDue { .. }
+        | Msg::Settled
         | Msg::Worker { .. }
         | Msg::WorkerUnreadable { .. }
         | Msg::WorkerFailed { .. }

@@ -373,3 +373,47 @@ fn issue13_a_new_curve_answer_leaves_the_pressure_map_as_drawn() {
     let fx = update(&mut m, Msg::Frame(1.0e4));
     assert!(fx.draw.steady && fx.draw.pressure);
 }
+
+#[test]
+fn issue13_a_drag_holds_back_the_lab_and_the_field_until_it_pauses() {
+    use crate::schedule::SETTLE_MS;
+    let (mut m, first) = started();
+    // The page's first curves: their lab follows at once (no drag yet).
+    let fx = answer(&mut m, &first);
+    assert!(only_solve(&fx).lab.is_some(), "the first lab is not held back");
+    let asked = settle_fields(&mut m, &only_solve(&fx));
+    answer_field(&mut m, &asked[0]);
+    let km = key_index("km");
+    let mut moved = m.now_ms + 5000.0;
+    let mut timers = 0;
+    for i in 0..5 {
+        // A move every 16 ms; its curves come back 6 ms later.
+        m.now_ms = moved;
+        let value = 1.2e5 + 1.0e4 * f64::from(i);
+        let req = only_solve(&update(&mut m, Msg::Range { key: km, value }));
+        assert!(req.lab.is_none(), "a move asks for its curves alone");
+        m.now_ms += 6.0;
+        let fx = answer(&mut m, &req);
+        assert!(fx.draw.steady, "each move's curves are drawn");
+        assert!(fx.post.is_empty(), "no lab, no field between two moves: {fx:?}");
+        timers += fx.timers.iter().filter(|(_, t)| *t == Msg::Settled).count();
+        moved += 16.0;
+    }
+    assert_eq!(timers, 1, "one pause timer for the whole drag");
+    let last = moved - 16.0;
+    // The timer fires before the pause is long enough (it was armed at the first move):
+    // it waits again.
+    m.now_ms = last + 50.0;
+    let fx = update(&mut m, Msg::Settled);
+    assert!(fx.post.is_empty());
+    assert_eq!(fx.timers, vec![(SETTLE_MS - 50.0, Msg::Settled)]);
+    // The drag has paused: the lab, then the field of the new operating point.
+    m.now_ms = last + SETTLE_MS;
+    let fx = update(&mut m, Msg::Settled);
+    let req = only_solve(&fx);
+    assert!(req.lab.is_some(), "the lab comes once the drag pauses");
+    assert_eq!(req.params.km, m.state.params.km);
+    let again = settle_fields(&mut m, &req);
+    assert_eq!(again.len(), 1, "then the field");
+    assert_eq!(again[0].params.km, m.state.params.km);
+}

@@ -40,6 +40,11 @@ pub(super) fn worker(m: &mut Model, msg: Msg, fx: &mut Effects) {
                 }
             }
         }
+        Msg::Settled => {
+            m.settle.fired();
+            follow_up(m, fx);
+            post_field(m, fx);
+        }
         Msg::SpawnFailed(why) => {
             m.worker_alive = false;
             let what = m.loss_notice.as_ref().map_or_else(
@@ -92,6 +97,10 @@ pub(super) fn request(m: &mut Model, fx: &mut Effects) {
     let with_passive = m.drawn_passive.as_ref() != Some(&passive_pad_params(&state.params));
     let params = state.params;
     let film = state.film;
+    if !with_lab && m.drawn_curves.is_some() {
+        // A move of a drag (not the first curves of the page): the lab waits for a pause.
+        m.settle.moved(m.now_ms);
+    }
     m.requested_curves = Some(curves_key);
     let req = m.scheduler.submit(|id| SolveRequest {
         family,
@@ -246,14 +255,31 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
     fx.render(Render::Busy);
 }
 
-/// The newest answer: draw it; when it came without its lab (asked for during a drag)
-/// and nothing else is queued, ask for the complete state.
+/// The newest answer: draw it; when it came without its lab (asked for during a drag),
+/// ask for the complete state once nothing else is queued and the drag has paused.
 fn done(m: &mut Model, fx: &mut Effects, id: u64, curves: Curves) {
     show_recovered(m, fx, id);
     accept(m, fx, curves);
     draw_steady(m, fx, true);
-    if m.lab_missing && !m.busy() {
-        request(m, fx);
+    follow_up(m, fx);
+}
+
+/// Ask for the lab the drawn curves came without, when the worker is idle and the
+/// curves have stood still [`crate::schedule::SETTLE_MS`] (else arm the pause timer).
+fn follow_up(m: &mut Model, fx: &mut Effects) {
+    if !m.lab_missing || m.busy() {
+        return;
+    }
+    match m.settle.wait_ms(m.now_ms) {
+        Some(wait) => arm_settle(m, fx, wait),
+        None => request(m, fx),
+    }
+}
+
+/// Send [`Msg::Settled`] after `wait` ms (one timer at a time).
+pub(super) fn arm_settle(m: &mut Model, fx: &mut Effects, wait: f64) {
+    if m.settle.arm() {
+        fx.timers.push((wait, Msg::Settled));
     }
 }
 

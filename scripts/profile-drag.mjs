@@ -1,0 +1,88 @@
+#!/usr/bin/env node
+// Where a drag's main-thread time goes (issue 13): a CDP CPU profile of the page during a
+// 1 s drag of #km at 60 inputs/s, summed by function (self time and total time), plus the
+// long tasks seen. Wasm functions have names only in a build whose name section survives
+// (wasm-opt off), e.g. `sed 's/data-wasm-opt="[z3]"/data-wasm-opt="0"/' index.html >
+// prof.html && trunk build prof.html --release --dist /tmp/prof-dist`.
+//   node scripts/profile-drag.mjs [--dist /tmp/prof-dist] [--port 8109] [--throttle 1]
+//        [--top 40] [--json bench-results/profile-drag.json]
+import { writeFileSync, mkdirSync } from 'node:fs';
+import { join, dirname } from 'node:path';
+import { arg, launchChromium, requireBuild, root, serve } from './bench-common.mjs';
+
+const dist = arg('dist', join(root, 'dist'));
+const port = Number(arg('port', 8109));
+const rate = Number(arg('throttle', 1));
+const top = Number(arg('top', 40));
+const jsonOut = arg('json', join(root, 'bench-results', 'profile-drag.json'));
+requireBuild(dist, 'profile-drag');
+
+const probe = () => {
+  window.__lt = [];
+  new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__lt.push(e.duration); })
+    .observe({ type: 'longtask', buffered: true });
+};
+
+// 60 inputs of #km in 1 s, then 500 ms for the last answers.
+const drag = (page) => page.evaluate(() => new Promise((resolve) => {
+  const el = document.getElementById('km');
+  let n = 0;
+  const t = setInterval(() => {
+    el.value = String(120000 + 3000 * n);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+    if (++n === 60) { clearInterval(t); setTimeout(resolve, 500); }
+  }, 1000 / 60);
+}));
+
+// Self and total time per function name from a CDP profile.
+function summarise(profile) {
+  const byId = new Map(profile.nodes.map((n) => [n.id, n]));
+  const parent = new Map();
+  for (const n of profile.nodes) for (const c of n.children || []) parent.set(c, n.id);
+  const dt = new Map();
+  profile.samples.forEach((id, i) => dt.set(id, (dt.get(id) || 0) + (profile.timeDeltas[i] || 0)));
+  const self = new Map(), total = new Map();
+  const name = (n) => `${n.callFrame.functionName || '(anonymous)'} ${n.callFrame.url.split('/').pop()}`;
+  for (const [id, us] of dt) {
+    const n = byId.get(id);
+    self.set(name(n), (self.get(name(n)) || 0) + us);
+    const seen = new Set();
+    for (let k = id; k !== undefined; k = parent.get(k)) {
+      const nm = name(byId.get(k));
+      if (!seen.has(nm)) { seen.add(nm); total.set(nm, (total.get(nm) || 0) + us); }
+    }
+  }
+  const rows = (m) => [...m].sort((a, b) => b[1] - a[1]).slice(0, top).map(([f, us]) => [f, +(us / 1000).toFixed(1)]);
+  return { self_ms: rows(self), total_ms: rows(total) };
+}
+
+const { base, stop } = await serve(dist, port);
+const browser = await launchChromium();
+try {
+  const ctx = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const page = await ctx.newPage();
+  const cdp = await ctx.newCDPSession(page);
+  await cdp.send('Emulation.setCPUThrottlingRate', { rate });
+  await page.addInitScript(probe);
+  await page.goto(base);
+  await page.waitForFunction(() => document.getElementById('charts')?.getAttribute('aria-busy') === 'false', null, { timeout: 60_000 });
+  await page.waitForTimeout(1500);
+  await page.evaluate(() => { window.__lt = []; });
+  await cdp.send('Profiler.enable');
+  await cdp.send('Profiler.setSamplingInterval', { interval: 100 });
+  await cdp.send('Profiler.start');
+  await drag(page);
+  const { profile } = await cdp.send('Profiler.stop');
+  const longtasks = await page.evaluate(() => window.__lt.map((d) => Math.round(d)));
+  const result = { cpu_throttle: rate, longtasks_ms: longtasks, ...summarise(profile) };
+  mkdirSync(dirname(jsonOut), { recursive: true });
+  writeFileSync(jsonOut, JSON.stringify(result, null, 2) + '\n');
+  console.log(`long tasks (ms): ${longtasks.join(' ')}`);
+  console.log('\nself time (ms):');
+  for (const [f, ms] of result.self_ms) console.log(`${String(ms).padStart(8)}  ${f}`);
+  console.log('\ntotal time (ms):');
+  for (const [f, ms] of result.total_ms) console.log(`${String(ms).padStart(8)}  ${f}`);
+} finally {
+  await browser.close();
+  stop();
+}
