@@ -380,7 +380,10 @@ fn issue13_a_drag_holds_back_the_lab_and_the_field_until_it_pauses() {
     let (mut m, first) = started();
     // The page's first curves: their lab follows at once (no drag yet).
     let fx = answer(&mut m, &first);
-    assert!(only_solve(&fx).lab.is_some(), "the first lab is not held back");
+    assert!(
+        only_solve(&fx).lab.is_some(),
+        "the first lab is not held back"
+    );
     let asked = settle_fields(&mut m, &only_solve(&fx));
     answer_field(&mut m, &asked[0]);
     let km = key_index("km");
@@ -395,7 +398,10 @@ fn issue13_a_drag_holds_back_the_lab_and_the_field_until_it_pauses() {
         m.now_ms += 6.0;
         let fx = answer(&mut m, &req);
         assert!(fx.draw.steady, "each move's curves are drawn");
-        assert!(fx.post.is_empty(), "no lab, no field between two moves: {fx:?}");
+        assert!(
+            fx.post.is_empty(),
+            "no lab, no field between two moves: {fx:?}"
+        );
         timers += fx.timers.iter().filter(|(_, t)| *t == Msg::Settled).count();
         moved += 16.0;
     }
