@@ -1,10 +1,11 @@
 #!/usr/bin/env node
 // Where a drag's main-thread time goes (issue 13): a CDP CPU profile of the page during a
 // 1 s drag of #km at 60 inputs/s, summed by function (self time and total time), plus the
-// long tasks seen. Wasm functions have names only in a build whose name section survives
+// long tasks seen. With `--phase load`: the same for the page load instead (navigation
+// until the first curves are drawn and 2 s more), what Lighthouse's blocking time counts. Wasm functions have names only in a build whose name section survives
 // (wasm-opt off), e.g. `sed 's/data-wasm-opt="[z3]"/data-wasm-opt="0"/' index.html >
 // prof.html && trunk build prof.html --release --dist /tmp/prof-dist`.
-//   node scripts/profile-drag.mjs [--dist /tmp/prof-dist] [--port 8109] [--throttle 1]
+//   node scripts/profile-drag.mjs [--dist /tmp/prof-dist] [--port 8109] [--throttle 1] [--phase drag|load]
 //        [--top 40] [--json bench-results/profile-drag.json]
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { join, dirname } from 'node:path';
@@ -14,6 +15,7 @@ const dist = arg('dist', join(root, 'dist'));
 const port = Number(arg('port', 8109));
 const rate = Number(arg('throttle', 1));
 const top = Number(arg('top', 40));
+const phase = arg('phase', 'drag');
 const jsonOut = arg('json', join(root, 'bench-results', 'profile-drag.json'));
 requireBuild(dist, 'profile-drag');
 
@@ -64,17 +66,25 @@ try {
   const cdp = await ctx.newCDPSession(page);
   await cdp.send('Emulation.setCPUThrottlingRate', { rate });
   await page.addInitScript(probe);
-  await page.goto(base);
-  await page.waitForFunction(() => document.getElementById('charts')?.getAttribute('aria-busy') === 'false', null, { timeout: 60_000 });
-  await page.waitForTimeout(1500);
-  await page.evaluate(() => { window.__lt = []; });
+  const drawn = () => page.waitForFunction(() => document.getElementById('charts')?.getAttribute('aria-busy') === 'false', null, { timeout: 60_000 });
   await cdp.send('Profiler.enable');
   await cdp.send('Profiler.setSamplingInterval', { interval: 100 });
-  await cdp.send('Profiler.start');
-  await drag(page);
+  if (phase === 'load') {
+    await cdp.send('Profiler.start');
+    await page.goto(base);
+    await drawn();
+    await page.waitForTimeout(2000);
+  } else {
+    await page.goto(base);
+    await drawn();
+    await page.waitForTimeout(1500);
+    await page.evaluate(() => { window.__lt = []; });
+    await cdp.send('Profiler.start');
+    await drag(page);
+  }
   const { profile } = await cdp.send('Profiler.stop');
   const longtasks = await page.evaluate(() => window.__lt.map((d) => Math.round(d)));
-  const result = { cpu_throttle: rate, longtasks_ms: longtasks, ...summarise(profile) };
+  const result = { phase, cpu_throttle: rate, longtasks_ms: longtasks, ...summarise(profile) };
   mkdirSync(dirname(jsonOut), { recursive: true });
   writeFileSync(jsonOut, JSON.stringify(result, null, 2) + '\n');
   console.log(`long tasks (ms): ${longtasks.join(' ')}`);

@@ -108,33 +108,12 @@ fn embed_tools(ui: &Ui, d: &Dispatcher, embed: bool) -> JsResult<()> {
     })
 }
 
-/// Per steady chart: the description (its canvas's `aria-describedby`), the "Show as
-/// table" toggle and the (hidden) table box, after the plot in its figure.
+/// Per steady chart, listen to its "Show as table" toggle (the description, the toggle
+/// and the hidden table box stand after the plot in its figure in index.html).
 fn chart_extras(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
-    let doc = &ui.doc;
-    for (i, canvas) in ui.canvases.iter().enumerate() {
-        let kind = CHARTS[i].0;
-        let Some(figure) = canvas.closest("figure")? else {
-            continue;
-        };
-        let desc: HtmlElement = create(doc, "p", "chart-desc hint")?;
-        desc.set_id(&desc_id(kind));
-        canvas.set_attribute("aria-describedby", &desc_id(kind))?;
-        let toggle: HtmlElement = create(doc, "button", "table-toggle")?;
-        toggle.set_id(&toggle_id(kind));
-        toggle.set_attribute("type", "button")?;
-        toggle.set_attribute("aria-expanded", "false")?;
-        toggle.set_attribute("aria-controls", &table_id(kind))?;
-        set_text(&toggle, "Show as table");
-        let boxed: HtmlElement = create(doc, "div", "chart-table")?;
-        boxed.set_id(&table_id(kind));
-        boxed.set_attribute("tabindex", "0")?;
-        boxed.set_attribute("role", "region")?;
-        boxed.set_attribute("aria-label", &format!("Table of the {} chart", kind.name()))?;
-        boxed.set_hidden(true);
-        for el in [&desc, &toggle, &boxed] {
-            figure.append_child(el)?;
-        }
+    for (i, (kind, _, _)) in CHARTS.iter().enumerate() {
+        // In index.html (so that nothing moves when the page's code starts).
+        let toggle: HtmlElement = by_id(&ui.doc, &toggle_id(*kind))?;
         let d = d.clone();
         listen(&toggle, "click", move |_: web_sys::Event| {
             d.send(Msg::Classroom(ClassMsg::ToggleTable(i)));

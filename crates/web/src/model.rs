@@ -97,6 +97,8 @@ pub struct Model {
     pub lab_missing: bool,
     /// Whether a drag goes on: the lab and the pressure field wait for it to pause.
     pub settle: crate::schedule::Settle,
+    /// A steady redraw left the lab's charts and the pressure map for the next frame.
+    pub after_steady_due: bool,
     /// What the newest request's curves were computed for.
     pub requested_curves: Option<CurvesKey>,
     /// What the drawn curves were computed for.
@@ -171,6 +173,7 @@ impl Model {
             pressure_dirty: true,
             lab_missing: false,
             settle: Default::default(),
+            after_steady_due: false,
             requested_curves: None,
             drawn_curves: None,
             drawn_passive: None,

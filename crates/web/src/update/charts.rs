@@ -1,7 +1,7 @@
 //! The steady charts' picking and keyboard navigation, redraw frames, and the step
 //! animation's clock.
 
-use super::{controls::set_load, draw_steady, schedule_anim, schedule_frame};
+use super::{controls::set_load, draw_after_steady, draw_steady, schedule_anim, schedule_frame};
 use crate::effects::{Effects, Render};
 use crate::lab::Play;
 use crate::model::{Model, Picked, ANIM_FRAME_MS, PICK_RADIUS_CSS};
@@ -75,6 +75,9 @@ fn picked_to_load(m: &mut Model, fx: &mut Effects) {
 
 /// One animation frame: the steady redraw it was asked for, and the animation's step.
 fn frame(m: &mut Model, fx: &mut Effects, ts: f64) {
+    // The lab and the pressure map a previous steady redraw left (before this frame's
+    // own steady redraw, which may leave them again for the next frame).
+    draw_after_steady(m, fx);
     if std::mem::take(&mut m.frame_wanted) {
         draw_steady(m, fx, false);
     }

@@ -152,8 +152,22 @@ fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
     if new_answer {
         m.curves_seq += 1;
     }
-    // Hovering redraws only the steady charts; a new answer, a resize or a theme
-    // change redraws the lab too.
+    // Hovering redraws only the steady charts; a new lab, a resize or a theme change
+    // redraws the lab and the pressure map too, at the next animation frame: a task of
+    // their own, so that no one task draws every canvas of the page (issue 13: at 4×
+    // CPU the page's first answer drew them all in a 460 ms task).
+    if m.lab_dirty || m.pressure_dirty {
+        m.after_steady_due = true;
+        fx.frame = true;
+    }
+}
+
+/// At an animation frame after a steady redraw: the lab's charts and the pressure map
+/// that [`draw_steady`] left for it.
+fn draw_after_steady(m: &mut Model, fx: &mut Effects) {
+    if !std::mem::take(&mut m.after_steady_due) {
+        return;
+    }
     if std::mem::take(&mut m.lab_dirty) {
         fx.draw.dynstiff = true;
         fx.draw.lab_frame = true;

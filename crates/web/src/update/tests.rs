@@ -423,3 +423,26 @@ fn issue13_a_drag_holds_back_the_lab_and_the_field_until_it_pauses() {
     assert_eq!(again.len(), 1, "then the field");
     assert_eq!(again[0].params.km, m.state.params.km);
 }
+
+#[test]
+fn issue13_the_lab_and_the_pressure_map_are_drawn_a_frame_after_the_curves() {
+    let (mut m, first) = started();
+    let fx = answer(&mut m, &first);
+    let with_lab = only_solve(&fx);
+    let fx = answer(&mut m, &with_lab);
+    assert!(m.lab.is_some());
+    assert!(fx.draw.steady, "the curves are drawn at once");
+    assert!(
+        !fx.draw.lab_frame && !fx.draw.dynstiff,
+        "not the lab in the same task"
+    );
+    assert!(fx.frame, "a frame is asked for");
+    let fx = update(&mut m, Msg::Frame(50.0));
+    assert!(
+        fx.draw.lab_frame && fx.draw.dynstiff,
+        "the lab at that frame"
+    );
+    assert!(!fx.draw.steady, "without drawing the curves again");
+    let fx = update(&mut m, Msg::Frame(66.0));
+    assert!(!fx.draw.lab_frame, "and only once");
+}
