@@ -97,8 +97,8 @@ pub struct Model {
     pub lab_missing: bool,
     /// Whether a drag goes on: the lab and the pressure field wait for it to pause.
     pub settle: crate::schedule::Settle,
-    /// A steady redraw left the lab's charts and the pressure map for the next frame.
-    pub after_steady_due: bool,
+    /// The canvases a steady redraw left for the next frames (one group a frame).
+    pub after_steady: crate::effects::Draw,
     /// What the newest request's curves were computed for.
     pub requested_curves: Option<CurvesKey>,
     /// What the drawn curves were computed for.
@@ -173,7 +173,7 @@ impl Model {
             pressure_dirty: true,
             lab_missing: false,
             settle: Default::default(),
-            after_steady_due: false,
+            after_steady: Default::default(),
             requested_curves: None,
             drawn_curves: None,
             drawn_passive: None,
@@ -201,6 +201,13 @@ impl Model {
             pressure_hover: None,
             field_seq: 0,
         }
+    }
+
+    /// Whether the charts are still to change (`aria-busy`): a request is in flight or
+    /// waiting, or the drawn curves' lab (and with it their stability marks) waits for
+    /// the drag to pause.
+    pub fn charts_busy(&self) -> bool {
+        self.busy() || (self.lab_missing && self.settle.armed())
     }
 
     /// Whether a request is in flight or waiting.

@@ -293,6 +293,11 @@ impl Settle {
         !std::mem::replace(&mut self.timer, true)
     }
 
+    /// Whether a timer is armed (something waits for the pause).
+    pub fn armed(&self) -> bool {
+        self.timer
+    }
+
     /// The armed timer fired.
     pub fn fired(&mut self) {
         self.timer = false;

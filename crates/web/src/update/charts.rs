@@ -75,9 +75,9 @@ fn picked_to_load(m: &mut Model, fx: &mut Effects) {
 
 /// One animation frame: the steady redraw it was asked for, and the animation's step.
 fn frame(m: &mut Model, fx: &mut Effects, ts: f64) {
-    // The lab and the pressure map a previous steady redraw left (before this frame's
-    // own steady redraw, which may leave them again for the next frame).
-    draw_after_steady(m, fx);
+    // A canvas group a previous steady redraw left (before this frame's own steady
+    // redraw, which may leave more for the next frames).
+    let staged = draw_after_steady(m, fx);
     if std::mem::take(&mut m.frame_wanted) {
         draw_steady(m, fx, false);
     }
@@ -97,7 +97,12 @@ fn frame(m: &mut Model, fx: &mut Effects, ts: f64) {
     // the animation never delays a slider's redraw. The last frame is always drawn.
     let due = m.anim_drawn_ms.is_none_or(|d| ts - d >= ANIM_FRAME_MS);
     let playing = m.clock.play == Play::Playing;
-    if !playing || (due && !m.busy()) {
+    if staged && !fx.draw.lab_frame {
+        // This frame drew another canvas group: the step charts at the next one (the
+        // last frame is not lost).
+        m.after_steady.lab_frame |= !playing;
+        fx.frame |= !playing;
+    } else if !playing || (due && !m.busy()) {
         fx.draw.lab_frame = true;
         m.anim_drawn_ms = Some(ts);
     }

@@ -153,26 +153,37 @@ fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
         m.curves_seq += 1;
     }
     // Hovering redraws only the steady charts; a new lab, a resize or a theme change
-    // redraws the lab and the pressure map too, at the next animation frame: a task of
-    // their own, so that no one task draws every canvas of the page (issue 13: at 4×
-    // CPU the page's first answer drew them all in a 460 ms task).
-    if m.lab_dirty || m.pressure_dirty {
-        m.after_steady_due = true;
-        fx.frame = true;
-    }
-}
-
-/// At an animation frame after a steady redraw: the lab's charts and the pressure map
-/// that [`draw_steady`] left for it.
-fn draw_after_steady(m: &mut Model, fx: &mut Effects) {
-    if !std::mem::take(&mut m.after_steady_due) {
-        return;
-    }
+    // redraws the lab and the pressure map too, one canvas group an animation frame
+    // after this one ([`draw_after_steady`]): no one task draws every canvas of the
+    // page (issue 13: at 4× CPU the first answers drew them all in 460 ms tasks).
+    let later = &mut m.after_steady;
     if std::mem::take(&mut m.lab_dirty) {
-        fx.draw.dynstiff = true;
-        fx.draw.lab_frame = true;
+        later.dynstiff = true;
+        later.lab_frame = true;
     }
     if std::mem::take(&mut m.pressure_dirty) {
-        fx.draw.pressure = true;
+        later.pressure = true;
     }
+    fx.frame |= later.dynstiff || later.lab_frame || later.pressure;
+}
+
+/// At an animation frame: the first canvas group [`draw_steady`] left (the dynamic
+/// stiffness chart, then the step charts and the schematic, then the pressure map),
+/// and another frame while any is left. Returns whether it drew one.
+fn draw_after_steady(m: &mut Model, fx: &mut Effects) -> bool {
+    let later = &mut m.after_steady;
+    let drew = if std::mem::take(&mut later.dynstiff) {
+        fx.draw.dynstiff = true;
+        true
+    } else if std::mem::take(&mut later.lab_frame) {
+        fx.draw.lab_frame = true;
+        true
+    } else {
+        std::mem::take(&mut later.pressure) && {
+            fx.draw.pressure = true;
+            true
+        }
+    };
+    fx.frame |= later.lab_frame || later.pressure;
+    drew
 }

@@ -199,8 +199,8 @@ fn issue13_curves_seq_counts_only_new_answers() {
     );
     assert!(fx.frame && !fx.draw.steady);
     update(&mut m, Msg::Resized);
-    let fx = update(&mut m, Msg::Frame(16.0));
-    assert!(fx.draw.steady && fx.draw.lab_frame);
+    let drawn = frames(&mut m, 16.0);
+    assert!(drawn.steady && drawn.lab_frame);
     assert_eq!((m.render_seq, m.curves_seq), (2, 1));
 }
 
@@ -368,10 +368,10 @@ fn issue13_a_new_curve_answer_leaves_the_pressure_map_as_drawn() {
         "the curves and the lab are drawn"
     );
     assert!(!pressure, "the heat map is not drawn again");
-    // A resize redraws it at the next frame.
+    // A resize redraws it at the next frames.
     update(&mut m, Msg::Resized);
-    let fx = update(&mut m, Msg::Frame(1.0e4));
-    assert!(fx.draw.steady && fx.draw.pressure);
+    let drawn = frames(&mut m, 1.0e4);
+    assert!(drawn.steady && drawn.pressure);
 }
 
 #[test]
@@ -406,6 +406,10 @@ fn issue13_a_drag_holds_back_the_lab_and_the_field_until_it_pauses() {
         moved += 16.0;
     }
     assert_eq!(timers, 1, "one pause timer for the whole drag");
+    assert!(
+        m.charts_busy(),
+        "aria-busy: the lab and its marks are still to come"
+    );
     let last = moved - 16.0;
     // The timer fires before the pause is long enough (it was armed at the first move):
     // it waits again.
@@ -437,12 +441,36 @@ fn issue13_the_lab_and_the_pressure_map_are_drawn_a_frame_after_the_curves() {
         "not the lab in the same task"
     );
     assert!(fx.frame, "a frame is asked for");
-    let fx = update(&mut m, Msg::Frame(50.0));
-    assert!(
-        fx.draw.lab_frame && fx.draw.dynstiff,
-        "the lab at that frame"
+    // Then one canvas group a frame: the dynamic stiffness, the step charts and the
+    // schematic, then the pressure map.
+    let mut groups = Vec::new();
+    for k in 0..3 {
+        let fx = update(&mut m, Msg::Frame(50.0 + 40.0 * f64::from(k)));
+        assert!(!fx.draw.steady, "without drawing the curves again");
+        groups.push([fx.draw.dynstiff, fx.draw.lab_frame, fx.draw.pressure]);
+    }
+    assert_eq!(
+        groups[0],
+        [true, false, false],
+        "the dynamic stiffness first"
     );
-    assert!(!fx.draw.steady, "without drawing the curves again");
-    let fx = update(&mut m, Msg::Frame(66.0));
-    assert!(!fx.draw.lab_frame, "and only once");
+    assert_eq!(groups[1], [false, true, false], "then the step charts");
+    assert!(!groups[2][0], "the dynamic stiffness only once");
+}
+
+/// Animation frames from `t0` (16 ms apart) while the page asks for them (at most 10):
+/// what they drew, together.
+fn frames(m: &mut Model, t0: f64) -> crate::effects::Draw {
+    let mut all = crate::effects::Draw::default();
+    for k in 0..10 {
+        let fx = update(m, Msg::Frame(t0 + 16.0 * f64::from(k)));
+        all.steady |= fx.draw.steady;
+        all.dynstiff |= fx.draw.dynstiff;
+        all.lab_frame |= fx.draw.lab_frame;
+        all.pressure |= fx.draw.pressure;
+        if !fx.frame {
+            break;
+        }
+    }
+    all
 }

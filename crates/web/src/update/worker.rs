@@ -44,6 +44,7 @@ pub(super) fn worker(m: &mut Model, msg: Msg, fx: &mut Effects) {
             m.settle.fired();
             follow_up(m, fx);
             post_field(m, fx);
+            fx.render(Render::Busy);
         }
         Msg::SpawnFailed(why) => {
             m.worker_alive = false;

@@ -28,7 +28,7 @@ pub fn render(ui: &Ui, m: &Model, r: &Render, d: &Dispatcher) {
         Render::Readout => readout::show(&ui.readout, m),
         Render::Pins => pins::show(ui, m, d),
         Render::Busy => {
-            let busy = if m.busy() { "true" } else { "false" };
+            let busy = if m.charts_busy() { "true" } else { "false" };
             let _ = ui.charts.set_attribute("aria-busy", busy);
         }
         Render::Status(text) => set_text(&ui.status, text),
