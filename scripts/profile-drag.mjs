@@ -6,7 +6,7 @@
 // (wasm-opt off), e.g. `sed 's/data-wasm-opt="[z3]"/data-wasm-opt="0"/' index.html >
 // prof.html && trunk build prof.html --release --dist /tmp/prof-dist`.
 //   node scripts/profile-drag.mjs [--dist /tmp/prof-dist] [--port 8109] [--throttle 1] [--phase drag|load]
-//        [--top 40] [--json bench-results/profile-drag.json]
+//        [--top 40] [--children app::start] [--json bench-results/profile-drag.json]
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { arg, launchChromium, requireBuild, root, serve } from './bench-common.mjs';
@@ -16,6 +16,9 @@ const port = Number(arg('port', 8109));
 const rate = Number(arg('throttle', 1));
 const top = Number(arg('top', 40));
 const phase = arg('phase', 'drag');
+// --children NAME: also the time of the direct callees of every function whose name
+// contains NAME (e.g. `app::start`), to see inside one entry point.
+const childrenOf = arg('children', null);
 const jsonOut = arg('json', join(root, 'bench-results', 'profile-drag.json'));
 requireBuild(dist, 'profile-drag');
 
@@ -55,7 +58,23 @@ function summarise(profile) {
     }
   }
   const rows = (m) => [...m].sort((a, b) => b[1] - a[1]).slice(0, top).map(([f, us]) => [f, +(us / 1000).toFixed(1)]);
-  return { self_ms: rows(self), total_ms: rows(total) };
+  // Time under each direct callee of the nodes named like `childrenOf`.
+  const under = new Map();
+  const subtree = new Map();
+  const timeOf = (id) => {
+    if (!subtree.has(id)) {
+      const n = byId.get(id);
+      subtree.set(id, (dt.get(id) || 0) + (n.children || []).reduce((a, c) => a + timeOf(c), 0));
+    }
+    return subtree.get(id);
+  };
+  if (childrenOf) {
+    for (const n of profile.nodes) {
+      if (!name(n).includes(childrenOf)) continue;
+      for (const c of n.children || []) under.set(name(byId.get(c)), (under.get(name(byId.get(c))) || 0) + timeOf(c));
+    }
+  }
+  return { self_ms: rows(self), total_ms: rows(total), children_ms: childrenOf ? rows(under) : undefined };
 }
 
 const { base, stop } = await serve(dist, port);
@@ -92,6 +111,10 @@ try {
   for (const [f, ms] of result.self_ms) console.log(`${String(ms).padStart(8)}  ${f}`);
   console.log('\ntotal time (ms):');
   for (const [f, ms] of result.total_ms) console.log(`${String(ms).padStart(8)}  ${f}`);
+  if (result.children_ms) {
+    console.log(`\nunder ${childrenOf} (ms):`);
+    for (const [f, ms] of result.children_ms) console.log(`${String(ms).padStart(8)}  ${f}`);
+  }
 } finally {
   await browser.close();
   stop();

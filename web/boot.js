@@ -52,10 +52,46 @@ async function registerServiceWorker() {
   });
 }
 
+/**
+ * Start the model worker now, while the page's own wasm still downloads and compiles
+ * (issue 13: the worker's files no longer wait for the page to start, which put them
+ * last on the way to the first chart). The page's code adopts it as worker number 1
+ * (crates/web/src/link.rs): `take()` hands the worker over, `replay()` then delivers
+ * what it said before the page listened (its Ready). Same URL and name as link.rs.
+ */
+function startWorkerEarly() {
+  if (!('Worker' in window)) return;
+  let worker;
+  try {
+    worker = new Worker('./aeropad-worker_loader.js', { type: 'module', name: 'aeropad-model' });
+  } catch (err) {
+    return; // the page's code starts its own and reports what goes wrong
+  }
+  const early = [];
+  const keep = (ev) => early.push(ev);
+  for (const type of ['message', 'messageerror', 'error']) worker.addEventListener(type, keep);
+  window.aeropadEarlyWorker = {
+    take() {
+      delete window.aeropadEarlyWorker;
+      for (const type of ['message', 'messageerror', 'error']) worker.removeEventListener(type, keep);
+      return worker;
+    },
+    replay() {
+      for (const ev of early.splice(0)) {
+        const again = ev.type === 'message' ? new MessageEvent('message', { data: ev.data })
+          : ev.type === 'error' ? new ErrorEvent('error', { message: ev.message || '' })
+          : new Event(ev.type);
+        worker.dispatchEvent(again);
+      }
+    },
+  };
+}
+
 if (!tag) {
   fail('the boot tag with the file names is missing (build with `trunk build`)');
 } else {
   try {
+    startWorkerEarly();
     const glue = await import(tag.dataset.aeropadJs);
     await glue.default({ module_or_path: tag.dataset.aeropadWasm });
     boot.ok();

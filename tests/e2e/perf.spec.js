@@ -27,3 +27,33 @@ test('issue13_the_step_animation_stands_still_while_the_lab_is_off_screen', asyn
   await page.locator('#lab').scrollIntoViewIfNeeded();
   await expect.poll(() => stepT(page)).toBeGreaterThan(stopped);
 });
+
+test('issue13_the_model_worker_boot_js_started_is_the_one_the_page_uses', async ({ page }) => {
+  // web/boot.js starts the model worker before the page's wasm; the page adopts it as
+  // worker number 1 instead of starting a second one.
+  const workers = [];
+  page.on('worker', (w) => workers.push(w.url()));
+  // Who constructs each Worker: the script on top of the stack.
+  await page.addInitScript(() => {
+    const Native = window.Worker;
+    window.__workerCallers = [];
+    window.Worker = function (url, opts) {
+      const caller = (new Error().stack || '').split('\n').slice(2).find((l) => /\.js/.test(l)) || '';
+      window.__workerCallers.push([String(url), caller]);
+      return new Native(url, opts);
+    };
+    window.Worker.prototype = Native.prototype;
+  });
+  await openApp(page, '/');
+  await waitIdle(page);
+  await expect(page.locator('body')).toHaveAttribute('data-worker-gen', '1');
+  expect(workers.filter((u) => u.endsWith('/aeropad-worker_loader.js')), 'one model worker').toHaveLength(1);
+  expect(await page.evaluate(() => 'aeropadEarlyWorker' in window), 'taken over by the page').toBe(false);
+  const callers = await page.evaluate(() => window.__workerCallers);
+  expect(callers, 'one worker, constructed by boot.js').toHaveLength(1);
+  expect(callers[0][1]).toContain('boot.js');
+  // It answers: a slider move redraws the curves.
+  const seq = Number(await page.locator('body').getAttribute('data-curves-seq'));
+  await page.locator('#km').fill('150000');
+  await expect.poll(async () => Number(await page.locator('body').getAttribute('data-curves-seq'))).toBeGreaterThan(seq);
+});

@@ -32,17 +32,35 @@ impl Link {
         }
     }
 
-    /// Start worker number `gen` and listen to it.
+    /// Start worker number `gen` and listen to it. Number 1 is the worker web/boot.js
+    /// started before the page's wasm, when there is one (not under the test-fault name).
     pub fn spawn(&mut self, gen: u32, d: &Dispatcher) -> JsResult<()> {
-        let opts = WorkerOptions::new();
-        opts.set_type(WorkerType::Module);
-        opts.set_name(if self.faults {
-            TEST_FAULTS_WORKER_NAME
-        } else {
-            WORKER_NAME
-        });
-        let worker = Worker::new_with_options(WORKER_URL, &opts)?;
+        let early = EarlyWorker::take();
+        let adopted = match early {
+            Some(e) if gen == 1 && !self.faults => Some(e),
+            Some(e) => {
+                e.worker.terminate();
+                None
+            }
+            None => None,
+        };
+        let worker = match &adopted {
+            Some(e) => e.worker.clone(),
+            None => {
+                let opts = WorkerOptions::new();
+                opts.set_type(WorkerType::Module);
+                opts.set_name(if self.faults {
+                    TEST_FAULTS_WORKER_NAME
+                } else {
+                    WORKER_NAME
+                });
+                Worker::new_with_options(WORKER_URL, &opts)?
+            }
+        };
         wire(&worker, gen, d)?;
+        if let Some(e) = adopted {
+            e.replay()?;
+        }
         self.worker = Some(worker);
         Ok(())
     }
@@ -63,6 +81,35 @@ impl Link {
         let value = to_js(msg).map_err(|e| JsValue::from_str(&e.to_string()))?;
         worker.post_message(&value)
     }
+}
+
+/// The worker web/boot.js started early (`window.aeropadEarlyWorker`), taken over.
+struct EarlyWorker {
+    worker: Worker,
+    handle: JsValue,
+}
+
+impl EarlyWorker {
+    /// Take it (at most once: boot.js forgets it), if boot.js started one.
+    fn take() -> Option<EarlyWorker> {
+        let handle = js_sys::Reflect::get(&js_sys::global(), &"aeropadEarlyWorker".into()).ok()?;
+        // boot.js made it with `new Worker`; not `dyn_into`, whose `instanceof Worker`
+        // fails when something (a test) wrapped `window.Worker`, which would leave
+        // the taken worker running beside a second one.
+        let worker: Worker = call(&handle, "take").ok()?.unchecked_into();
+        Some(EarlyWorker { worker, handle })
+    }
+
+    /// Deliver what the worker said before the page listened (after [`wire`]).
+    fn replay(&self) -> JsResult<()> {
+        call(&self.handle, "replay").map(|_| ())
+    }
+}
+
+/// Call method `name` of `obj` without arguments.
+fn call(obj: &JsValue, name: &str) -> JsResult<JsValue> {
+    let f: js_sys::Function = js_sys::Reflect::get(obj, &name.into())?.dyn_into()?;
+    f.call0(obj)
 }
 
 /// Worker `gen`'s events as messages.
