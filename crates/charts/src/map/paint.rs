@@ -178,26 +178,6 @@ impl<DB: DrawingBackend> Painter<'_, DB> {
         }
         Ok(())
     }
-}
-
-/// The part of segment p → q with l ≤ x ≤ r.
-fn clip_x(p: (f64, f64), q: (f64, f64), l: f64, r: f64) -> Option<((f64, f64), (f64, f64))> {
-    let at = |x: f64| {
-        if q.0 == p.0 {
-            p.1
-        } else {
-            p.1 + (x - p.0) / (q.0 - p.0) * (q.1 - p.1)
-        }
-    };
-    let (x0, x1) = (p.0.min(q.0).max(l), p.0.max(q.0).min(r));
-    if !(x0 <= x1) {
-        return None;
-    }
-    let (a, b) = if p.0 <= q.0 { (x0, x1) } else { (x1, x0) };
-    Some(((a, at(a)), (b, at(b))))
-}
-
-impl<DB: DrawingBackend> Painter<'_, DB> {
     /// Crosshair at the current setting and the optimum diamond.
     fn marks(&self) -> R {
         let (root, scene, layout, style) = (self.root, self.scene, &self.layout, self.style);
@@ -254,22 +234,6 @@ impl<DB: DrawingBackend> Painter<'_, DB> {
         }
         Ok(())
     }
-}
-
-fn text_style(style: &Style, size: f64, color: RGBColor, pos: Pos) -> TextStyle<'static> {
-    let font = FontDesc::new(
-        FontFamily::SansSerif,
-        size * style.scale * style.font_factor,
-        FontStyle::Normal,
-    );
-    TextStyle {
-        font,
-        color: color.to_backend_color(),
-        pos,
-    }
-}
-
-impl<DB: DrawingBackend> Painter<'_, DB> {
     /// The colour bar at `x0`: band width from 0 to the largest band `max_band`, in the
     /// compensated colour.
     fn colour_bar(&self, max_band: f64, x0: u32) -> R {
@@ -325,5 +289,35 @@ fn band_label(v: f64) -> String {
         format!("{v:.0}")
     } else {
         format!("{v:.1}")
+    }
+}
+
+/// The part of segment p → q with l ≤ x ≤ r.
+fn clip_x(p: (f64, f64), q: (f64, f64), l: f64, r: f64) -> Option<((f64, f64), (f64, f64))> {
+    let at = |x: f64| {
+        if q.0 == p.0 {
+            p.1
+        } else {
+            p.1 + (x - p.0) / (q.0 - p.0) * (q.1 - p.1)
+        }
+    };
+    let (x0, x1) = (p.0.min(q.0).max(l), p.0.max(q.0).min(r));
+    if !(x0 <= x1) {
+        return None;
+    }
+    let (a, b) = if p.0 <= q.0 { (x0, x1) } else { (x1, x0) };
+    Some(((a, at(a)), (b, at(b))))
+}
+
+fn text_style(style: &Style, size: f64, color: RGBColor, pos: Pos) -> TextStyle<'static> {
+    let font = FontDesc::new(
+        FontFamily::SansSerif,
+        size * style.scale * style.font_factor,
+        FontStyle::Normal,
+    );
+    TextStyle {
+        font,
+        color: color.to_backend_color(),
+        pos,
     }
 }
