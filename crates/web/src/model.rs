@@ -92,8 +92,13 @@ pub struct Model {
     /// change; a new field answer draws it at once). A new curve answer does not: the
     /// drawn field stays until its own answer comes (issue 13: no heat map per drag move).
     pub pressure_dirty: bool,
-    /// The drawn curves came without their lab; a complete request follows when idle.
+    /// The drawn curves came without their lab; a complete request follows when idle
+    /// and the drag has paused ([`Model::settle`]).
     pub lab_missing: bool,
+    /// Whether a drag goes on: the lab and the pressure field wait for it to pause.
+    pub settle: crate::schedule::Settle,
+    /// The canvases a steady redraw left for the next frames (one group a frame).
+    pub after_steady: crate::effects::Draw,
     /// What the newest request's curves were computed for.
     pub requested_curves: Option<CurvesKey>,
     /// What the drawn curves were computed for.
@@ -167,6 +172,8 @@ impl Model {
             lab_dirty: true,
             pressure_dirty: true,
             lab_missing: false,
+            settle: Default::default(),
+            after_steady: Default::default(),
             requested_curves: None,
             drawn_curves: None,
             drawn_passive: None,
@@ -194,6 +201,13 @@ impl Model {
             pressure_hover: None,
             field_seq: 0,
         }
+    }
+
+    /// Whether the charts are still to change (`aria-busy`): a request is in flight or
+    /// waiting, or the drawn curves' lab (and with it their stability marks) waits for
+    /// the drag to pause.
+    pub fn charts_busy(&self) -> bool {
+        self.busy() || (self.lab_missing && self.settle.armed())
     }
 
     /// Whether a request is in flight or waiting.

@@ -205,8 +205,8 @@ fn issue13_curves_seq_counts_only_new_answers() {
     );
     assert!(fx.frame && !fx.draw.steady);
     update(&mut m, Msg::Resized);
-    let fx = update(&mut m, Msg::Frame(16.0));
-    assert!(fx.draw.steady && fx.draw.lab_frame);
+    let drawn = frames(&mut m, 16.0);
+    assert!(drawn.steady && drawn.lab_frame);
     assert_eq!((m.render_seq, m.curves_seq), (2, 1));
 }
 
@@ -367,8 +367,109 @@ fn issue13_a_new_curve_answer_leaves_the_pressure_map_as_drawn() {
         "the curves and the lab are drawn"
     );
     assert!(!pressure, "the heat map is not drawn again");
-    // A resize redraws it at the next frame.
+    // A resize redraws it at the next frames.
     update(&mut m, Msg::Resized);
-    let fx = update(&mut m, Msg::Frame(1.0e4));
-    assert!(fx.draw.steady && fx.draw.pressure);
+    let drawn = frames(&mut m, 1.0e4);
+    assert!(drawn.steady && drawn.pressure);
+}
+
+#[test]
+fn issue13_a_drag_holds_back_the_lab_and_the_field_until_it_pauses() {
+    use crate::schedule::SETTLE_MS;
+    let (mut m, first) = started();
+    // The page's first curves: their lab follows at once (no drag yet).
+    let fx = answer(&mut m, &first);
+    assert!(
+        only_solve(&fx).lab.is_some(),
+        "the first lab is not held back"
+    );
+    let asked = settle_fields(&mut m, &only_solve(&fx));
+    answer_field(&mut m, &asked[0]);
+    let km = key_index("km");
+    let mut moved = m.now_ms + 5000.0;
+    let mut timers = 0;
+    for i in 0..5 {
+        // A move every 16 ms; its curves come back 6 ms later.
+        m.now_ms = moved;
+        let value = 1.2e5 + 1.0e4 * f64::from(i);
+        let req = only_solve(&update(&mut m, Msg::Range { key: km, value }));
+        assert!(req.lab.is_none(), "a move asks for its curves alone");
+        m.now_ms += 6.0;
+        let fx = answer(&mut m, &req);
+        assert!(fx.draw.steady, "each move's curves are drawn");
+        assert!(
+            fx.post.is_empty(),
+            "no lab, no field between two moves: {fx:?}"
+        );
+        timers += fx.timers.iter().filter(|(_, t)| *t == Msg::Settled).count();
+        moved += 16.0;
+    }
+    assert_eq!(timers, 1, "one pause timer for the whole drag");
+    assert!(
+        m.charts_busy(),
+        "aria-busy: the lab and its marks are still to come"
+    );
+    let last = moved - 16.0;
+    // The timer fires before the pause is long enough (it was armed at the first move):
+    // it waits again.
+    m.now_ms = last + 50.0;
+    let fx = update(&mut m, Msg::Settled);
+    assert!(fx.post.is_empty());
+    assert_eq!(fx.timers, vec![(SETTLE_MS - 50.0, Msg::Settled)]);
+    // The drag has paused: the lab, then the field of the new operating point.
+    m.now_ms = last + SETTLE_MS;
+    let fx = update(&mut m, Msg::Settled);
+    let req = only_solve(&fx);
+    assert!(req.lab.is_some(), "the lab comes once the drag pauses");
+    assert_eq!(req.params.km, m.state.params.km);
+    let again = settle_fields(&mut m, &req);
+    assert_eq!(again.len(), 1, "then the field");
+    assert_eq!(again[0].params.km, m.state.params.km);
+}
+
+#[test]
+fn issue13_the_lab_and_the_pressure_map_are_drawn_a_frame_after_the_curves() {
+    let (mut m, first) = started();
+    let fx = answer(&mut m, &first);
+    let with_lab = only_solve(&fx);
+    let fx = answer(&mut m, &with_lab);
+    assert!(m.lab.is_some());
+    assert!(fx.draw.steady, "the curves are drawn at once");
+    assert!(
+        !fx.draw.lab_frame && !fx.draw.dynstiff,
+        "not the lab in the same task"
+    );
+    assert!(fx.frame, "a frame is asked for");
+    // Then one canvas group a frame: the dynamic stiffness, the step charts and the
+    // schematic, then the pressure map.
+    let mut groups = Vec::new();
+    for k in 0..3 {
+        let fx = update(&mut m, Msg::Frame(50.0 + 40.0 * f64::from(k)));
+        assert!(!fx.draw.steady, "without drawing the curves again");
+        groups.push([fx.draw.dynstiff, fx.draw.lab_frame, fx.draw.pressure]);
+    }
+    assert_eq!(
+        groups[0],
+        [true, false, false],
+        "the dynamic stiffness first"
+    );
+    assert_eq!(groups[1], [false, true, false], "then the step charts");
+    assert!(!groups[2][0], "the dynamic stiffness only once");
+}
+
+/// Animation frames from `t0` (16 ms apart) while the page asks for them (at most 10):
+/// what they drew, together.
+fn frames(m: &mut Model, t0: f64) -> crate::effects::Draw {
+    let mut all = crate::effects::Draw::default();
+    for k in 0..10 {
+        let fx = update(m, Msg::Frame(t0 + 16.0 * f64::from(k)));
+        all.steady |= fx.draw.steady;
+        all.dynstiff |= fx.draw.dynstiff;
+        all.lab_frame |= fx.draw.lab_frame;
+        all.pressure |= fx.draw.pressure;
+        if !fx.frame {
+            break;
+        }
+    }
+    all
 }
