@@ -1,8 +1,9 @@
-// What the page benchmarks share (web-bench.mjs, web-bench-drag.mjs, design-bench.mjs):
-// flags, quantiles, a static server for a dist/ folder and Debian's headless Chromium.
+// What the page benchmarks share (web-bench.mjs, web-bench-drag.mjs, web-bench-film.mjs,
+// design-bench.mjs): flags, quantiles, a static server for a dist/ folder, Debian's
+// headless Chromium and the JSON result file.
 import { chromium } from '@playwright/test';
 import { spawn } from 'node:child_process';
-import { existsSync } from 'node:fs';
+import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -62,6 +63,13 @@ export async function serve(dist, port, compressed = false) {
   }
   server.kill();
   throw new Error(`static server on ${base} did not start`);
+}
+
+/** Write `value` as indented JSON to `path` (creating its folder) and say where. */
+export function writeJson(path, value) {
+  mkdirSync(dirname(path), { recursive: true });
+  writeFileSync(path, JSON.stringify(value, null, 2) + '\n');
+  console.log(`  (written to ${path})`);
 }
 
 /** Debian's Chromium, headless (CHROMIUM overrides the path). */

@@ -7,10 +7,9 @@
 //     the map computes (a fresh map per page load, moves taken only while it is < 100 %).
 // Needs a release build in dist/ and Debian's chromium.
 //   node scripts/design-bench.mjs [--port 8182] [--loads 5] [--dist dist] [--json out.json]
-import { mkdirSync, writeFileSync } from 'node:fs';
-import { dirname, join } from 'node:path';
+import { join } from 'node:path';
 import os from 'node:os';
-import { arg, launchChromium, quantile, requireBuild, root, serve } from './bench-common.mjs';
+import { arg, launchChromium, quantile, requireBuild, root, serve, writeJson } from './bench-common.mjs';
 
 const dist = arg('dist', join(root, 'dist'));
 const port = Number(arg('port', 8182));
@@ -99,9 +98,7 @@ try {
   console.log(`  one design (click → result)   ${fmt(result.design_click_to_result_ms)}`);
   console.log(`  #km → curves, map off         ${fmt(result.slider_to_curves_map_off_ms)}`);
   console.log(`  #km → curves, map computing   ${fmt(result.slider_to_curves_map_computing_ms)}`);
-  mkdirSync(dirname(jsonOut), { recursive: true });
-  writeFileSync(jsonOut, JSON.stringify(result, null, 2));
-  console.log(`  (written to ${jsonOut})`);
+  writeJson(jsonOut, result);
 } finally {
   await browser.close();
   stop();

@@ -14,9 +14,8 @@
 // Needs a release build in dist/ (trunk build --release) and Debian's chromium.
 //   node scripts/web-bench-drag.mjs [--port 8108] [--moves 40] [--throttle 1,4] [--dist dist]
 //        [--compressed] [--json bench-results/web-bench-drag.json]
-import { writeFileSync, mkdirSync } from 'node:fs';
-import { join, dirname } from 'node:path';
-import { arg, launchChromium, requireBuild, root, serve, stats } from './bench-common.mjs';
+import { join } from 'node:path';
+import { arg, launchChromium, requireBuild, root, serve, stats, writeJson } from './bench-common.mjs';
 
 // --dist: bench another build (e.g. the old main's dist, for before/after in one run).
 const dist = arg('dist', join(root, 'dist'));
@@ -197,9 +196,8 @@ try {
     runs,
     console_errors: errors,
   };
-  mkdirSync(dirname(jsonOut), { recursive: true });
-  writeFileSync(jsonOut, JSON.stringify(result, null, 2) + '\n');
   console.log(JSON.stringify(result, null, 2));
+  writeJson(jsonOut, result);
 } finally {
   await browser.close();
   stop();

@@ -10,51 +10,17 @@
 //   - ms from navigation to the first drawn curves and to the first drawn map.
 // Needs a release build in dist/ (trunk build --release) and Debian's chromium.
 //   node scripts/web-bench-film.mjs [--port 8183] [--runs 5] [--json out.json]
-import { chromium } from '@playwright/test';
-import { spawn } from 'node:child_process';
-import { writeFileSync, mkdirSync, existsSync } from 'node:fs';
-import { join, dirname } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
+import { arg, launchChromium, requireBuild, root, serve, stats, writeJson } from './bench-common.mjs';
 
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const dist = join(root, 'dist');
-const arg = (name, dflt) => {
-  const i = process.argv.indexOf(`--${name}`);
-  return i > 0 && process.argv[i + 1] !== undefined ? process.argv[i + 1] : dflt;
-};
 const port = Number(arg('port', 8183));
 const runs = Number(arg('runs', 5));
 const jsonOut = arg('json', join(root, 'bench-results', 'web-bench-film.json'));
 
-if (!existsSync(join(dist, 'index.html'))) {
-  console.error('web-bench-film: dist/index.html is missing: run `trunk build --release` first');
-  process.exit(2);
-}
-
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = (s.length - 1) / 2;
-  return (s[Math.floor(m)] + s[Math.ceil(m)]) / 2;
-};
-const stats = (xs) => ({ n: xs.length, median: median(xs), min: Math.min(...xs), max: Math.max(...xs) });
-
-const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', dist], {
-  stdio: 'ignore',
-});
-const base = `http://127.0.0.1:${port}/`;
-for (let i = 0; ; i++) {
-  try {
-    if ((await fetch(base + 'index.html')).ok) break;
-  } catch { /* not up yet */ }
-  if (i > 100) throw new Error(`static server on ${base} did not start`);
-  await new Promise((r) => setTimeout(r, 100));
-}
-
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  headless: true,
-  args: ['--disable-gpu', '--no-first-run', '--disable-background-networking'],
-});
+requireBuild(dist, 'web-bench-film');
+const { base, stop } = await serve(dist, port);
+const browser = await launchChromium();
 
 // performance.now() of the first drawn curves and the first drawn map.
 const probe = () => {
@@ -125,10 +91,8 @@ try {
     console.log(`${name}: primary curve ${f(s.primary_ms)}; whole answer ${f(s.worker_ms)}; `
       + `field ${f(s.field_ms)}; first curves at ${f(s.first_curves_ms)}, first map at ${f(s.first_map_ms)}`);
   }
+  writeJson(jsonOut, out);
 } finally {
   await browser.close();
-  server.kill();
+  stop();
 }
-mkdirSync(dirname(jsonOut), { recursive: true });
-writeFileSync(jsonOut, JSON.stringify(out, null, 2));
-console.log(`written ${jsonOut}`);

@@ -7,10 +7,10 @@
 //   - gzip -9 size of dist's wasm + js.
 // Needs a release build in dist/ (trunk build --release) and Debian's chromium.
 //   node scripts/web-bench.mjs [--port 8181] [--moves 50] [--loads 5] [--dpr 1] [--json out.json]
-import { readdirSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
-import { join, dirname } from 'node:path';
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { arg, launchChromium, requireBuild, root, serve, stats } from './bench-common.mjs';
+import { arg, launchChromium, requireBuild, root, serve, stats, writeJson } from './bench-common.mjs';
 
 const dist = join(root, 'dist');
 const port = Number(arg('port', 8181));
@@ -170,9 +170,7 @@ try {
   for (const s of sizes) console.log(`    ${s.file.padEnd(40)} ${(s.bytes / 1024).toFixed(1).padStart(7)} KiB  gzip ${(s.gzip / 1024).toFixed(1).padStart(6)} KiB`);
   console.log(`  status line: ${status}`);
   if (errors.length) console.log(`  console errors: ${errors.join(' | ')}`);
-  mkdirSync(dirname(jsonOut), { recursive: true });
-  writeFileSync(jsonOut, JSON.stringify(result, null, 2));
-  console.log(`  (written to ${jsonOut})`);
+  writeJson(jsonOut, result);
 } finally {
   await browser.close();
   stop();

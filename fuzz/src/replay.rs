@@ -50,19 +50,24 @@ fn failures(files: &[(String, Vec<u8>)], check: Check) -> Vec<String> {
         .collect()
 }
 
+/// Run `check` on each input and fail naming every failure: "N of M `inputs` `fail`".
+fn assert_none_fail(files: &[(String, Vec<u8>)], check: Check, inputs: &str, fail: &str) {
+    let bad = failures(files, check);
+    assert!(
+        bad.is_empty(),
+        "{} of {} {inputs} {fail}:\n{}",
+        bad.len(),
+        files.len(),
+        bad.join("\n")
+    );
+}
+
 /// Every kept input of `dir` (not `open-*`) satisfies `check`; there is at least one.
 pub fn assert_kept_hold(dir: &Path, check: Check) {
     let files = inputs(dir, false);
     assert!(!files.is_empty(), "no kept inputs in {}", dir.display());
-    let bad = failures(&files, check);
-    assert!(
-        bad.is_empty(),
-        "{} of {} kept inputs in {} fail:\n{}",
-        bad.len(),
-        files.len(),
-        dir.display(),
-        bad.join("\n")
-    );
+    let inputs = format!("kept inputs in {}", dir.display());
+    assert_none_fail(&files, check, &inputs, "fail");
 }
 
 /// Every input of `dir` named `prefix*` (an `open-…` prefix: one known bug) satisfies
@@ -79,13 +84,6 @@ pub fn assert_open_fixed(dir: &Path, prefix: &str, check: Check) {
         "no {prefix}* inputs in {}",
         dir.display()
     );
-    let bad = failures(&files, check);
-    assert!(
-        bad.is_empty(),
-        "{} of {} open inputs in {} still fail:\n{}",
-        bad.len(),
-        files.len(),
-        dir.display(),
-        bad.join("\n")
-    );
+    let inputs = format!("open inputs in {}", dir.display());
+    assert_none_fail(&files, check, &inputs, "still fail");
 }

@@ -2,20 +2,13 @@
 // violation of any impact on the default page and on a teaching link, at desktop and
 // phone sizes. The wrapper injects axe past the page's strict CSP itself.
 import { test, expect } from '@playwright/test';
-import AxeBuilder from '@axe-core/playwright';
-import { waitForRender, waitIdle } from './helpers.js';
-
-/** Violations as short lines (rule, impact, first target): readable test failures. */
-function summary(violations) {
-  return violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
-}
+import { axeViolations, waitForRender, waitIdle } from './helpers.js';
 
 async function axe(page, path) {
   await page.goto(path);
   await waitForRender(page, 0);
   await waitIdle(page);
-  const results = await new AxeBuilder({ page }).analyze();
-  return summary(results.violations);
+  return axeViolations(page);
 }
 
 const PAGES = [

@@ -1,9 +1,8 @@
 // Issue 15 (page side): embed mode (?embed=1), chart descriptions, "Show as table",
 // SVG export, and axe on the embed page.
 import { test, expect } from '@playwright/test';
-import AxeBuilder from '@axe-core/playwright';
 import { readFile } from 'node:fs/promises';
-import { openApp, waitForRender, waitIdle, renderSeq, downloadCsv, CHART_IDS } from './helpers.js';
+import { axeViolations, openApp, waitForRender, waitIdle, renderSeq, downloadCsv, CHART_IDS } from './helpers.js';
 
 test('issue15 ?embed=1 shows the four charts and the two sliders only, and links to the full app', async ({ page }) => {
   await openApp(page, '/?embed=1&preset=fig11');
@@ -119,8 +118,7 @@ test('issue15 axe: zero violations on the embed page', async ({ page }) => {
   await page.goto('/?embed=1&preset=fig11');
   await waitForRender(page, 0);
   await waitIdle(page);
-  const results = await new AxeBuilder({ page }).analyze();
-  expect(results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
+  expect(await axeViolations(page)).toEqual([]);
 });
 
 test('issue15 the live region speaks the operating point after the slider stops, not on input', async ({ page }) => {

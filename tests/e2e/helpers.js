@@ -1,7 +1,18 @@
 // Shared helpers of the end-to-end tests: console-error collection, the
-// data-render-seq test hook, canvas pixel sampling and CSV downloads.
+// data-render-seq test hook, canvas pixel sampling, CSV downloads and axe-core.
 import { expect } from '@playwright/test';
+import AxeBuilder from '@axe-core/playwright';
 import { readFile } from 'node:fs/promises';
+
+/**
+ * The page's axe-core violations as short lines (rule, impact, targets), for readable
+ * failures: `expect(await axeViolations(page)).toEqual([])`. The wrapper injects axe
+ * past the page's strict CSP itself.
+ */
+export async function axeViolations(page) {
+  const results = await new AxeBuilder({ page }).analyze();
+  return results.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+}
 
 /** Collect console errors and uncaught page errors (from the page and its worker). */
 export function watchErrors(page) {

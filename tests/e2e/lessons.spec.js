@@ -4,12 +4,11 @@
 // CLI's value at the same state; presenter mode fits one 1920×1080 screen in large type
 // at every step; links open steps, Copy link gives them, bad links are named alerts.
 import { test, expect } from '@playwright/test';
-import AxeBuilder from '@axe-core/playwright';
 import { execFileSync } from 'node:child_process';
 import { readFileSync, readdirSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { watchErrors, waitIdle } from './helpers.js';
+import { axeViolations, watchErrors, waitIdle } from './helpers.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const LESSONS = readdirSync(path.join(ROOT, 'lessons'))
@@ -166,8 +165,7 @@ test('issue14 axe: zero violations inside a lesson, question and answer shown', 
   await stepText(page, 1);
   await page.locator('#lesson-show-answer').click();
   await waitIdle(page);
-  const results = await new AxeBuilder({ page }).analyze();
-  expect(results.violations.map((v) => `${v.id}: ${v.nodes.map((x) => x.target.join(' ')).join(', ')}`)).toEqual([]);
+  expect(await axeViolations(page)).toEqual([]);
 });
 
 test.describe('presenter', () => {
@@ -215,7 +213,6 @@ test.describe('presenter', () => {
     await page.goto('/?lesson=tuning&step=2&presenter=1');
     await stepText(page, 2);
     await waitIdle(page);
-    const results = await new AxeBuilder({ page }).analyze();
-    expect(results.violations.map((v) => `${v.id}: ${v.nodes.map((x) => x.target.join(' ')).join(', ')}`)).toEqual([]);
+    expect(await axeViolations(page)).toEqual([]);
   });
 });

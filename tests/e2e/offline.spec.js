@@ -81,32 +81,32 @@ test.describe('issue15 single offline file', () => {
 });
 
 test.describe('issue15 a page that cannot start says so', () => {
+  /** The plain boot message is shown saying `says`, and the status line stops loading. */
+  async function bootAlert(page, says) {
+    const alert = page.locator('#boot-alert');
+    await expect(alert).toBeVisible();
+    await expect(alert).toContainText(says);
+    await expect(page.locator('#status')).not.toHaveText('Loading…');
+    return alert;
+  }
+
   test('issue15 dist/index.html opened from file:// shows the plain message', async ({ page }) => {
     await page.goto(pathToFileURL(path.join(dist, 'index.html')).href);
-    const alert = page.locator('#boot-alert');
-    await expect(alert).toBeVisible();
-    await expect(alert).toContainText('opened as a file');
+    const alert = await bootAlert(page, 'opened as a file');
     await expect(alert.locator('a[href="aeropad-offline.html"]')).toBeVisible();
     await expect(alert).toContainText('python3 -m http.server');
-    await expect(page.locator('#status')).not.toHaveText('Loading…');
   });
 
-  test('issue15 a page whose wasm cannot load shows the message', async ({ page }) => {
-    await page.route('**/*.wasm', (route) => route.abort());
-    await page.goto('/');
-    const alert = page.locator('#boot-alert');
-    await expect(alert).toBeVisible();
-    await expect(alert).toContainText('WebAssembly could not be loaded');
-    await expect(page.locator('#status')).not.toHaveText('Loading…');
-  });
-
-  test('issue15 a blocked boot module shows the message', async ({ page }) => {
-    await page.route('**/boot.js', (route) => route.abort());
-    await page.goto('/');
-    const alert = page.locator('#boot-alert');
-    await expect(alert).toBeVisible();
-    await expect(alert).toContainText('start-up script');
-  });
+  for (const [what, blocked, says] of [
+    ['a page whose wasm cannot load', '**/*.wasm', 'WebAssembly could not be loaded'],
+    ['a blocked boot module', '**/boot.js', 'start-up script'],
+  ]) {
+    test(`issue15 ${what} shows the message`, async ({ page }) => {
+      await page.route(blocked, (route) => route.abort());
+      await page.goto('/');
+      await bootAlert(page, says);
+    });
+  }
 });
 
 test.describe('issue15 service worker', () => {

@@ -35,15 +35,15 @@ impl ParamFlags {
     pub fn preset(&self) -> Result<Option<presets::Preset>, CliError> {
         match &self.preset {
             None => Ok(None),
-            Some(name) => presets::preset(name)
-                .map(Some)
-                .ok_or_else(|| CliError::Input {
-                    flag: "--preset",
-                    rule: format!(
+            Some(name) => presets::preset(name).map(Some).ok_or_else(|| {
+                CliError::input(
+                    "--preset",
+                    format!(
                         "unknown preset `{name}` (known: {})",
                         presets::NAMES.join(", ")
                     ),
-                }),
+                )
+            }),
         }
     }
 

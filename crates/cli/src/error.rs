@@ -41,6 +41,14 @@ pub enum CliError {
 }
 
 impl CliError {
+    /// [`CliError::Input`]: `flag` breaks `rule`.
+    pub fn input(flag: &'static str, rule: impl Into<String>) -> CliError {
+        CliError::Input {
+            flag,
+            rule: rule.into(),
+        }
+    }
+
     /// The process exit code: 2 for bad input and model errors, 1 for a write failure,
     /// 0 for a closed pipe (`aeropad curve | head` is not an error).
     pub fn exit_code(&self) -> u8 {
@@ -84,10 +92,7 @@ mod tests {
 
     #[test]
     fn exit_codes() {
-        let e = CliError::Input {
-            flag: "--load",
-            rule: "x".into(),
-        };
+        let e = CliError::input("--load", "x");
         assert_eq!(e.exit_code(), 2);
         let e = CliError::Io(io::Error::from(io::ErrorKind::BrokenPipe));
         assert_eq!(e.exit_code(), 0);
@@ -97,10 +102,7 @@ mod tests {
 
     #[test]
     fn one_line_joins_lines() {
-        let e = CliError::Input {
-            flag: "--x",
-            rule: "a\nb".into(),
-        };
+        let e = CliError::input("--x", "a\nb");
         assert_eq!(e.one_line(), "`--x`: a b");
     }
 

@@ -414,36 +414,19 @@ fn bad_subcommand_flags_exit_2_naming_the_flag() {
     bad(&["point", "--load", "1e6"], "--load");
     bad(&["point", "--load", "-5"], "--load");
     bad(&["partials", "--p1-mpa", "0.45", "--x-um", "30"], "--h-um");
-    bad(
-        &[
-            "partials", "--h-um", "-1", "--p1-mpa", "0.45", "--x-um", "30",
-        ],
-        "--h-um",
-    );
-    bad(
-        &[
-            "partials", "--h-um", "12", "--p1-mpa", "0.6", "--x-um", "30",
-        ],
-        "--p1-mpa",
-    );
-    bad(
-        &[
-            "partials", "--h-um", "12", "--p1-mpa", "0.05", "--x-um", "30",
-        ],
-        "--p1-mpa",
-    );
-    bad(
-        &[
-            "partials", "--h-um", "12", "--p1-mpa", "0.45", "--x-um", "0",
-        ],
-        "--x-um",
-    );
-    bad(
-        &[
-            "partials", "--h-um", "inf", "--p1-mpa", "0.45", "--x-um", "30",
-        ],
-        "--h-um",
-    );
+    // One bad value of h, P1 (above Ps, below Pa) or x names its own flag.
+    for (h, p1, x, flag) in [
+        ("-1", "0.45", "30", "--h-um"),
+        ("12", "0.6", "30", "--p1-mpa"),
+        ("12", "0.05", "30", "--p1-mpa"),
+        ("12", "0.45", "0", "--x-um"),
+        ("inf", "0.45", "30", "--h-um"),
+    ] {
+        bad(
+            &["partials", "--h-um", h, "--p1-mpa", p1, "--x-um", x],
+            flag,
+        );
+    }
     bad(&["tune"], "--xn");
     let line = bad(&["tune", "--xn", "-25", "--km", "3e5"], "--xn");
     assert!(line.contains("--km"), "{line}");

@@ -73,17 +73,12 @@ fn issue10_design_impossible_inputs_name_the_flag() {
 
 #[test]
 fn issue10_map_csv_has_the_columns_and_one_row_per_cell() {
+    // The columns the README promises, in its words.
+    const DOCUMENTED: &str = "km_n_per_m,xn_um,class,band_n,band_lo_n,band_hi_n,band_h_um";
+    assert!(include_str!("../../../README.md").contains(DOCUMENTED));
     let out = ok(&["map", "--cells", "6"]);
     let csv = Csv::parse(&out);
-    for c in [
-        "km_n_per_m",
-        "xn_um",
-        "class",
-        "band_n",
-        "band_lo_n",
-        "band_hi_n",
-        "band_h_um",
-    ] {
+    for c in DOCUMENTED.split(',') {
         csv.col(c);
     }
     assert_eq!(csv.rows.len(), 36);

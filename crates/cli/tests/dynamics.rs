@@ -71,21 +71,19 @@ fn step_prints_the_transient_and_settles_at_the_static_gap() {
     assert!(f_ext.iter().all(|f| *f == 100.0));
 }
 
+/// `aeropad step` from 120 N at fig11 with a 600 N step (the pad lands within 1 ms),
+/// plus `extra` flags: (stdout, stderr).
+fn touchdown(extra: &[&str]) -> (String, String) {
+    let args = [
+        "step", "--preset", "fig11", "--load", "120", "--step", "600",
+    ];
+    let duration = ["--duration", "0.001"];
+    ok(&[&args[..], &duration, extra].concat())
+}
+
 #[test]
 fn step_touchdown_ends_with_the_contact_row_and_says_so() {
-    let (out, err) = ok(&[
-        "step",
-        "--preset",
-        "fig11",
-        "--load",
-        "120",
-        "--step",
-        "600",
-        "--duration",
-        "0.001",
-        "--samples",
-        "101",
-    ]);
+    let (out, err) = touchdown(&["--samples", "101"]);
     let csv = Csv::parse(&out);
     let t = csv.num("t_s");
     let h = csv.num("h_um");
@@ -106,36 +104,22 @@ fn step_touchdown_ends_with_the_contact_row_and_says_so() {
         "stderr names the contact time {tc}: {err}"
     );
     // A contact height given as a flag is the one used.
-    let (out, err) = ok(&[
-        "step",
-        "--preset",
-        "fig11",
-        "--load",
-        "120",
-        "--step",
-        "600",
-        "--duration",
-        "0.001",
-        "--hc",
-        "2",
-    ]);
+    let (out, err) = touchdown(&["--hc", "2"]);
     let csv = Csv::parse(&out);
     assert_eq!(*csv.num("h_um").last().unwrap(), 2.0);
     assert!(err.contains("touchdown"));
 }
 
+/// `aeropad stability` with `flags`, as JSON.
+fn stability(flags: &[&str]) -> Value {
+    let (out, _) = ok(&[&["stability"][..], flags].concat());
+    serde_json::from_str(&out).expect("JSON")
+}
+
 #[test]
 fn stability_reports_eigenvalues_and_the_critical_mass() {
-    let (out, _) = ok(&[
-        "stability",
-        "--preset",
-        "fig11",
-        "--load",
-        "120",
-        "--mass",
-        "0.5",
-    ]);
-    let v: Value = serde_json::from_str(&out).expect("JSON");
+    let at_mass = |kg| stability(&["--preset", "fig11", "--load", "120", "--mass", kg]);
+    let v = at_mass("0.5");
     let eig = v["eigenvalues"].as_array().expect("eigenvalues");
     assert_eq!(eig.len(), 4);
     for z in eig {
@@ -151,22 +135,12 @@ fn stability_reports_eigenvalues_and_the_critical_mass() {
         .expect("note")
         .contains("unstable above"));
     // Heavier than the critical mass: unstable, same critical mass.
-    let (out, _) = ok(&[
-        "stability",
-        "--preset",
-        "fig11",
-        "--load",
-        "120",
-        "--mass",
-        "5",
-    ]);
-    let heavy: Value = serde_json::from_str(&out).expect("JSON");
+    let heavy = at_mass("5");
     assert_eq!(heavy["stable"], false);
     assert_eq!(heavy["critical_mass_kg"], v["critical_mass_kg"]);
     // No crossing in [0.01, 100] kg: null with a note, either way.
     for (load, word) in [("20", "stable for all"), ("200", "unstable for all")] {
-        let (out, _) = ok(&["stability", "--v1", "1", "--load", load]);
-        let v: Value = serde_json::from_str(&out).expect("JSON");
+        let v = stability(&["--v1", "1", "--load", load]);
         assert!(v["critical_mass_kg"].is_null(), "{v}");
         assert!(
             v["critical_mass_note"]

@@ -5,13 +5,21 @@ use aeropad_model::film2d::{solve_field, DEFAULT_CELL};
 use aeropad_model::Params;
 use common::{bad, ok, Csv};
 
-fn json(args: &[&str]) -> serde_json::Value {
-    serde_json::from_str(&ok(args)).expect("json")
+/// The flags of the README's point: h = 12 µm, P1 = 0.45 MPa.
+const AT: [&str; 5] = ["field", "--h-um", "12", "--p1-mpa", "0.45"];
+
+/// `aeropad field` at [`AT`] with `extra` flags: its stdout.
+fn field(extra: &[&str]) -> String {
+    ok(&[&AT[..], extra].concat())
+}
+
+fn json(extra: &[&str]) -> serde_json::Value {
+    serde_json::from_str(&field(extra)).expect("json")
 }
 
 #[test]
 fn field_json_has_every_column_and_matches_the_model() {
-    let v = json(&["field", "--h-um", "12", "--p1-mpa", "0.45"]);
+    let v = json(&[]);
     let s = solve_field(&Params::default(), 0.45e6, 12e-6, DEFAULT_CELL).expect("model");
     for (k, want) in [
         ("load_n", s.load),
@@ -33,23 +41,13 @@ fn field_json_has_every_column_and_matches_the_model() {
     assert!((nl - s.flow / rho_anr * 6e4).abs() < 1e-9 * nl);
     // 120 × 60 cells on the quarter pad at 0.25 mm.
     assert_eq!(v["cells"].as_u64(), Some(7200));
-    let coarse = json(&[
-        "field",
-        "--h-um",
-        "12",
-        "--p1-mpa",
-        "0.45",
-        "--cell-mm",
-        "0.5",
-    ]);
+    let coarse = json(&["--cell-mm", "0.5"]);
     assert_eq!(coarse["cells"].as_u64(), Some(1800));
 }
 
 #[test]
 fn field_takes_model_keys() {
-    let deep = json(&[
-        "field", "--h-um", "12", "--p1-mpa", "0.45", "--hg", "1", "--wg", "2",
-    ]);
+    let deep = json(&["--hg", "1", "--wg", "2"]);
     let l = deep["l_factor_2d"].as_f64().expect("L");
     assert!(
         l > 0.999,
@@ -59,16 +57,7 @@ fn field_takes_model_keys() {
 
 #[test]
 fn field_grid_is_the_whole_pad_as_csv() {
-    let text = ok(&[
-        "field",
-        "--h-um",
-        "12",
-        "--p1-mpa",
-        "0.45",
-        "--cell-mm",
-        "0.5",
-        "--grid",
-    ]);
+    let text = field(&["--cell-mm", "0.5", "--grid"]);
     let csv = Csv::parse(&text);
     assert_eq!(csv.cols, ["x_mm", "y_mm", "p_pa"]);
     assert_eq!(csv.rows.len(), 121 * 61);
@@ -94,7 +83,7 @@ fn field_grid_is_the_whole_pad_as_csv() {
 
 #[test]
 fn field_bad_inputs_exit_2_naming_the_flag() {
-    // (the arguments after `field --h-um 12 --p1-mpa 0.45`, the flag the line must name)
+    // (the arguments after [`AT`], the flag the line must name)
     let on_default_point: [(&[&str], &str); 4] = [
         (&["--cell-mm", "0.3"], "--cell-mm"),
         (&["--cell-mm", "0"], "--cell-mm"),
@@ -102,9 +91,7 @@ fn field_bad_inputs_exit_2_naming_the_flag() {
         (&["--sup-a", "70"], "sup_a"),
     ];
     for (extra, flag) in on_default_point {
-        let mut args = vec!["field", "--h-um", "12", "--p1-mpa", "0.45"];
-        args.extend_from_slice(extra);
-        bad(&args, flag);
+        bad(&[&AT[..], extra].concat(), flag);
     }
     bad(&["field", "--h-um", "0", "--p1-mpa", "0.45"], "--h-um");
     bad(&["field", "--h-um", "-3", "--p1-mpa", "0.45"], "--h-um");

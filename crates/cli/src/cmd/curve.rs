@@ -49,17 +49,10 @@ impl CurveArgs {
     /// Trace the curve(s) and write the CSV.
     pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
         if self.passive && self.method == Method::Paper {
-            return Err(CliError::Input {
-                flag: "--method",
-                rule: "the paper's procedure traces the valve-fed pad only; drop --passive or use --method fast"
-                    .into(),
-            });
+            return Err(CliError::input("--method", "the paper's procedure traces the valve-fed pad only; drop --passive or use --method fast"));
         }
         if self.film == Film::Reynolds && (self.passive || self.method == Method::Paper) {
-            return Err(CliError::Input {
-                flag: "--film",
-                rule: "the 2-D film traces the valve-fed curve by the fast sweep only; drop --passive and --method paper".into(),
-            });
+            return Err(CliError::input("--film", "the 2-D film traces the valve-fed curve by the fast sweep only; drop --passive and --method paper"));
         }
         if self.family {
             let curves = self

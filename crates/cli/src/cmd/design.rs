@@ -114,14 +114,8 @@ impl DesignArgs {
         };
         let d = design(&params, &req).map_err(|e| match (flag_of(e.field()), e) {
             (_, DesignError::Solve(s)) => CliError::Solve(s),
-            (Some(flag), e) => CliError::Input {
-                flag,
-                rule: e.to_string(),
-            },
-            (None, e) => CliError::Input {
-                flag: "--load-max",
-                rule: e.to_string(),
-            },
+            (Some(flag), e) => CliError::input(flag, e.to_string()),
+            (None, e) => CliError::input("--load-max", e.to_string()),
         })?;
         write_json(out, &DesignRecord::new(&params, &d, &req, self.tol_um)?)
     }

@@ -63,17 +63,11 @@ pub fn film_error(e: Film2dError) -> CliError {
         _ => {
             return match e {
                 Film2dError::Solve(s) => CliError::Solve(s),
-                other => CliError::Input {
-                    flag: "--film",
-                    rule: other.to_string(),
-                },
+                other => CliError::input("--film", other.to_string()),
             }
         }
     };
-    CliError::Input {
-        flag,
-        rule: e.to_string(),
-    }
+    CliError::input(flag, e.to_string())
 }
 
 /// `lumped` or `reynolds` (the value parser of `--film`).
@@ -87,13 +81,13 @@ impl FieldArgs {
         let params = self.params.resolve()?;
         let p1 = self.p1_mpa * 1e6;
         if !(p1 > params.pa) {
-            return Err(CliError::Input {
-                flag: "--p1-mpa",
-                rule: format!(
+            return Err(CliError::input(
+                "--p1-mpa",
+                format!(
                     "P1 must exceed the ambient pressure Pa = {} MPa",
                     params.pa * 1e-6
                 ),
-            });
+            ));
         }
         let s =
             solve_field(&params, p1, self.h_um * 1e-6, self.cell_mm * 1e-3).map_err(film_error)?;

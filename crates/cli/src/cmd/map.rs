@@ -75,10 +75,10 @@ impl MapArgs {
     pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
         let params = self.params.resolve()?;
         if self.tol_um <= 0.0 {
-            return Err(CliError::Input {
-                flag: "--tol-um",
-                rule: format!("must be > 0 µm (got {})", self.tol_um),
-            });
+            return Err(CliError::input(
+                "--tol-um",
+                format!("must be > 0 µm (got {})", self.tol_um),
+            ));
         }
         let spec = MapSpec {
             delta: self.tol_um * 1e-6,

@@ -63,31 +63,31 @@ impl PartialsArgs {
     pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
         let params = self.params.resolve()?;
         if self.h_um <= 0.0 {
-            return Err(CliError::Input {
-                flag: "--h-um",
-                rule: format!("the gap must be > 0 µm, got {}", self.h_um),
-            });
+            return Err(CliError::input(
+                "--h-um",
+                format!("the gap must be > 0 µm, got {}", self.h_um),
+            ));
         }
         if self.x_um <= 0.0 {
-            return Err(CliError::Input {
-                flag: "--x-um",
-                rule: format!(
+            return Err(CliError::input(
+                "--x-um",
+                format!(
                     "the membrane–nozzle distance must be > 0 µm, got {}",
                     self.x_um
                 ),
-            });
+            ));
         }
         let p1 = self.p1_mpa * 1e6;
         if !(p1 > params.pa && p1 < params.ps) {
-            return Err(CliError::Input {
-                flag: "--p1-mpa",
-                rule: format!(
+            return Err(CliError::input(
+                "--p1-mpa",
+                format!(
                     "P1 = {} MPa must lie strictly between Pa = {} MPa and Ps = {} MPa",
                     self.p1_mpa,
                     format_number(params.pa * 1e-6),
                     format_number(params.ps * 1e-6)
                 ),
-            });
+            ));
         }
         let x = self.x_um * 1e-6;
         let d = partials(&params, p1, self.h_um * 1e-6, x)?;

@@ -24,10 +24,7 @@ impl PointArgs {
     pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
         let params = self.params.resolve()?;
         let p = point_at_load(&params, self.load).map_err(|e| match e {
-            e @ SolveError::LoadOutOfRange { .. } => CliError::Input {
-                flag: "--load",
-                rule: e.to_string(),
-            },
+            e @ SolveError::LoadOutOfRange { .. } => CliError::input("--load", e.to_string()),
             e => CliError::Solve(e),
         })?;
         write_json(out, &PointRecord::from_point(&params, &p)?)

@@ -66,19 +66,12 @@ pub struct StepArgs {
 pub fn cli_error(e: DynamicsError) -> CliError {
     match e {
         DynamicsError::Solve(SolveError::Param(p)) => CliError::Param(p),
-        DynamicsError::Solve(e @ SolveError::LoadOutOfRange { .. }) => CliError::Input {
-            flag: "--load",
-            rule: e.to_string(),
-        },
+        DynamicsError::Solve(e @ SolveError::LoadOutOfRange { .. }) => {
+            CliError::input("--load", e.to_string())
+        }
         DynamicsError::Solve(e) => CliError::Solve(e),
-        DynamicsError::Config { field, rule } => CliError::Input {
-            flag: flag_of(field),
-            rule: rule.to_string(),
-        },
-        e @ DynamicsError::TooManySteps { .. } => CliError::Input {
-            flag: "--duration",
-            rule: e.to_string(),
-        },
+        DynamicsError::Config { field, rule } => CliError::input(flag_of(field), rule.to_string()),
+        e @ DynamicsError::TooManySteps { .. } => CliError::input("--duration", e.to_string()),
         DynamicsError::StepUnderflow { .. } | DynamicsError::Diverged { .. } => {
             CliError::Solve(SolveError::NoConvergence {
                 what: "transient integration (step size underflow)",

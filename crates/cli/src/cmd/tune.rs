@@ -52,10 +52,7 @@ impl TuneArgs {
             }
             write_json(out, &XnRecord { xn_um: xn * 1e6 })
         } else {
-            Err(CliError::Input {
-                flag: "--xn",
-                rule: "give exactly one of --xn or --km".into(),
-            })
+            Err(CliError::input("--xn", "give exactly one of --xn or --km"))
         }
     }
 }

@@ -405,52 +405,46 @@ fn first_order_step<F, const N: usize>(run: &Run<'_, F, N>, y0: &[f64; N], f0: &
 // ---------------------------------------------------------------------------------------
 // Dormand–Prince 5(4).
 
-// Coefficients (Hairer, Nørsett & Wanner, vol. I, table 5.2).
-const C2: f64 = 1.0 / 5.0;
-const C3: f64 = 3.0 / 10.0;
-const C4: f64 = 4.0 / 5.0;
-const C5: f64 = 8.0 / 9.0;
-const A21: f64 = 1.0 / 5.0;
-const A31: f64 = 3.0 / 40.0;
-const A32: f64 = 9.0 / 40.0;
-const A41: f64 = 44.0 / 45.0;
-const A42: f64 = -56.0 / 15.0;
-const A43: f64 = 32.0 / 9.0;
-const A51: f64 = 19372.0 / 6561.0;
-const A52: f64 = -25360.0 / 2187.0;
-const A53: f64 = 64448.0 / 6561.0;
-const A54: f64 = -212.0 / 729.0;
-const A61: f64 = 9017.0 / 3168.0;
-const A62: f64 = -355.0 / 33.0;
-const A63: f64 = 46732.0 / 5247.0;
-const A64: f64 = 49.0 / 176.0;
-const A65: f64 = -5103.0 / 18656.0;
-const A71: f64 = 35.0 / 384.0;
-const A73: f64 = 500.0 / 1113.0;
-const A74: f64 = 125.0 / 192.0;
-const A75: f64 = -2187.0 / 6784.0;
-const A76: f64 = 11.0 / 84.0;
-const E1: f64 = 71.0 / 57600.0;
-const E3: f64 = -71.0 / 16695.0;
-const E4: f64 = 71.0 / 1920.0;
-const E5: f64 = -17253.0 / 339200.0;
-const E6: f64 = 22.0 / 525.0;
-const E7: f64 = -1.0 / 40.0;
-const D1: f64 = -12715105075.0 / 11282082432.0;
-const D3: f64 = 87487479700.0 / 32700410799.0;
-const D4: f64 = -10690763975.0 / 1880347072.0;
-const D5: f64 = 701980252875.0 / 199316789632.0;
-const D6: f64 = -1453857185.0 / 822651844.0;
-const D7: f64 = 69997945.0 / 29380423.0;
+// The tableau (Hairer, Nørsett & Wanner, vol. I, table 5.2), row by row as printed: the
+// nodes c2 … c5 (stages 6 and 7 are at t + h); the rows a_i1 … a_i,i−1 of stages 2 … 7
+// (row 7 is the 5th-order solution, first same as last); the error weights e_i = b_i − b̂_i
+// and Hairer's dense-output weights d_i. k2's weight is 0 in row 7, e and d, so those
+// rows list k1, k3, k4, k5, k6 (and k7).
+const C: [f64; 4] = [1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0];
+const A2: [f64; 1] = [1.0 / 5.0];
+const A3: [f64; 2] = [3.0 / 40.0, 9.0 / 40.0];
+const A4: [f64; 3] = [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0];
+#[rustfmt::skip]
+const A5: [f64; 4] = [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0];
+#[rustfmt::skip]
+const A6: [f64; 5] = [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0];
+#[rustfmt::skip]
+const A7: [f64; 5] = [35.0 / 384.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0];
+#[rustfmt::skip]
+const E: [f64; 6] = [71.0 / 57600.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0];
+#[rustfmt::skip]
+const D: [f64; 6] = [
+    -12715105075.0 / 11282082432.0, 87487479700.0 / 32700410799.0, -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0,
+];
 
 // PI step-size control (Hairer's DOPRI5 defaults; SAFE and FAC_MIN with the driver's).
 const FAC_MAX: f64 = 10.0;
 const BETA: f64 = 0.04;
 const EXPO1: f64 = 0.2 - BETA * 0.75;
 
-/// `y + h·Σ c·k` over the `(c, k)` terms.
-fn comb<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f64; N] {
-    std::array::from_fn(|i| y[i] + h * terms.iter().map(|(c, k)| c * k[i]).sum::<f64>())
+/// `y + h·Σ c_j·k_j` over the weights `c` of the slopes `k`.
+fn comb<const N: usize>(y: &[f64; N], h: f64, c: &[f64], k: &[&[f64; N]]) -> [f64; N] {
+    std::array::from_fn(|i| y[i] + h * c.iter().zip(k).map(|(c, k)| c * k[i]).sum::<f64>())
+}
+
+/// `Σ w_j·k_j[i]`, summed left to right from the first term.
+fn weighted<const N: usize>(w: &[f64], k: &[&[f64; N]], i: usize) -> f64 {
+    w.iter()
+        .zip(k)
+        .map(|(w, k)| w * k[i])
+        .reduce(|a, b| a + b)
+        .unwrap_or(0.0)
 }
 
 /// Dormand–Prince 5(4) with Hairer's PI step-size control and stiffness indicator.
@@ -484,7 +478,7 @@ impl<const N: usize> Scheme<N> for DormandPrince {
         f0: &[f64; N],
     ) -> f64 {
         let h = first_order_step(run, y0, f0);
-        let y1 = comb(y0, h, &[(1.0, f0)]);
+        let y1 = comb(y0, h, &[1.0], &[f0]);
         let der2 = match run.eval(t0 + h, &y1) {
             Some(f1) => {
                 let df: [f64; N] = std::array::from_fn(|i| f1[i] - f0[i]);
@@ -509,31 +503,16 @@ impl<const N: usize> Scheme<N> for DormandPrince {
         k1: &[f64; N],
         h: f64,
     ) -> Option<Trial<N, DpStages<N>>> {
-        let k2 = run.eval(t + C2 * h, &comb(y, h, &[(A21, k1)]))?;
-        let k3 = run.eval(t + C3 * h, &comb(y, h, &[(A31, k1), (A32, &k2)]))?;
-        let k4 = run.eval(
-            t + C4 * h,
-            &comb(y, h, &[(A41, k1), (A42, &k2), (A43, &k3)]),
-        )?;
-        let k5 = run.eval(
-            t + C5 * h,
-            &comb(y, h, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
-        )?;
-        let y6 = comb(
-            y,
-            h,
-            &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
-        );
+        let k2 = run.eval(t + C[0] * h, &comb(y, h, &A2, &[k1]))?;
+        let k3 = run.eval(t + C[1] * h, &comb(y, h, &A3, &[k1, &k2]))?;
+        let k4 = run.eval(t + C[2] * h, &comb(y, h, &A4, &[k1, &k2, &k3]))?;
+        let k5 = run.eval(t + C[3] * h, &comb(y, h, &A5, &[k1, &k2, &k3, &k4]))?;
+        let y6 = comb(y, h, &A6, &[k1, &k2, &k3, &k4, &k5]);
         let k6 = run.eval(t + h, &y6)?;
-        let y7 = comb(
-            y,
-            h,
-            &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
-        );
+        let y7 = comb(y, h, &A7, &[k1, &k3, &k4, &k5, &k6]);
         let k7 = run.eval(t + h, &y7)?;
-        let err = std::array::from_fn(|i| {
-            h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i])
-        });
+        let ks = [k1, &k3, &k4, &k5, &k6, &k7];
+        let err = std::array::from_fn(|i| h * weighted(&E, &ks, i));
         Some(Trial {
             y1: y7,
             err,
@@ -571,15 +550,10 @@ impl<const N: usize> Scheme<N> for DormandPrince {
     /// Hairer's `contd5`: the Hermite interpolant plus the term that makes it 4th order.
     fn dense(&self, s: &Accepted<'_, N, DpStages<N>>) -> Dense<N> {
         let mut dense = Dense::hermite(s);
-        let (k1, k7, st) = (s.f0, &s.f1, &s.stages);
+        let st = &s.stages;
+        let ks = [s.f0, &st.k3, &st.k4, &st.k5, &st.k6, &s.f1];
         for i in 0..N {
-            dense.r[4][i] = s.h
-                * (D1 * k1[i]
-                    + D3 * st.k3[i]
-                    + D4 * st.k4[i]
-                    + D5 * st.k5[i]
-                    + D6 * st.k6[i]
-                    + D7 * k7[i]);
+            dense.r[4][i] = s.h * weighted(&D, &ks, i);
         }
         dense
     }
@@ -588,27 +562,19 @@ impl<const N: usize> Scheme<N> for DormandPrince {
 // ---------------------------------------------------------------------------------------
 // Rosenbrock 4(3).
 
-// Shampine's parameters (Hairer & Wanner vol. II, table 7.1 "SHAMP";
-// the form of Numerical Recipes' `stiff`): W = I/(γh) − J, stage increments g_i.
+// Shampine's parameters (Hairer & Wanner vol. II, table 7.1 "SHAMP"; the form of
+// Numerical Recipes' `stiff`): W = I/(γh) − J, stage increments g_i. Row by row: γ; the
+// stage times (×h) of the f evaluations at y2 and y3; the rows a_i1 … of y2, y3 and
+// c_i1 … of the right-hand sides of g2, g3, g4 (over g1, g2, g3); the weights b of y1
+// and e of the error (over g1, g2 and g4: g3's is 0).
 const R_GAM: f64 = 1.0 / 2.0;
-const R_A21: f64 = 2.0;
-const R_A31: f64 = 48.0 / 25.0;
-const R_A32: f64 = 6.0 / 25.0;
-const R_C21: f64 = -8.0;
-const R_C31: f64 = 372.0 / 25.0;
-const R_C32: f64 = 12.0 / 5.0;
-const R_C41: f64 = -112.0 / 125.0;
-const R_C42: f64 = -54.0 / 125.0;
-const R_C43: f64 = -2.0 / 5.0;
-const R_B1: f64 = 19.0 / 9.0;
-const R_B2: f64 = 1.0 / 2.0;
-const R_B3: f64 = 25.0 / 108.0;
-const R_B4: f64 = 125.0 / 108.0;
-const R_E1: f64 = 17.0 / 54.0;
-const R_E2: f64 = 7.0 / 36.0;
-const R_E4: f64 = 125.0 / 108.0;
-const R_A2X: f64 = 1.0;
-const R_A3X: f64 = 3.0 / 5.0;
+const R_T: [f64; 2] = [1.0, 3.0 / 5.0];
+const R_A: ([f64; 1], [f64; 2]) = ([2.0], [48.0 / 25.0, 6.0 / 25.0]);
+#[rustfmt::skip]
+const R_C: ([f64; 1], [f64; 2], [f64; 3]) =
+    ([-8.0], [372.0 / 25.0, 12.0 / 5.0], [-112.0 / 125.0, -54.0 / 125.0, -2.0 / 5.0]);
+const R_B: [f64; 4] = [19.0 / 9.0, 1.0 / 2.0, 25.0 / 108.0, 125.0 / 108.0];
+const R_E: [f64; 3] = [17.0 / 54.0, 7.0 / 36.0, 125.0 / 108.0];
 
 /// One Rosenbrock step of an autonomous system from `y` (with `f0 = f(y)`, `jac = J(y)`):
 /// returns (y_new, error estimate), or `None` if a stage leaves the domain or W is singular.
@@ -630,21 +596,21 @@ pub fn rosenbrock_step<const N: usize>(
         })
     });
     let lu = Lu::new(&w)?;
+    // y + a_1 g_1 + a_2 g_2 + …, and f + (Σ c_j g_j)/h, added left to right as written.
+    let state = |a: &[f64], g: &[&[f64; N]]| -> [f64; N] {
+        std::array::from_fn(|i| a.iter().zip(g).fold(y[i], |acc, (a, g)| acc + a * g[i]))
+    };
+    let rhs = |fs: &[f64; N], c: &[f64], g: &[&[f64; N]]| -> [f64; N] {
+        std::array::from_fn(|i| fs[i] + weighted(c, g, i) / h)
+    };
     let g1 = lu.solve(f0);
-    let y2: [f64; N] = std::array::from_fn(|i| y[i] + R_A21 * g1[i]);
-    let f2 = f(t + R_A2X * h, &y2)?;
-    let g2 = lu.solve(&std::array::from_fn(|i| f2[i] + R_C21 * g1[i] / h));
-    let y3: [f64; N] = std::array::from_fn(|i| y[i] + R_A31 * g1[i] + R_A32 * g2[i]);
-    let f3 = f(t + R_A3X * h, &y3)?;
-    let g3 = lu.solve(&std::array::from_fn(|i| {
-        f3[i] + (R_C31 * g1[i] + R_C32 * g2[i]) / h
-    }));
-    let g4 = lu.solve(&std::array::from_fn(|i| {
-        f3[i] + (R_C41 * g1[i] + R_C42 * g2[i] + R_C43 * g3[i]) / h
-    }));
-    let y1 =
-        std::array::from_fn(|i| y[i] + R_B1 * g1[i] + R_B2 * g2[i] + R_B3 * g3[i] + R_B4 * g4[i]);
-    let err = std::array::from_fn(|i| R_E1 * g1[i] + R_E2 * g2[i] + R_E4 * g4[i]);
+    let f2 = f(t + R_T[0] * h, &state(&R_A.0, &[&g1]))?;
+    let g2 = lu.solve(&rhs(&f2, &R_C.0, &[&g1]));
+    let f3 = f(t + R_T[1] * h, &state(&R_A.1, &[&g1, &g2]))?;
+    let g3 = lu.solve(&rhs(&f3, &R_C.1, &[&g1, &g2]));
+    let g4 = lu.solve(&rhs(&f3, &R_C.2, &[&g1, &g2, &g3]));
+    let y1 = state(&R_B, &[&g1, &g2, &g3, &g4]);
+    let err = std::array::from_fn(|i| weighted(&R_E, &[&g1, &g2, &g4], i));
     Some((y1, err))
 }
 
@@ -728,6 +694,17 @@ mod tests {
         (Tolerances { rtol, atol }, lim)
     }
 
+    /// Dormand–Prince on a scalar problem from y(0) = `y0` to `t_end`, no callback.
+    fn dp_scalar(
+        f: impl FnMut(f64, &[f64; 1]) -> Option<[f64; 1]>,
+        y0: f64,
+        t_end: f64,
+        tol: &Tolerances<1>,
+        lim: &Limits,
+    ) -> Result<(Stats, f64, [f64; 1]), (Failure, Stats)> {
+        integrate(f, 0.0, [y0], t_end, tol, lim, |_| Control::Continue)
+    }
+
     #[test]
     fn harmonic_oscillator_is_accurate_and_dense_output_interpolates() {
         // y'' = −ω² y, y(0) = 1: y = cos ωt.
@@ -789,16 +766,8 @@ mod tests {
     fn stiff_decay_is_flagged() {
         // y' = −1e5 (y − cos t): the step stays at the stability limit.
         let (tol, lim) = settings(1e-6, [1e-9], 1_000_000);
-        let (st, _, y) = integrate(
-            |t, y: &[f64; 1]| Some([-1e5 * (y[0] - t.cos())]),
-            0.0,
-            [0.0],
-            0.01,
-            &tol,
-            &lim,
-            |_| Control::Continue,
-        )
-        .expect("integrates");
+        let stiff = |t: f64, y: &[f64; 1]| Some([-1e5 * (y[0] - t.cos())]);
+        let (st, _, y) = dp_scalar(stiff, 0.0, 0.01, &tol, &lim).expect("integrates");
         assert!((y[0] - 0.01f64.cos()).abs() < 1e-5);
         assert!(st.stiff_steps > st.accepted / 2, "{st:?}");
     }
@@ -870,16 +839,8 @@ mod tests {
         // costs order but not stability: the slow solution cos t is still followed.
         assert_eq!(t, 0.01);
         assert!((y[0] - 0.01f64.cos()).abs() < 1e-6, "{y:?}");
-        let (dp, _, _) = integrate(
-            |t, y: &[f64; 1]| Some([-lam * (y[0] - t.cos())]),
-            0.0,
-            [1.0],
-            0.01,
-            &tol,
-            &lim,
-            |_| Control::Continue,
-        )
-        .expect("integrates");
+        let stiff = |t: f64, y: &[f64; 1]| Some([-lam * (y[0] - t.cos())]);
+        let (dp, _, _) = dp_scalar(stiff, 1.0, 0.01, &tol, &lim).expect("integrates");
         assert!(
             st.accepted * 5 < dp.accepted,
             "Rosenbrock {st:?} vs Dormand–Prince {dp:?}"
@@ -889,25 +850,9 @@ mod tests {
     #[test]
     fn budget_and_bad_start_are_reported() {
         let (tol, lim) = settings(1e-6, [1e-9], 5);
-        let r = integrate(
-            |_, y: &[f64; 1]| Some([-1e5 * y[0]]),
-            0.0,
-            [1.0],
-            1.0,
-            &tol,
-            &lim,
-            |_| Control::Continue,
-        );
+        let r = dp_scalar(|_, y: &[f64; 1]| Some([-1e5 * y[0]]), 1.0, 1.0, &tol, &lim);
         assert!(matches!(r, Err((Failure::TooManySteps { .. }, _))));
-        let r = integrate(
-            |_, _: &[f64; 1]| None,
-            0.0,
-            [1.0],
-            1.0,
-            &tol,
-            &lim,
-            |_| Control::Continue,
-        );
+        let r = dp_scalar(|_, _: &[f64; 1]| None, 1.0, 1.0, &tol, &lim);
         assert!(matches!(r, Err((Failure::BadStart, _))));
     }
 }
