@@ -113,6 +113,12 @@ proptest! {
         let k = &KEYS[i];
         let span = (k.max - k.min).abs().max(1.0);
         let v = if below { k.min - frac * span } else { k.max + frac * span };
+        // A whole-number key rounds: a value within ½ of its range would round back in.
+        let v = match (k.integer, below) {
+            (true, true) => v.min(k.min - 1.0),
+            (true, false) => v.max(k.max + 1.0),
+            (false, _) => v,
+        };
         let mut p = Params::default();
         (k.set)(&mut p, v * k.scale);
         let err = p.validate().unwrap_err();
@@ -125,8 +131,11 @@ proptest! {
         prop_assert!(same_key, "{}", solve_err);
     }
 
+    /// Words, hex and numbers of at least 1e100 (beyond every key's range, or infinite):
+    /// none may change a parameter. (A zero mantissa or a small exponent, e.g. `0e000`,
+    /// would be a valid number: the generator leaves them out.)
     #[test]
-    fn text_that_is_not_a_number_is_rejected_naming_the_key(i in 0..KEYS.len(), text in "[a-zA-Z%<>&\"' ]{1,12}|0x[0-9a-f]{1,4}|[0-9]+e[0-9]{3,4}") {
+    fn text_that_is_not_a_number_is_rejected_naming_the_key(i in 0..KEYS.len(), text in "[a-zA-Z%<>&\"' ]{1,12}|0x[0-9a-f]{1,4}|[1-9][0-9]{0,3}e[1-9][0-9]{2,3}") {
         let k = &KEYS[i];
         let mut p = Params::default();
         match p.set_text(k.key, &text) {
