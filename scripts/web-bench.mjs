@@ -6,13 +6,14 @@
 //   - cold load (fresh browser context, no cache) → first drawn charts, 5 loads;
 //   - gzip -9 size of dist's wasm + js.
 // Needs a release build in dist/ (trunk build --release) and Debian's chromium.
-//   node scripts/web-bench.mjs [--port 8181] [--moves 50] [--loads 5] [--dpr 1] [--json out.json]
+//   node scripts/web-bench.mjs [--dist dist] [--port 8181] [--moves 50] [--loads 5] [--dpr 1] [--json out.json]
 import { readdirSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { arg, launchChromium, requireBuild, root, serve, stats } from './bench-common.mjs';
 
-const dist = join(root, 'dist');
+// --dist: bench another build (before/after in one run).
+const dist = arg('dist', join(root, 'dist'));
 const port = Number(arg('port', 8181));
 const moves = Number(arg('moves', 50));
 const loads = Number(arg('loads', 5));

@@ -169,9 +169,15 @@ fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
 
 /// At an animation frame: the first canvas group [`draw_steady`] left (the dynamic
 /// stiffness chart, then the step charts and the schematic, then the pressure map),
-/// and another frame while any is left. Returns whether it drew one.
+/// and another frame while any is left. Not while a newer curve request is out: its
+/// answer goes first (as the animation, it waits). Returns whether it drew one.
 fn draw_after_steady(m: &mut Model, fx: &mut Effects) -> bool {
+    let newer_curves = m.busy() && m.requested_curves != m.drawn_curves;
     let later = &mut m.after_steady;
+    if newer_curves && (later.dynstiff || later.lab_frame || later.pressure) {
+        fx.frame = true;
+        return false;
+    }
     let drew = if std::mem::take(&mut later.dynstiff) {
         fx.draw.dynstiff = true;
         true

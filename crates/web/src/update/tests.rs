@@ -473,3 +473,29 @@ fn frames(m: &mut Model, t0: f64) -> crate::effects::Draw {
     }
     all
 }
+
+#[test]
+fn issue13_a_move_right_after_a_lab_goes_before_the_lab_charts() {
+    let (mut m, first) = started();
+    let fx = answer(&mut m, &first);
+    let with_lab = only_solve(&fx);
+    answer(&mut m, &with_lab);
+    // A move before the lab's charts are drawn: its curves go first.
+    m.now_ms += 1000.0;
+    let km = key_index("km");
+    let req = only_solve(&update(
+        &mut m,
+        Msg::Range {
+            key: km,
+            value: 1.5e5,
+        },
+    ));
+    let fx = update(&mut m, Msg::Frame(2000.0));
+    assert!(
+        !fx.draw.dynstiff && fx.frame,
+        "the lab's charts wait while the move's curves are computed"
+    );
+    answer(&mut m, &req);
+    let fx = update(&mut m, Msg::Frame(2016.0));
+    assert!(fx.draw.dynstiff, "then they are drawn");
+}
