@@ -267,12 +267,17 @@ impl Watchdog {
 /// drag come every 16–35 ms, so a pause of this length ends the drag.
 pub const SETTLE_MS: f64 = 150.0;
 
-/// Whether a drag goes on: the time of the last move that changed the curves, and the
-/// one timer that says when the pause is long enough. Pure; times in ms.
+/// How long the curves must stand still before the pressure field is asked for \[ms\]:
+/// longer than [`SETTLE_MS`], because one 2-D field takes 40–150 ms in the worker, and a
+/// drag resumed after a short pause would wait behind it (the lab takes ~3 ms).
+pub const FIELD_SETTLE_MS: f64 = 600.0;
+
+/// Whether a drag goes on: the time of the last move that changed the curves, and when
+/// the earliest armed timer fires to say the pause is long enough. Pure; times in ms.
 #[derive(Debug, Default, Clone, Copy, PartialEq)]
 pub struct Settle {
     moved_at: Option<f64>,
-    timer: bool,
+    timer_at: Option<f64>,
 }
 
 impl Settle {
@@ -281,26 +286,35 @@ impl Settle {
         self.moved_at = Some(now);
     }
 
-    /// How long to wait from `now` until the curves have stood still [`SETTLE_MS`]
-    /// (`None`: they have, the lab and the field may go).
-    pub fn wait_ms(&self, now: f64) -> Option<f64> {
+    /// How long to wait from `now` until the curves have stood still `period` ms
+    /// ([`SETTLE_MS`] for the lab, [`FIELD_SETTLE_MS`] for the field; `None`: they have).
+    pub fn wait_ms(&self, now: f64, period: f64) -> Option<f64> {
         let since = now - self.moved_at?;
-        (since < SETTLE_MS).then(|| (SETTLE_MS - since).ceil().max(1.0))
+        (since < period).then(|| (period - since).ceil().max(1.0))
     }
 
-    /// Arm the timer for a wait (`false`: one is already armed, do not start another).
-    pub fn arm(&mut self) -> bool {
-        !std::mem::replace(&mut self.timer, true)
+    /// Arm a timer for a wait of `wait` ms from `now` (`false`: one armed already fires
+    /// as early or earlier, do not start another; a later one does not hold back an
+    /// earlier wait, such as the lab's behind the field's).
+    pub fn arm(&mut self, now: f64, wait: f64) -> bool {
+        let at = now + wait;
+        if self.timer_at.is_some_and(|t| t <= at) {
+            return false;
+        }
+        self.timer_at = Some(at);
+        true
     }
 
     /// Whether a timer is armed (something waits for the pause).
     pub fn armed(&self) -> bool {
-        self.timer
+        self.timer_at.is_some()
     }
 
-    /// The armed timer fired.
-    pub fn fired(&mut self) {
-        self.timer = false;
+    /// A timer fired at `now` (the earliest armed one, unless it is not due yet).
+    pub fn fired(&mut self, now: f64) {
+        if self.timer_at.is_some_and(|t| now >= t - 1.0) {
+            self.timer_at = None;
+        }
     }
 }
 
@@ -476,15 +490,32 @@ mod tests {
     #[test]
     fn a_drag_settles_only_after_a_pause_of_settle_ms() {
         let mut s = Settle::default();
-        assert_eq!(s.wait_ms(0.0), None, "nothing moved yet: settled");
+        assert_eq!(
+            s.wait_ms(0.0, SETTLE_MS),
+            None,
+            "nothing moved yet: settled"
+        );
         s.moved(1_000.0);
-        assert_eq!(s.wait_ms(1_016.0), Some(SETTLE_MS - 16.0));
+        assert_eq!(s.wait_ms(1_016.0, SETTLE_MS), Some(SETTLE_MS - 16.0));
         s.moved(1_016.0); // the drag goes on: the pause starts again
-        assert_eq!(s.wait_ms(1_100.0), Some(SETTLE_MS - 84.0));
-        assert_eq!(s.wait_ms(1_016.0 + SETTLE_MS), None);
-        assert!(s.arm(), "the first wait arms a timer");
-        assert!(!s.arm(), "a second wait does not start another");
-        s.fired();
-        assert!(s.arm());
+        assert_eq!(s.wait_ms(1_100.0, SETTLE_MS), Some(SETTLE_MS - 84.0));
+        assert_eq!(s.wait_ms(1_016.0 + SETTLE_MS, SETTLE_MS), None);
+        // The field waits longer than the lab.
+        let field = s.wait_ms(1_016.0 + SETTLE_MS, FIELD_SETTLE_MS);
+        assert_eq!(field, Some(FIELD_SETTLE_MS - SETTLE_MS));
+        assert!(s.arm(2_000.0, 450.0), "the first wait arms a timer");
+        assert!(
+            !s.arm(2_010.0, 440.0),
+            "a wait ending no earlier does not start another"
+        );
+        assert!(
+            s.arm(2_010.0, 140.0),
+            "an earlier one does (the lab's behind the field's)"
+        );
+        s.fired(2_100.0);
+        assert!(s.armed(), "a timer that is not due yet leaves it armed");
+        s.fired(2_150.0);
+        assert!(!s.armed());
+        assert!(s.arm(2_150.0, 10.0));
     }
 }

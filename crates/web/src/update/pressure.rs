@@ -31,12 +31,13 @@ pub(super) fn want_field(m: &mut Model) {
 }
 
 /// Post the wanted field request when no curve request is in flight or waiting (the
-/// field never goes before the curves) and the drag has paused (issue 13: a field
-/// between two moves would hold back the next move's curves).
+/// field never goes before the curves) and the curves have stood still
+/// [`crate::schedule::FIELD_SETTLE_MS`] (issue 13: a field between two moves, or just
+/// after a short pause, would hold back the next move's curves).
 pub(super) fn post_field(m: &mut Model, fx: &mut Effects) {
     let busy = m.busy() || !m.worker_alive || !m.scheduler.is_ready();
     if !busy && m.field.is_wanted() {
-        if let Some(wait) = m.settle.wait_ms(m.now_ms) {
+        if let Some(wait) = m.settle.wait_ms(m.now_ms, crate::schedule::FIELD_SETTLE_MS) {
             return super::worker::arm_settle(m, fx, wait);
         }
     }

@@ -375,7 +375,7 @@ fn issue13_a_new_curve_answer_leaves_the_pressure_map_as_drawn() {
 
 #[test]
 fn issue13_a_drag_holds_back_the_lab_and_the_field_until_it_pauses() {
-    use crate::schedule::SETTLE_MS;
+    use crate::schedule::{FIELD_SETTLE_MS, SETTLE_MS};
     let (mut m, first) = started();
     // The page's first curves: their lab follows at once (no drag yet).
     let fx = answer(&mut m, &first);
@@ -388,6 +388,7 @@ fn issue13_a_drag_holds_back_the_lab_and_the_field_until_it_pauses() {
     let km = key_index("km");
     let mut moved = m.now_ms + 5000.0;
     let mut timers = 0;
+    let first_move = moved;
     for i in 0..5 {
         // A move every 16 ms; its curves come back 6 ms later.
         m.now_ms = moved;
@@ -410,19 +411,22 @@ fn issue13_a_drag_holds_back_the_lab_and_the_field_until_it_pauses() {
         "aria-busy: the lab and its marks are still to come"
     );
     let last = moved - 16.0;
-    // The timer fires before the pause is long enough (it was armed at the first move):
-    // it waits again.
-    m.now_ms = last + 50.0;
+    // The timer, armed at the first move, fires before the pause is long enough: it
+    // waits again for the rest.
+    m.now_ms = first_move + SETTLE_MS;
     let fx = update(&mut m, Msg::Settled);
     assert!(fx.post.is_empty());
-    assert_eq!(fx.timers, vec![(SETTLE_MS - 50.0, Msg::Settled)]);
+    assert_eq!(fx.timers, vec![(last - first_move, Msg::Settled)]);
     // The drag has paused: the lab, then the field of the new operating point.
     m.now_ms = last + SETTLE_MS;
     let fx = update(&mut m, Msg::Settled);
     let req = only_solve(&fx);
     assert!(req.lab.is_some(), "the lab comes once the drag pauses");
     assert_eq!(req.params.km, m.state.params.km);
-    let again = settle_fields(&mut m, &req);
+    let after_lab = settle_fields(&mut m, &req);
+    assert!(after_lab.is_empty(), "the field waits longer than the lab");
+    m.now_ms = last + FIELD_SETTLE_MS;
+    let again = fields(&update(&mut m, Msg::Settled));
     assert_eq!(again.len(), 1, "then the field");
     assert_eq!(again[0].params.km, m.state.params.km);
 }

@@ -41,7 +41,7 @@ pub(super) fn worker(m: &mut Model, msg: Msg, fx: &mut Effects) {
             }
         }
         Msg::Settled => {
-            m.settle.fired();
+            m.settle.fired(m.now_ms);
             follow_up(m, fx);
             post_field(m, fx);
             fx.render(Render::Busy);
@@ -271,7 +271,7 @@ fn follow_up(m: &mut Model, fx: &mut Effects) {
     if !m.lab_missing || m.busy() {
         return;
     }
-    match m.settle.wait_ms(m.now_ms) {
+    match m.settle.wait_ms(m.now_ms, crate::schedule::SETTLE_MS) {
         Some(wait) => arm_settle(m, fx, wait),
         None => request(m, fx),
     }
@@ -279,7 +279,7 @@ fn follow_up(m: &mut Model, fx: &mut Effects) {
 
 /// Send [`Msg::Settled`] after `wait` ms (one timer at a time).
 pub(super) fn arm_settle(m: &mut Model, fx: &mut Effects, wait: f64) {
-    if m.settle.arm() {
+    if m.settle.arm(m.now_ms, wait) {
         fx.timers.push((wait, Msg::Settled));
     }
 }
