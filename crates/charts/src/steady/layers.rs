@@ -342,42 +342,43 @@ pub(crate) fn add_b_c(b: &Build<'_>, fig: &mut Figure) {
     }
 }
 
-/// The operating point (a ring with a crosshair) under the hovered point (a disc).
+/// The operating point (a ring with a crosshair) under the hovered point (a disc, with
+/// guides to the axes), each clamped to the plot with its true value at the edge.
 pub(crate) fn add_points(b: &Build<'_>, fig: &mut Figure) {
-    let kind = b.kind;
-    let scene = b.scene;
-    let theme = &b.theme;
-    if let Some(m) = &scene.operating {
-        if shown(kind, m) {
-            fig.markers.push(Marker {
-                at: chart_xy(kind, scene, m),
-                shape: Shape::Target,
-                size: 8.0,
-                fill: None,
-                stroke: Some(theme.operating),
-                label: None,
-                guides: false,
-                clamp: true,
-                edge_label: true,
-            });
-        }
-    }
-
-    // The hovered point, on every chart.
-    if let Some(m) = &scene.marker {
-        if shown(kind, m) {
-            fig.markers.push(Marker {
-                at: chart_xy(kind, scene, m),
-                shape: Shape::Circle,
-                size: 4.5,
-                fill: Some(theme.marker),
-                stroke: None,
-                label: None,
-                guides: true,
-                clamp: true,
-                edge_label: true,
-            });
-        }
+    let (kind, scene, theme) = (b.kind, b.scene, &b.theme);
+    let points = [
+        (
+            &scene.operating,
+            Shape::Target,
+            8.0,
+            None,
+            Some(theme.operating),
+            false,
+        ),
+        (
+            &scene.marker,
+            Shape::Circle,
+            4.5,
+            Some(theme.marker),
+            None,
+            true,
+        ),
+    ];
+    for (point, shape, size, fill, stroke, guides) in points {
+        let Some(m) = point.as_ref().filter(|m| shown(kind, m)) else {
+            continue;
+        };
+        fig.markers.push(Marker {
+            at: chart_xy(kind, scene, m),
+            shape,
+            size,
+            fill,
+            stroke,
+            label: None,
+            guides,
+            clamp: true,
+            edge_label: true,
+        });
     }
 }
 
