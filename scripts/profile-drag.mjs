@@ -7,9 +7,8 @@
 // prof.html && trunk build prof.html --release --dist /tmp/prof-dist`.
 //   node scripts/profile-drag.mjs [--dist /tmp/prof-dist] [--port 8109] [--throttle 1] [--phase drag|load]
 //        [--top 40] [--children app::start] [--json bench-results/profile-drag.json]
-import { writeFileSync, mkdirSync } from 'node:fs';
-import { join, dirname } from 'node:path';
-import { arg, launchChromium, requireBuild, root, serve } from './bench-common.mjs';
+import { join } from 'node:path';
+import { arg, launchChromium, requireBuild, root, serve, writeJson } from './bench-common.mjs';
 
 const dist = arg('dist', join(root, 'dist'));
 const port = Number(arg('port', 8109));
@@ -104,8 +103,7 @@ try {
   const { profile } = await cdp.send('Profiler.stop');
   const longtasks = await page.evaluate(() => window.__lt.map((d) => Math.round(d)));
   const result = { phase, cpu_throttle: rate, longtasks_ms: longtasks, ...summarise(profile) };
-  mkdirSync(dirname(jsonOut), { recursive: true });
-  writeFileSync(jsonOut, JSON.stringify(result, null, 2) + '\n');
+  writeJson(jsonOut, result);
   console.log(`long tasks (ms): ${longtasks.join(' ')}`);
   console.log('\nself time (ms):');
   for (const [f, ms] of result.self_ms) console.log(`${String(ms).padStart(8)}  ${f}`);

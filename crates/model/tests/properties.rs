@@ -70,6 +70,19 @@ fn check_point(c: &Circuit, pt: &CurvePoint) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// dF/dP1 = k·D/(∂G/∂h): where two neighbours agree on the sign of k·D (same zone, no
+/// fold), the load moves that way between them (the identity behind "load rises with P1").
+fn load_follows_k_d(curve: &SteadyCurve) -> Result<(), TestCaseError> {
+    for w in curve.points.windows(2) {
+        let s0 = (w[0].stiffness * w[0].denominator).signum();
+        let s1 = (w[1].stiffness * w[1].denominator).signum();
+        if w[0].zone == w[1].zone && !w[0].fold && !w[1].fold && s0 == s1 {
+            prop_assert_eq!((w[1].load - w[0].load).signum(), s0, "{:?}", w);
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 64, failure_persistence: None, ..ProptestConfig::default() })]
 
@@ -148,15 +161,7 @@ proptest! {
         for pt in &curve.points {
             check_point(&c, pt)?;
         }
-        // dF/dP1 = k·D/(∂G/∂h): where both neighbours agree on the sign of k·D, the
-        // load moves that way (the identity behind "load rises with P1").
-        for w in curve.points.windows(2) {
-            let s0 = (w[0].stiffness * w[0].denominator).signum();
-            let s1 = (w[1].stiffness * w[1].denominator).signum();
-            if w[0].zone == w[1].zone && !w[0].fold && !w[1].fold && s0 == s1 {
-                prop_assert_eq!((w[1].load - w[0].load).signum(), s0, "{:?}", w);
-            }
-        }
+        load_follows_k_d(&curve)?;
     }
 }
 
@@ -209,11 +214,5 @@ fn wide_design_coarse_steps_can_hide_a_load_dip() {
         ..Params::default()
     };
     let curve = solve_curve(&p, &CurveOptions::default()).unwrap();
-    for w in curve.points.windows(2) {
-        let s0 = (w[0].stiffness * w[0].denominator).signum();
-        let s1 = (w[1].stiffness * w[1].denominator).signum();
-        if w[0].zone == w[1].zone && !w[0].fold && !w[1].fold && s0 == s1 {
-            assert_eq!((w[1].load - w[0].load).signum(), s0, "{w:?}");
-        }
-    }
+    load_follows_k_d(&curve).unwrap();
 }

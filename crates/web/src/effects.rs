@@ -69,6 +69,13 @@ pub struct Draw {
     pub map: bool,
 }
 
+impl Draw {
+    /// Whether any canvas is to be drawn.
+    pub fn any(&self) -> bool {
+        self.steady || self.dynstiff || self.lab_frame || self.pressure || self.map
+    }
+}
+
 /// One panel's DOM writes (each reads the model when applied).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Render {

@@ -164,7 +164,7 @@ fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
     if std::mem::take(&mut m.pressure_dirty) {
         later.pressure = true;
     }
-    fx.frame |= later.dynstiff || later.lab_frame || later.pressure;
+    fx.frame |= later.any();
 }
 
 /// At an animation frame: the first canvas group [`draw_steady`] left (the dynamic
@@ -174,7 +174,7 @@ fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
 fn draw_after_steady(m: &mut Model, fx: &mut Effects) -> bool {
     let newer_curves = m.busy() && m.requested_curves != m.drawn_curves;
     let later = &mut m.after_steady;
-    if newer_curves && (later.dynstiff || later.lab_frame || later.pressure) {
+    if newer_curves && later.any() {
         fx.frame = true;
         return false;
     }
@@ -190,6 +190,6 @@ fn draw_after_steady(m: &mut Model, fx: &mut Effects) -> bool {
             true
         }
     };
-    fx.frame |= later.lab_frame || later.pressure;
+    fx.frame |= later.any();
     drew
 }
