@@ -19,17 +19,9 @@ runs=3
 port=8108
 out=bench-results/lighthouse
 dist=dist
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --compressed) compressed=1 ;;
-    --runs) runs="$2"; shift ;;
-    --port) port="$2"; shift ;;
-    --out) out="$2"; shift ;;
-    --dist) dist="$2"; shift ;;
-    *) echo "lighthouse.sh: unknown argument $1" >&2; exit 2 ;;
-  esac
-  shift
-done
+# shellcheck source=lib/options.sh
+. scripts/lib/options.sh
+parse_options lighthouse.sh "runs port out dist" "compressed" "$@"
 [ -f "$dist/index.html" ] || { echo "lighthouse.sh: $dist/index.html is missing: run \`trunk build --release\`" >&2; exit 2; }
 export CHROME_PATH="${CHROME_PATH:-/usr/bin/chromium}"
 [ -x "$CHROME_PATH" ] || { echo "lighthouse.sh: no chromium at $CHROME_PATH (set CHROME_PATH)" >&2; exit 2; }

@@ -18,16 +18,9 @@ before=""
 rounds=2
 runs=3
 out=bench-results/perf
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --before) before="$2"; shift ;;
-    --rounds) rounds="$2"; shift ;;
-    --runs) runs="$2"; shift ;;
-    --out) out="$2"; shift ;;
-    *) echo "perf-report.sh: unknown argument $1" >&2; exit 2 ;;
-  esac
-  shift
-done
+# shellcheck source=lib/options.sh
+. scripts/lib/options.sh
+parse_options perf-report.sh "before rounds runs out" "" "$@"
 [ -f "$before/index.html" ] || { echo "perf-report.sh: --before DIR must hold a built index.html" >&2; exit 2; }
 [ -f dist/index.html ] || { echo "perf-report.sh: dist/index.html is missing: run \`trunk build --release\`" >&2; exit 2; }
 mkdir -p "$out"

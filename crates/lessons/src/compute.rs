@@ -8,7 +8,7 @@ use crate::format::{StepState, Tune};
 use crate::quantities::{Group, Quantities};
 use aeropad_model::circuit::Circuit;
 use aeropad_model::dynamics::{simulate, stability_at, MassScan, TransientConfig};
-use aeropad_model::linear::partials_at_state;
+use aeropad_model::linear::{partials_at_state, OperatingState};
 use aeropad_model::ode::State;
 use aeropad_model::params::{Params, AIR_CONSUMPTION};
 use aeropad_model::presets;
@@ -239,7 +239,7 @@ pub fn passive_point(c: &Circuit, load: f64) -> Result<CurvePoint, SolveError> {
     })?;
     let h = lnh.exp();
     let s = c.pad_state(ps, h)?;
-    let lin = partials_at_state(c, ps, s.p2, h, c.p.xbp, false);
+    let lin = partials_at_state(c, &OperatingState::passive(ps, s.p2, h, c.p.xbp));
     Ok(CurvePoint {
         p1: ps,
         p2: s.p2,

@@ -352,10 +352,10 @@ mod tests {
 
     #[test]
     fn names_are_unique_and_say_their_unit() {
-        let mut names: Vec<_> = QUANTITIES.iter().map(|q| q.name).collect();
-        names.sort_unstable();
-        names.dedup();
-        assert_eq!(names.len(), QUANTITIES.len());
+        // A name given twice would find its first row, not the second.
+        for q in QUANTITIES {
+            assert_eq!(quantity_info(q.name), Some(*q), "{}", q.name);
+        }
         let suffix = [
             ("N", "_n"),
             ("µm", "_um"),

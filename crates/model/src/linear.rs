@@ -38,30 +38,51 @@ pub struct Partials {
     pub k: f64,
 }
 
-/// Partials at a state whose P2 already solves the inner balance n G2 = G3.
-/// `regulating` selects whether x follows P1 (drop the A_m/k_m term in by-pass).
-pub fn partials_at_state(
-    c: &Circuit,
-    p1: f64,
-    p2: f64,
-    h: f64,
-    x: f64,
-    regulating: bool,
-) -> Partials {
-    partials_with_valve(c, p1, p2, h, x, regulating, &c.g1(p1, x))
+/// Where the partials are taken: a pad state whose P2 already solves the inner balance
+/// n G2 = G3, and the valve's opening.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OperatingState {
+    /// Feed (valve chamber) pressure \[Pa\].
+    pub p1: f64,
+    /// Orifice outlet pressure \[Pa\].
+    pub p2: f64,
+    /// Gap \[m\].
+    pub h: f64,
+    /// Membrane–nozzle distance \[m\].
+    pub x: f64,
+    /// Whether x follows P1 (false in by-pass: the A_m/k_m term drops out).
+    pub regulating: bool,
+}
+
+impl OperatingState {
+    /// The valve in by-pass at the supply pressure: the membrane rests at `x_bp`, so the
+    /// pad is fed at `ps` as through a fixed restrictor (the passive pad).
+    pub fn passive(ps: f64, p2: f64, h: f64, xbp: f64) -> OperatingState {
+        OperatingState {
+            p1: ps,
+            p2,
+            h,
+            x: xbp,
+            regulating: false,
+        }
+    }
+}
+
+/// Partials at `at`.
+pub fn partials_at_state(c: &Circuit, at: &OperatingState) -> Partials {
+    partials_with_valve(c, at, &c.g1(at.p1, at.x))
 }
 
 /// As [`partials_at_state`], with the nozzle flow `f1` = G1(P1, x) already evaluated
 /// (the steady sweep has it: it is what the gap was solved for).
-pub(crate) fn partials_with_valve(
-    c: &Circuit,
-    p1: f64,
-    p2: f64,
-    h: f64,
-    x: f64,
-    regulating: bool,
-    f1: &Flow,
-) -> Partials {
+pub(crate) fn partials_with_valve(c: &Circuit, at: &OperatingState, f1: &Flow) -> Partials {
+    let OperatingState {
+        p1,
+        p2,
+        h,
+        x,
+        regulating,
+    } = *at;
     let p = &c.p;
     let pa = p.pa;
     let kc = c.iso.kc;
@@ -112,7 +133,7 @@ pub(crate) fn partials_with_valve(
     }
 }
 
-/// Partials at an arbitrary (P1, h, x), in the order of [`partials_at_state`]: solves
+/// Partials at an arbitrary (P1, h, x), in the order of [`OperatingState`]: solves
 /// the pad's inner balance first.
 /// The valve counts as regulating when x > x_bp (the paper's worked example has x = 30 µm).
 pub fn partials(params: &Params, p1: f64, h: f64, x: f64) -> Result<Partials, SolveError> {
@@ -128,7 +149,14 @@ pub fn partials(params: &Params, p1: f64, h: f64, x: f64) -> Result<Partials, So
         });
     }
     let s = c.pad_state(p1, h)?;
-    Ok(partials_at_state(&c, p1, s.p2, h, x, x > params.xbp))
+    let at = OperatingState {
+        p1,
+        p2: s.p2,
+        h,
+        x,
+        regulating: x > params.xbp,
+    };
+    Ok(partials_at_state(&c, &at))
 }
 
 impl Partials {

@@ -4,7 +4,7 @@
 
 use crate::circuit::{Circuit, PadState};
 use crate::error::SolveError;
-use crate::linear::partials_at_state;
+use crate::linear::{partials_at_state, OperatingState};
 use crate::ode::{rates, State};
 use crate::params::Params;
 use crate::steady::{classify_zones, make_point, CurvePoint, SteadyCurve, Zone};
@@ -165,7 +165,14 @@ pub fn solve_curve_paper_with_stats(
 fn settled_point(c: &Circuit, s: &State) -> CurvePoint {
     let r = rates(c, s, 0.0);
     let (x, regulating) = c.x_of_p1(s.p1);
-    let lin = partials_at_state(c, s.p1, r.p2, s.h, x, regulating);
+    let at = OperatingState {
+        p1: s.p1,
+        p2: r.p2,
+        h: s.h,
+        x,
+        regulating,
+    };
+    let lin = partials_at_state(c, &at);
     let zone = if regulating {
         Zone::Regulation
     } else {

@@ -229,13 +229,14 @@ fn bad_parameter_yields_failed_naming_the_key() {
     };
     let req = ToWorker::Solve(SolveRequest::new(13, params));
     let answer: FromWorker = from_js(handle_js(to_js(&req).unwrap(), &clock)).unwrap();
-    let FromWorker::Failed { id, error } = answer else {
-        panic!("expected Failed, got {answer:?}")
-    };
-    assert_eq!(id, Some(13));
-    assert_eq!(error.kind, ErrorKind::Param);
-    assert_eq!(error.key.as_deref(), Some("xn"));
-    assert!(error.message.contains("xn"), "{}", error.message);
+    // The failure crosses to JavaScript and back whole: the native answer, field for field
+    // (compute.rs's own tests check what the native answer says).
+    let native = aeropad_worker::handle(&req, Config::default(), &clock).expect("an answer");
+    assert!(
+        matches!(&answer, FromWorker::Failed { id: Some(13), error } if error.key.as_deref() == Some("xn")),
+        "{answer:?}"
+    );
+    assert_eq!(answer, native);
 }
 
 #[wasm_bindgen_test]

@@ -355,6 +355,7 @@ pub fn nearest(kind: ChartKind, scene: &Scene, layout: &Layout, px: f64, py: f64
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::axis::AxisRange;
     use crate::figure::BandAxis;
     use crate::Series;
     use aeropad_model::{solve_curve, CurveOptions, Params};
@@ -392,27 +393,43 @@ mod tests {
         assert!(inside as f64 > 0.8 * all as f64, "{inside}/{all}");
     }
 
+    /// The zone bands of chart `kind` for the default scene's first curve, as (from, to)
+    /// in drawing order, with the chart's axis ranges.
+    fn default_band_edges(kind: ChartKind) -> (Scene, AxisRange, AxisRange, Vec<(f64, f64)>) {
+        let scene = default_scene();
+        let (x, y) = ranges(kind, &scene).expect("ranges");
+        let c = &scene.series[0].curve;
+        let bands = zone_bands(kind, c, &x, &y, &Theme::LIGHT).expect("bands");
+        assert!(
+            bands.iter().all(|b| b.axis == kind_band_axis(kind)),
+            "{kind:?}"
+        );
+        let edges = bands.iter().map(|b| (b.from, b.to)).collect();
+        (scene, x, y, edges)
+    }
+
+    /// Load bands run along y on the load chart; the other charts band the gap axis x.
+    fn kind_band_axis(kind: ChartKind) -> BandAxis {
+        if kind == ChartKind::Load {
+            BandAxis::Y
+        } else {
+            BandAxis::X
+        }
+    }
+
     #[test]
     fn load_chart_zones_are_load_bands_meeting_at_b_and_c() {
-        let scene = default_scene();
+        let (scene, _, y, edges) = default_band_edges(ChartKind::Load);
         let c = &scene.series[0].curve;
-        let (x, y) = ranges(ChartKind::Load, &scene).expect("ranges");
-        let bands = zone_bands(ChartKind::Load, c, &x, &y, &Theme::LIGHT).expect("bands");
-        assert_eq!(bands.len(), 3);
-        assert!(bands.iter().all(|b| b.axis == BandAxis::Y));
         let fb = c.points[c.b.expect("B")].load;
         let fc = c.points[c.c.expect("C")].load;
-        assert_eq!((bands[0].from, bands[0].to), (y.min, fb));
-        assert_eq!((bands[1].from, bands[1].to), (fb, fc));
-        assert_eq!((bands[2].from, bands[2].to), (fc, y.max));
+        assert_eq!(edges, [(y.min, fb), (fb, fc), (fc, y.max)]);
     }
 
     #[test]
     fn gap_bands_give_the_whole_regulating_branch_to_regulation() {
-        let scene = default_scene();
+        let (scene, x, _, edges) = default_band_edges(ChartKind::Flow);
         let c = &scene.series[0].curve;
-        let (x, y) = ranges(ChartKind::Flow, &scene).expect("ranges");
-        let bands = zone_bands(ChartKind::Flow, c, &x, &y, &Theme::LIGHT).expect("bands");
         let reg: Vec<f64> = c
             .points
             .iter()
@@ -425,9 +442,7 @@ mod tests {
                 (a.min(h), b.max(h))
             });
         // By-pass from the right end down to the top of the regulating branch, etc.
-        assert_eq!((bands[0].from, bands[0].to), (x.max, hi));
-        assert_eq!((bands[1].from, bands[1].to), (hi, lo));
-        assert_eq!((bands[2].from, bands[2].to), (lo, x.min));
+        assert_eq!(edges, [(x.max, hi), (hi, lo), (lo, x.min)]);
     }
 
     #[test]

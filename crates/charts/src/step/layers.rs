@@ -14,7 +14,7 @@ pub(super) fn add_title(r: &Run<'_>, fig: &mut Figure) {
         ..
     } = *r;
     if scene.title {
-        let (long, short) = kind.title();
+        let (long, short) = kind.text().title;
         fig.title = Some((
             format!(
                 "{long} after a {} step ({} → {} N)",
@@ -241,7 +241,7 @@ pub(super) fn add_legend(r: &Run<'_>, fig: &mut Figure) {
     let theme = &r.theme;
     // Legend (a fixed set per chart kind, dimmed when absent, so the plot area does
     // not jump when the operating point moves).
-    let sym = kind.symbol();
+    let sym = kind.text().symbol;
     fig.legend.push(LegendEntry {
         label: format!("{LEGEND_RESPONSE} {sym}(t)"),
         short_label: Some(format!("{sym}(t)")),

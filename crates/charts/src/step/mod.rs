@@ -32,28 +32,82 @@ pub enum StepKind {
     Flow,
 }
 
+/// What the page and the chart say about one step chart's quantity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct KindText {
+    /// Short name: `gap`, `p1`, `x`, `flow`.
+    name: &'static str,
+    /// The canvas element id in the page.
+    element_id: &'static str,
+    /// Symbol of the quantity.
+    symbol: &'static str,
+    /// y-axis label (long, short).
+    axis: (&'static str, &'static str),
+    /// Title stem (long, short).
+    title: (&'static str, &'static str),
+    /// Unit shown after values.
+    unit: &'static str,
+    /// Decimals for a value in a label.
+    decimals: usize,
+}
+
+/// One row per [`StepKind`], in [`StepKind::ALL`] order.
+const KIND_TEXT: [KindText; 4] = [
+    KindText {
+        name: "gap",
+        element_id: "chart-step-gap",
+        symbol: "h",
+        axis: ("gap h [µm]", "h [µm]"),
+        title: ("Gap h(t)", "Gap h(t)"),
+        unit: "µm",
+        decimals: 2,
+    },
+    KindText {
+        name: "p1",
+        element_id: "chart-step-p1",
+        symbol: "P1",
+        axis: ("valve pressure P1 (absolute) [MPa]", "P1 [MPa]"),
+        title: ("Valve pressure P1(t)", "P1(t)"),
+        unit: "MPa",
+        decimals: 4,
+    },
+    KindText {
+        name: "x",
+        element_id: "chart-step-x",
+        symbol: "x",
+        axis: ("membrane–nozzle distance x [µm]", "x [µm]"),
+        title: ("Membrane–nozzle distance x(t)", "x(t)"),
+        unit: "µm",
+        decimals: 2,
+    },
+    KindText {
+        name: "flow",
+        element_id: "chart-step-flow",
+        symbol: "Q",
+        axis: ("supply flow Q [Nl/min]", "Q [Nl/min]"),
+        title: ("Supply flow Q(t)", "Q(t)"),
+        unit: "Nl/min",
+        decimals: 3,
+    },
+];
+
 impl StepKind {
     /// All step charts, in page order.
     pub const ALL: [StepKind; 4] = [StepKind::Gap, StepKind::P1, StepKind::X, StepKind::Flow];
 
+    /// This kind's row of [`KIND_TEXT`].
+    fn text(self) -> &'static KindText {
+        &KIND_TEXT[self as usize]
+    }
+
     /// Short name: `gap`, `p1`, `x`, `flow`.
     pub fn name(self) -> &'static str {
-        match self {
-            StepKind::Gap => "gap",
-            StepKind::P1 => "p1",
-            StepKind::X => "x",
-            StepKind::Flow => "flow",
-        }
+        self.text().name
     }
 
     /// A canvas element id for the page: `chart-step-gap`, …
     pub fn element_id(self) -> &'static str {
-        match self {
-            StepKind::Gap => "chart-step-gap",
-            StepKind::P1 => "chart-step-p1",
-            StepKind::X => "chart-step-x",
-            StepKind::Flow => "chart-step-flow",
-        }
+        self.text().element_id
     }
 
     /// The kind with this [`StepKind::name`] or [`StepKind::element_id`].
@@ -86,50 +140,7 @@ impl StepKind {
 
     /// Unit shown after values.
     pub fn unit(self) -> &'static str {
-        match self {
-            StepKind::Gap | StepKind::X => "µm",
-            StepKind::P1 => "MPa",
-            StepKind::Flow => "Nl/min",
-        }
-    }
-
-    /// Symbol of the quantity.
-    fn symbol(self) -> &'static str {
-        match self {
-            StepKind::Gap => "h",
-            StepKind::P1 => "P1",
-            StepKind::X => "x",
-            StepKind::Flow => "Q",
-        }
-    }
-
-    /// y-axis labels (long, short).
-    fn labels(self) -> (&'static str, &'static str) {
-        match self {
-            StepKind::Gap => ("gap h [µm]", "h [µm]"),
-            StepKind::P1 => ("valve pressure P1 (absolute) [MPa]", "P1 [MPa]"),
-            StepKind::X => ("membrane–nozzle distance x [µm]", "x [µm]"),
-            StepKind::Flow => ("supply flow Q [Nl/min]", "Q [Nl/min]"),
-        }
-    }
-
-    /// Title stem (long, short).
-    fn title(self) -> (&'static str, &'static str) {
-        match self {
-            StepKind::Gap => ("Gap h(t)", "Gap h(t)"),
-            StepKind::P1 => ("Valve pressure P1(t)", "P1(t)"),
-            StepKind::X => ("Membrane–nozzle distance x(t)", "x(t)"),
-            StepKind::Flow => ("Supply flow Q(t)", "Q(t)"),
-        }
-    }
-
-    /// Decimals for a value of this quantity in a label.
-    fn decimals(self) -> usize {
-        match self {
-            StepKind::Gap | StepKind::X => 2,
-            StepKind::P1 => 4,
-            StepKind::Flow => 3,
-        }
+        self.text().unit
     }
 }
 
@@ -386,7 +397,7 @@ impl<'a> Run<'a> {
             load_before,
             load_after,
             unit: kind.unit(),
-            dec: kind.decimals(),
+            dec: kind.text().decimals,
             line_color: theme.series(0),
             step: load_after - load_before,
         })
@@ -435,7 +446,7 @@ pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
     validate(scene)?;
     let r = Run::new(kind, scene)?;
     let y = value_range(&r)?;
-    let (yl, ys) = kind.labels();
+    let (yl, ys) = kind.text().axis;
     let mut fig = Figure::new(
         Axis::new(r.x, "time after the step t [ms]", Some("t [ms]")),
         Axis::new(y, yl, Some(ys)),
@@ -446,4 +457,22 @@ pub fn figure(kind: StepKind, scene: &StepScene) -> Result<Figure, ChartError> {
     add_notes(&r, &mut fig);
     add_legend(&r, &mut fig);
     Ok(fig)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_kind_reads_its_own_row_of_the_text_table() {
+        for (i, kind) in StepKind::ALL.into_iter().enumerate() {
+            assert_eq!(kind as usize, i);
+            assert_eq!(StepKind::from_name(kind.name()), Some(kind));
+            assert_eq!(kind.element_id(), format!("chart-step-{}", kind.name()));
+        }
+        let names = StepKind::ALL.map(StepKind::name);
+        assert_eq!(names, ["gap", "p1", "x", "flow"]);
+        assert_eq!(StepKind::Flow.unit(), "Nl/min");
+        assert_eq!(StepKind::P1.text().symbol, "P1");
+    }
 }

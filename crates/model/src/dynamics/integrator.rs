@@ -143,43 +143,52 @@ impl<const N: usize> Dense<N> {
     }
 }
 
-/// Integrate `y' = f(t, y)` from `(t0, y0)` to `t_end` with Dormand–Prince 5(4). `f`
-/// returns `None` where the state is outside the model's domain (the step is then
-/// rejected and shrunk). `on_step` sees every accepted step and may stop the run.
-/// Returns the statistics and the last accepted (time, state).
+/// One run of an integrator: from `(t0, y0)` to `t_end`, within `tol`, under `lim`.
+#[derive(Debug, Clone, Copy)]
+pub struct Problem<'a, const N: usize> {
+    /// Start time \[s\].
+    pub t0: f64,
+    /// State at `t0`, each component in its own unit.
+    pub y0: [f64; N],
+    /// End time \[s\].
+    pub t_end: f64,
+    /// Error tolerances per component.
+    pub tol: &'a Tolerances<N>,
+    /// Largest step and step budget.
+    pub lim: &'a Limits,
+}
+
+/// What a run returns: the statistics and the last accepted (time, state), or why it
+/// stopped with the statistics so far.
+pub type Outcome<const N: usize> = Result<(Stats, f64, [f64; N]), (Failure, Stats)>;
+
+/// Integrate `y' = f(t, y)` over `problem` with Dormand–Prince 5(4). `f` returns
+/// `None` where the state is outside the model's domain (the step is then rejected and
+/// shrunk). `on_step` sees every accepted step and may stop the run.
 pub fn integrate<const N: usize>(
     f: impl FnMut(f64, &[f64; N]) -> Option<[f64; N]>,
-    t0: f64,
-    y0: [f64; N],
-    t_end: f64,
-    tol: &Tolerances<N>,
-    lim: &Limits,
+    problem: Problem<'_, N>,
     on_step: impl FnMut(&Dense<N>) -> Control,
-) -> Result<(Stats, f64, [f64; N]), (Failure, Stats)> {
+) -> Outcome<N> {
     let scheme = DormandPrince { err_old: 1e-4 };
-    drive(scheme, f, t0, y0, t_end, tol, lim, on_step)
+    drive(scheme, f, problem, on_step)
 }
 
 /// Integrate the autonomous system `y' = f(y)` with the Rosenbrock 4(3) method; `jac`
 /// gives ∂f/∂y. Same conventions as [`integrate`]. `Stats::stiff_steps` is not
 /// measured here (0); `rhs_evals` counts `f` only (one Jacobian per accepted step:
 /// rejected steps retry with the Jacobian of their start point).
-#[allow(clippy::too_many_arguments)]
 pub fn integrate_rosenbrock<const N: usize>(
     f: impl FnMut(f64, &[f64; N]) -> Option<[f64; N]>,
     jac: impl FnMut(&[f64; N]) -> [[f64; N]; N],
-    t0: f64,
-    y0: [f64; N],
-    t_end: f64,
-    tol: &Tolerances<N>,
-    lim: &Limits,
+    problem: Problem<'_, N>,
     on_step: impl FnMut(&Dense<N>) -> Control,
-) -> Result<(Stats, f64, [f64; N]), (Failure, Stats)> {
+) -> Outcome<N> {
     let scheme = Rosenbrock {
         jac,
         at_start: None,
     };
-    drive(scheme, f, t0, y0, t_end, tol, lim, on_step)
+    drive(scheme, f, problem, on_step)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -329,17 +338,19 @@ fn judge<'a, const N: usize, S: Scheme<N>, F: Rhs<N>>(
 /// The adaptive loop of [`integrate`] and [`integrate_rosenbrock`]: step budget and
 /// underflow checks, the last step cut to end exactly at `t_end`, rejections, and
 /// `on_step` after every accepted step. After a rejection the next step may not grow.
-#[allow(clippy::too_many_arguments)]
 fn drive<const N: usize, S: Scheme<N>>(
     mut scheme: S,
     f: impl FnMut(f64, &[f64; N]) -> Option<[f64; N]>,
-    t0: f64,
-    y0: [f64; N],
-    t_end: f64,
-    tol: &Tolerances<N>,
-    lim: &Limits,
+    problem: Problem<'_, N>,
     mut on_step: impl FnMut(&Dense<N>) -> Control,
-) -> Result<(Stats, f64, [f64; N]), (Failure, Stats)> {
+) -> Outcome<N> {
+    let Problem {
+        t0,
+        y0,
+        t_end,
+        tol,
+        lim,
+    } = problem;
     let span = t_end - t0;
     let mut run = Run {
         f,
@@ -694,6 +705,22 @@ mod tests {
         (Tolerances { rtol, atol }, lim)
     }
 
+    /// The run from t = 0, y(0) = `y0` to `t_end`.
+    fn from_zero<'a, const N: usize>(
+        y0: [f64; N],
+        t_end: f64,
+        tol: &'a Tolerances<N>,
+        lim: &'a Limits,
+    ) -> Problem<'a, N> {
+        Problem {
+            t0: 0.0,
+            y0,
+            t_end,
+            tol,
+            lim,
+        }
+    }
+
     /// Dormand–Prince on a scalar problem from y(0) = `y0` to `t_end`, no callback.
     fn dp_scalar(
         f: impl FnMut(f64, &[f64; 1]) -> Option<[f64; 1]>,
@@ -701,8 +728,8 @@ mod tests {
         t_end: f64,
         tol: &Tolerances<1>,
         lim: &Limits,
-    ) -> Result<(Stats, f64, [f64; 1]), (Failure, Stats)> {
-        integrate(f, 0.0, [y0], t_end, tol, lim, |_| Control::Continue)
+    ) -> Outcome<1> {
+        integrate(f, from_zero([y0], t_end, tol, lim), |_| Control::Continue)
     }
 
     #[test]
@@ -713,11 +740,7 @@ mod tests {
         let mut worst: f64 = 0.0;
         let (st, t, y) = integrate(
             |_, y: &[f64; 2]| Some([y[1], -w * w * y[0]]),
-            0.0,
-            [1.0, 0.0],
-            0.1,
-            &tol,
-            &lim,
+            from_zero([1.0, 0.0], 0.1, &tol, &lim),
             |d| {
                 for j in 0..=4 {
                     let tt = d.t0 + d.dt * j as f64 / 4.0;
@@ -742,11 +765,7 @@ mod tests {
         let (tol, lim) = settings(1e-8, [1e-10], 10_000);
         let (_, t, y) = integrate(
             |_, y: &[f64; 1]| (y[0] >= 0.5).then_some([-1.0]),
-            0.0,
-            [1.0],
-            10.0,
-            &tol,
-            &lim,
+            from_zero([1.0], 10.0, &tol, &lim),
             |d| {
                 if d.y1[0] <= 0.6 {
                     Control::Stop
@@ -827,11 +846,7 @@ mod tests {
         let (st, t, y) = integrate_rosenbrock(
             |t, y: &[f64; 1]| Some([-lam * (y[0] - t.cos())]),
             |_| [[-lam]],
-            0.0,
-            [1.0],
-            0.01,
-            &tol,
-            &lim,
+            from_zero([1.0], 0.01, &tol, &lim),
             |_| Control::Continue,
         )
         .expect("integrates");

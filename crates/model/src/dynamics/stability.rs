@@ -172,9 +172,19 @@ pub fn critical_mass(
     point: &CurvePoint,
     scan: &MassScan,
 ) -> Result<CriticalMass, DynamicsError> {
+    let (lin, fc) = linearised(params, point, scan)?;
+    critical_mass_of(&lin, fc, scan)
+}
+
+/// The linearisation at `point` and the film's load area fc \[m²\], once `scan` is valid.
+fn linearised(
+    params: &Params,
+    point: &CurvePoint,
+    scan: &MassScan,
+) -> Result<(Linear, f64), DynamicsError> {
     scan.validate()?;
     let c = Circuit::new(params)?;
-    critical_mass_of(&Linear::at(&c, point), c.fc, scan)
+    Ok((Linear::at(&c, point), c.fc))
 }
 
 fn critical_mass_of(lin: &Linear, fc: f64, scan: &MassScan) -> Result<CriticalMass, DynamicsError> {
@@ -224,15 +234,13 @@ pub fn stability_at(
     point: &CurvePoint,
     scan: &MassScan,
 ) -> Result<Stability, DynamicsError> {
-    scan.validate()?;
-    let c = Circuit::new(params)?;
-    let lin = Linear::at(&c, point);
-    let w = lin.eigen(c.fc, params.mass)?;
+    let (lin, fc) = linearised(params, point, scan)?;
+    let w = lin.eigen(fc, params.mass)?;
     Ok(Stability {
         stable: is_stable(&w),
         eigenvalues: w,
         mass_kg: params.mass,
-        critical_mass: critical_mass_of(&lin, c.fc, scan)?,
+        critical_mass: critical_mass_of(&lin, fc, scan)?,
     })
 }
 

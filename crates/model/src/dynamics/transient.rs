@@ -4,7 +4,7 @@
 
 use super::eigen::solve;
 use super::integrator::{
-    integrate, integrate_rosenbrock, Control, Dense, Failure, Limits, Stats, Tolerances,
+    integrate, integrate_rosenbrock, Control, Dense, Failure, Limits, Problem, Stats, Tolerances,
 };
 use super::jacobian::{from_array, jacobian, to_array, STATE_SCALE};
 use super::{check, positive_finite, DynamicsError};
@@ -463,13 +463,19 @@ pub fn simulate(
             Control::Continue
         }
     };
-    let (y0, dur) = (to_array(y0), cfg.duration);
+    let problem = Problem {
+        t0: 0.0,
+        y0: to_array(y0),
+        t_end: cfg.duration,
+        tol: &tol,
+        lim: &lim,
+    };
     let result = match cfg.method {
         Method::Rosenbrock => {
             let jac = |y: &[f64; 4]| jacobian(&c, &from_array(y));
-            integrate_rosenbrock(rhs, jac, 0.0, y0, dur, &tol, &lim, on_step)
+            integrate_rosenbrock(rhs, jac, problem, on_step)
         }
-        Method::DormandPrince => integrate(rhs, 0.0, y0, dur, &tol, &lim, on_step),
+        Method::DormandPrince => integrate(rhs, problem, on_step),
     };
     match result {
         Ok((stats, _, y_end)) => Ok(rec.finish(stats, from_array(&y_end))),

@@ -12,6 +12,7 @@
 use super::response::{OrificeState, Responses};
 use super::{Film, Film2d, Film2dError, DEFAULT_CELL};
 use crate::error::SolveError;
+use crate::linear::{partials_at_state, OperatingState};
 use crate::params::Params;
 use crate::steady::{solve_curve, CurveOptions, CurvePoint, SteadyCurve, Tracer, Zone};
 
@@ -236,7 +237,14 @@ impl FilmCurve {
         let (gpm, fpm) = self.flow_load_with(&r, p1 - dp)?;
         let (dg_dh, df_dh) = ((gp - gm) / dh, (fp - fm) / dh);
         let (dg_dp1, df_dp1) = ((gpp - gpm) / (2.0 * dp), (fpp - fpm) / (2.0 * dp));
-        let valve = crate::linear::partials_at_state(&c, p1, p2.min(p1), h, x, reg);
+        let at = OperatingState {
+            p1,
+            p2: p2.min(p1),
+            h,
+            x,
+            regulating: reg,
+        };
+        let valve = partials_at_state(&c, &at);
         let denominator = dg_dp1 - valve.dg1_dp1 - valve.dg1_dx * valve.dx_dp1;
         let k_valve = if denominator == 0.0 {
             f64::INFINITY

@@ -4,7 +4,7 @@
 
 use crate::circuit::{Circuit, PadState};
 use crate::error::SolveError;
-use crate::linear::{partials_at_state, partials_with_valve, Partials};
+use crate::linear::{partials_at_state, partials_with_valve, OperatingState, Partials};
 use crate::params::Params;
 use crate::roots::brent;
 use serde::{Deserialize, Serialize};
@@ -174,7 +174,14 @@ impl Tracer {
         let reg = regulating.unwrap_or(reg);
         let f1 = c.g1(p1, x).checked()?;
         let s = self.gap_for_flow(p1, f1.g, h_guess)?;
-        let lin = partials_with_valve(c, p1, s.p2, s.h, x, reg, &f1);
+        let at = OperatingState {
+            p1,
+            p2: s.p2,
+            h: s.h,
+            x,
+            regulating: reg,
+        };
+        let lin = partials_with_valve(c, &at, &f1);
         if [lin.k, lin.denominator, lin.k_passive]
             .iter()
             .any(|v| v.is_nan())
@@ -512,7 +519,7 @@ pub fn solve_passive(params: &Params, opts: &CurveOptions) -> Result<SteadyCurve
         // From large gap to small gap: the same direction as the valve curve (load rising).
         let h = (hi + (lo - hi) * i as f64 / (n - 1) as f64).exp();
         let s = c.pad_state(params.ps, h)?;
-        let lin = partials_at_state(&c, params.ps, s.p2, h, params.xbp, false);
+        let lin = partials_at_state(&c, &OperatingState::passive(params.ps, s.p2, h, params.xbp));
         let mut pt = make_point(&s, 0.0, &lin, Zone::Passive);
         // No valve: the stiffness is the pad's own.
         pt.stiffness = lin.k_passive;
