@@ -67,6 +67,11 @@ pub(super) fn on_field(
     });
     m.field_seq += 1;
     fx.draw.pressure = true;
+    // Drawn now at the canvas's size and theme: a redraw that a resize or a theme
+    // change left for later would draw the same map again (issue 13: at load, the
+    // resize observer's first call made the map be drawn twice, a long task each).
+    m.pressure_dirty = false;
+    m.after_steady.pressure = false;
     fx.render(Render::PressureReadout);
 }
 

@@ -461,6 +461,21 @@ fn issue13_the_lab_and_the_pressure_map_are_drawn_a_frame_after_the_curves() {
     assert!(!groups[2][0], "the dynamic stiffness only once");
 }
 
+#[test]
+fn issue13_a_field_answer_after_a_resize_draws_the_map_once() {
+    let (mut m, first) = started();
+    // The resize observer's first call comes before any answer (as at load).
+    update(&mut m, Msg::Resized);
+    let asked = settle_fields(&mut m, &first);
+    let fx = answer_field(&mut m, &asked[0]);
+    assert!(fx.draw.pressure, "the field answer draws the map");
+    let later = frames(&mut m, 1.0e4);
+    assert!(!later.pressure, "and no frame draws the same map again");
+    // A resize after it still redraws it.
+    update(&mut m, Msg::Resized);
+    assert!(frames(&mut m, 2.0e4).pressure);
+}
+
 /// Animation frames from `t0` (16 ms apart) while the page asks for them (at most 10):
 /// what they drew, together.
 fn frames(m: &mut Model, t0: f64) -> crate::effects::Draw {
