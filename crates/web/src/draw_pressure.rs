@@ -7,7 +7,9 @@ use crate::draw::{canvas_message, canvas_root};
 use crate::model::Model;
 use crate::pressure::{self, map_of};
 use crate::ui::Ui;
-use aeropad_charts::pressure::draw_pressure;
+use aeropad_charts::pressure::{draw_pressure_image, HeatImage};
+use wasm_bindgen::{Clamped, JsCast};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
 
 /// Draw the field of `m.field_view` (nothing before the first one).
 pub fn pressure(ui: &Ui, m: &mut Model, dpr: f64) {
@@ -39,13 +41,29 @@ pub fn pressure(ui: &Ui, m: &mut Model, dpr: f64) {
         return;
     };
     let map = map_of(sol, &view.params, m.dark, dpr);
-    m.pressure_layout = match draw_pressure(&root, &map) {
+    let put = |img: &HeatImage| put_image(&p.canvas, img);
+    m.pressure_layout = match draw_pressure_image(&root, &map, put) {
         Ok(layout) => Some(layout),
         Err(e) => {
             canvas_message(&p.canvas, &e.to_string(), m.dark, dpr);
             None
         }
     };
+}
+
+/// Write the heat map's pixels on `canvas` at once (issue 13: one `putImageData`, where
+/// a rectangle a block cost the canvas ~12 800 colour strings and fills a draw).
+fn put_image(canvas: &HtmlCanvasElement, img: &HeatImage) -> Result<(), String> {
+    let why = |e: wasm_bindgen::JsValue| format!("{e:?}");
+    let ctx = canvas
+        .get_context("2d")
+        .map_err(why)?
+        .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
+        .ok_or_else(|| "no 2-D context".to_string())?;
+    let data = ImageData::new_with_u8_clamped_array_and_sh(Clamped(&img.rgba), img.w, img.h)
+        .map_err(why)?;
+    ctx.put_image_data(&data, f64::from(img.at.0), f64::from(img.at.1))
+        .map_err(why)
 }
 
 /// The hover readout of the drawn map at the pointer (empty off the map).

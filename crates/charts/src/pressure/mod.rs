@@ -6,9 +6,12 @@
 //! The input [`PressureMap`] is this crate's own type (grid dimensions, spacing, values
 //! in Pa, geometry in m): the page converts the model's field into it.
 
+mod heat;
+
 use crate::schematic::pressure_color;
 use aeropad_model::film2d::FieldSolution;
 use aeropad_model::Params;
+pub use heat::HeatImage;
 use plotters::coord::Shift;
 use plotters::prelude::{Circle, DrawingArea, DrawingBackend, PathElement, Rectangle};
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -206,10 +209,42 @@ pub fn ticks_mpa(lo: f64, hi: f64) -> Vec<f64> {
         .collect()
 }
 
-/// Draw the pressure map on `root` (the whole area is cleared).
+/// Draw the pressure map on `root` (the whole area is cleared), its heat map as one
+/// filled rectangle a block.
 pub fn draw_pressure<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     map: &PressureMap,
+) -> Result<PressureLayout, PressureError> {
+    draw_with(root, map, |layout| heat::heat_map(root, map, layout))
+}
+
+/// [`draw_pressure`] with its heat map written by `put` as one image of the same pixels
+/// (the page's canvas: one `putImageData` instead of ~12 800 rectangles, each a colour
+/// string and a fill call; issue 13). `put`'s error is the backend's.
+pub fn draw_pressure_image<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    map: &PressureMap,
+    put: impl FnOnce(&HeatImage) -> Result<(), String>,
+) -> Result<PressureLayout, PressureError> {
+    draw_with(root, map, |layout| {
+        put(&heat::heat_image(map, layout, colors(map.dark).0)).map_err(PressureError::Backend)
+    })
+}
+
+/// Background and foreground of the map.
+fn colors(dark: bool) -> (RGBColor, RGBColor) {
+    if dark {
+        (RGBColor(17, 24, 39), RGBColor(229, 231, 235))
+    } else {
+        (RGBColor(255, 255, 255), RGBColor(17, 24, 39))
+    }
+}
+
+/// The map with its heat map painted by `heat` (after the title, before the outlines).
+fn draw_with<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    map: &PressureMap,
+    heat: impl FnOnce(&PressureLayout) -> Result<(), PressureError>,
 ) -> Result<PressureLayout, PressureError> {
     map.validate()?;
     let s = map.scale;
@@ -221,11 +256,7 @@ pub fn draw_pressure<DB: DrawingBackend>(
             height: hp,
         });
     }
-    let (bg, fg) = if map.dark {
-        (RGBColor(17, 24, 39), RGBColor(229, 231, 235))
-    } else {
-        (RGBColor(255, 255, 255), RGBColor(17, 24, 39))
-    };
+    let (bg, fg) = colors(map.dark);
     root.fill(&bg).map_err(backend)?;
     let lo = map.pa_pa;
     let hi = map
@@ -258,7 +289,7 @@ pub fn draw_pressure<DB: DrawingBackend>(
         (left as i32, (4.0 * s) as i32),
     )
     .map_err(backend)?;
-    heat_map(root, map, &layout)?;
+    heat(&layout)?;
     outlines(root, map, &layout, &fg)?;
     draw_bar(
         root,
@@ -268,36 +299,6 @@ pub fn draw_pressure<DB: DrawingBackend>(
         &fg,
     )?;
     Ok(layout)
-}
-
-/// The heat map over the pad: blocks of at least 3 CSS px, at most ~160 across.
-fn heat_map<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    map: &PressureMap,
-    layout: &PressureLayout,
-) -> Result<(), PressureError> {
-    let (l, t, r, b) = layout.pad_px;
-    let (pw, ph) = (r - l, b - t);
-    let (lo, hi) = layout.range_pa;
-    let block = (pw / 160.0).max(3.0 * map.scale);
-    let (cols, rows) = ((pw / block).ceil() as usize, (ph / block).ceil() as usize);
-    for row in 0..rows {
-        for c in 0..cols {
-            let (x0, y0) = (l + c as f64 * block, t + row as f64 * block);
-            let (x1, y1) = ((x0 + block).min(r), (y0 + block).min(b));
-            let Some((x, y)) = layout.to_xy(0.5 * (x0 + x1), 0.5 * (y0 + y1)) else {
-                continue;
-            };
-            let p = interpolate(map, x, y).unwrap_or(lo);
-            let col = pressure_color((p - lo) / (hi - lo));
-            root.draw(&Rectangle::new(
-                [(x0 as i32, y0 as i32), (x1.ceil() as i32, y1.ceil() as i32)],
-                col.filled(),
-            ))
-            .map_err(backend)?;
-        }
-    }
-    Ok(())
 }
 
 /// The pad's edge, the groove loop and the four orifices, outlined in `fg`.
