@@ -4,7 +4,7 @@
 
 use crate::lab::{Clock, Play};
 use crate::pressure::{FieldSlot, FieldView};
-use crate::schedule::{Scheduler, Watchdog};
+use crate::schedule::{Scheduler, Settle, Watchdog};
 use crate::state::PageState;
 use crate::ui::CHARTS;
 use aeropad_charts::pressure::PressureLayout;
@@ -19,9 +19,15 @@ use aeropad_worker::protocol::{FamilyMember, LabResult, TuneTarget, MAX_STEP_DUR
 pub const DEFAULT_SPEED: f64 = 0.005;
 /// Default simulated duration of the step response \[s\].
 pub const DEFAULT_DURATION_S: f64 = 0.06;
-/// Shortest interval between two `history.replaceState` calls \[ms\] (browsers throttle
+/// Shortest interval between two `history.replaceState` calls \[ms\] (browsers refuse
 /// more than ~100 per 10 s); the last state is always written.
 pub const URL_INTERVAL_MS: f64 = 150.0;
+/// A change less than this after the previous one \[ms\] is part of a burst (a drag):
+/// the address bar waits until the state has stood still this long, since a
+/// `replaceState` costs 5–15 ms of the main thread in Chromium.
+pub const URL_QUIET_MS: f64 = 300.0;
+/// Longest a burst holds the address bar back \[ms\].
+pub const URL_MAX_WAIT_MS: f64 = 2000.0;
 /// Least time between two drawn frames of the step animation \[ms\].
 pub const ANIM_FRAME_MS: f64 = 30.0;
 /// Longest distance from the pointer to a picked point \[CSS px\].
@@ -76,8 +82,8 @@ pub struct Model {
     pub curves_seq: u64,
     /// When the URL was last written \[ms\].
     pub url_written_at: f64,
-    /// A URL timer is running.
-    pub url_timer: bool,
+    /// When the state last changed, and the URL timer ([`Msg::UrlDue`]).
+    pub url_settle: Settle,
     /// Worker time, point count and lab time of the drawn answer, for the status line.
     pub last_worker_ms: f64,
     /// The primary curve's time in the worker for the drawn answer \[ms\].
@@ -96,7 +102,7 @@ pub struct Model {
     /// and the drag has paused ([`Model::settle`]).
     pub lab_missing: bool,
     /// Whether a drag goes on: the lab and the pressure field wait for it to pause.
-    pub settle: crate::schedule::Settle,
+    pub settle: Settle,
     /// The canvases a steady redraw left for the next frames (one group a frame).
     pub after_steady: crate::effects::Draw,
     /// What the newest request's curves were computed for.
@@ -164,7 +170,7 @@ impl Model {
             render_seq: 0,
             curves_seq: 0,
             url_written_at: f64::NEG_INFINITY,
-            url_timer: false,
+            url_settle: Settle::default(),
             last_worker_ms: 0.0,
             last_primary_ms: 0.0,
             last_points: 0,

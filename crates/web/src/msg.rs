@@ -96,7 +96,8 @@ pub enum Msg {
     /// The step-force lab (`#lab`) came into view (`true`) or left it (issue 13: the
     /// animation does not run off screen).
     LabOnScreen(bool),
-    /// The URL throttle's timer fired.
+    /// The address bar's timer fired: write the URL if the state has stood still
+    /// [`crate::model::URL_QUIET_MS`].
     UrlDue,
     /// The drag-pause timer fired: the lab and the pressure field may be asked for
     /// ([`crate::schedule::Settle`]).

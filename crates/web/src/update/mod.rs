@@ -20,7 +20,7 @@ mod tests;
 mod worker;
 
 use crate::effects::Effects;
-use crate::model::{Model, URL_INTERVAL_MS};
+use crate::model::{Model, URL_INTERVAL_MS, URL_MAX_WAIT_MS, URL_QUIET_MS};
 use crate::msg::Msg;
 use aeropad_model::presets;
 use aeropad_worker::protocol::same_configuration;
@@ -66,8 +66,8 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         | Msg::LabOnScreen(_) => charts::charts(m, msg, &mut fx),
         Msg::PressurePointer(at) => pressure::pointer(m, &mut fx, at),
         Msg::UrlDue => {
-            m.url_timer = false;
-            write_url(m, &mut fx);
+            m.url_settle.fired(m.now_ms);
+            url_due(m, &mut fx);
         }
         Msg::CopyLink => {
             write_url(m, &mut fx);
@@ -109,15 +109,33 @@ fn clear_stale_preset(m: &mut Model) {
     }
 }
 
-/// Keep the address bar current, at most every [`URL_INTERVAL_MS`].
+/// Keep the address bar current: the first change of a burst is written at once (at
+/// most every [`URL_INTERVAL_MS`]); the rest of a burst, such as the moves of a drag,
+/// once it pauses [`URL_QUIET_MS`].
 fn url_changed(m: &mut Model, fx: &mut Effects) {
-    let since = m.now_ms - m.url_written_at;
-    if since >= URL_INTERVAL_MS {
+    let in_burst = m.url_settle.wait_ms(m.now_ms, URL_QUIET_MS).is_some();
+    m.url_settle.moved(m.now_ms);
+    if !in_burst && m.now_ms - m.url_written_at >= URL_INTERVAL_MS {
         write_url(m, fx);
-    } else if !m.url_timer {
-        m.url_timer = true;
-        fx.timers
-            .push(((URL_INTERVAL_MS - since).ceil(), Msg::UrlDue));
+    } else {
+        arm_url(m, fx, URL_QUIET_MS);
+    }
+}
+
+/// The URL timer fired: write once the state has stood still [`URL_QUIET_MS`] or the
+/// last write is [`URL_MAX_WAIT_MS`] old, else wait on.
+fn url_due(m: &mut Model, fx: &mut Effects) {
+    let overdue = m.now_ms - m.url_written_at >= URL_MAX_WAIT_MS;
+    match m.url_settle.wait_ms(m.now_ms, URL_QUIET_MS) {
+        Some(wait) if !overdue => arm_url(m, fx, wait),
+        _ => write_url(m, fx),
+    }
+}
+
+/// Send [`Msg::UrlDue`] after `wait` ms (one timer at a time).
+fn arm_url(m: &mut Model, fx: &mut Effects, wait: f64) {
+    if m.url_settle.arm(m.now_ms, wait) {
+        fx.timers.push((wait, Msg::UrlDue));
     }
 }
 

@@ -3,7 +3,7 @@
 
 use super::update;
 use crate::effects::{Effects, Render};
-use crate::model::{Model, URL_INTERVAL_MS};
+use crate::model::{Model, URL_INTERVAL_MS, URL_MAX_WAIT_MS, URL_QUIET_MS};
 use crate::msg::{Loss, Msg};
 use crate::schedule::Watchdog;
 use crate::state::PageState;
@@ -108,6 +108,77 @@ fn issue9_slider_move_posts_a_request_and_writes_the_url() {
     assert!(fx.timers.iter().any(|(_, msg)| *msg == Msg::UrlDue));
     assert!(fx.post.is_empty(), "one in flight: the newer request waits");
     assert!(m.scheduler.has_pending());
+}
+
+#[test]
+fn issue13_a_drag_writes_the_address_bar_once_when_it_pauses() {
+    let (mut m, first) = started();
+    settle(&mut m, &first);
+    m.now_ms += 10.0 * URL_INTERVAL_MS;
+    let km = key_index("km");
+    let start = KEYS[km].default_display();
+    let (mut writes, mut timers) = (0, 0);
+    // One second of moves at 60 per second: the first one is written at once.
+    for i in 0..60 {
+        let fx = update(
+            &mut m,
+            Msg::Range {
+                key: km,
+                value: start * (1.0 + 0.01 * i as f64),
+            },
+        );
+        writes += usize::from(fx.write_url.is_some());
+        timers += fx
+            .timers
+            .iter()
+            .filter(|(_, msg)| *msg == Msg::UrlDue)
+            .count();
+        m.now_ms += 1000.0 / 60.0;
+    }
+    assert_eq!(writes, 1, "only the drag's first move is written");
+    assert_eq!(timers, 1, "one timer waits for the pause");
+    // The timer fires during the drag's pause, after the last move.
+    let last_move = m.now_ms - 1000.0 / 60.0;
+    m.now_ms = last_move + URL_QUIET_MS - 100.0;
+    let fx = update(&mut m, Msg::UrlDue);
+    assert!(fx.write_url.is_none(), "not still yet");
+    let rearmed: Vec<_> = fx
+        .timers
+        .iter()
+        .filter(|(_, msg)| *msg == Msg::UrlDue)
+        .collect();
+    assert_eq!(rearmed.len(), 1);
+    m.now_ms += rearmed[0].0;
+    let fx = update(&mut m, Msg::UrlDue);
+    let query = fx
+        .write_url
+        .expect("the last state is written once the drag pauses");
+    assert_eq!(query, m.state.to_query());
+}
+
+#[test]
+fn issue13_a_drag_that_never_pauses_still_reaches_the_address_bar() {
+    let (mut m, first) = started();
+    settle(&mut m, &first);
+    m.now_ms += 10.0 * URL_INTERVAL_MS;
+    let km = key_index("km");
+    let start = KEYS[km].default_display();
+    let drag_start = m.now_ms;
+    let mut i = 0.0;
+    let mut move_km = |m: &mut Model| {
+        i += 1.0;
+        let value = start * (1.0 + 0.001 * i);
+        update(m, Msg::Range { key: km, value })
+    };
+    assert!(move_km(&mut m).write_url.is_some());
+    while m.now_ms < drag_start + URL_MAX_WAIT_MS {
+        m.now_ms += 1000.0 / 60.0;
+        assert!(move_km(&mut m).write_url.is_none());
+    }
+    // The timer fires mid-drag, 1 ms after a move: the burst has held the bar long enough.
+    m.now_ms += 1.0;
+    let fx = update(&mut m, Msg::UrlDue);
+    assert_eq!(fx.write_url, Some(m.state.to_query()));
 }
 
 #[test]
