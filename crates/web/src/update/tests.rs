@@ -80,12 +80,18 @@ fn answer(m: &mut Model, req: &SolveRequest) -> Effects {
     update(m, msg)
 }
 
-#[test]
-fn issue9_slider_move_posts_a_request_and_writes_the_url() {
+/// A started page whose first answers have arrived (the worker is idle again) and whose
+/// address bar has been quiet for a while.
+fn idle_after_start() -> (Model, SolveRequest) {
     let (mut m, first) = started();
-    // The first answers arrive, so the worker is idle again.
     settle(&mut m, &first);
     m.now_ms += 10.0 * URL_INTERVAL_MS;
+    (m, first)
+}
+
+#[test]
+fn issue9_slider_move_posts_a_request_and_writes_the_url() {
+    let (mut m, first) = idle_after_start();
     let km = key_index("km");
     let value = KEYS[km].default_display() * 1.5;
     let fx = update(&mut m, Msg::Range { key: km, value });
@@ -112,9 +118,7 @@ fn issue9_slider_move_posts_a_request_and_writes_the_url() {
 
 #[test]
 fn issue13_a_drag_writes_the_address_bar_once_when_it_pauses() {
-    let (mut m, first) = started();
-    settle(&mut m, &first);
-    m.now_ms += 10.0 * URL_INTERVAL_MS;
+    let (mut m, _) = idle_after_start();
     let km = key_index("km");
     let start = KEYS[km].default_display();
     let (mut writes, mut timers) = (0, 0);
@@ -158,9 +162,7 @@ fn issue13_a_drag_writes_the_address_bar_once_when_it_pauses() {
 
 #[test]
 fn issue13_a_drag_that_never_pauses_still_reaches_the_address_bar() {
-    let (mut m, first) = started();
-    settle(&mut m, &first);
-    m.now_ms += 10.0 * URL_INTERVAL_MS;
+    let (mut m, _) = idle_after_start();
     let km = key_index("km");
     let start = KEYS[km].default_display();
     let drag_start = m.now_ms;
