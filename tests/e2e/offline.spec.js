@@ -113,9 +113,12 @@ test.describe('issue15 service worker', () => {
   test.use({ serviceWorkers: 'allow' });
 
   test('issue15 after one visit the page reloads and draws with the network off', async ({ page, context }) => {
-    await page.goto('/');
-    // A cache of an older build: activation must delete it.
+    // A cache of an older build, made on a page of the origin that registers no worker
+    // (before this build's worker exists, so its activation must delete it; made after
+    // the first visit instead, it raced the activation and could outlive it).
+    await page.goto('/sw.js');
     await page.evaluate(() => caches.open('aeropad-0000000000000000').then((c) => c.put('/old', new Response('old'))));
+    await page.goto('/');
     await waitForRender(page, 0);
     await page.waitForFunction(() => navigator.serviceWorker && navigator.serviceWorker.controller !== null);
     const sw = await (await context.request.get('/sw.js')).text();
