@@ -272,8 +272,10 @@ pub const SETTLE_MS: f64 = 150.0;
 /// drag resumed after a short pause would wait behind it (the lab takes ~3 ms).
 pub const FIELD_SETTLE_MS: f64 = 600.0;
 
-/// Whether a drag goes on: the time of the last move that changed the curves, and when
-/// the earliest armed timer fires to say the pause is long enough. Pure; times in ms.
+/// Whether a burst of changes goes on (a drag): the time of the last change, and when
+/// the earliest armed timer fires to say the pause is long enough. The page keeps one
+/// for the curves (the lab and the field wait for it) and one for the address bar
+/// (`Model::url_settle`). Pure; times in ms.
 #[derive(Debug, Default, Clone, Copy, PartialEq)]
 pub struct Settle {
     moved_at: Option<f64>,
@@ -281,13 +283,13 @@ pub struct Settle {
 }
 
 impl Settle {
-    /// The curves changed at `now` (a move of a drag).
+    /// A change at `now` (a move of a drag).
     pub fn moved(&mut self, now: f64) {
         self.moved_at = Some(now);
     }
 
-    /// How long to wait from `now` until the curves have stood still `period` ms
-    /// ([`SETTLE_MS`] for the lab, [`FIELD_SETTLE_MS`] for the field; `None`: they have).
+    /// How long to wait from `now` until nothing has changed for `period` ms
+    /// ([`SETTLE_MS`] for the lab, [`FIELD_SETTLE_MS`] for the field; `None`: it has not).
     pub fn wait_ms(&self, now: f64, period: f64) -> Option<f64> {
         let since = now - self.moved_at?;
         (since < period).then(|| (period - since).ceil().max(1.0))

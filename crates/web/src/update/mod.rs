@@ -22,6 +22,7 @@ mod worker;
 use crate::effects::Effects;
 use crate::model::{Model, URL_INTERVAL_MS, URL_MAX_WAIT_MS, URL_QUIET_MS};
 use crate::msg::Msg;
+use crate::schedule::Settle;
 use aeropad_model::presets;
 use aeropad_worker::protocol::same_configuration;
 
@@ -134,8 +135,15 @@ fn url_due(m: &mut Model, fx: &mut Effects) {
 
 /// Send [`Msg::UrlDue`] after `wait` ms (one timer at a time).
 fn arm_url(m: &mut Model, fx: &mut Effects, wait: f64) {
-    if m.url_settle.arm(m.now_ms, wait) {
-        fx.timers.push((wait, Msg::UrlDue));
+    arm_timer(fx, &mut m.url_settle, m.now_ms, wait, Msg::UrlDue);
+}
+
+/// Send `msg` after `wait` ms from `now`, unless `timer` has one armed that fires as
+/// early or earlier ([`Settle::arm`]): the one timer helper of the address bar and of
+/// the drag pause ([`worker::arm_settle`]).
+fn arm_timer(fx: &mut Effects, timer: &mut Settle, now: f64, wait: f64, msg: Msg) {
+    if timer.arm(now, wait) {
+        fx.timers.push((wait, msg));
     }
 }
 

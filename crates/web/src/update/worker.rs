@@ -279,9 +279,7 @@ fn follow_up(m: &mut Model, fx: &mut Effects) {
 
 /// Send [`Msg::Settled`] after `wait` ms (one timer at a time).
 pub(super) fn arm_settle(m: &mut Model, fx: &mut Effects, wait: f64) {
-    if m.settle.arm(m.now_ms, wait) {
-        fx.timers.push((wait, Msg::Settled));
-    }
+    super::arm_timer(fx, &mut m.settle, m.now_ms, wait, Msg::Settled);
 }
 
 /// The newest answer (`id`) is about to be drawn: clear the worker alert, or, right
