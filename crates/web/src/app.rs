@@ -6,7 +6,7 @@
 //! and is handled right after it.
 
 use crate::dom::{self, log_error, now_ms, JsResult};
-use crate::effects::Effects;
+use crate::effects::{Effects, Export};
 use crate::link::Link;
 use crate::model::{duration_s, Model};
 use crate::msg::Msg;
@@ -203,16 +203,15 @@ impl Page {
         if fx.frame {
             self.frames.request();
         }
-        if fx.copy_link {
-            export::copy_link(&self.ui);
-        }
-        if fx.export_csv {
-            if let Err(e) = export::csv(&self.ui, &self.model) {
-                log_error("CSV export failed", &e);
+        match fx.export {
+            Some(Export::CopyLink) => export::copy_link(&self.ui),
+            Some(Export::Csv) => {
+                if let Err(e) = export::csv(&self.ui, &self.model) {
+                    log_error("CSV export failed", &e);
+                }
             }
-        }
-        if let Some(n) = fx.export_png {
-            export::png(&self.ui, n);
+            Some(Export::Png(n)) => export::png(&self.ui, n),
+            None => {}
         }
         classroom_dom::apply(&self.ui, &self.model, &fx.classroom);
     }

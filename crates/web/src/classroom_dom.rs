@@ -337,7 +337,7 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
             let canvas: web_sys::HtmlCanvasElement = by_id(&ui.doc, STEP_CANVASES[i]).ok()?;
             let (w, h) = svg_size(&canvas);
             let scene = StepScene {
-                t_now_s: Some(m.clock.t_s),
+                t_now_s: Some(m.anim.clock.t_s),
                 prediction: match l.prediction {
                     Predicted::Steady(p) => Prediction::Steady(p),
                     Predicted::NoEquilibrium => Prediction::NoEquilibrium,

@@ -43,11 +43,11 @@ pub fn dynstiff(ui: &Ui, m: &Model, dpr: f64) {
 pub fn frame(ui: &Ui, m: &Model, dpr: f64) {
     let Some(l) = &m.lab else { return };
     let lab_ui = &ui.lab;
-    let t = m.clock.t_s;
+    let t = m.anim.clock.t_s;
     let [time, gap_now, final_gap, predicted, outcome] = &lab_ui.step_ro;
     let _ = lab_ui
         .lab
-        .set_attribute("data-step-state", m.clock.play.as_str());
+        .set_attribute("data-step-state", m.anim.clock.play.as_str());
     let _ = lab_ui
         .lab
         .set_attribute("data-step-t", &format_number((t * 1e6).round() / 1e3));
@@ -109,7 +109,7 @@ fn step_charts(ui: &Ui, m: &Model, l: &LabResult, run: &Transient, unstable: boo
     };
     for (canvas, kind) in ui.lab.step_canvases.iter().zip(StepKind::ALL) {
         let scene = StepScene {
-            t_now_s: Some(m.clock.t_s),
+            t_now_s: Some(m.anim.clock.t_s),
             prediction,
             unstable,
             dark: m.dark,
@@ -133,7 +133,7 @@ pub fn schematic_scene(
     l: &LabResult,
     run: &Transient,
 ) -> Result<SchematicScene, ChartError> {
-    let scene = match lab::sample_at(&run.samples, m.clock.t_s) {
+    let scene = match lab::sample_at(&run.samples, m.anim.clock.t_s) {
         Some(s) => SchematicScene::from_sample(&m.lab_params, s),
         None => SchematicScene::from_point(&m.lab_params, &l.operating),
     };

@@ -23,12 +23,8 @@ pub struct Effects {
     pub draw: Draw,
     /// Request an animation frame (coalesced: at most one is pending).
     pub frame: bool,
-    /// Copy the page URL to the clipboard (after `write_url`).
-    pub copy_link: bool,
-    /// Download the drawn curves as CSV.
-    pub export_csv: bool,
-    /// Download steady chart number `n` as PNG.
-    pub export_png: Option<usize>,
+    /// What the user asked to take away (after `write_url`).
+    pub export: Option<Export>,
     /// Pool work (start members, post jobs), in order.
     pub pool: Vec<crate::map::PoolFx>,
     /// Rewrite the map's panels (progress, readout, design result and alert).
@@ -52,6 +48,17 @@ impl Effects {
             _ => None,
         })
     }
+}
+
+/// Something the user takes away from the page.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Export {
+    /// Copy the page URL to the clipboard.
+    CopyLink,
+    /// Download the drawn curves as CSV.
+    Csv,
+    /// Download steady chart number `n` as PNG.
+    Png(usize),
 }
 
 /// Which canvases to draw.

@@ -19,15 +19,6 @@ use aeropad_worker::protocol::{FamilyMember, LabResult, TuneTarget, MAX_STEP_DUR
 pub const DEFAULT_SPEED: f64 = 0.005;
 /// Default simulated duration of the step response \[s\].
 pub const DEFAULT_DURATION_S: f64 = 0.06;
-/// Shortest interval between two `history.replaceState` calls \[ms\] (browsers refuse
-/// more than ~100 per 10 s); the last state is always written.
-pub const URL_INTERVAL_MS: f64 = 150.0;
-/// A change less than this after the previous one \[ms\] is part of a burst (a drag):
-/// the address bar waits until the state has stood still this long, since a
-/// `replaceState` costs 5–15 ms of the main thread in Chromium.
-pub const URL_QUIET_MS: f64 = 300.0;
-/// Longest a burst holds the address bar back \[ms\].
-pub const URL_MAX_WAIT_MS: f64 = 2000.0;
 /// Least time between two drawn frames of the step animation \[ms\].
 pub const ANIM_FRAME_MS: f64 = 30.0;
 /// Longest distance from the pointer to a picked point \[CSS px\].
@@ -45,6 +36,39 @@ pub struct Picked {
 
 /// What a set of curves was computed for: parameters and family.
 pub type CurvesKey = (Params, Vec<FamilyMember>);
+
+/// The step animation: its clock and the frames it asks for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Anim {
+    /// The simulated time shown and how it runs.
+    pub clock: Clock,
+    /// The animation wants the next frame.
+    pub pending: bool,
+    /// The lab panel is on screen (an IntersectionObserver says; true until it speaks).
+    /// Off screen the clock stands still and no frame is asked for.
+    pub on_screen: bool,
+    /// Time stamp of the previous frame \[ms\].
+    pub last_ms: Option<f64>,
+    /// Time stamp of the last drawn frame \[ms\].
+    pub drawn_ms: Option<f64>,
+}
+
+impl Default for Anim {
+    fn default() -> Self {
+        Anim {
+            clock: Clock {
+                play: Play::Paused,
+                t_s: 0.0,
+                end_s: 0.0,
+                speed: DEFAULT_SPEED,
+            },
+            pending: false,
+            on_screen: true,
+            last_ms: None,
+            drawn_ms: None,
+        }
+    }
+}
 
 /// The page's whole state.
 #[derive(Debug)]
@@ -115,17 +139,8 @@ pub struct Model {
     pub lab: Option<LabResult>,
     /// The parameters the lab belongs to.
     pub lab_params: Params,
-    /// The step animation's clock.
-    pub clock: Clock,
-    /// The animation wants the next frame.
-    pub anim_pending: bool,
-    /// The lab panel is on screen (an IntersectionObserver says; true until it speaks).
-    /// Off screen the animation's clock stands still and no frame is asked for.
-    pub lab_on_screen: bool,
-    /// Time stamp of the animation's previous frame \[ms\].
-    pub anim_last_ms: Option<f64>,
-    /// Time stamp of the last drawn animation frame \[ms\].
-    pub anim_drawn_ms: Option<f64>,
+    /// The step animation.
+    pub anim: Anim,
     /// The steady charts want the next frame.
     pub frame_wanted: bool,
     /// Tuning to send with the next request.
@@ -185,16 +200,7 @@ impl Model {
             drawn_passive: None,
             lab: None,
             lab_params: Params::default(),
-            clock: Clock {
-                play: Play::Paused,
-                t_s: 0.0,
-                end_s: 0.0,
-                speed: DEFAULT_SPEED,
-            },
-            anim_pending: false,
-            lab_on_screen: true,
-            anim_last_ms: None,
-            anim_drawn_ms: None,
+            anim: Anim::default(),
             frame_wanted: false,
             tune_next: None,
             duration_s: DEFAULT_DURATION_S,

@@ -97,7 +97,7 @@ pub enum Msg {
     /// animation does not run off screen).
     LabOnScreen(bool),
     /// The address bar's timer fired: write the URL if the state has stood still
-    /// [`crate::model::URL_QUIET_MS`].
+    /// [`crate::update::URL_QUIET_MS`].
     UrlDue,
     /// The drag-pause timer fired: the lab and the pressure field may be asked for
     /// ([`crate::schedule::Settle`]).

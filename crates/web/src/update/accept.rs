@@ -169,8 +169,8 @@ fn accept_lab(m: &mut Model, fx: &mut Effects, l: LabResult) {
         .ok()
         .and_then(|r| r.samples.last())
         .map_or(0.0, |s| s.t);
-    m.clock = Clock::start(end_s, m.clock.speed);
-    m.anim_last_ms = None;
+    m.anim.clock = Clock::start(end_s, m.anim.clock.speed);
+    m.anim.last_ms = None;
     m.lab = Some(l);
     m.lab_dirty = true;
     fx.render(Render::LabPanel);

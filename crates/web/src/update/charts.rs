@@ -30,17 +30,17 @@ pub(super) fn charts(m: &mut Model, msg: Msg, fx: &mut Effects) {
         Msg::PickedToLoad => picked_to_load(m, fx),
         Msg::Play(action) => {
             match action {
-                PlayAction::Play => m.clock.play(),
-                PlayAction::Pause => m.clock.pause(),
-                PlayAction::Restart => m.clock.restart(),
+                PlayAction::Play => m.anim.clock.play(),
+                PlayAction::Pause => m.anim.clock.pause(),
+                PlayAction::Restart => m.anim.clock.restart(),
             }
-            m.anim_last_ms = None;
+            m.anim.last_ms = None;
             fx.draw.lab_frame = true;
             schedule_anim(m, fx);
         }
         Msg::Speed(text) => {
             if let Some(v) = finite_number(&text).filter(|v| *v > 0.0) {
-                m.clock.speed = v;
+                m.anim.clock.speed = v;
             }
         }
         Msg::Resized => {
@@ -57,9 +57,9 @@ pub(super) fn charts(m: &mut Model, msg: Msg, fx: &mut Effects) {
         }
         Msg::Frame(ts) => frame(m, fx, ts),
         Msg::LabOnScreen(on) => {
-            m.lab_on_screen = on;
+            m.anim.on_screen = on;
             // Back in view: the clock goes on from where it stood (no jump).
-            m.anim_last_ms = None;
+            m.anim.last_ms = None;
             schedule_anim(m, fx);
         }
         _ => {}
@@ -81,22 +81,22 @@ fn frame(m: &mut Model, fx: &mut Effects, ts: f64) {
     if std::mem::take(&mut m.frame_wanted) {
         draw_steady(m, fx, false);
     }
-    if !std::mem::take(&mut m.anim_pending) {
+    if !std::mem::take(&mut m.anim.pending) {
         return;
     }
-    if !m.lab_on_screen {
-        m.anim_last_ms = None; // off screen: the clock stands still until it is back
+    if !m.anim.on_screen {
+        m.anim.last_ms = None; // off screen: the clock stands still until it is back
         return;
     }
-    if let Some(last) = m.anim_last_ms {
-        m.clock.advance(ts - last);
+    if let Some(last) = m.anim.last_ms {
+        m.anim.clock.advance(ts - last);
     }
-    m.anim_last_ms = Some(ts);
+    m.anim.last_ms = Some(ts);
     // Slow motion needs no 60 fps: draw at most every 30 ms, and not at all while the
     // worker is busy with a newer state (its answer will replace this lab), so that
     // the animation never delays a slider's redraw. The last frame is always drawn.
-    let due = m.anim_drawn_ms.is_none_or(|d| ts - d >= ANIM_FRAME_MS);
-    let playing = m.clock.play == Play::Playing;
+    let due = m.anim.drawn_ms.is_none_or(|d| ts - d >= ANIM_FRAME_MS);
+    let playing = m.anim.clock.play == Play::Playing;
     if staged && !fx.draw.lab_frame {
         // This frame drew another canvas group: the step charts at the next one (the
         // last frame is not lost).
@@ -104,12 +104,12 @@ fn frame(m: &mut Model, fx: &mut Effects, ts: f64) {
         fx.frame |= !playing;
     } else if !playing || (due && !m.busy()) {
         fx.draw.lab_frame = true;
-        m.anim_drawn_ms = Some(ts);
+        m.anim.drawn_ms = Some(ts);
     }
     if playing {
         schedule_anim(m, fx);
     } else {
-        m.anim_last_ms = None;
+        m.anim.last_ms = None;
     }
 }
 

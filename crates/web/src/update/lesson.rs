@@ -113,7 +113,7 @@ pub(super) fn answered(m: &mut Model, fx: &mut Effects, id: u64, answer: LessonA
     fx.render(Render::Lesson);
     worker::request(m, fx);
     if play_on(m) == Some(aeropad_lessons::Play::Open) {
-        m.clock.play = Play::Paused;
+        m.anim.clock.play = Play::Paused;
         fx.timers.push((0.0, Msg::Play(PlayAction::Restart)));
     }
 }

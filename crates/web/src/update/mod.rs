@@ -19,12 +19,22 @@ mod pressure;
 mod tests;
 mod worker;
 
-use crate::effects::Effects;
-use crate::model::{Model, URL_INTERVAL_MS, URL_MAX_WAIT_MS, URL_QUIET_MS};
+use crate::effects::{Effects, Export};
+use crate::model::Model;
 use crate::msg::Msg;
 use crate::schedule::Settle;
 use aeropad_model::presets;
 use aeropad_worker::protocol::same_configuration;
+
+/// Shortest interval between two `history.replaceState` calls \[ms\] (browsers refuse
+/// more than ~100 per 10 s); the last state is always written.
+pub const URL_INTERVAL_MS: f64 = 150.0;
+/// A change less than this after the previous one \[ms\] is part of a burst (a drag):
+/// the address bar waits until the state has stood still this long, since a
+/// `replaceState` costs 5–15 ms of the main thread in Chromium.
+pub const URL_QUIET_MS: f64 = 300.0;
+/// Longest a burst holds the address bar back \[ms\].
+pub const URL_MAX_WAIT_MS: f64 = 2000.0;
 
 /// Handle one message: change `m`, say what the page must do.
 pub fn update(m: &mut Model, msg: Msg) -> Effects {
@@ -72,10 +82,10 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         }
         Msg::CopyLink => {
             write_url(m, &mut fx);
-            fx.copy_link = true;
+            fx.export = Some(Export::CopyLink);
         }
-        Msg::ExportCsv => fx.export_csv = true,
-        Msg::ExportPng(n) => fx.export_png = Some(n),
+        Msg::ExportCsv => fx.export = Some(Export::Csv),
+        Msg::ExportPng(n) => fx.export = Some(Export::Png(n)),
         Msg::Classroom(c) => crate::classroom::update(m, c, &mut fx),
         Msg::WatchdogDue { .. }
         | Msg::Settled
@@ -160,10 +170,10 @@ fn schedule_frame(m: &mut Model, fx: &mut Effects) {
 
 /// Let the animation have the next frame (when it plays and has none yet).
 fn schedule_anim(m: &mut Model, fx: &mut Effects) {
-    if m.anim_pending || !m.lab_on_screen || m.clock.play != crate::lab::Play::Playing {
+    if m.anim.pending || !m.anim.on_screen || m.anim.clock.play != crate::lab::Play::Playing {
         return;
     }
-    m.anim_pending = true;
+    m.anim.pending = true;
     fx.frame = true;
 }
 

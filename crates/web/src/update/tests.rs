@@ -2,8 +2,9 @@
 //! page would apply, and the worker's answers come from the real worker code.
 
 use super::update;
+use super::{URL_INTERVAL_MS, URL_MAX_WAIT_MS, URL_QUIET_MS};
 use crate::effects::{Effects, Render};
-use crate::model::{Model, URL_INTERVAL_MS, URL_MAX_WAIT_MS, URL_QUIET_MS};
+use crate::model::Model;
 use crate::msg::{Loss, Msg};
 use crate::schedule::Watchdog;
 use crate::state::PageState;
@@ -287,12 +288,12 @@ fn issue13_curves_seq_counts_only_new_answers() {
 fn issue13_the_step_animation_stands_still_while_the_lab_is_off_screen() {
     let (mut m, first) = started();
     answer(&mut m, &first);
-    m.clock = crate::lab::Clock::start(1.0, 0.01);
-    m.anim_pending = true;
+    m.anim.clock = crate::lab::Clock::start(1.0, 0.01);
+    m.anim.pending = true;
     update(&mut m, Msg::Frame(100.0));
     let fx = update(&mut m, Msg::Frame(116.0));
     assert!(fx.frame, "playing on screen: the next frame is asked for");
-    let t_on = m.clock.t_s;
+    let t_on = m.anim.clock.t_s;
     assert!(t_on > 0.0);
     let fx = update(&mut m, Msg::LabOnScreen(false));
     assert!(!fx.frame);
@@ -302,16 +303,16 @@ fn issue13_the_step_animation_stands_still_while_the_lab_is_off_screen() {
         !fx.frame && !fx.draw.lab_frame,
         "no next frame, nothing drawn"
     );
-    assert_eq!(m.clock.t_s, t_on, "the clock stands still");
+    assert_eq!(m.anim.clock.t_s, t_on, "the clock stands still");
     let fx = update(&mut m, Msg::LabOnScreen(true));
     assert!(fx.frame, "back on screen: the animation goes on");
     update(&mut m, Msg::Frame(5000.0));
     update(&mut m, Msg::Frame(5016.0));
     let step = 16e-3 * 0.01;
     assert!(
-        (m.clock.t_s - (t_on + step)).abs() < 1e-12,
+        (m.anim.clock.t_s - (t_on + step)).abs() < 1e-12,
         "from where it stood, no jump: {} vs {}",
-        m.clock.t_s,
+        m.anim.clock.t_s,
         t_on + step
     );
 }
