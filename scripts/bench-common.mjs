@@ -81,3 +81,14 @@ export function launchChromium() {
       '--disable-component-update', '--disable-sync'],
   });
 }
+
+/** 60 inputs of #km in 1 s (a drag), then 500 ms for the last answers. */
+export const drag60Km = (page) => page.evaluate(() => new Promise((resolve) => {
+  const el = document.getElementById('km');
+  let n = 0;
+  const t = setInterval(() => {
+    el.value = String(120000 + 3000 * n);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+    if (++n === 60) { clearInterval(t); setTimeout(resolve, 500); }
+  }, 1000 / 60);
+}));

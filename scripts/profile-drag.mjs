@@ -8,7 +8,7 @@
 //   node scripts/profile-drag.mjs [--dist /tmp/prof-dist] [--port 8109] [--throttle 1] [--phase drag|load]
 //        [--top 40] [--children app::start] [--json bench-results/profile-drag.json]
 import { join } from 'node:path';
-import { arg, launchChromium, requireBuild, root, serve, writeJson } from './bench-common.mjs';
+import { arg, drag60Km, launchChromium, requireBuild, root, serve, writeJson } from './bench-common.mjs';
 
 const dist = arg('dist', join(root, 'dist'));
 const port = Number(arg('port', 8109));
@@ -26,17 +26,6 @@ const probe = () => {
   new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__lt.push(e.duration); })
     .observe({ type: 'longtask', buffered: true });
 };
-
-// 60 inputs of #km in 1 s, then 500 ms for the last answers.
-const drag = (page) => page.evaluate(() => new Promise((resolve) => {
-  const el = document.getElementById('km');
-  let n = 0;
-  const t = setInterval(() => {
-    el.value = String(120000 + 3000 * n);
-    el.dispatchEvent(new Event('input', { bubbles: true }));
-    if (++n === 60) { clearInterval(t); setTimeout(resolve, 500); }
-  }, 1000 / 60);
-}));
 
 // Self and total time per function name from a CDP profile.
 function summarise(profile) {
@@ -98,7 +87,7 @@ try {
     await page.waitForTimeout(1500);
     await page.evaluate(() => { window.__lt = []; });
     await cdp.send('Profiler.start');
-    await drag(page);
+    await drag60Km(page);
   }
   const { profile } = await cdp.send('Profiler.stop');
   const longtasks = await page.evaluate(() => window.__lt.map((d) => Math.round(d)));

@@ -221,9 +221,13 @@ fn tables(ui: &Ui, m: &Model, class: &ClassState, force: bool) -> JsResult<()> {
         let shown = class.tables[i];
         let boxed: HtmlElement = by_id(&ui.doc, &table_id(*kind))?;
         let toggle: HtmlElement = by_id(&ui.doc, &toggle_id(*kind))?;
-        toggle.set_attribute("aria-expanded", if shown { "true" } else { "false" })?;
+        dom::set_attr(
+            &toggle,
+            "aria-expanded",
+            if shown { "true" } else { "false" },
+        );
         set_text(&toggle, if shown { "Hide table" } else { "Show as table" });
-        boxed.set_hidden(!shown);
+        dom::set_hidden(&boxed, !shown);
         let stale = boxed.get_attribute("data-seq").as_deref() != Some(seq.as_str());
         if let (true, true, Some(scene)) = (shown, stale || force, m.scene.as_ref()) {
             let table = aeropad_charts::table(*kind, scene);

@@ -80,9 +80,12 @@ where
     Ok(())
 }
 
-/// Show or hide an element (the `hidden` attribute).
+/// Show or hide an element (the `hidden` attribute), unless it already is (as
+/// [`set_text`]).
 pub fn set_hidden(el: &HtmlElement, hidden: bool) {
-    el.set_hidden(hidden);
+    if el.hidden() != hidden {
+        el.set_hidden(hidden);
+    }
 }
 
 /// Start downloading `url` as `filename` (a temporary `<a download>`).

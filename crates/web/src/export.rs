@@ -36,11 +36,11 @@ pub fn copy_link(ui: &Ui) {
     let href = dom::window()
         .and_then(|w| w.location().href())
         .unwrap_or_default();
-    ui.share_box.set_hidden(false);
+    ui.share.panel.set_hidden(false);
     copy_text(
         &href,
-        &ui.share_url,
-        &ui.share_msg,
+        &ui.share.url,
+        &ui.share.msg,
         "Link copied to the clipboard.",
     );
 }

@@ -14,19 +14,26 @@ pub const PRESENTER_CHART_ZOOM: f64 = 1.5;
 /// Lesson request ids start here, far above the solve requests' ids.
 pub const LESSON_ID_BASE: u64 = 1 << 40;
 
+/// What the lesson data says of the step shown.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct StepInfo {
+    /// Steps of its lesson.
+    pub count: usize,
+    /// Its title.
+    pub title: String,
+    /// The id of the element it talks about.
+    pub target: String,
+    /// The panel it opens (shown beside the target in presenter mode).
+    pub panel: Panel,
+}
+
 /// The page's lesson state (`link: None`: the free app).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct LessonState {
     /// The lesson and step shown.
     pub link: Option<LessonLink>,
-    /// Steps of that lesson.
-    pub count: usize,
-    /// The step's title and target id (from the lesson data).
-    pub title: String,
-    /// The id of the element the step talks about.
-    pub target: String,
-    /// The panel the step opens (shown beside the target in presenter mode).
-    pub panel: Panel,
+    /// What the lesson data says of that step.
+    pub info: StepInfo,
     /// The worker's answer for the step shown (`None`: computing).
     pub answer: Option<LessonAnswer>,
     /// The answer to the question is revealed.
@@ -58,10 +65,12 @@ impl LessonState {
     pub fn open(&mut self, link: LessonLink) -> Result<(), String> {
         let lib = Library::builtin().map_err(|e| e.to_string())?;
         let (lesson, step) = lib.open(&link).map_err(|e| e.to_string())?;
-        self.count = lesson.steps.len();
-        self.title = step.title.clone();
-        self.target = step.target.clone();
-        self.panel = step.state.panel;
+        self.info = StepInfo {
+            count: lesson.steps.len(),
+            title: step.title.clone(),
+            target: step.target.clone(),
+            panel: step.state.panel,
+        };
         self.link = Some(link);
         self.answer = None;
         self.answer_shown = false;
@@ -73,7 +82,7 @@ impl LessonState {
     pub fn moved(&self, by: isize) -> Option<LessonLink> {
         let l = self.link.as_ref()?;
         let step = l.step.checked_add_signed(by)?;
-        (1..=self.count)
+        (1..=self.info.count)
             .contains(&step)
             .then(|| LessonLink::new(&l.lesson, step))
     }
@@ -181,7 +190,8 @@ mod tests {
         s.open(LessonLink::new("why-a-valve", 1)).unwrap();
         assert_eq!(s.moved(-1), None);
         assert_eq!(s.moved(1), Some(LessonLink::new("why-a-valve", 2)));
-        s.open(LessonLink::new("why-a-valve", s.count)).unwrap();
+        s.open(LessonLink::new("why-a-valve", s.info.count))
+            .unwrap();
         assert_eq!(s.moved(1), None);
     }
 

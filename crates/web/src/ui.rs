@@ -142,20 +142,27 @@ pub struct Ui {
     pub readout: Readout,
     /// "Reset all".
     pub reset_all: HtmlButtonElement,
-    /// "Copy link".
-    pub copy_link: HtmlButtonElement,
-    /// Read-only field showing the link (the clipboard fallback).
-    pub share_url: HtmlInputElement,
-    /// The box around it.
-    pub share_box: HtmlElement,
-    /// What happened to the copy.
-    pub share_msg: HtmlElement,
+    /// "Copy link" and the box that shows the link.
+    pub share: ShareUi,
     /// "Download CSV".
     pub export_csv: HtmlButtonElement,
     /// The teaching panels.
     pub lab: LabUi,
     /// The pressure map (issue 11).
     pub pressure: PressureUi,
+}
+
+/// "Copy link" and the box it opens.
+#[derive(Debug, Clone)]
+pub struct ShareUi {
+    /// "Copy link".
+    pub button: HtmlButtonElement,
+    /// The box around the link, hidden until the first copy.
+    pub panel: HtmlElement,
+    /// Read-only field showing the link (the clipboard fallback).
+    pub url: HtmlInputElement,
+    /// What happened to the copy.
+    pub msg: HtmlElement,
 }
 
 /// The pressure map's elements.
@@ -227,16 +234,18 @@ impl Ui {
                 zone: by_id(doc, "ro-zone")?,
             },
             reset_all: by_id(doc, "reset-all")?,
-            copy_link: by_id(doc, "copy-link")?,
-            share_url: by_id(doc, "share-url")?,
-            share_box: by_id(doc, "share")?,
+            share: ShareUi {
+                button: by_id(doc, "copy-link")?,
+                panel: by_id(doc, "share")?,
+                url: by_id(doc, "share-url")?,
+                msg: by_id(doc, "share-msg")?,
+            },
             pressure: PressureUi {
                 canvas: by_id(doc, "chart-pressure")?,
                 summary: by_id(doc, "pressure-summary")?,
                 readout: by_id(doc, "pressure-readout")?,
                 note: by_id(doc, "pressure-note")?,
             },
-            share_msg: by_id(doc, "share-msg")?,
             export_csv: by_id(doc, "export-csv")?,
             lab: LabUi::build(doc)?,
         })
@@ -462,6 +471,7 @@ impl Control {
                 self.error.set_hidden(false);
                 let _ = self.number.set_attribute("aria-invalid", "true");
             }
+            None if self.error.hidden() => {}
             None => {
                 self.error.set_text_content(None);
                 self.error.set_hidden(true);

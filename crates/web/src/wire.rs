@@ -112,7 +112,7 @@ fn charts(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
 }
 
 fn actions(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
-    on_msg(&ui.copy_link, "click", d, Msg::CopyLink)?;
+    on_msg(&ui.share.button, "click", d, Msg::CopyLink)?;
     on_msg(&ui.export_csv, "click", d, Msg::ExportCsv)?;
     for (n, button) in ui.png_buttons.iter().enumerate() {
         on_msg(button, "click", d, Msg::ExportPng(n))?;

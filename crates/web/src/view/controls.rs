@@ -1,6 +1,6 @@
 //! The parameter controls, the preset buttons and the lab's load and step fields.
 
-use crate::dom::set_text;
+use crate::dom::{self, set_text};
 use crate::model::Model;
 use crate::ui::Ui;
 use aeropad_model::presets;
@@ -15,7 +15,7 @@ pub fn show_state(ui: &Ui, m: &Model, typing: Option<usize>) {
     }
     for (name, button) in &ui.presets {
         let on = state.preset == Some(*name);
-        let _ = button.set_attribute("aria-pressed", if on { "true" } else { "false" });
+        dom::set_attr(button, "aria-pressed", if on { "true" } else { "false" });
     }
     let desc = state
         .preset
@@ -23,10 +23,16 @@ pub fn show_state(ui: &Ui, m: &Model, typing: Option<usize>) {
         .map(|p| format!("{}: {}", p.name, p.description))
         .unwrap_or_default();
     set_text(&ui.preset_desc, &desc);
-    ui.film.set_value(state.film.as_str());
+    // Each write only when it changes something (as `Control::show`): setting a
+    // select's value re-selects its option, a style and layout change, on every move.
+    if ui.film.value() != state.film.as_str() {
+        ui.film.set_value(state.film.as_str());
+    }
     let lab = &ui.lab;
     let step = format_number(state.step());
-    lab.step.set_value(&step);
+    if lab.step.value() != step {
+        lab.step.set_value(&step);
+    }
     if !focused(&lab.step_num) {
         lab.step_num.set_value(&step);
     }

@@ -90,10 +90,10 @@ fn try_show(m: &Model) -> JsResult<()> {
     dom::set_hidden(&list, inside);
     let panel: HtmlElement = by_id(&doc, "lesson-step")?;
     dom::set_hidden(&panel, !inside);
-    let panel = crate::lesson::panel_id(s.panel);
+    let panel = crate::lesson::panel_id(s.info.panel);
     highlight(
         &doc,
-        inside.then_some(s.target.as_str()),
+        inside.then_some(s.info.target.as_str()),
         inside.then_some(panel),
     )?;
     let Some(link) = &s.link else {
@@ -104,10 +104,10 @@ fn try_show(m: &Model) -> JsResult<()> {
         set_text(&el, t);
         Ok(el)
     };
-    text("lesson-title", &s.title)?;
+    text("lesson-title", &s.info.title)?;
     text(
         "lesson-counter",
-        &format!("Step {} of {}", link.step, s.count),
+        &format!("Step {} of {}", link.step, s.info.count),
     )?;
     let a = s.answer.as_ref();
     let body_text = a.map_or("Computing this step…", |a| a.text.as_str());
@@ -129,7 +129,7 @@ fn try_show(m: &Model) -> JsResult<()> {
     by_id::<HtmlElement>(&doc, "lesson-prev")?
         .toggle_attribute_with_force("disabled", link.step <= 1)?;
     by_id::<HtmlElement>(&doc, "lesson-next")?
-        .toggle_attribute_with_force("disabled", link.step >= s.count)?;
+        .toggle_attribute_with_force("disabled", link.step >= s.info.count)?;
     Ok(())
 }
 
