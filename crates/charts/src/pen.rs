@@ -37,6 +37,9 @@ pub(crate) fn px_width(css: f64, s: f64) -> u32 {
 
 pub(crate) type DrawResult<T> = Result<T, ChartError>;
 
+/// A point (x, y) in a pen's units.
+pub(crate) type Pt = (f64, f64);
+
 pub(crate) fn backend_err<E: std::error::Error + Send + Sync>(
     e: plotters::drawing::DrawingAreaErrorKind<E>,
 ) -> ChartError {
@@ -63,13 +66,13 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     }
 
     /// Backend pixel of point `p` (rounded).
-    pub(crate) fn px(&self, p: (f64, f64)) -> (i32, i32) {
+    pub(crate) fn px(&self, p: Pt) -> (i32, i32) {
         (
             (p.0 * self.unit).round() as i32,
             (p.1 * self.unit).round() as i32,
         )
     }
-    pub(crate) fn rect(&self, a: (f64, f64), b: (f64, f64), color: RGBAColor) -> DrawResult<()> {
+    pub(crate) fn rect(&self, a: Pt, b: Pt, color: RGBAColor) -> DrawResult<()> {
         let st = ShapeStyle {
             color,
             filled: true,
@@ -80,14 +83,14 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
             .map_err(backend_err)
     }
 
-    pub(crate) fn polygon(&self, pts: &[(f64, f64)], color: RGBAColor) -> DrawResult<()> {
+    pub(crate) fn polygon(&self, pts: &[Pt], color: RGBAColor) -> DrawResult<()> {
         let pts: Vec<(i32, i32)> = pts.iter().copied().map(|q| self.px(q)).collect();
         self.root
             .draw(&Polygon::new(pts, color.filled()))
             .map_err(backend_err)
     }
 
-    pub(crate) fn segment(&self, a: (f64, f64), b: (f64, f64), st: ShapeStyle) -> DrawResult<()> {
+    pub(crate) fn segment(&self, a: Pt, b: Pt, st: ShapeStyle) -> DrawResult<()> {
         self.root
             .draw(&PathElement::new(vec![self.px(a), self.px(b)], st))
             .map_err(backend_err)
@@ -95,12 +98,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
 
     /// A polyline in pixels, solid or split into dashes (the dash phase carries across
     /// vertices). Consecutive duplicate integer points are dropped.
-    pub(crate) fn polyline(
-        &self,
-        pts: &[(f64, f64)],
-        st: ShapeStyle,
-        dash: Dash,
-    ) -> DrawResult<()> {
+    pub(crate) fn polyline(&self, pts: &[Pt], st: ShapeStyle, dash: Dash) -> DrawResult<()> {
         if pts.is_empty() {
             return Ok(());
         }
@@ -149,7 +147,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     pub(crate) fn text(
         &self,
         text: &str,
-        at: (f64, f64),
+        at: Pt,
         size: f64,
         weight: FontStyle,
         color: RGBAColor,
@@ -172,7 +170,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
 
     pub(crate) fn marker(
         &self,
-        c: (f64, f64),
+        c: Pt,
         shape: Shape,
         r: f64,
         fill: Option<RGBColor>,
@@ -192,7 +190,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     /// A ring with four ticks over a halo, and a dot in the middle.
     fn target_marker(
         &self,
-        c: (f64, f64),
+        c: Pt,
         r: f64,
         color: Option<RGBColor>,
         halo: RGBColor,
@@ -225,7 +223,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     /// A disc over a ring of the background colour, which keeps it readable on lines.
     fn circle_marker(
         &self,
-        c: (f64, f64),
+        c: Pt,
         r: f64,
         fill: Option<RGBColor>,
         outline: Option<ShapeStyle>,
@@ -253,7 +251,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     /// A diamond, square or triangle over a halo of the background colour.
     fn polygon_marker(
         &self,
-        c: (f64, f64),
+        c: Pt,
         shape: Shape,
         r: f64,
         fill: Option<RGBColor>,
@@ -292,7 +290,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     pub(crate) fn swatch(
         &self,
         sw: &Swatch,
-        (x, y): (f64, f64),
+        (x, y): Pt,
         s: f64,
         dimmed: bool,
         theme: &Theme,
@@ -352,14 +350,14 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
             .map_err(backend_err)
     }
 
-    pub(crate) fn fill(&self, pts: &[(f64, f64)], c: RGBColor) -> DrawResult<()> {
+    pub(crate) fn fill(&self, pts: &[Pt], c: RGBColor) -> DrawResult<()> {
         let v: Vec<(i32, i32)> = pts.iter().map(|&q| self.px(q)).collect();
         self.root
             .draw(&Polygon::new(v, c.filled()))
             .map_err(backend_err)
     }
 
-    pub(crate) fn stroke(&self, pts: &[(f64, f64)], c: RGBColor, width: f64) -> DrawResult<()> {
+    pub(crate) fn stroke(&self, pts: &[Pt], c: RGBColor, width: f64) -> DrawResult<()> {
         let st = stroke_style(c.to_rgba(), width, self.style.scale);
         let v: Vec<(i32, i32)> = pts.iter().map(|&q| self.px(q)).collect();
         self.root
@@ -368,13 +366,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     }
 
     /// A dashed segment (4 on, 3 off, in this pen's units).
-    pub(crate) fn dashed(
-        &self,
-        a: (f64, f64),
-        b: (f64, f64),
-        c: RGBColor,
-        width: f64,
-    ) -> DrawResult<()> {
+    pub(crate) fn dashed(&self, a: Pt, b: Pt, c: RGBColor, width: f64) -> DrawResult<()> {
         for d in dashes(&[a, b], 4.0, 3.0) {
             self.stroke(&d, c, width)?;
         }
@@ -382,7 +374,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     }
 
     /// Draws `text` at `at` (CSS px) as `look` says.
-    pub(crate) fn label(&self, text: &str, at: (f64, f64), look: Look) -> DrawResult<()> {
+    pub(crate) fn label(&self, text: &str, at: Pt, look: Look) -> DrawResult<()> {
         let weight = if look.bold {
             FontStyle::Bold
         } else {
@@ -394,13 +386,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
     }
 
     /// A filled arrow from `a` to `b` with shaft thickness `t` (CSS px).
-    pub(crate) fn arrow(
-        &self,
-        a: (f64, f64),
-        b: (f64, f64),
-        t: f64,
-        c: RGBColor,
-    ) -> DrawResult<()> {
+    pub(crate) fn arrow(&self, a: Pt, b: Pt, t: f64, c: RGBColor) -> DrawResult<()> {
         let (dx, dy) = (b.0 - a.0, b.1 - a.1);
         let len = (dx * dx + dy * dy).sqrt();
         if !(len > 1.0) {
@@ -449,9 +435,9 @@ pub fn mix(a: RGBColor, b: RGBColor, t: f64) -> RGBColor {
 }
 
 /// Split a pixel polyline into dashes of length `on` separated by gaps `off`.
-pub(crate) fn dashes(pts: &[(f64, f64)], on: f64, off: f64) -> Vec<Vec<(f64, f64)>> {
-    let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
-    let mut cur: Vec<(f64, f64)> = Vec::new();
+pub(crate) fn dashes(pts: &[Pt], on: f64, off: f64) -> Vec<Vec<Pt>> {
+    let mut out: Vec<Vec<Pt>> = Vec::new();
+    let mut cur: Vec<Pt> = Vec::new();
     let mut drawing = true;
     let mut left = on;
     if let Some(&p) = pts.first() {
@@ -495,7 +481,7 @@ pub(crate) fn dashes(pts: &[(f64, f64)], on: f64, off: f64) -> Vec<Vec<(f64, f64
 }
 
 /// The corners of a polygon marker of size `r` around the origin (none for round ones).
-fn polygon_corners(shape: Shape, r: f64) -> Vec<(f64, f64)> {
+fn polygon_corners(shape: Shape, r: f64) -> Vec<Pt> {
     match shape {
         Shape::Diamond => vec![
             (0.0, -r * 1.25),

@@ -88,8 +88,11 @@ mod tests {
     use super::*;
     use crate::test_util::{self, point};
 
+    /// A curve's points: (h [µm], zone, load [N]).
+    type Points<'a> = &'a [(f64, Zone, f64)];
+
     /// A curve with points at gaps (µm), zones and loads as given (B, C left out).
-    fn curve(pts: &[(f64, Zone, f64)]) -> SteadyCurve {
+    fn curve(pts: Points) -> SteadyCurve {
         let mut c = test_util::curve(pts.iter().map(|&(h, z, f)| point(h, z, f, 1.0)).collect());
         (c.b, c.c) = (None, None);
         c
@@ -105,38 +108,25 @@ mod tests {
     }
 
     #[test]
-    fn issue12_regulation_inside_the_paper_window_keeps_0_to_40() {
-        let c = curve(&[
-            (60.0, Zone::Bypass, 5.0),
-            (12.0, Zone::Bypass, 200.0),
-            (10.0, Zone::Regulation, 300.0),
-            (8.0, Zone::Saturation, 500.0),
-        ]);
-        assert_eq!(gap_window_um([&c]), PAPER_GAP_WINDOW_UM);
-    }
-
-    #[test]
-    fn issue12_regulation_beyond_40_um_widens_the_window_to_a_nice_top() {
-        let c = curve(&[
-            (90.0, Zone::Bypass, 50.0),
-            (62.0, Zone::Regulation, 300.0),
-            (30.0, Zone::Saturation, 500.0),
-        ]);
-        // 1.1 × 90 µm (loaded above 2 % of 500 N) = 99 → 100.
-        assert_eq!(gap_window_um([&c]), (0.0, 100.0));
-    }
-
-    #[test]
-    fn issue12_a_valve_that_never_regulates_gets_the_loaded_gaps() {
-        // By-pass only (a fixed restrictor): the load falls below 2 % of 400 N past 70 µm.
-        let c = curve(&[
-            (150.0, Zone::Bypass, 1.0),
-            (70.0, Zone::Bypass, 9.0),
-            (20.0, Zone::Bypass, 400.0),
-        ]);
-        assert_eq!(gap_window_um([&c]), (0.0, 100.0));
-        let narrow = curve(&[(4.0, Zone::Saturation, 10.0), (2.0, Zone::Saturation, 90.0)]);
-        assert_eq!(gap_window_um([&narrow]), (0.0, 5.0));
+    fn issue12_the_window_keeps_the_paper_unless_the_curve_lies_beyond_it() {
+        use Zone::{Bypass, Regulation, Saturation};
+        // (what, the window, one curve's points)
+        #[rustfmt::skip]
+        let cases: [(&str, (f64, f64), Points); 4] = [
+            ("regulation inside the paper's window keeps 0 to 40", PAPER_GAP_WINDOW_UM,
+             &[(60.0, Bypass, 5.0), (12.0, Bypass, 200.0), (10.0, Regulation, 300.0), (8.0, Saturation, 500.0)]),
+            // 1.1 × 90 µm (loaded above 2 % of 500 N) = 99 → 100.
+            ("regulation beyond 40 µm widens the window to a nice top", (0.0, 100.0),
+             &[(90.0, Bypass, 50.0), (62.0, Regulation, 300.0), (30.0, Saturation, 500.0)]),
+            // By-pass only (a fixed restrictor): the load falls below 2 % of 400 N past 70 µm.
+            ("a valve that never regulates gets the loaded gaps", (0.0, 100.0),
+             &[(150.0, Bypass, 1.0), (70.0, Bypass, 9.0), (20.0, Bypass, 400.0)]),
+            ("and a narrow one the loaded gaps too", (0.0, 5.0),
+             &[(4.0, Saturation, 10.0), (2.0, Saturation, 90.0)]),
+        ];
+        for (what, window, pts) in cases {
+            assert_eq!(gap_window_um([&curve(pts)]), window, "{what}");
+        }
     }
 
     #[test]

@@ -60,8 +60,9 @@ fn put_image(canvas: &HtmlCanvasElement, img: &HeatImage) -> Result<(), String> 
         .map_err(why)?
         .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
         .ok_or_else(|| "no 2-D context".to_string())?;
-    let data = ImageData::new_with_u8_clamped_array_and_sh(Clamped(&img.rgba), img.w, img.h)
-        .map_err(why)?;
+    let (w, h) = img.size;
+    let data =
+        ImageData::new_with_u8_clamped_array_and_sh(Clamped(&img.rgba), w, h).map_err(why)?;
     ctx.put_image_data(&data, f64::from(img.at.0), f64::from(img.at.1))
         .map_err(why)
 }

@@ -16,7 +16,7 @@ pub(crate) fn paint_markers<DB: DrawingBackend>(
     occupied: &Occupancy,
 ) -> DrawResult<()> {
     let pen = &c.pen;
-    let (s, l, t, r, b, text_c) = (c.s, c.l, c.t, c.r, c.b, c.text_c);
+    let (s, (l, t, r, b), text_c) = (c.s, c.edges, c.text_c);
     // --- Markers.
     for m in &c.fig.markers {
         let (mut px, mut py) = c.plan.layout.to_px_f(m.at.0, m.at.1);

@@ -17,7 +17,7 @@ pub(crate) fn paint_notes<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     occupied: &Occupancy,
 ) -> DrawResult<()> {
-    let (s, l, t, r, b) = (c.s, c.l, c.t, c.r, c.b);
+    let (s, (l, t, r, b)) = (c.s, c.edges);
     if c.fig.notes.is_empty() {
         return Ok(());
     }
@@ -56,7 +56,7 @@ pub(crate) fn paint_notes<DB: DrawingBackend>(
 
 /// What notes avoid: the data already drawn and the reference lines in range.
 fn notes_obstacles<DB: DrawingBackend>(c: &Canvas<'_, DB>, occupied: &Occupancy) -> Occupancy {
-    let (l, t, r, b) = (c.l, c.t, c.r, c.b);
+    let (l, t, r, b) = c.edges;
     let mut taken = occupied.clone();
     for rl in &c.fig.ref_lines {
         if rl.vertical && c.fig.x.range.contains(rl.at) {
@@ -76,7 +76,7 @@ fn note_spots<DB: DrawingBackend>(
     (nx, ny): (f64, f64),
     (bw, bh): (f64, f64),
 ) -> Vec<(f64, f64)> {
-    let (s, l, t, r, b) = (c.s, c.l, c.t, c.r, c.b);
+    let (s, (l, t, r, b)) = (c.s, c.edges);
     let (px, py) = c.plan.layout.to_px_f(nx, ny);
     if !(px.is_finite() && py.is_finite()) {
         return Vec::new();
@@ -129,7 +129,7 @@ fn draw_note<DB: DrawingBackend>(
 /// The title, long or short.
 pub(crate) fn paint_title<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let pen = &c.pen;
-    let (s, wf, l, pad, text_c) = (c.s, c.wf, c.l, c.plan.pad, c.text_c);
+    let (s, wf, l, pad, text_c) = (c.s, c.wf, c.edges.0, c.plan.pad, c.text_c);
     // --- Title.
     if let Some((long, short)) = &c.fig.title {
         // The title starts at the plot's left edge; bold text runs ~8 % wider.
@@ -158,7 +158,7 @@ pub(crate) fn paint_legend<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult
     let pen = &c.pen;
     let (s, b, pad, narrow, x_axis_h, text_c) = (
         c.s,
-        c.b,
+        c.edges.3,
         c.plan.pad,
         c.plan.narrow,
         c.plan.x_axis_h,

@@ -57,7 +57,7 @@ pub fn paint_figure<DB: DrawingBackend>(
     Ok(c.plan.layout)
 }
 
-/// What every painting step shares: the pen, the figure, its plan, the plot edges
+/// What every painting step shares: the pen, the figure, its plan, the plot's `edges`
 /// (l, t, r, b) in backend px.
 pub(crate) struct Canvas<'a, DB: DrawingBackend> {
     pub(crate) pen: Pen<'a, DB>,
@@ -67,10 +67,7 @@ pub(crate) struct Canvas<'a, DB: DrawingBackend> {
     pub(crate) text_c: RGBAColor,
     pub(crate) s: f64,
     pub(crate) wf: f64,
-    pub(crate) l: f64,
-    pub(crate) t: f64,
-    pub(crate) r: f64,
-    pub(crate) b: f64,
+    pub(crate) edges: (f64, f64, f64, f64),
 }
 
 impl<'a, DB: DrawingBackend> Canvas<'a, DB> {
@@ -88,10 +85,12 @@ impl<'a, DB: DrawingBackend> Canvas<'a, DB> {
             text_c: style.theme.text.to_rgba(),
             s: style.scale,
             wf: root.dim_in_pixel().0 as f64,
-            l: plot.left as f64,
-            t: plot.top as f64,
-            r: plot.right as f64,
-            b: plot.bottom as f64,
+            edges: (
+                plot.left as f64,
+                plot.top as f64,
+                plot.right as f64,
+                plot.bottom as f64,
+            ),
             plan,
         }
     }
@@ -108,7 +107,7 @@ fn clip_and_occupy<DB: DrawingBackend>(
     h: u32,
 ) -> (Vec<Runs>, Occupancy) {
     let (fig, layout, s) = (c.fig, &c.plan.layout, c.s);
-    let (l, t, r, b) = (c.l, c.t, c.r, c.b);
+    let (l, t, r, b) = c.edges;
     let runs: Vec<Runs> = fig
         .lines
         .iter()
@@ -138,7 +137,7 @@ fn clip_and_occupy<DB: DrawingBackend>(
 /// The bands' pixel rectangles, clipped to the plot (None: not visible).
 fn band_rects<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> Vec<Option<(f64, f64, f64, f64)>> {
     let (fig, layout) = (c.fig, &c.plan.layout);
-    let (l, t, r, b) = (c.l, c.t, c.r, c.b);
+    let (l, t, r, b) = c.edges;
     fig.bands
         .iter()
         .map(|band| {
@@ -177,7 +176,7 @@ fn paint_bands<DB: DrawingBackend>(
 /// Grid lines at the ticks.
 fn paint_grid<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let pen = &c.pen;
-    let (s, l, t, r, b) = (c.s, c.l, c.t, c.r, c.b);
+    let (s, (l, t, r, b)) = (c.s, c.edges);
     let y_ticks = &c.plan.y_ticks;
     let x_ticks = &c.plan.x_ticks;
     // --- Grid.
@@ -243,7 +242,7 @@ fn paint_band_labels<DB: DrawingBackend>(
 /// Reference lines.
 fn paint_ref_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let pen = &c.pen;
-    let (s, l, t, r, b) = (c.s, c.l, c.t, c.r, c.b);
+    let (s, (l, t, r, b)) = (c.s, c.edges);
     // --- Reference lines.
     for rl in &c.fig.ref_lines {
         let st = stroke_style(rl.color.mix(rl.alpha), rl.width, s);
@@ -282,7 +281,7 @@ fn paint_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>, runs: &[Runs]) -> DrawRes
 /// Axis frame, ticks and tick labels.
 fn paint_axes<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let pen = &c.pen;
-    let (s, l, t, r, b, text_c) = (c.s, c.l, c.t, c.r, c.b, c.text_c);
+    let (s, (l, t, r, b), text_c) = (c.s, c.edges, c.text_c);
     let y_ticks = &c.plan.y_ticks;
     let x_ticks = &c.plan.x_ticks;
     // --- Axis frame, ticks and tick labels.
@@ -325,12 +324,9 @@ fn paint_axes<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
 /// Axis labels.
 fn paint_axis_labels<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let pen = &c.pen;
-    let (s, l, t, r, b, pad, plot_w, plot_h, text_c) = (
+    let (s, (l, t, r, b), pad, plot_w, plot_h, text_c) = (
         c.s,
-        c.l,
-        c.t,
-        c.r,
-        c.b,
+        c.edges,
         c.plan.pad,
         c.plan.plot_w,
         c.plan.plot_h,

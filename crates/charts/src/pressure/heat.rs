@@ -18,16 +18,14 @@ pub(super) struct Block {
     color: RGBColor,
 }
 
-/// The heat map as pixels: `w` × `h` opaque RGBA pixels, row by row, whose top left
-/// pixel is backend pixel `at`.
+/// The heat map as pixels: `size` = (w, h) opaque RGBA pixels, row by row, whose top
+/// left pixel is backend pixel `at`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HeatImage {
     /// Backend pixel of the image's top left corner.
     pub at: (i32, i32),
-    /// Width \[px\].
-    pub w: u32,
-    /// Height \[px\].
-    pub h: u32,
+    /// Width and height \[px\].
+    pub size: (u32, u32),
     /// 4 bytes (r, g, b, 255) a pixel.
     pub rgba: Vec<u8>,
 }
@@ -90,8 +88,7 @@ pub(super) fn heat_image(map: &PressureMap, layout: &PressureLayout, bg: RGBColo
     }
     HeatImage {
         at: (x0, y0),
-        w: w as u32,
-        h: h as u32,
+        size: (w as u32, h as u32),
         rgba,
     }
 }
@@ -131,10 +128,11 @@ mod tests {
             let img = heat_image(&map, &layout, bg);
             let blocks = blocks(&map, &layout);
             assert_eq!(img.at, (pad_px.0 as i32, pad_px.1 as i32));
-            assert_eq!(img.rgba.len(), 4 * (img.w * img.h) as usize);
-            for y in 0..img.h as i32 {
-                for x in 0..img.w as i32 {
-                    let i = 4 * (y as usize * img.w as usize + x as usize);
+            let (w, h) = img.size;
+            assert_eq!(img.rgba.len(), 4 * (w * h) as usize);
+            for y in 0..h as i32 {
+                for x in 0..w as i32 {
+                    let i = 4 * (y as usize * w as usize + x as usize);
                     let c = painted(&blocks, bg, img.at.0 + x, img.at.1 + y);
                     assert_eq!(
                         img.rgba[i..i + 4],

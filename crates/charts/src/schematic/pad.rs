@@ -18,8 +18,8 @@ use plotters::prelude::DrawingBackend;
 pub(crate) struct Pad {
     pub(crate) y_base: f64,
     pub(crate) base_h: f64,
-    pub(crate) px0: f64,
-    pub(crate) px1: f64,
+    /// The pad's left and right ends.
+    pub(crate) ends: (f64, f64),
     pub(crate) plen: f64,
     pub(crate) pcx: f64,
     pub(crate) gap_factor: f64,
@@ -37,8 +37,8 @@ pub(crate) struct Pad {
     pub(crate) man_h: f64,
     pub(crate) xs_or: [f64; 2],
     pub(crate) neck: f64,
-    pub(crate) notch_w: f64,
-    pub(crate) notch_d: f64,
+    /// The groove's notch at each orifice: width and depth.
+    pub(crate) notch: (f64, f64),
 }
 
 impl Pad {
@@ -67,8 +67,7 @@ impl Pad {
         Pad {
             y_base,
             base_h,
-            px0,
-            px1,
+            ends: (px0, px1),
             plen,
             pcx,
             gap_factor,
@@ -85,9 +84,13 @@ impl Pad {
             man_h: 7.0,
             xs_or: [pcx - half_a, pcx + half_a],
             neck: 5.0,
-            notch_w: 12.0,
-            notch_d: 5.0_f64.min(pad_h * 0.15),
+            notch: (12.0, 5.0_f64.min(pad_h * 0.15)),
         }
+    }
+
+    /// Where an orifice's bore meets its restriction (the neck above the notch).
+    pub(crate) fn y_orifice(&self) -> f64 {
+        self.y_pb - self.neck - self.notch.1
     }
 
     /// Draw the pad (and the pipe from valve `v` into it).
@@ -105,13 +108,14 @@ impl Pad {
 }
 
 fn pad_film<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
+    let (px0, _) = p.ends;
     let pen = &c.pen;
     // Film: the pressure profile along the section: P0 inside ±a/2, linear to Pa at
     // the pad's ends (eq 13's distribution), P2 in the grooves at the orifices.
     let strips = 96;
     for i in 0..strips {
-        let u0 = p.px0 + p.plen * i as f64 / strips as f64;
-        let u1 = p.px0 + p.plen * (i + 1) as f64 / strips as f64;
+        let u0 = px0 + p.plen * i as f64 / strips as f64;
+        let u1 = px0 + p.plen * (i + 1) as f64 / strips as f64;
         let d = ((u0 + u1) / 2.0 - p.pcx).abs();
         let film = if d <= p.half_a {
             c.sc.p0
@@ -152,9 +156,11 @@ fn pad_base<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
 }
 
 fn pad_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
+    let (px0, px1) = p.ends;
+    let (notch_w, notch_d) = p.notch;
     let pen = &c.pen;
     // Pad body with manifold, orifice bores and groove notches.
-    pen.block(p.px0, p.y_pt, p.px1, p.y_pb, c.metal.body)?;
+    pen.block(px0, p.y_pt, px1, p.y_pb, c.metal.body)?;
     pen.block(
         p.xs_or[0] - p.bore / 2.0,
         p.y_man - p.man_h / 2.0,
@@ -167,62 +173,63 @@ fn pad_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
             xo - p.bore / 2.0,
             p.y_man,
             xo + p.bore / 2.0,
-            p.y_pb - p.neck - p.notch_d,
+            p.y_orifice(),
             c.col(c.sc.p1),
         )?;
         // The orifice: a short c.narrow restriction into the groove.
         pen.block(
             xo - p.bore * 0.22,
-            p.y_pb - p.neck - p.notch_d - 0.5,
+            p.y_orifice() - 0.5,
             xo + p.bore * 0.22,
-            p.y_pb - p.notch_d + 0.5,
+            p.y_pb - notch_d + 0.5,
             c.col(c.sc.p2),
         )?;
         pen.fill(
             &[
-                (xo - p.notch_w / 2.0, p.y_pb),
-                (xo + p.notch_w / 2.0, p.y_pb),
-                (xo, p.y_pb - p.notch_d - 0.5),
+                (xo - notch_w / 2.0, p.y_pb),
+                (xo + notch_w / 2.0, p.y_pb),
+                (xo, p.y_pb - notch_d - 0.5),
             ],
             c.col(c.sc.p2),
         )?;
     }
-    pen.frame(p.px0, p.y_pt, p.px1, p.y_pb, c.metal.edge, 1.2)?;
+    pen.frame(px0, p.y_pt, px1, p.y_pb, c.metal.edge, 1.2)?;
 
     Ok(())
 }
 
 fn pad_pipe<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve, p: &Pad) -> DrawResult<()> {
     let pen = &c.pen;
+    let (vx1, (pipe_x, y_pipe)) = (v.body.2, v.pipe);
     // Pipe from the valve down into the manifold.
     pen.block(
-        v.vx1 - 1.0,
-        v.y_pipe - v.pipe_w / 2.0,
-        v.pipe_x + v.pipe_w / 2.0,
-        v.y_pipe + v.pipe_w / 2.0,
+        vx1 - 1.0,
+        y_pipe - v.pipe_w / 2.0,
+        pipe_x + v.pipe_w / 2.0,
+        y_pipe + v.pipe_w / 2.0,
         c.col(c.sc.p1),
     )?;
     pen.block(
-        v.pipe_x - v.pipe_w / 2.0,
-        v.y_pipe - v.pipe_w / 2.0,
-        v.pipe_x + v.pipe_w / 2.0,
+        pipe_x - v.pipe_w / 2.0,
+        y_pipe - v.pipe_w / 2.0,
+        pipe_x + v.pipe_w / 2.0,
         p.y_man,
         c.col(c.sc.p1),
     )?;
     pen.stroke(
         &[
-            (v.vx1, v.y_pipe - v.pipe_w / 2.0),
-            (v.pipe_x + v.pipe_w / 2.0, v.y_pipe - v.pipe_w / 2.0),
-            (v.pipe_x + v.pipe_w / 2.0, p.y_pt),
+            (vx1, y_pipe - v.pipe_w / 2.0),
+            (pipe_x + v.pipe_w / 2.0, y_pipe - v.pipe_w / 2.0),
+            (pipe_x + v.pipe_w / 2.0, p.y_pt),
         ],
         c.metal.edge,
         1.0,
     )?;
     pen.stroke(
         &[
-            (v.vx1, v.y_pipe + v.pipe_w / 2.0),
-            (v.pipe_x - v.pipe_w / 2.0, v.y_pipe + v.pipe_w / 2.0),
-            (v.pipe_x - v.pipe_w / 2.0, p.y_pt),
+            (vx1, y_pipe + v.pipe_w / 2.0),
+            (pipe_x - v.pipe_w / 2.0, y_pipe + v.pipe_w / 2.0),
+            (pipe_x - v.pipe_w / 2.0, p.y_pt),
         ],
         c.metal.edge,
         1.0,
@@ -232,9 +239,10 @@ fn pad_pipe<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve, p: &Pad) -> DrawResu
 }
 
 fn pad_flows<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
+    let (px0, px1) = p.ends;
     let pen = &c.pen;
     // G2 beside each p.bore, G3 out of both ends of the film (half of G3 each).
-    let g2_len = (p.y_pb - p.neck - p.notch_d - 2.0 - (p.y_man + p.man_h / 2.0 + 2.0)).max(6.0);
+    let g2_len = (p.y_orifice() - 2.0 - (p.y_man + p.man_h / 2.0 + 2.0)).max(6.0);
     for &xo in &p.xs_or {
         let ax = if xo < p.pcx {
             xo + p.bore / 2.0 + 4.0 + c.thick(c.sc.g2) / 2.0
@@ -254,17 +262,17 @@ fn pad_flows<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
     )?;
     let y_film = (p.y_pb + p.y_base) / 2.0;
     let g3_each = c.sc.g3 / 2.0;
-    c.flow_arrow((p.px0 + 2.0, y_film), (p.px0 - 30.0, y_film), g3_each)?;
-    c.flow_arrow((p.px1 - 2.0, y_film), (p.px1 + 30.0, y_film), g3_each)?;
+    c.flow_arrow((px0 + 2.0, y_film), (px0 - 30.0, y_film), g3_each)?;
+    c.flow_arrow((px1 - 2.0, y_film), (px1 + 30.0, y_film), g3_each)?;
     let t3 = c.thick(g3_each);
     pen.label(
         "G3/2",
-        (p.px1 + 4.0, y_film - t3 / 2.0 - 3.0),
+        (px1 + 4.0, y_film - t3 / 2.0 - 3.0),
         Look::new(F_LABEL, true, c.metal.arrow, LEFT_BOTTOM),
     )?;
     pen.label(
         "Pa",
-        (p.px0 - 28.0, y_film - t3 / 2.0 - 3.0),
+        (px0 - 28.0, y_film - t3 / 2.0 - 3.0),
         Look::new(F_LABEL, true, c.theme.text, LEFT_BOTTOM),
     )?;
 
@@ -324,6 +332,7 @@ fn pad_gap<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
 }
 
 fn pad_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
+    let (px0, _) = p.ends;
     let pen = &c.pen;
     // Labels on the pad body.
     if p.pad_h > 40.0 {
@@ -333,14 +342,14 @@ fn pad_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, p: &Pad) -> DrawResult<()> {
             } else {
                 "pad (section through 2 of the orifices)"
             },
-            (p.px0 + 6.0, p.y_pt + 3.0),
+            (px0 + 6.0, p.y_pt + 3.0),
             Look::new(F_SMALL, false, text_on(c.metal.body), LEFT_TOP),
         )?;
         pen.label(
             "orifice",
             (
                 p.xs_or[1] - p.bore / 2.0 - 8.0 - c.thick(c.sc.g2),
-                p.y_pb - p.neck - p.notch_d - 1.0,
+                p.y_orifice() - 1.0,
             ),
             Look::new(F_SMALL, false, text_on(c.metal.body), RIGHT_BOTTOM),
         )?;

@@ -12,29 +12,27 @@ use plotters::style::text_anchor::{HPos, VPos};
 /// Where the colour bar is \[CSS px\].
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Bar {
-    pub(crate) bar_x0: f64,
-    pub(crate) bar_x1: f64,
+    /// Top of the caption above the bar.
     pub(crate) y_cap: f64,
-    pub(crate) y_bar: f64,
-    pub(crate) bar_h: f64,
+    /// The bar's box (l, t, r, b): Pa at the left edge, Ps at the right.
+    pub(crate) rect: (f64, f64, f64, f64),
 }
 
 impl Bar {
     /// The colour bar under the main drawing of `c`.
     pub(crate) fn new<DB: DrawingBackend>(c: &Ctx<'_, DB>) -> Bar {
         let y_cap = c.main_bot + 6.0;
+        let top = y_cap + F_SMALL * 1.4 + 12.0;
         Bar {
-            bar_x0: c.m + 4.0,
-            bar_x1: c.w - c.m - 4.0,
             y_cap,
-            y_bar: y_cap + F_SMALL * 1.4 + 12.0,
-            bar_h: 9.0,
+            rect: (c.m + 4.0, top, c.w - c.m - 4.0, top + 9.0),
         }
     }
 
     /// The x \[CSS px\] of pressure `p` \[Pa\] on the bar (clamped to it).
     pub(crate) fn at<DB: DrawingBackend>(&self, c: &Ctx<'_, DB>, p: f64) -> f64 {
-        self.bar_x0 + (self.bar_x1 - self.bar_x0) * c.frac(p).clamp(0.0, 1.0)
+        let (l, _, r, _) = self.rect;
+        l + (r - l) * c.frac(p).clamp(0.0, 1.0)
     }
 
     /// Draw the bar, its ticks and the marks of P0 and P1.
@@ -73,7 +71,7 @@ pub(crate) fn readout<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawRes
         ),
         ("G3", format!("{} Nl/min", num(c.nl(c.sc.g3), 3))),
     ];
-    let rx = v.pipe_x + v.pipe_w / 2.0 + 14.0;
+    let rx = v.pipe.0 + v.pipe_w / 2.0 + 14.0;
     let name_w = rows
         .iter()
         .map(|r| text_width(r.0, F_LABEL))
@@ -99,37 +97,32 @@ pub(crate) fn readout<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawRes
 
 fn bar_scale<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
     let pen = &c.pen;
-    let Bar {
-        bar_x0,
-        bar_x1,
-        y_cap,
-        y_bar,
-        bar_h,
-    } = *bar;
+    let (l, t, r, b) = bar.rect;
     // ------------------------------------------------------------------ colour bar
     pen.label(
         "pressure (absolute) [MPa]",
-        (bar_x0, y_cap),
+        (l, bar.y_cap),
         Look::new(F_SMALL, false, c.theme.muted, LEFT_TOP),
     )?;
     let cells = 120;
     for i in 0..cells {
-        let u0 = bar_x0 + (bar_x1 - bar_x0) * i as f64 / cells as f64;
-        let u1 = bar_x0 + (bar_x1 - bar_x0) * (i + 1) as f64 / cells as f64;
+        let u0 = l + (r - l) * i as f64 / cells as f64;
+        let u1 = l + (r - l) * (i + 1) as f64 / cells as f64;
         pen.block(
             u0,
-            y_bar,
+            t,
             u1 + 0.6,
-            y_bar + bar_h,
+            b,
             pressure_color((i as f64 + 0.5) / cells as f64),
         )?;
     }
-    pen.frame(bar_x0, y_bar, bar_x1, y_bar + bar_h, c.metal.edge, 0.8)?;
+    pen.frame(l, t, r, b, c.metal.edge, 0.8)?;
     Ok(())
 }
 
 fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
     let pen = &c.pen;
+    let (l, _, r, b) = bar.rect;
     // Ticks: Pa, Ps and round values between.
     let (lo, hi) = (c.sc.pa * 1e-6, c.sc.ps * 1e-6);
     let step = nice_step(hi - lo, if c.narrow { 3 } else { 6 });
@@ -138,8 +131,8 @@ fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
         (c.sc.ps, format!("{} Ps", num(hi, 3))),
     ];
     // Round ticks clear of the end labels.
-    let clear_lo = bar.bar_x0 + text_width(&ticks[0].1, F_SMALL) + 14.0;
-    let clear_hi = bar.bar_x1 - text_width(&ticks[1].1, F_SMALL) - 14.0;
+    let clear_lo = l + text_width(&ticks[0].1, F_SMALL) + 14.0;
+    let clear_hi = r - text_width(&ticks[1].1, F_SMALL) - 14.0;
     let mut v = (lo / step).floor() * step + step;
     while v < hi {
         let x = bar.at(c, v * 1e6);
@@ -150,11 +143,7 @@ fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
     }
     for (p, label) in &ticks {
         let x = bar.at(c, *p);
-        pen.stroke(
-            &[(x, bar.y_bar + bar.bar_h), (x, bar.y_bar + bar.bar_h + 3.0)],
-            c.metal.edge,
-            1.0,
-        )?;
+        pen.stroke(&[(x, b), (x, b + 3.0)], c.metal.edge, 1.0)?;
         let hpos = if (*p - c.sc.pa).abs() < 1e-9 {
             HPos::Left
         } else if (*p - c.sc.ps).abs() < 1e-9 {
@@ -163,13 +152,13 @@ fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
             HPos::Center
         };
         let x = match hpos {
-            HPos::Left => bar.bar_x0,
-            HPos::Right => bar.bar_x1,
+            HPos::Left => l,
+            HPos::Right => r,
             _ => x,
         };
         pen.label(
             label,
-            (x, bar.y_bar + bar.bar_h + 4.0),
+            (x, b + 4.0),
             Look::new(F_SMALL, false, c.theme.text, (hpos, VPos::Top)),
         )?;
     }
@@ -178,6 +167,7 @@ fn bar_ticks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
 
 fn bar_marks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
     let pen = &c.pen;
+    let (_, t, r, _) = bar.rect;
     // Where P0 and P1 sit on the scale; when they are close, P0's label goes left.
     let (x0p, x1p) = (bar.at(c, c.sc.p0), bar.at(c, c.sc.p1));
     let close = (x1p - x0p).abs() < text_width("P0", F_SMALL) + 14.0;
@@ -186,11 +176,7 @@ fn bar_marks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
         ("P1", x1p, close && x1p < x0p),
     ] {
         pen.fill(
-            &[
-                (x - 4.5, bar.y_bar - 8.0),
-                (x + 4.5, bar.y_bar - 8.0),
-                (x, bar.y_bar - 1.0),
-            ],
+            &[(x - 4.5, t - 8.0), (x + 4.5, t - 8.0), (x, t - 1.0)],
             c.theme.text,
         )?;
         // Off the scale (a squeezed film can exceed Ps): say so, and keep it inside.
@@ -203,14 +189,14 @@ fn bar_marks<DB: DrawingBackend>(c: &Ctx<'_, DB>, bar: &Bar) -> DrawResult<()> {
             name.to_string()
         };
         let tw = text_width(&label, F_SMALL);
-        let (tx, hpos) = if left || x + 6.0 + tw > bar.bar_x1 {
+        let (tx, hpos) = if left || x + 6.0 + tw > r {
             (x - 6.0, HPos::Right)
         } else {
             (x + 6.0, HPos::Left)
         };
         pen.label(
             &label,
-            (tx, bar.y_bar - 5.0),
+            (tx, t - 5.0),
             Look::new(F_SMALL, true, c.theme.text, (hpos, VPos::Center)),
         )?;
     }

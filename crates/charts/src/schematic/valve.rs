@@ -9,11 +9,8 @@ use plotters::prelude::DrawingBackend;
 /// Where the valve's parts are \[CSS px\], and its membrane scale.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Valve {
-    pub(crate) pipe_x: f64,
-    pub(crate) vx0: f64,
-    pub(crate) vx1: f64,
-    pub(crate) vy0: f64,
-    pub(crate) vy1: f64,
+    /// The body (l, t, r, b).
+    pub(crate) body: (f64, f64, f64, f64),
     pub(crate) cx0: f64,
     pub(crate) cx1: f64,
     pub(crate) cw: f64,
@@ -29,7 +26,9 @@ pub(crate) struct Valve {
     pub(crate) nz_bore: f64,
     pub(crate) nz_out: f64,
     pub(crate) pipe_w: f64,
-    pub(crate) y_pipe: f64,
+    /// The outlet pipe's bend (x, y): its centre line runs from the chamber across at
+    /// y, then down at x into the pad.
+    pub(crate) pipe: (f64, f64),
 }
 
 impl Valve {
@@ -69,11 +68,7 @@ impl Valve {
             .max(y_tip + 4.0)
             .min(y_floor - pipe_w / 2.0 - 1.0);
         Valve {
-            pipe_x,
-            vx0,
-            vx1,
-            vy0,
-            vy1,
+            body: (vx0, vy0, vx1, vy1),
             cx0,
             cx1,
             cw,
@@ -89,7 +84,7 @@ impl Valve {
             nz_bore,
             nz_out: nz_bore / 2.0 + nz_wall,
             pipe_w,
-            y_pipe,
+            pipe: (pipe_x, y_pipe),
         }
     }
 
@@ -118,8 +113,9 @@ impl Valve {
 /// The body, the cap cavity and the chamber, the vent, the supply channel and the outlet.
 fn valve_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
     let pen = &c.pen;
+    let (vx0, vy0, vx1, vy1) = v.body;
     // Body.
-    pen.block(v.vx0, v.vy0, v.vx1, v.vy1, c.metal.body)?;
+    pen.block(vx0, vy0, vx1, vy1, c.metal.body)?;
     // Cap cavity above the membrane (vented: ambient) and chamber below it (P1).
     let membrane = v.membrane();
     let mut cap = vec![(v.cx0, v.inner_top), (v.cx1, v.inner_top)];
@@ -130,18 +126,18 @@ fn valve_body<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> 
     pen.fill(&chamber, c.col(c.sc.p1))?;
     // Vent in the cap's top wall.
     let vent = v.cc + v.cw * 0.28;
-    pen.block(vent, v.vy0, vent + 6.0, v.inner_top, c.col(c.sc.pa))?;
+    pen.block(vent, vy0, vent + 6.0, v.inner_top, c.col(c.sc.pa))?;
     // Supply channel in the body: from the left face to under the nozzle.
     let bore = v.nz_bore / 2.0;
-    pen.block(v.vx0, v.y_ch0, v.cc + bore, v.y_ch1, c.col(c.sc.ps))?;
+    pen.block(vx0, v.y_ch0, v.cc + bore, v.y_ch1, c.col(c.sc.ps))?;
     valve_nozzle(c, v)?;
     // Outlet pipe: from the chamber's right wall to above the pad, then down (below).
-    let half = v.pipe_w / 2.0;
+    let (half, y_pipe) = (v.pipe_w / 2.0, v.pipe.1);
     pen.block(
         v.cx1 - 1.0,
-        v.y_pipe - half,
-        v.vx1,
-        v.y_pipe + half,
+        y_pipe - half,
+        vx1,
+        y_pipe + half,
         c.col(c.sc.p1),
     )
 }
@@ -167,7 +163,8 @@ fn valve_membrane<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<
     let membrane = v.membrane();
     let pen = &c.pen;
     // Body outline and membrane.
-    pen.frame(v.vx0, v.vy0, v.vx1, v.vy1, c.metal.edge, 1.2)?;
+    let (vx0, vy0, vx1, vy1) = v.body;
+    pen.frame(vx0, vy0, vx1, vy1, c.metal.edge, 1.2)?;
     pen.frame(v.cx0, v.inner_top, v.cx1, v.y_floor, c.metal.edge, 0.8)?;
     // Rest position of the membrane (no pressure, no nozzle): x = x_n.
     pen.dashed(
@@ -240,19 +237,19 @@ fn valve_labels<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()
 
 fn valve_supply<DB: DrawingBackend>(c: &Ctx<'_, DB>, v: &Valve) -> DrawResult<()> {
     let pen = &c.pen;
-    let m = c.m;
+    let (m, (vx0, vy0, _, _)) = (c.m, v.body);
     // Supply inlet and G1.
-    pen.block(m, v.y_ch0, v.vx0, v.y_ch1, c.col(c.sc.ps))?;
-    pen.stroke(&[(m, v.y_ch0), (v.vx0, v.y_ch0)], c.metal.edge, 1.0)?;
-    pen.stroke(&[(m, v.y_ch1), (v.vx0, v.y_ch1)], c.metal.edge, 1.0)?;
+    pen.block(m, v.y_ch0, vx0, v.y_ch1, c.col(c.sc.ps))?;
+    pen.stroke(&[(m, v.y_ch0), (vx0, v.y_ch0)], c.metal.edge, 1.0)?;
+    pen.stroke(&[(m, v.y_ch1), (vx0, v.y_ch1)], c.metal.edge, 1.0)?;
     let g1_y = v.y_ch0 - 6.0 - c.thick(c.sc.g1) / 2.0;
-    c.flow_arrow((m + 2.0, g1_y), (v.vx0 - 4.0, g1_y), c.sc.g1)?;
+    c.flow_arrow((m + 2.0, g1_y), (vx0 - 4.0, g1_y), c.sc.g1)?;
     pen.label(
         "G1",
         (m + 2.0, g1_y - c.thick(c.sc.g1) / 2.0 - 3.0),
         Look::new(F_LABEL, true, c.metal.arrow, LEFT_BOTTOM),
     )?;
-    let y_sup = (g1_y - c.thick(c.sc.g1) / 2.0 - F_LABEL * 1.5).max(v.vy0 + F_LABEL * 1.2);
+    let y_sup = (g1_y - c.thick(c.sc.g1) / 2.0 - F_LABEL * 1.5).max(vy0 + F_LABEL * 1.2);
     pen.label(
         "supply",
         (m, y_sup - F_LABEL * 1.15),

@@ -51,44 +51,30 @@ struct KindText {
     decimals: usize,
 }
 
+/// A row of [`KIND_TEXT`], its fields in declaration order (as `q!` in
+/// `aeropad-lessons`' quantity table).
+macro_rules! kind_text {
+    ($name:literal, $id:literal, $symbol:literal, $axis:expr, $title:expr, $unit:literal, $dec:literal) => {
+        KindText {
+            name: $name,
+            element_id: $id,
+            symbol: $symbol,
+            axis: $axis,
+            title: $title,
+            unit: $unit,
+            decimals: $dec,
+        }
+    };
+}
+
 /// One row per [`StepKind`], in [`StepKind::ALL`] order.
+#[rustfmt::skip]
 const KIND_TEXT: [KindText; 4] = [
-    KindText {
-        name: "gap",
-        element_id: "chart-step-gap",
-        symbol: "h",
-        axis: ("gap h [µm]", "h [µm]"),
-        title: ("Gap h(t)", "Gap h(t)"),
-        unit: "µm",
-        decimals: 2,
-    },
-    KindText {
-        name: "p1",
-        element_id: "chart-step-p1",
-        symbol: "P1",
-        axis: ("valve pressure P1 (absolute) [MPa]", "P1 [MPa]"),
-        title: ("Valve pressure P1(t)", "P1(t)"),
-        unit: "MPa",
-        decimals: 4,
-    },
-    KindText {
-        name: "x",
-        element_id: "chart-step-x",
-        symbol: "x",
-        axis: ("membrane–nozzle distance x [µm]", "x [µm]"),
-        title: ("Membrane–nozzle distance x(t)", "x(t)"),
-        unit: "µm",
-        decimals: 2,
-    },
-    KindText {
-        name: "flow",
-        element_id: "chart-step-flow",
-        symbol: "Q",
-        axis: ("supply flow Q [Nl/min]", "Q [Nl/min]"),
-        title: ("Supply flow Q(t)", "Q(t)"),
-        unit: "Nl/min",
-        decimals: 3,
-    },
+    //         name    element_id         symbol axis (long, short)                                  title (long, short)                         unit      decimals
+    kind_text!("gap",  "chart-step-gap",  "h",   ("gap h [µm]", "h [µm]"),                           ("Gap h(t)", "Gap h(t)"),                   "µm",     2),
+    kind_text!("p1",   "chart-step-p1",   "P1",  ("valve pressure P1 (absolute) [MPa]", "P1 [MPa]"), ("Valve pressure P1(t)", "P1(t)"),          "MPa",    4),
+    kind_text!("x",    "chart-step-x",    "x",   ("membrane–nozzle distance x [µm]", "x [µm]"),      ("Membrane–nozzle distance x(t)", "x(t)"),  "µm",     2),
+    kind_text!("flow", "chart-step-flow", "Q",   ("supply flow Q [Nl/min]", "Q [Nl/min]"),           ("Supply flow Q(t)", "Q(t)"),               "Nl/min", 3),
 ];
 
 impl StepKind {
