@@ -150,7 +150,11 @@ fn svg_buttons(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
             d.send(Msg::Classroom(ClassMsg::ExportSvg(c)));
         })?;
     }
-    let png = ui.png_buttons.first().and_then(|b| b.parent_element());
+    let png = ui
+        .charts
+        .png_buttons
+        .first()
+        .and_then(|b| b.parent_element());
     match png {
         Some(p) => p.after_with_node_1(&group)?,
         None => doc
@@ -327,7 +331,7 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
     match c {
         SvgChart::Steady(kind) => {
             let i = CHARTS.iter().position(|(k, _, _)| *k == kind)?;
-            let (w, h) = svg_size(&ui.canvases[i]);
+            let (w, h) = svg_size(&ui.charts.canvases[i]);
             let mut scene = m.scene.clone()?;
             scene.scale = 1.0;
             Some(aeropad_charts::render_svg(kind, &scene, w, h))

@@ -49,8 +49,8 @@ fn steady(ui: &Ui, m: &mut Model, dpr: f64) {
     scene.marker = marker;
     scene.load_range = m.state.design.and_then(|d| d.load_range());
     for (i, (kind, _, _)) in CHARTS.iter().enumerate() {
-        m.layouts[i] = draw_chart(&ui.canvases[i], *kind, scene, dpr);
-        clipped_hook(&ui.canvases[i], *kind, scene, m.layouts[i].as_ref());
+        m.layouts[i] = draw_chart(&ui.charts.canvases[i], *kind, scene, dpr);
+        clipped_hook(&ui.charts.canvases[i], *kind, scene, m.layouts[i].as_ref());
     }
     curve_note(ui, scene);
     let _ = ui

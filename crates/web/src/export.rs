@@ -130,7 +130,7 @@ pub fn download_text(doc: &web_sys::Document, text: &str, mime: &str, file: &str
 
 /// Download steady chart `n` as `aeropad-<name>.png`.
 pub fn png(ui: &Ui, n: usize) {
-    let (Some(canvas), Some((_, _, name))) = (ui.canvases.get(n), CHARTS.get(n)) else {
+    let (Some(canvas), Some((_, _, name))) = (ui.charts.canvases.get(n), CHARTS.get(n)) else {
         return;
     };
     let doc = ui.doc.clone();

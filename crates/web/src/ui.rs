@@ -19,6 +19,34 @@ pub const CHARTS: [(ChartKind, &str, &str); 4] = [
     (ChartKind::Stiffness, "chart-stiffness", "stiffness"),
 ];
 
+/// The four steady charts: their section, canvases and PNG buttons.
+#[derive(Debug, Clone)]
+pub struct ChartsUi {
+    /// `#charts` (`aria-busy` while computing; `data-folds`, `data-unstable-points`).
+    pub section: HtmlElement,
+    /// The chart canvases, in [`CHARTS`] order.
+    pub canvases: [HtmlCanvasElement; CHARTS.len()],
+    /// The PNG buttons, in [`CHARTS`] order.
+    pub png_buttons: [HtmlButtonElement; CHARTS.len()],
+}
+
+impl ChartsUi {
+    fn build(doc: &Document) -> JsResult<ChartsUi> {
+        let mut canvases = Vec::new();
+        let mut png_buttons = Vec::new();
+        for (_, id, file) in CHARTS {
+            canvases.push(by_id(doc, id)?);
+            png_buttons.push(by_id(doc, &format!("png-{file}"))?);
+        }
+        let one_each = || wasm_bindgen::JsValue::from_str("one canvas and button per chart");
+        Ok(ChartsUi {
+            section: by_id(doc, "charts")?,
+            canvases: canvases.try_into().map_err(|_| one_each())?,
+            png_buttons: png_buttons.try_into().map_err(|_| one_each())?,
+        })
+    }
+}
+
 /// The controls of one key.
 #[derive(Debug, Clone)]
 pub struct Control {
@@ -116,12 +144,8 @@ pub struct Ui {
     pub doc: Document,
     /// `<body>` (carries `data-render-seq`).
     pub body: HtmlElement,
-    /// The charts' section (`aria-busy` while computing).
-    pub charts: HtmlElement,
-    /// The chart canvases, in [`CHARTS`] order.
-    pub canvases: Vec<HtmlCanvasElement>,
-    /// The PNG buttons, in [`CHARTS`] order.
-    pub png_buttons: Vec<HtmlButtonElement>,
+    /// The four steady charts.
+    pub charts: ChartsUi,
     /// One control per key, in [`KEYS`] order.
     pub controls: Vec<Control>,
     /// Preset buttons (`data-preset` = name).
@@ -203,18 +227,10 @@ impl Ui {
         for name in aeropad_model::presets::NAMES {
             presets.push((*name, by_id(doc, &format!("preset-{name}"))?));
         }
-        let mut canvases = Vec::new();
-        let mut png_buttons = Vec::new();
-        for (_, id, file) in CHARTS {
-            canvases.push(by_id(doc, id)?);
-            png_buttons.push(by_id(doc, &format!("png-{file}"))?);
-        }
         Ok(Ui {
             doc: doc.clone(),
             body,
-            charts: by_id(doc, "charts")?,
-            canvases,
-            png_buttons,
+            charts: ChartsUi::build(doc)?,
             controls,
             presets,
             preset_desc: by_id(doc, "preset-desc")?,
@@ -223,16 +239,7 @@ impl Ui {
             worker_alert: by_id(doc, "worker-alert")?,
             status: by_id(doc, "status")?,
             curve_note: by_id(doc, "curve-note")?,
-            readout: Readout {
-                series: by_id(doc, "ro-series")?,
-                h: by_id(doc, "ro-h")?,
-                load: by_id(doc, "ro-load")?,
-                k: by_id(doc, "ro-k")?,
-                q: by_id(doc, "ro-q")?,
-                p1: by_id(doc, "ro-p1")?,
-                x: by_id(doc, "ro-x")?,
-                zone: by_id(doc, "ro-zone")?,
-            },
+            readout: Readout::build(doc)?,
             reset_all: by_id(doc, "reset-all")?,
             share: ShareUi {
                 button: by_id(doc, "copy-link")?,
@@ -248,6 +255,23 @@ impl Ui {
             },
             export_csv: by_id(doc, "export-csv")?,
             lab: LabUi::build(doc)?,
+        })
+    }
+}
+
+impl Readout {
+    /// The cells `#ro-<field>`.
+    fn build(doc: &Document) -> JsResult<Readout> {
+        let cell = |field: &str| by_id::<Element>(doc, &format!("ro-{field}"));
+        Ok(Readout {
+            series: cell("series")?,
+            h: cell("h")?,
+            load: cell("load")?,
+            k: cell("k")?,
+            q: cell("q")?,
+            p1: cell("p1")?,
+            x: cell("x")?,
+            zone: cell("zone")?,
         })
     }
 }

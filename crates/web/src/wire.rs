@@ -72,7 +72,7 @@ fn controls(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
 }
 
 fn charts(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
-    for (chart, canvas) in ui.canvases.iter().enumerate() {
+    for (chart, canvas) in ui.charts.canvases.iter().enumerate() {
         for event in ["pointermove", "pointerdown"] {
             let c = canvas.clone();
             on(canvas, event, d, move |ev: &PointerEvent| {
@@ -104,17 +104,22 @@ fn charts(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
     on(&c, "pointerleave", d, |_: &PointerEvent| {
         Some(Msg::PressurePointer(None))
     })?;
-    let c = ui.canvases[0].clone();
-    on(&ui.canvases[0], "click", d, move |ev: &MouseEvent| {
-        let (x, y) = backend_px(&c, ev.offset_x() as f64, ev.offset_y() as f64);
-        Some(Msg::LoadChartClick { x, y })
-    })
+    let c = ui.charts.canvases[0].clone();
+    on(
+        &ui.charts.canvases[0],
+        "click",
+        d,
+        move |ev: &MouseEvent| {
+            let (x, y) = backend_px(&c, ev.offset_x() as f64, ev.offset_y() as f64);
+            Some(Msg::LoadChartClick { x, y })
+        },
+    )
 }
 
 fn actions(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
     on_msg(&ui.share.button, "click", d, Msg::CopyLink)?;
     on_msg(&ui.export_csv, "click", d, Msg::ExportCsv)?;
-    for (n, button) in ui.png_buttons.iter().enumerate() {
+    for (n, button) in ui.charts.png_buttons.iter().enumerate() {
         on_msg(button, "click", d, Msg::ExportPng(n))?;
     }
     Ok(())
@@ -156,6 +161,7 @@ fn environment(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
     on_resize.forget();
     let lab = &ui.lab;
     let all = ui
+        .charts
         .canvases
         .iter()
         .chain(lab.step_canvases.iter())

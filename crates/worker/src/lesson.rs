@@ -31,16 +31,23 @@ pub struct LessonAnswer {
     pub step: usize,
     /// The step's two or three sentences (plain text).
     pub text: String,
-    /// Its question, if it asks one (plain text).
-    pub question: Option<String>,
-    /// The question's answer (plain text).
-    pub answer: Option<String>,
+    /// Its question and the answer, if it asks one.
+    pub question: Option<Question>,
     /// The numbers the text was rendered from, by quantity name.
     pub numbers: BTreeMap<String, f64>,
     /// The words the text was rendered from (zone, stable, …).
     pub words: BTreeMap<String, String>,
     /// The free app's query at the step's state (no `?`; see `Setup::app_query`).
     pub app_query: String,
+}
+
+/// A step's question and its answer (plain text).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Question {
+    /// The question.
+    pub text: String,
+    /// Its answer.
+    pub answer: String,
 }
 
 fn lesson_error(message: String) -> WorkerError {
@@ -70,8 +77,11 @@ pub fn run_lesson(req: &LessonRequest) -> Result<LessonAnswer, WorkerError> {
         lesson: req.lesson.clone(),
         step: req.step,
         text: r.text,
-        question: r.question,
-        answer: r.answer,
+        // A lesson's question always comes with its answer (the format requires both).
+        question: r
+            .question
+            .zip(r.answer)
+            .map(|(text, answer)| Question { text, answer }),
         numbers: q.numbers,
         words: q.words,
         app_query: setup.app_query(),

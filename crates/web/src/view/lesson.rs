@@ -114,13 +114,14 @@ fn try_show(m: &Model) -> JsResult<()> {
     let p = text("lesson-text", body_text)?;
     p.set_attribute("data-step", &link.step.to_string())?;
     p.set_attribute("aria-busy", if a.is_some() { "false" } else { "true" })?;
-    let q = a.and_then(|a| a.question.as_deref());
+    let question = a.and_then(|a| a.question.as_ref());
+    let q = question.map(|q| q.text.as_str());
     let qe = text("lesson-question", q.unwrap_or(""))?;
     dom::set_hidden(&qe, q.is_none());
     let show: HtmlElement = by_id(&doc, "lesson-show-answer")?;
     dom::set_hidden(&show, q.is_none() || s.answer_shown);
-    let ans = a
-        .and_then(|a| a.answer.as_deref())
+    let ans = question
+        .map(|q| q.answer.as_str())
         .filter(|_| s.answer_shown);
     let ae = text("lesson-answer", ans.unwrap_or(""))?;
     dom::set_hidden(&ae, ans.is_none());

@@ -29,14 +29,18 @@ pub fn render(ui: &Ui, m: &Model, r: &Render, d: &Dispatcher) {
         Render::Pins => pins::show(ui, m, d),
         Render::Busy => {
             let busy = if m.charts_busy() { "true" } else { "false" };
-            dom::set_attr(&ui.charts, "aria-busy", busy);
+            dom::set_attr(&ui.charts.section, "aria-busy", busy);
         }
         Render::Status(text) => set_text(&ui.status, text),
         Render::WorkerAlert(text) => worker_alert(ui, text.as_deref()),
         Render::TuneStatus(text) => set_text(&ui.lab.tune_status, text),
         Render::ChartHooks { folds, unstable } => {
-            dom::set_attr(&ui.charts, "data-folds", &folds.to_string());
-            dom::set_attr(&ui.charts, "data-unstable-points", &unstable.to_string());
+            dom::set_attr(&ui.charts.section, "data-folds", &folds.to_string());
+            dom::set_attr(
+                &ui.charts.section,
+                "data-unstable-points",
+                &unstable.to_string(),
+            );
         }
         Render::PressureReadout => {
             set_text(&ui.pressure.readout, &crate::draw_pressure::hover_text(m));
