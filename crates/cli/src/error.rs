@@ -68,6 +68,20 @@ impl CliError {
     }
 }
 
+/// Check that the value of the subcommand flag `flag` is > 0; else the input error
+/// with `rule(value)`.
+pub fn positive(
+    flag: &'static str,
+    value: f64,
+    rule: impl FnOnce(f64) -> String,
+) -> Result<(), CliError> {
+    if value > 0.0 {
+        Ok(())
+    } else {
+        Err(CliError::input(flag, rule(value)))
+    }
+}
+
 /// Check that an output value is finite.
 pub fn finite(field: &'static str, v: f64) -> Result<f64, CliError> {
     if v.is_finite() {

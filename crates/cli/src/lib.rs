@@ -4,8 +4,8 @@
 //! bad input exits with code 2 and one stderr line.
 //!
 //! To add a subcommand: a module in [`cmd`] with an `Args` struct (flatten
-//! [`args::ParamFlags`]) and a `run(&self, &mut dyn Write)`, one [`Command`] variant,
-//! and its arm in [`Command::run`].
+//! [`args::ParamFlags`]) and a `run(&self, &Params, &mut dyn Write)` (the parameters
+//! resolved from those flags), one [`Command`] variant, and its arm in [`Command::run`].
 
 pub mod args;
 pub mod cmd;
@@ -62,20 +62,22 @@ pub enum Command {
 }
 
 impl Command {
-    /// Run the subcommand, writing its output to `out`.
+    /// Run the subcommand, writing its output to `out`. A subcommand on one parameter
+    /// set gets it resolved from its flags here, before it checks its own flags;
+    /// `curve` (a preset's family, or its flag rules first) and `keys` resolve none.
     pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
         match self {
             Command::Curve(a) => a.run(out),
-            Command::Point(a) => a.run(out),
-            Command::Partials(a) => a.run(out),
-            Command::Tune(a) => a.run(out),
-            Command::Design(a) => a.run(out),
-            Command::Map(a) => a.run(out),
             Command::Keys(a) => a.run(out),
-            Command::Step(a) => a.run(out),
-            Command::Stability(a) => a.run(out),
-            Command::Dynstiff(a) => a.run(out),
-            Command::Field(a) => a.run(out),
+            Command::Point(a) => a.run(&a.params.resolve()?, out),
+            Command::Partials(a) => a.run(&a.params.resolve()?, out),
+            Command::Tune(a) => a.run(&a.params.resolve()?, out),
+            Command::Design(a) => a.run(&a.params.resolve()?, out),
+            Command::Map(a) => a.run(&a.params.resolve()?, out),
+            Command::Step(a) => a.run(&a.params.resolve()?, out),
+            Command::Stability(a) => a.run(&a.params.resolve()?, out),
+            Command::Dynstiff(a) => a.run(&a.params.resolve()?, out),
+            Command::Field(a) => a.run(&a.params.resolve()?, out),
         }
     }
 }

@@ -1,7 +1,8 @@
 //! The lesson format (one JSON file per lesson in `lessons/`, documented for teachers in
 //! `lessons/README.md`): a lesson is a name, a title, a summary and 4–8 steps; a step
 //! sets the whole state of the app, names the element to highlight and says two or
-//! three sentences whose numbers come from the model.
+//! three sentences whose numbers come from the model. Lessons are read, never written:
+//! the structs derive `Deserialize` only (a missing `Option` field is `None`).
 
 use crate::error::StepError;
 use crate::template::Template;
@@ -22,7 +23,7 @@ pub const DEFAULT_RUN_MS: f64 = 60.0;
 pub const DEFAULT_STEP_N: f64 = -20.0;
 
 /// A lesson: what the lessons panel lists and `?lesson=<name>` opens.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Lesson {
     /// Link name: lower-case letters, digits and `-` (the file is `lessons/<name>.json`).
@@ -36,7 +37,7 @@ pub struct Lesson {
 }
 
 /// One step of a lesson.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Step {
     /// Short heading of the step.
@@ -48,19 +49,18 @@ pub struct Step {
     /// Two or three sentences; a template with named model quantities.
     pub text: String,
     /// A question for the class, with its answer revealed on a click.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub question: Option<Question>,
     /// When the page plays the step-force lab's animation.
-    #[serde(default, skip_serializing_if = "Play::is_never")]
+    #[serde(default)]
     pub play: Play,
     /// Conditions the step's fixed words rely on, checked at test time (e.g. "rises"
     /// needs `dh_um` > 0).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(default)]
     pub expect: Vec<Expect>,
 }
 
 /// A question and its answer, both templates.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Question {
     /// The question (one or two sentences).
@@ -80,12 +80,6 @@ pub enum Play {
     Open,
     /// When the answer is revealed (it is the answer).
     Answer,
-}
-
-impl Play {
-    fn is_never(&self) -> bool {
-        *self == Play::Never
-    }
 }
 
 /// The panel the page opens (shows, scrolls to) at a step.
@@ -121,46 +115,36 @@ pub enum Tune {
 /// The whole state of the app at a step. Parameters are the preset's (or the
 /// defaults), then `params` by key of the key table in its display units (the moving
 /// mass is the `mass` key, kg), then, if `tune` is set, "Find infinite stiffness".
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct StepState {
     /// Preset (`fig7`, `fig10`, `fig11`): its parameters and its family of curves.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub preset: Option<String>,
     /// Overrides by key, display units (e.g. `{"km": 150000, "mass": 0.8}`).
-    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub params: BTreeMap<String, f64>,
     /// Press "Find infinite stiffness" for this parameter after the overrides.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tune: Option<Tune>,
     /// Operating load \[N\] (`None`: the middle of the curve's load span, as the page).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub load_n: Option<f64>,
     /// The lab's load step \[N\] (`None`: the preset's, else −20 N).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub step_n: Option<f64>,
     /// The lab's run \[ms\] (`None`: 60 ms).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub run_ms: Option<f64>,
     /// Panel to open.
-    #[serde(default)]
     pub panel: Panel,
 }
 
 /// A condition on a quantity at the step's state: a number's bounds or a word's value.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Expect {
     /// Quantity name.
     pub quantity: String,
     /// The number is at least this.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub min: Option<f64>,
     /// The number is at most this.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max: Option<f64>,
     /// The word is this.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub is: Option<String>,
 }
 

@@ -105,18 +105,17 @@ fn flag_of(field: &str) -> Option<&'static str> {
 
 impl DesignArgs {
     /// Design and write the JSON record.
-    pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
-        let params = self.params.resolve()?;
+    pub fn run(&self, params: &Params, out: &mut dyn Write) -> Result<(), CliError> {
         let req = DesignRequest {
             load_min: self.load_min,
             load_max: self.load_max,
             tol: self.tol_um * 1e-6,
         };
-        let d = design(&params, &req).map_err(|e| match (flag_of(e.field()), e) {
+        let d = design(params, &req).map_err(|e| match (flag_of(e.field()), e) {
             (_, DesignError::Solve(s)) => CliError::Solve(s),
             (Some(flag), e) => CliError::input(flag, e.to_string()),
             (None, e) => CliError::input("--load-max", e.to_string()),
         })?;
-        write_json(out, &DesignRecord::new(&params, &d, &req, self.tol_um)?)
+        write_json(out, &DesignRecord::new(params, &d, &req, self.tol_um)?)
     }
 }

@@ -6,6 +6,7 @@ use crate::cmd::step::cli_error;
 use crate::error::{finite, CliError};
 use crate::output::num;
 use aeropad_model::dynamics::{dynamic_stiffness, DynStiffConfig};
+use aeropad_model::params::Params;
 use aeropad_model::point_at_load;
 use clap::Args;
 use std::io::Write;
@@ -41,16 +42,15 @@ pub struct DynstiffArgs {
 
 impl DynstiffArgs {
     /// Linearise, sweep and write the CSV.
-    pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
-        let params = self.params.resolve()?;
+    pub fn run(&self, params: &Params, out: &mut dyn Write) -> Result<(), CliError> {
         let cfg = DynStiffConfig {
             f_min_hz: self.f_min_hz,
             f_max_hz: self.f_max_hz,
             points_per_decade: self.points_per_decade,
         };
         cfg.validate().map_err(cli_error)?;
-        let point = point_at_load(&params, self.load).map_err(|e| cli_error(e.into()))?;
-        let d = dynamic_stiffness(&params, &point, &cfg).map_err(cli_error)?;
+        let point = point_at_load(params, self.load).map_err(|e| cli_error(e.into()))?;
+        let d = dynamic_stiffness(params, &point, &cfg).map_err(cli_error)?;
         let rows = d
             .points
             .iter()

@@ -6,7 +6,7 @@ use crate::args::{finite_f64, ParamFlags};
 use crate::error::CliError;
 use crate::output::write_json;
 use aeropad_model::film2d::{solve_field, FieldSolution, Film, Film2dError};
-use aeropad_model::params::AIR_CONSUMPTION;
+use aeropad_model::params::{Params, AIR_CONSUMPTION};
 use clap::Args;
 use serde::Serialize;
 use std::io::Write;
@@ -77,8 +77,7 @@ pub fn parse_film(text: &str) -> Result<Film, String> {
 
 impl FieldArgs {
     /// Solve and write JSON or the CSV grid.
-    pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
-        let params = self.params.resolve()?;
+    pub fn run(&self, params: &Params, out: &mut dyn Write) -> Result<(), CliError> {
         let p1 = self.p1_mpa * 1e6;
         if !(p1 > params.pa) {
             return Err(CliError::input(
@@ -90,14 +89,14 @@ impl FieldArgs {
             ));
         }
         let s =
-            solve_field(&params, p1, self.h_um * 1e-6, self.cell_mm * 1e-3).map_err(film_error)?;
+            solve_field(params, p1, self.h_um * 1e-6, self.cell_mm * 1e-3).map_err(film_error)?;
         if self.grid {
             return write_grid(out, &s);
         }
         let rec = FieldRecord {
             load_n: crate::error::finite("load_n", s.load)?,
             flow_kg_s: crate::error::finite("flow_kg_s", s.flow)?,
-            flow_nl_min: AIR_CONSUMPTION.from_si(&params, s.flow),
+            flow_nl_min: AIR_CONSUMPTION.from_si(params, s.flow),
             p2_short_pa: s.p2_short,
             p2_long_pa: s.p2_long,
             p0_mean_pa: s.p0_mean,

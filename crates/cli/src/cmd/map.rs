@@ -3,9 +3,10 @@
 //! matter, every other `--KEY` sets the pad and valve.
 
 use crate::args::{finite_f64, ParamFlags};
-use crate::error::CliError;
+use crate::error::{positive, CliError};
 use aeropad_model::design::{MapCell, MapSpec, NoneReason};
 use aeropad_model::export::{csv_field, num};
+use aeropad_model::params::Params;
 use clap::Args;
 use std::io::Write;
 
@@ -72,20 +73,16 @@ pub fn map_row(i: usize, j: usize, c: &MapCell) -> String {
 
 impl MapArgs {
     /// Compute every cell, then write the CSV.
-    pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
-        let params = self.params.resolve()?;
-        if self.tol_um <= 0.0 {
-            return Err(CliError::input(
-                "--tol-um",
-                format!("must be > 0 µm (got {})", self.tol_um),
-            ));
-        }
+    pub fn run(&self, params: &Params, out: &mut dyn Write) -> Result<(), CliError> {
+        positive("--tol-um", self.tol_um, |v| {
+            format!("must be > 0 µm (got {v})")
+        })?;
         let spec = MapSpec {
             delta: self.tol_um * 1e-6,
             ..MapSpec::new(self.cells as usize)
         };
         let cells = spec
-            .compute(&params, |_, _| true)?
+            .compute(params, |_, _| true)?
             .unwrap_or_else(|| unreachable!("the map is never stopped here"));
         let n = spec.n;
         writeln!(out, "{}", MAP_COLUMNS.join(","))?;

@@ -2,8 +2,9 @@
 //! (h, P1, x), as JSON in the units of MODEL.md §4's worked example.
 
 use crate::args::{finite_f64, ParamFlags};
-use crate::error::{finite, not_nan, CliError};
+use crate::error::{finite, not_nan, positive, CliError};
 use crate::output::{finite_or_null, write_json};
+use aeropad_model::params::Params;
 use aeropad_model::partials;
 use aeropad_model::query::format_number;
 use clap::Args;
@@ -60,23 +61,13 @@ pub struct PartialsRecord {
 
 impl PartialsArgs {
     /// Check the operating point, linearise and write the JSON record.
-    pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
-        let params = self.params.resolve()?;
-        if self.h_um <= 0.0 {
-            return Err(CliError::input(
-                "--h-um",
-                format!("the gap must be > 0 µm, got {}", self.h_um),
-            ));
-        }
-        if self.x_um <= 0.0 {
-            return Err(CliError::input(
-                "--x-um",
-                format!(
-                    "the membrane–nozzle distance must be > 0 µm, got {}",
-                    self.x_um
-                ),
-            ));
-        }
+    pub fn run(&self, params: &Params, out: &mut dyn Write) -> Result<(), CliError> {
+        positive("--h-um", self.h_um, |v| {
+            format!("the gap must be > 0 µm, got {v}")
+        })?;
+        positive("--x-um", self.x_um, |v| {
+            format!("the membrane–nozzle distance must be > 0 µm, got {v}")
+        })?;
         let p1 = self.p1_mpa * 1e6;
         if !(p1 > params.pa && p1 < params.ps) {
             return Err(CliError::input(
@@ -90,7 +81,7 @@ impl PartialsArgs {
             ));
         }
         let x = self.x_um * 1e-6;
-        let d = partials(&params, p1, self.h_um * 1e-6, x)?;
+        let d = partials(params, p1, self.h_um * 1e-6, x)?;
         let k = not_nan("k_n_per_um", d.k)? * 1e-6;
         let record = PartialsRecord {
             kpas_n_per_um: finite("kpas_n_per_um", d.k_passive)? * 1e-6,

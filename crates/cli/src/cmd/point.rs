@@ -4,6 +4,7 @@
 use crate::args::{finite_f64, ParamFlags};
 use crate::error::CliError;
 use crate::output::{write_json, PointRecord};
+use aeropad_model::params::Params;
 use aeropad_model::{point_at_load, SolveError};
 use clap::Args;
 use std::io::Write;
@@ -21,12 +22,11 @@ pub struct PointArgs {
 
 impl PointArgs {
     /// Solve and write the JSON record.
-    pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
-        let params = self.params.resolve()?;
-        let p = point_at_load(&params, self.load).map_err(|e| match e {
+    pub fn run(&self, params: &Params, out: &mut dyn Write) -> Result<(), CliError> {
+        let p = point_at_load(params, self.load).map_err(|e| match e {
             e @ SolveError::LoadOutOfRange { .. } => CliError::input("--load", e.to_string()),
             e => CliError::Solve(e),
         })?;
-        write_json(out, &PointRecord::from_point(&params, &p)?)
+        write_json(out, &PointRecord::from_point(params, &p)?)
     }
 }

@@ -7,6 +7,7 @@ use crate::cmd::step::cli_error;
 use crate::error::{finite, CliError};
 use crate::output::write_json;
 use aeropad_model::dynamics::{stability_at_load, CriticalMass, MassScan};
+use aeropad_model::params::Params;
 use clap::Args;
 use serde::Serialize;
 use std::io::Write;
@@ -47,10 +48,9 @@ pub struct StabilityRecord {
 
 impl StabilityArgs {
     /// Analyse and write the JSON record.
-    pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
-        let params = self.params.resolve()?;
+    pub fn run(&self, params: &Params, out: &mut dyn Write) -> Result<(), CliError> {
         let (p, st) =
-            stability_at_load(&params, self.load, &MassScan::default()).map_err(cli_error)?;
+            stability_at_load(params, self.load, &MassScan::default()).map_err(cli_error)?;
         let eigenvalues = st
             .eigenvalues
             .iter()

@@ -114,8 +114,7 @@ fn row(params: &Params, s: &Sample) -> Result<String, CliError> {
 
 impl StepArgs {
     /// Simulate and write the CSV; a note on stderr when the run ends early or unsettled.
-    pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
-        let params = self.params.resolve()?;
+    pub fn run(&self, params: &Params, out: &mut dyn Write) -> Result<(), CliError> {
         let cfg = TransientConfig {
             method: match self.integrator {
                 Integrator::Rosenbrock => Method::Rosenbrock,
@@ -125,11 +124,11 @@ impl StepArgs {
             samples: self.samples,
             ..TransientConfig::default()
         };
-        let (_, run) = step_response(&params, self.load, self.step, &cfg).map_err(cli_error)?;
+        let (_, run) = step_response(params, self.load, self.step, &cfg).map_err(cli_error)?;
         let rows = run
             .samples
             .iter()
-            .map(|s| row(&params, s))
+            .map(|s| row(params, s))
             .collect::<Result<Vec<_>, _>>()?;
         writeln!(out, "{}", STEP_HEADER.join(","))?;
         for r in &rows {

@@ -5,6 +5,7 @@
 use crate::args::ParamFlags;
 use crate::error::CliError;
 use crate::output::write_json;
+use aeropad_model::params::Params;
 use aeropad_model::tune::{km_for_infinite_stiffness, xn_for_infinite_stiffness};
 use clap::{ArgGroup, Args};
 use serde::Serialize;
@@ -35,10 +36,9 @@ pub struct XnRecord {
 
 impl TuneArgs {
     /// Tune and write the JSON record.
-    pub fn run(&self, out: &mut dyn Write) -> Result<(), CliError> {
-        let params = self.params.resolve()?;
+    pub fn run(&self, params: &Params, out: &mut dyn Write) -> Result<(), CliError> {
         if self.params.has("xn") {
-            let km = km_for_infinite_stiffness(&params)?;
+            let km = km_for_infinite_stiffness(params)?;
             if !(km.is_finite() && km > 0.0) {
                 return Err(CliError::NonFinite {
                     field: "km_n_per_m",
@@ -46,7 +46,7 @@ impl TuneArgs {
             }
             write_json(out, &KmRecord { km_n_per_m: km })
         } else if self.params.has("km") {
-            let xn = xn_for_infinite_stiffness(&params)?;
+            let xn = xn_for_infinite_stiffness(params)?;
             if !xn.is_finite() {
                 return Err(CliError::NonFinite { field: "xn_um" });
             }

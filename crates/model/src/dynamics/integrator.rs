@@ -125,17 +125,18 @@ impl<const N: usize> Dense<N> {
     /// The cubic Hermite interpolant of a step from its end points and end slopes (the
     /// last coefficient of `contd5` left zero).
     fn hermite<S>(s: &Accepted<'_, N, S>) -> Self {
+        let (y, f0) = (s.start.y, s.start.f0);
         let mut r = [[0.0; N]; 5];
         for i in 0..N {
-            let dy = s.y1[i] - s.y[i];
-            let bspl = s.h * s.f0[i] - dy;
-            r[0][i] = s.y[i];
+            let dy = s.y1[i] - y[i];
+            let bspl = s.h * f0[i] - dy;
+            r[0][i] = y[i];
             r[1][i] = dy;
             r[2][i] = bspl;
             r[3][i] = dy - s.h * s.f1[i] - bspl;
         }
         Dense {
-            t0: s.t,
+            t0: s.start.t,
             dt: s.h,
             y1: s.y1,
             r,
@@ -218,6 +219,15 @@ impl<F: Rhs<N>, const N: usize> Run<'_, F, N> {
     }
 }
 
+/// Where a step starts: time, state and slope.
+#[derive(Clone, Copy)]
+struct Start<'a, const N: usize> {
+    t: f64,
+    y: &'a [f64; N],
+    /// `f(t, y)`.
+    f0: &'a [f64; N],
+}
+
 /// An attempted step whose stages stayed in the domain.
 struct Trial<const N: usize, S> {
     /// State at the end of the step.
@@ -231,13 +241,11 @@ struct Trial<const N: usize, S> {
     stages: S,
 }
 
-/// A step within tolerance whose end point is in the domain: from `(t, y)` with slope
-/// `f0` to `(t + h, y1)` with slope `f1`.
+/// A step within tolerance whose end point is in the domain: from `start` to
+/// `(start.t + h, y1)` with slope `f1`.
 struct Accepted<'a, const N: usize, S> {
-    t: f64,
+    start: Start<'a, N>,
     h: f64,
-    y: &'a [f64; N],
-    f0: &'a [f64; N],
     y1: [f64; N],
     f1: [f64; N],
     /// Scaled error, ≤ 1 ([`Tolerances::error_norm`]).
@@ -250,23 +258,14 @@ trait Scheme<const N: usize> {
     /// Stage values an accepted step needs beyond its end points and end slopes.
     type Stages;
 
-    /// First step size from `(t0, y0)` with `f0 = f(t0, y0)`, at most `run.h_max`.
-    fn initial_step<F: Rhs<N>>(
-        &mut self,
-        run: &mut Run<'_, F, N>,
-        t0: f64,
-        y0: &[f64; N],
-        f0: &[f64; N],
-    ) -> f64;
+    /// First step size from the initial point, at most `run.h_max`.
+    fn initial_step<F: Rhs<N>>(&mut self, run: &mut Run<'_, F, N>, start: Start<'_, N>) -> f64;
 
-    /// Attempt a step of size `h` from `(t, y)` with `f0 = f(t, y)`; `None` if a stage
-    /// left the domain.
+    /// Attempt a step of size `h` from `start`; `None` if a stage left the domain.
     fn attempt<F: Rhs<N>>(
         &mut self,
         run: &mut Run<'_, F, N>,
-        t: f64,
-        y: &[f64; N],
-        f0: &[f64; N],
+        start: Start<'_, N>,
         h: f64,
     ) -> Option<Trial<N, Self::Stages>>;
 
@@ -300,29 +299,25 @@ enum Verdict<'a, const N: usize, S> {
     Retry(f64),
 }
 
-/// Attempt a step of size `h` from `(t, y)` and judge it. It is rejected if a stage or
+/// Attempt a step of size `h` from `start` and judge it. It is rejected if a stage or
 /// the end point leaves the domain (retried with a quarter of the step) or if its error
 /// misses the tolerance (the method's controller shrinks it).
 fn judge<'a, const N: usize, S: Scheme<N>, F: Rhs<N>>(
     scheme: &mut S,
     run: &mut Run<'_, F, N>,
-    t: f64,
-    y: &'a [f64; N],
-    f0: &'a [f64; N],
+    start: Start<'a, N>,
     h: f64,
 ) -> Verdict<'a, N, S::Stages> {
-    let Some(trial) = scheme.attempt(run, t, y, f0, h) else {
+    let Some(trial) = scheme.attempt(run, start, h) else {
         return Verdict::Retry(h * DOMAIN_SHRINK);
     };
-    let err = run.tol.error_norm(&trial.err, y, &trial.y1);
+    let err = run.tol.error_norm(&trial.err, start.y, &trial.y1);
     if err <= 1.0 {
         // The end point must be inside the domain too: its slope starts the next step.
-        match trial.f1.or_else(|| run.eval(t + h, &trial.y1)) {
+        match trial.f1.or_else(|| run.eval(start.t + h, &trial.y1)) {
             Some(f1) => Verdict::Accept(Accepted {
-                t,
+                start,
                 h,
-                y,
-                f0,
                 y1: trial.y1,
                 f1,
                 err,
@@ -362,7 +357,12 @@ fn drive<const N: usize, S: Scheme<N>>(
     let Some(mut f0) = run.eval(t0, &y0) else {
         return Err((Failure::BadStart, run.stats));
     };
-    let mut h = scheme.initial_step(&mut run, t0, &y0, &f0);
+    let start = Start {
+        t: t0,
+        y: &y0,
+        f0: &f0,
+    };
+    let mut h = scheme.initial_step(&mut run, start);
     let (mut t, mut y) = (t0, y0);
     let mut last_rejected = false;
     while t < t_end {
@@ -376,7 +376,8 @@ fn drive<const N: usize, S: Scheme<N>>(
         if last {
             h = t_end - t;
         }
-        match judge(&mut scheme, &mut run, t, &y, &f0, h) {
+        let start = Start { t, y: &y, f0: &f0 };
+        match judge(&mut scheme, &mut run, start, h) {
             Verdict::Retry(h_retry) => {
                 run.stats.rejected += 1;
                 h = h_retry;
@@ -481,13 +482,8 @@ impl<const N: usize> Scheme<N> for DormandPrince {
 
     /// Hairer's `hinit`: the first-order estimate, refined with a second-derivative
     /// estimate from one explicit Euler step.
-    fn initial_step<F: Rhs<N>>(
-        &mut self,
-        run: &mut Run<'_, F, N>,
-        t0: f64,
-        y0: &[f64; N],
-        f0: &[f64; N],
-    ) -> f64 {
+    fn initial_step<F: Rhs<N>>(&mut self, run: &mut Run<'_, F, N>, start: Start<'_, N>) -> f64 {
+        let Start { t: t0, y: y0, f0 } = start;
         let h = first_order_step(run, y0, f0);
         let y1 = comb(y0, h, &[1.0], &[f0]);
         let der2 = match run.eval(t0 + h, &y1) {
@@ -509,11 +505,10 @@ impl<const N: usize> Scheme<N> for DormandPrince {
     fn attempt<F: Rhs<N>>(
         &mut self,
         run: &mut Run<'_, F, N>,
-        t: f64,
-        y: &[f64; N],
-        k1: &[f64; N],
+        start: Start<'_, N>,
         h: f64,
     ) -> Option<Trial<N, DpStages<N>>> {
+        let Start { t, y, f0: k1 } = start;
         let k2 = run.eval(t + C[0] * h, &comb(y, h, &A2, &[k1]))?;
         let k3 = run.eval(t + C[1] * h, &comb(y, h, &A3, &[k1, &k2]))?;
         let k4 = run.eval(t + C[2] * h, &comb(y, h, &A4, &[k1, &k2, &k3]))?;
@@ -547,8 +542,8 @@ impl<const N: usize> Scheme<N> for DormandPrince {
         let st = &s.stages;
         let dk: [f64; N] = std::array::from_fn(|i| s.f1[i] - st.k6[i]);
         let dy: [f64; N] = std::array::from_fn(|i| s.y1[i] - st.y6[i]);
-        let num = run.tol.scaled_sum_sq(&dk, s.y, &s.y1);
-        let den = run.tol.scaled_sum_sq(&dy, s.y, &s.y1);
+        let num = run.tol.scaled_sum_sq(&dk, s.start.y, &s.y1);
+        let den = run.tol.scaled_sum_sq(&dy, s.start.y, &s.y1);
         if den > 0.0 && s.h * (num / den).sqrt() > 3.25 {
             run.stats.stiff_steps += 1;
         }
@@ -562,7 +557,7 @@ impl<const N: usize> Scheme<N> for DormandPrince {
     fn dense(&self, s: &Accepted<'_, N, DpStages<N>>) -> Dense<N> {
         let mut dense = Dense::hermite(s);
         let st = &s.stages;
-        let ks = [s.f0, &st.k3, &st.k4, &st.k5, &st.k6, &s.f1];
+        let ks = [s.start.f0, &st.k3, &st.k4, &st.k5, &st.k6, &s.f1];
         for i in 0..N {
             dense.r[4][i] = s.h * weighted(&D, &ks, i);
         }
@@ -637,24 +632,17 @@ impl<J: FnMut(&[f64; N]) -> [[f64; N]; N], const N: usize> Scheme<N> for Rosenbr
     type Stages = ();
 
     /// The first-order estimate of `hinit`, at most a thousandth of the span.
-    fn initial_step<F: Rhs<N>>(
-        &mut self,
-        run: &mut Run<'_, F, N>,
-        _t0: f64,
-        y0: &[f64; N],
-        f0: &[f64; N],
-    ) -> f64 {
-        first_order_step(run, y0, f0).min(1e-3 * run.span)
+    fn initial_step<F: Rhs<N>>(&mut self, run: &mut Run<'_, F, N>, start: Start<'_, N>) -> f64 {
+        first_order_step(run, start.y, start.f0).min(1e-3 * run.span)
     }
 
     fn attempt<F: Rhs<N>>(
         &mut self,
         run: &mut Run<'_, F, N>,
-        t: f64,
-        y: &[f64; N],
-        f0: &[f64; N],
+        start: Start<'_, N>,
         h: f64,
     ) -> Option<Trial<N, ()>> {
+        let Start { t, y, f0 } = start;
         let jac = &mut self.jac;
         let j = self.at_start.get_or_insert_with(|| jac(y));
         let mut f = |t: f64, y: &[f64; N]| run.eval(t, y);

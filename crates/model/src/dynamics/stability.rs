@@ -124,7 +124,15 @@ pub struct Stability {
 
 /// The linearisation of one equilibrium, with the mass as a free parameter.
 #[derive(Debug, Clone, Copy)]
-enum Linear {
+struct Linear {
+    system: System,
+    /// The film's load area fc \[m²\]: ∂F/∂P0, the numerator of the mass's entry.
+    fc: f64,
+}
+
+/// The Jacobian of the four-state system, or of the three-state passive pad.
+#[derive(Debug, Clone, Copy)]
+enum System {
     Valve(Jacobian),
     Passive([[f64; 3]; 3]),
 }
@@ -132,26 +140,69 @@ enum Linear {
 impl Linear {
     fn at(c: &Circuit, p: &CurvePoint) -> Self {
         let s = State::at_rest(p);
-        if p.zone == Zone::Passive {
-            Linear::Passive(passive_jacobian(c, &s))
+        let system = if p.zone == Zone::Passive {
+            System::Passive(passive_jacobian(c, &s))
         } else {
-            Linear::Valve(jacobian(c, &s))
-        }
+            System::Valve(jacobian(c, &s))
+        };
+        Linear { system, fc: c.fc }
     }
 
     /// Eigenvalues with moving mass `m` \[kg\]: only ∂(dv/dt)/∂P0 = (∂F/∂P0)/M changes.
-    fn eigen(&self, fc: f64, m: f64) -> Result<Vec<Complex>, DynamicsError> {
-        let w = match *self {
-            Linear::Valve(mut j) => {
-                j[3][1] = fc / m;
+    fn eigen(&self, m: f64) -> Result<Vec<Complex>, DynamicsError> {
+        let w = match self.system {
+            System::Valve(mut j) => {
+                j[3][1] = self.fc / m;
                 eigenvalues(&j).map(|w| w.to_vec())
             }
-            Linear::Passive(mut j) => {
-                j[2][0] = fc / m;
+            System::Passive(mut j) => {
+                j[2][0] = self.fc / m;
                 eigenvalues(&j).map(|w| w.to_vec())
             }
         };
         w.map_err(|_| DynamicsError::Eigen)
+    }
+
+    /// The first change of stability over the masses of `scan` (see [`CriticalMass`]).
+    fn critical_mass(&self, scan: &MassScan) -> Result<CriticalMass, DynamicsError> {
+        let (llo, lhi) = (scan.lo_kg.ln(), scan.hi_kg.ln());
+        let mass = |i: usize| {
+            if i + 1 == scan.points {
+                scan.hi_kg
+            } else {
+                (llo + (lhi - llo) * i as f64 / (scan.points - 1) as f64).exp()
+            }
+        };
+        let stable_at = |m: f64| self.eigen(m).map(|w| is_stable(&w));
+        let first = stable_at(scan.lo_kg)?;
+        for i in 1..scan.points {
+            if stable_at(mass(i))? == first {
+                continue;
+            }
+            // Bisect in ln M between the last mass like the first and this one.
+            let (mut a, mut b) = (mass(i - 1).ln(), mass(i).ln());
+            while b - a > scan.rel_tol {
+                let m = 0.5 * (a + b);
+                if stable_at(m.exp())? == first {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            let mass_kg = (0.5 * (a + b)).exp();
+            let w = self.eigen(mass_kg)?;
+            return Ok(CriticalMass::Crossing {
+                mass_kg,
+                frequency_hz: w[0].im.abs() / (2.0 * PI),
+                stable_below: first,
+            });
+        }
+        let (lo_kg, hi_kg) = (scan.lo_kg, scan.hi_kg);
+        Ok(if first {
+            CriticalMass::StableForAll { lo_kg, hi_kg }
+        } else {
+            CriticalMass::UnstableForAll { lo_kg, hi_kg }
+        })
     }
 }
 
@@ -163,7 +214,7 @@ fn is_stable(w: &[Complex]) -> bool {
 /// damped first. A point of the passive curve (zone `Passive`) uses the 3-state system.
 pub fn eigenvalues_at(params: &Params, point: &CurvePoint) -> Result<Vec<Complex>, DynamicsError> {
     let c = Circuit::new(params)?;
-    Linear::at(&c, point).eigen(c.fc, params.mass)
+    Linear::at(&c, point).eigen(params.mass)
 }
 
 /// The critical mass of the equilibrium `point` (see [`CriticalMass`]).
@@ -172,60 +223,18 @@ pub fn critical_mass(
     point: &CurvePoint,
     scan: &MassScan,
 ) -> Result<CriticalMass, DynamicsError> {
-    let (lin, fc) = linearised(params, point, scan)?;
-    critical_mass_of(&lin, fc, scan)
+    linearised(params, point, scan)?.critical_mass(scan)
 }
 
-/// The linearisation at `point` and the film's load area fc \[m²\], once `scan` is valid.
+/// The linearisation at `point`, once `scan` is valid.
 fn linearised(
     params: &Params,
     point: &CurvePoint,
     scan: &MassScan,
-) -> Result<(Linear, f64), DynamicsError> {
+) -> Result<Linear, DynamicsError> {
     scan.validate()?;
     let c = Circuit::new(params)?;
-    Ok((Linear::at(&c, point), c.fc))
-}
-
-fn critical_mass_of(lin: &Linear, fc: f64, scan: &MassScan) -> Result<CriticalMass, DynamicsError> {
-    let (llo, lhi) = (scan.lo_kg.ln(), scan.hi_kg.ln());
-    let mass = |i: usize| {
-        if i + 1 == scan.points {
-            scan.hi_kg
-        } else {
-            (llo + (lhi - llo) * i as f64 / (scan.points - 1) as f64).exp()
-        }
-    };
-    let stable_at = |m: f64| lin.eigen(fc, m).map(|w| is_stable(&w));
-    let first = stable_at(scan.lo_kg)?;
-    for i in 1..scan.points {
-        if stable_at(mass(i))? == first {
-            continue;
-        }
-        // Bisect in ln M between the last mass like the first and this one.
-        let (mut a, mut b) = (mass(i - 1).ln(), mass(i).ln());
-        while b - a > scan.rel_tol {
-            let m = 0.5 * (a + b);
-            if stable_at(m.exp())? == first {
-                a = m;
-            } else {
-                b = m;
-            }
-        }
-        let mass_kg = (0.5 * (a + b)).exp();
-        let w = lin.eigen(fc, mass_kg)?;
-        return Ok(CriticalMass::Crossing {
-            mass_kg,
-            frequency_hz: w[0].im.abs() / (2.0 * PI),
-            stable_below: first,
-        });
-    }
-    let (lo_kg, hi_kg) = (scan.lo_kg, scan.hi_kg);
-    Ok(if first {
-        CriticalMass::StableForAll { lo_kg, hi_kg }
-    } else {
-        CriticalMass::UnstableForAll { lo_kg, hi_kg }
-    })
+    Ok(Linear::at(&c, point))
 }
 
 /// Eigenvalues, stable flag and critical mass of the equilibrium `point`.
@@ -234,13 +243,13 @@ pub fn stability_at(
     point: &CurvePoint,
     scan: &MassScan,
 ) -> Result<Stability, DynamicsError> {
-    let (lin, fc) = linearised(params, point, scan)?;
-    let w = lin.eigen(fc, params.mass)?;
+    let lin = linearised(params, point, scan)?;
+    let w = lin.eigen(params.mass)?;
     Ok(Stability {
         stable: is_stable(&w),
         eigenvalues: w,
         mass_kg: params.mass,
-        critical_mass: critical_mass_of(&lin, fc, scan)?,
+        critical_mass: lin.critical_mass(scan)?,
     })
 }
 
@@ -262,10 +271,6 @@ pub fn stability_along(params: &Params, curve: &SteadyCurve) -> Result<Vec<bool>
     curve
         .points
         .iter()
-        .map(|p| {
-            Linear::at(&c, p)
-                .eigen(c.fc, params.mass)
-                .map(|w| is_stable(&w))
-        })
+        .map(|p| Linear::at(&c, p).eigen(params.mass).map(|w| is_stable(&w)))
         .collect()
 }
