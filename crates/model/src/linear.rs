@@ -76,7 +76,13 @@ pub fn partials_at_state(c: &Circuit, at: &OperatingState) -> Partials {
 /// As [`partials_at_state`], with the nozzle flow `f1` = G1(P1, x) already evaluated
 /// (the steady sweep has it: it is what the gap was solved for).
 pub(crate) fn partials_with_valve(c: &Circuit, at: &OperatingState, f1: &Flow) -> Partials {
-    let (p1, p2, h, x) = (at.p1, at.p2, at.h, at.x);
+    let OperatingState {
+        p1,
+        p2,
+        h,
+        x,
+        regulating,
+    } = *at;
     let p = &c.p;
     let pa = p.pa;
     let kc = c.iso.kc;
@@ -104,7 +110,7 @@ pub(crate) fn partials_with_valve(c: &Circuit, at: &OperatingState, f1: &Flow) -
     // Valve: G1(P1, x) from Ps.
     let dg1_dp1 = f1.m * kc * PI * p.dn * x * f1.dphi;
     let dg1_dx = f1.m * kc * PI * p.dn * p.ps * f1.phi;
-    let dx_dp1 = if at.regulating { c.am / p.km } else { 0.0 };
+    let dx_dp1 = if regulating { c.am / p.km } else { 0.0 };
     let denominator = dg_dp1 - dg1_dp1 - dg1_dx * dx_dp1;
     let k_passive = -df_dh;
     let k_valve = if denominator == 0.0 {
