@@ -4,7 +4,7 @@
 // time: an event's duration less its children's), e.g. style, layout, paint, and the
 // compositor and raster threads' totals. What the CPU profile of profile-drag.mjs shows as
 // "(program)".
-//   node scripts/trace-drag.mjs [--dist dist] [--port 8110] [--throttle 1] [--top 25] [--css 'a { … }']
+//   node scripts/trace-drag.mjs [--dist dist] [--port 8110] [--throttle 1] [--top 25] [--css 'a { … }'] [--init 'js']
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { arg, drag60Km, launchChromium, requireBuild, root, serve } from './bench-common.mjs';
@@ -15,6 +15,8 @@ const rate = Number(arg('throttle', 1));
 const top = Number(arg('top', 25));
 // --css TEXT: a style sheet added before the drag, to try a rendering change without a build.
 const css = arg('css', null);
+// --init JS: a script run before the page's own (e.g. to try canvas context options).
+const init = arg('init', null);
 requireBuild(dist, 'trace-drag');
 
 // Self time by event name on each thread of the page's renderer.
@@ -53,6 +55,7 @@ try {
   const page = await ctx.newPage();
   const cdp = await ctx.newCDPSession(page);
   await cdp.send('Emulation.setCPUThrottlingRate', { rate });
+  if (init) await page.addInitScript({ content: init });
   await page.goto(base);
   await page.waitForFunction(() => document.getElementById('charts')?.getAttribute('aria-busy') === 'false', null, { timeout: 60_000 });
   if (css) await page.addStyleTag({ content: css });

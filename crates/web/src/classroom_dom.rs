@@ -199,19 +199,20 @@ pub fn state_changed(doc: &Document, query: &str) -> String {
     }
 }
 
-/// After a steady redraw: the descriptions, and the shown tables when the curves changed.
-pub fn after_steady(ui: &Ui, m: &Model) {
+/// The steady charts' text descriptions, from the drawn curves.
+pub fn describe(ui: &Ui, m: &Model) {
     let Some(scene) = m.scene.as_ref() else {
         return;
     };
     for (kind, _, _) in CHARTS {
         if let Some(el) = ui.doc.get_element_by_id(&desc_id(kind)) {
-            let text = aeropad_charts::describe(kind, scene);
-            if el.text_content().as_deref() != Some(text.as_str()) {
-                set_text(&el, &text);
-            }
+            set_text(&el, &aeropad_charts::describe(kind, scene));
         }
     }
+}
+
+/// After a steady redraw: the shown tables, when the curves changed.
+pub fn after_steady(ui: &Ui, m: &Model) {
     if let Err(e) = tables(ui, m, &m.class, false) {
         log_error("cannot show a chart's table", &e);
     }

@@ -138,4 +138,7 @@ pub enum Render {
     WorkerGen(u32),
     /// The lesson panel, the highlighted target and presenter mode.
     Lesson,
+    /// The steady charts' text descriptions (`#desc-<chart>`, each canvas's
+    /// `aria-describedby`), from the drawn curves.
+    Descriptions,
 }

@@ -104,6 +104,8 @@ pub struct Model {
     pub render_seq: u64,
     /// Steady redraws that showed a new worker answer (`data-curves-seq`).
     pub curves_seq: u64,
+    /// The answer (its `curves_seq`) the charts' text descriptions were written for.
+    pub described_seq: u64,
     /// When the URL was last written \[ms\].
     pub url_written_at: f64,
     /// When the state last changed, and the URL timer ([`Msg::UrlDue`]).
@@ -184,6 +186,7 @@ impl Model {
             dark,
             render_seq: 0,
             curves_seq: 0,
+            described_seq: 0,
             url_written_at: f64::NEG_INFINITY,
             url_settle: Settle::default(),
             last_worker_ms: 0.0,

@@ -10,6 +10,8 @@
 mod accept;
 mod charts;
 mod controls;
+#[cfg(test)]
+mod drag_tests;
 mod lesson;
 mod map;
 #[cfg(test)]
@@ -19,7 +21,7 @@ mod pressure;
 mod tests;
 mod worker;
 
-use crate::effects::{Effects, Export};
+use crate::effects::{Effects, Export, Render};
 use crate::model::Model;
 use crate::msg::Msg;
 use crate::schedule::Settle;
@@ -187,6 +189,11 @@ fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
     m.render_seq += 1;
     if new_answer {
         m.curves_seq += 1;
+        // A drag move's answer (its lab follows at the pause) is not described: the
+        // text would change 60 times a second, each a layout of four paragraphs.
+        if !m.lab_missing {
+            describe(m, fx);
+        }
     }
     // Hovering redraws only the steady charts; a new lab, a resize or a theme change
     // redraws the lab and the pressure map too, one canvas group an animation frame
@@ -201,6 +208,14 @@ fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
         later.pressure = true;
     }
     fx.frame |= later.any();
+}
+
+/// Describe the drawn curves in text, unless that answer is described already.
+fn describe(m: &mut Model, fx: &mut Effects) {
+    if m.described_seq != m.curves_seq {
+        m.described_seq = m.curves_seq;
+        fx.render(Render::Descriptions);
+    }
 }
 
 /// At an animation frame: the first canvas group [`draw_steady`] left (the dynamic

@@ -12,12 +12,12 @@ use aeropad_model::params::KEYS;
 use aeropad_worker::protocol::{FromWorker, SolveRequest, ToWorker, PROTOCOL_VERSION};
 use aeropad_worker::{handle, Config};
 
-fn key_index(name: &str) -> usize {
+pub(super) fn key_index(name: &str) -> usize {
     KEYS.iter().position(|k| k.key == name).unwrap()
 }
 
 /// A page whose worker has started and said `Ready`, with the first request posted.
-fn started() -> (Model, SolveRequest) {
+pub(super) fn started() -> (Model, SolveRequest) {
     let mut m = Model::new(PageState::default(), false, Watchdog::default());
     m.now_ms = 1000.0;
     let fx = update(&mut m, Msg::Start);
@@ -47,7 +47,7 @@ pub(super) fn from_worker(m: &mut Model, msg: FromWorker) -> Effects {
     )
 }
 
-fn only_solve(fx: &Effects) -> SolveRequest {
+pub(super) fn only_solve(fx: &Effects) -> SolveRequest {
     let solves: Vec<_> = fx.solves().cloned().collect();
     assert_eq!(solves.len(), 1, "one request posted: {fx:?}");
     solves[0].clone()
@@ -76,7 +76,7 @@ fn settle(m: &mut Model, req: &SolveRequest) {
 }
 
 /// The current worker answers `req`.
-fn answer(m: &mut Model, req: &SolveRequest) -> Effects {
+pub(super) fn answer(m: &mut Model, req: &SolveRequest) -> Effects {
     let msg = answer_from(m.worker_gen, req);
     update(m, msg)
 }

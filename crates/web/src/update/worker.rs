@@ -42,6 +42,7 @@ pub(super) fn worker(m: &mut Model, msg: Msg, fx: &mut Effects) {
         }
         Msg::Settled => {
             m.settle.fired(m.now_ms);
+            super::describe(m, fx);
             follow_up(m, fx);
             post_field(m, fx);
             fx.render(Render::Busy);

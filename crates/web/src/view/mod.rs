@@ -45,6 +45,7 @@ pub fn render(ui: &Ui, m: &Model, r: &Render, d: &Dispatcher) {
         Render::PressureReadout => {
             set_text(&ui.pressure.readout, &crate::draw_pressure::hover_text(m));
         }
+        Render::Descriptions => crate::classroom_dom::describe(ui, m),
         Render::WorkerGen(gen) => {
             let _ = ui.body.set_attribute("data-worker-gen", &gen.to_string());
         }

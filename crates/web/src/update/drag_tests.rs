@@ -1,0 +1,50 @@
+//! Issue 13: what a drag's moves leave for its pause (the address bar's tests are in
+//! `tests.rs`, the lab's and the field's too).
+
+use super::tests::{answer, key_index, only_solve, started};
+use super::update;
+use crate::effects::{Effects, Render};
+use crate::msg::Msg;
+use crate::schedule::SETTLE_MS;
+
+fn describes(fx: &Effects) -> bool {
+    fx.render.contains(&Render::Descriptions)
+}
+
+#[test]
+fn issue13_the_chart_descriptions_wait_for_a_drag_to_pause() {
+    let (mut m, first) = started();
+    // The page's first curves come without their lab, which follows at once.
+    let fx = answer(&mut m, &first);
+    assert!(
+        !describes(&fx),
+        "curves without their lab are not described"
+    );
+    let fx = answer(&mut m, &only_solve(&fx));
+    assert!(describes(&fx), "the complete first answer is described");
+    let km = key_index("km");
+    let mut last = m.now_ms + 5000.0;
+    for i in 0..5 {
+        // A move every 16 ms; its curves come back 6 ms later.
+        last += 16.0;
+        m.now_ms = last;
+        let value = 1.2e5 + 1.0e4 * f64::from(i);
+        let req = only_solve(&update(&mut m, Msg::Range { key: km, value }));
+        m.now_ms += 6.0;
+        let fx = answer(&mut m, &req);
+        assert!(fx.draw.steady, "each move's curves are drawn");
+        assert!(!describes(&fx), "a move's curves are not described");
+    }
+    // The pause: the drawn curves are described, then their complete answer.
+    m.now_ms = last + SETTLE_MS;
+    let fx = update(&mut m, Msg::Settled);
+    assert!(
+        describes(&fx),
+        "the drag's last curves are described at the pause"
+    );
+    let fx = answer(&mut m, &only_solve(&fx));
+    assert!(describes(&fx), "and their complete answer");
+    // Nothing new to describe: a second pause timer writes nothing.
+    m.now_ms += SETTLE_MS;
+    assert!(!describes(&update(&mut m, Msg::Settled)));
+}
