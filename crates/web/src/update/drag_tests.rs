@@ -35,6 +35,9 @@ fn issue13_the_chart_descriptions_wait_for_a_drag_to_pause() {
         assert!(fx.draw.steady, "each move's curves are drawn");
         assert!(!describes(&fx), "a move's curves are not described");
     }
+    // A pause timer that fires while the drag goes on describes nothing.
+    m.now_ms = last + 0.5 * SETTLE_MS;
+    assert!(!describes(&update(&mut m, Msg::Settled)), "not paused yet");
     // The pause: the drawn curves are described, then their complete answer.
     m.now_ms = last + SETTLE_MS;
     let fx = update(&mut m, Msg::Settled);

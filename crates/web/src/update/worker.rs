@@ -42,7 +42,12 @@ pub(super) fn worker(m: &mut Model, msg: Msg, fx: &mut Effects) {
         }
         Msg::Settled => {
             m.settle.fired(m.now_ms);
-            super::describe(m, fx);
+            if m.settle
+                .wait_ms(m.now_ms, crate::schedule::SETTLE_MS)
+                .is_none()
+            {
+                super::describe(m, fx); // the drag has paused, not only this timer
+            }
             follow_up(m, fx);
             post_field(m, fx);
             fx.render(Render::Busy);
