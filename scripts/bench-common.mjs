@@ -47,14 +47,19 @@ export function requireBuild(dist, script) {
 /**
  * Serve `dist` on 127.0.0.1:`port` — `python3 -m http.server` (no compression) or, with
  * `compressed`, scripts/serve-compressed.py (gzip/br, as static hosts serve) — and wait
- * until it answers. Returns `{ base, stop }`.
+ * until it answers. Refuses a port something already answers on (a server left over by
+ * a run that died would serve another build). Returns `{ base, stop }`.
  */
 export async function serve(dist, port, compressed = false) {
   const args = compressed
     ? [join(root, 'scripts', 'serve-compressed.py'), '--port', String(port), '--dir', dist]
     : ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', dist];
-  const server = spawn('python3', args, { stdio: 'ignore' });
   const base = `http://127.0.0.1:${port}/`;
+  // A server left over on the port (a run that died without stopping its own) would
+  // answer for this one and serve another build: refuse instead of measuring that.
+  const stale = await fetch(base).then(() => true, () => false);
+  if (stale) throw new Error(`something already serves ${base}: stop it, or pick another --port`);
+  const server = spawn('python3', args, { stdio: 'ignore' });
   for (let i = 0; i < 100; i++) {
     try {
       if ((await fetch(base + 'index.html')).ok) return { base, stop: () => server.kill() };
