@@ -57,7 +57,12 @@ export async function serve(dist, port, compressed = false) {
   const base = `http://127.0.0.1:${port}/`;
   // A server left over on the port (a run that died without stopping its own) would
   // answer for this one and serve another build: refuse instead of measuring that.
-  const stale = await fetch(base).then(() => true, () => false);
+  // (A server that was just stopped may answer for a few ms more: ask for up to 1 s.)
+  let stale = true;
+  for (let i = 0; i < 10 && stale; i++) {
+    stale = await fetch(base).then(() => true, () => false);
+    if (stale) await new Promise((r) => setTimeout(r, 100));
+  }
   if (stale) throw new Error(`something already serves ${base}: stop it, or pick another --port`);
   const server = spawn('python3', args, { stdio: 'ignore' });
   for (let i = 0; i < 100; i++) {
