@@ -3,7 +3,7 @@
 
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
-use web_sys::{Document, Element, EventTarget, HtmlElement, Window};
+use web_sys::{Document, Element, EventTarget, HtmlElement, HtmlInputElement, Window};
 
 /// Result of a DOM call (errors are JS exceptions).
 pub type JsResult<T> = Result<T, JsValue>;
@@ -78,6 +78,13 @@ where
     // The listener lives as long as the page.
     closure.forget();
     Ok(())
+}
+
+/// Set an input's value, unless it already has it (as [`set_text`]).
+pub fn set_value(el: &HtmlInputElement, value: &str) {
+    if el.value() != value {
+        el.set_value(value);
+    }
 }
 
 /// Show or hide an element (the `hidden` attribute), unless it already is (as

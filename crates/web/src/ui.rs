@@ -473,13 +473,11 @@ impl Control {
         dom::set_attr(&self.range, "min", &format_number(lo));
         dom::set_attr(&self.range, "max", &format_number(hi));
         let text = format_number(v);
-        if self.range.value() != text {
-            self.range.set_value(&text);
-        }
+        dom::set_value(&self.range, &text);
         let valuetext = format!("{text}{}", unit_suffix(self.key.unit));
         dom::set_attr(&self.range, "aria-valuetext", &valuetext);
-        if !keep_number && self.number.value() != text {
-            self.number.set_value(&text);
+        if !keep_number {
+            dom::set_value(&self.number, &text);
         }
         // Dimmed, not disabled: a disabled button would drop the keyboard focus just used to press it.
         let at_default = format_number(self.key.default_display()) == text;

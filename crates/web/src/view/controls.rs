@@ -23,16 +23,14 @@ pub fn show_state(ui: &Ui, m: &Model, typing: Option<usize>) {
         .map(|p| format!("{}: {}", p.name, p.description))
         .unwrap_or_default();
     set_text(&ui.preset_desc, &desc);
-    // Each write only when it changes something (as `Control::show`): setting a
-    // select's value re-selects its option, a style and layout change, on every move.
+    // Each write only when it changes something (as `dom::set_value` for inputs):
+    // setting a select's value re-selects its option, a style and layout change.
     if ui.film.value() != state.film.as_str() {
         ui.film.set_value(state.film.as_str());
     }
     let lab = &ui.lab;
     let step = format_number(state.step());
-    if lab.step.value() != step {
-        lab.step.set_value(&step);
-    }
+    dom::set_value(&lab.step, &step);
     if !focused(&lab.step_num) {
         lab.step_num.set_value(&step);
     }
