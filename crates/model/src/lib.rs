@@ -27,6 +27,7 @@ pub mod params;
 pub mod presets;
 pub mod query;
 pub mod roots;
+pub mod sort;
 pub mod steady;
 pub mod tune;
 

@@ -49,22 +49,14 @@ pub(crate) fn negative_runs(c: &SteadyCurve, widen: bool) -> Vec<(usize, usize)>
 
 /// Fold indices of a curve: the solver's list plus any point flagged `fold`.
 pub(crate) fn fold_indices(c: &SteadyCurve) -> Vec<usize> {
-    let mut v: Vec<usize> = c
-        .folds
-        .iter()
-        .copied()
-        .filter(|&i| i < c.points.len())
-        .collect();
-    v.extend(
-        c.points
-            .iter()
-            .enumerate()
-            .filter(|(_, p)| p.fold)
-            .map(|(i, _)| i),
-    );
-    v.sort_unstable();
-    v.dedup();
-    v
+    // Marked, then read in order: sorted and without repeats, with no sort compiled.
+    let mut fold: Vec<bool> = c.points.iter().map(|p| p.fold).collect();
+    for &i in &c.folds {
+        if let Some(f) = fold.get_mut(i) {
+            *f = true;
+        }
+    }
+    (0..fold.len()).filter(|&i| fold[i]).collect()
 }
 
 /// The span of `coord` over each zone's points (by-pass, regulation, saturation), with

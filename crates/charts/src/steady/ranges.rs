@@ -123,7 +123,7 @@ pub(crate) fn weighted_quantile(v: &[(f64, f64)], q: f64) -> f64 {
 /// gets 50 % more room, to show the regulating branch rising towards +∞.
 pub(crate) fn stiffness_range(pts: &[(f64, f64, f64)], folds: bool) -> (f64, f64) {
     let mut v: Vec<(f64, f64)> = pts.iter().map(|p| (p.1, p.2)).collect();
-    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    aeropad_model::sort::by_key(&mut v, |a| a.0);
     let mut lo = weighted_quantile(&v, 0.02).min(0.0);
     let mut hi = weighted_quantile(&v, 0.98).max(0.0);
     if folds {

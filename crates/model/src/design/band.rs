@@ -165,7 +165,7 @@ fn widest_general(curve: &SteadyCurve, w0: f64, w1: f64) -> Option<(f64, f64)> {
             }
         }
     }
-    bad.sort_by(|x, y| x.0.total_cmp(&y.0));
+    crate::sort::by_key(&mut bad, |x| x.0);
     let (fmin, fmax) = curve.load_span();
     let mut best: Option<(f64, f64)> = None;
     let mut keep = |r: (f64, f64)| {

@@ -262,7 +262,7 @@ pub fn design(params: &Params, req: &DesignRequest) -> Result<Design, DesignErro
             nodes.push((u, v, obj.at(u, v)));
         }
     }
-    nodes.sort_by(|a, b| a.2.total_cmp(&b.2));
+    crate::sort::by_key(&mut nodes, |a| a.2);
     let mut best = (0.0, 0.0, f64::INFINITY);
     for &(u, v, f) in nodes.iter().take(STARTS) {
         if !f.is_finite() {

@@ -108,7 +108,9 @@ pub fn eigenvalues<const N: usize>(a: &[[f64; N]; N]) -> Result<[Complex; N], Ei
     balance(&mut m);
     hessenberg(&mut m);
     let mut w = hqr(&mut m)?;
-    w.sort_by(|x, y| y.re.total_cmp(&x.re).then(y.im.total_cmp(&x.im)));
+    // Descending by re, then by im: two stable passes, the last key first.
+    crate::sort::by_key_descending(&mut w, |x| x.im);
+    crate::sort::by_key_descending(&mut w, |x| x.re);
     Ok(w)
 }
 

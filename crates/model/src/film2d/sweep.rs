@@ -30,7 +30,7 @@ impl FilmCurve {
             .map(|i| U_MAX + (U_MIN - U_MAX) * i as f64 / (INITIAL_NODES - 1) as f64)
             .collect();
         us.extend(u_b);
-        us.sort_by(|a, b| b.total_cmp(a));
+        crate::sort::by_key_descending(&mut us, |&u| u);
         us.dedup();
         let mut nodes: Vec<Node> = Vec::new();
         let mut guess = 2.0 * opts.h_max;

@@ -259,7 +259,7 @@ impl Tracer {
         if let Some(ub) = u_b {
             us.push(ub);
         }
-        us.sort_by(|a, b| b.total_cmp(a));
+        crate::sort::by_key_descending(&mut us, |&u| u);
         us.dedup();
         let mut runs: Vec<Vec<Node>> = vec![Vec::with_capacity(INITIAL_NODES + 1)];
         let mut guess = 1e-4;

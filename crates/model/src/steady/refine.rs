@@ -181,7 +181,7 @@ impl Tracer {
 /// order); shared by the lumped and the 2-D film sweeps.
 pub(crate) fn keep_longest(split: &mut [bool], budget: usize, len: impl Fn(usize) -> f64) {
     let mut order: Vec<usize> = (0..split.len()).filter(|&i| split[i]).collect();
-    order.sort_by(|&a, &b| len(b).total_cmp(&len(a)));
+    crate::sort::by_key_descending(&mut order, |&i| len(i));
     for &i in &order[budget..] {
         split[i] = false;
     }

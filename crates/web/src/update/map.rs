@@ -196,7 +196,7 @@ fn accept(m: &mut Model, a: MapAnswer, fx: &mut Effects) {
         }
         MapResult::Threshold(points) if is_map => {
             m.map.threshold.extend(points);
-            m.map.threshold.sort_by(|a, b| a.0.total_cmp(&b.0));
+            aeropad_model::sort::by_key(&mut m.map.threshold, |a| a.0);
             m.map.dirty = true;
         }
         MapResult::Design(d) if Some(a.job) == m.map.design_job => {
