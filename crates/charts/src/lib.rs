@@ -30,6 +30,9 @@
 //!   steady and step charts ([`render_svg_layout`] also returns the layout);
 //!   [`render_chart_svg`]`(&scene, w, h)` for the single drawings (design map,
 //!   schematic, dynamic stiffness) → the document and the drawing's layout or info.
+//! - One backend type: a program that draws on a canvas and to SVG draws on
+//!   [`EitherBackend`]`<Canvas, SVGBackend>` for both (the `_beside` functions), so each
+//!   chart is compiled once ([`either`]).
 //! - Two kinds of scene: [`Figures`] ([`Scene`], [`StepScene`]) are drawn as one of
 //!   their chart kinds by [`draw`] / [`render_svg`]; a [`Chart`] ([`map::MapScene`],
 //!   [`SchematicScene`], [`DynStiffScene`]) is one drawing, by [`draw_chart`] /
@@ -42,10 +45,11 @@
 //!
 //! # Files
 //!
-//! `render` (the shared [`View`]: dark, scale, title; SVG output), `pen` (the one
-//! pen), `figure/` (the generic chart: description, layout, paint, marks, notes,
-//! clip, occupancy), `steady/`, `step/`, `dynstiff`, `schematic/` (frame, colours,
-//! valve, pad, readout), `describe`, `window`, `axis`, `theme`.
+//! `render` (the shared [`View`]: dark, scale, title; SVG output), `either` (two
+//! backends as one type), `pen` (the one pen), `figure/` (the generic chart:
+//! description, layout, paint, marks, notes, clip, occupancy), `steady/`, `step/`,
+//! `dynstiff`, `schematic/` (frame, colours, valve, pad, readout), `describe`,
+//! `window`, `axis`, `theme`.
 //!
 //! ```ignore
 //! // In the page (wasm32), per chart, after the worker answered:
@@ -115,6 +119,7 @@ pub mod axis;
 pub mod clipped;
 pub mod describe;
 pub mod dynstiff;
+pub mod either;
 pub mod figure;
 pub mod map;
 mod pen;
@@ -134,10 +139,11 @@ pub use axis::{AxisRange, AxisScale, Layout, PixelRect};
 pub use clipped::clipped_labels;
 pub use describe::{describe, table, Table};
 pub use dynstiff::{DynStiffLayout, DynStiffScene, LEGEND_MAGNITUDE, LEGEND_PHASE};
+pub use either::{EitherBackend, EitherError};
 pub use figure::{draw_figure, Figure, Style};
 pub use render::{
-    draw, draw_chart, render_chart_svg, render_figure_svg, render_svg, render_svg_layout, Chart,
-    Figures, Render, View,
+    draw, draw_chart, render_chart_svg, render_chart_svg_beside, render_figure_svg, render_svg,
+    render_svg_layout, render_svg_layout_beside, Chart, Figures, Render, SvgBeside, View,
 };
 pub use schematic::{pressure_color, SchematicInfo, SchematicScene};
 pub use steady::{

@@ -2,6 +2,7 @@
 //! SVG output of every chart kind (plotters' `SVGBackend::with_string`, pure Rust, so
 //! it runs in the page too: the SVG download is drawn by the same code as the canvas).
 
+use crate::either::EitherBackend;
 use crate::figure::{draw_figure, Figure, Style};
 use crate::map::{self, MapLayout, MapScene};
 use crate::step::{self, StepKind, StepScene};
@@ -139,16 +140,26 @@ impl_chart!(
 /// size the canvas gets.
 pub const SVG_FONT_FACTOR: f64 = 1.24;
 
+/// The SVG backend paired with a program's other backend `L` ([`EitherBackend`]): a
+/// program that draws on an `L` too (the page: [`EitherBackend::Left`] of its canvas)
+/// asks for its SVG documents on this type through the `_beside` functions, and gets
+/// one copy of every chart instead of one per backend.
+pub type SvgBeside<'a, L> = EitherBackend<L, SVGBackend<'a>>;
+
+/// The `L` of the SVG-only functions ([`render_svg`] and friends): SVG is both sides.
+pub(crate) type SvgAlone = SVGBackend<'static>;
+
 /// Run `draw` on a fresh SVG drawing of `width` × `height` px; the document and what
 /// `draw` returned.
-pub(crate) fn svg_with<T, E>(
+pub(crate) fn svg_with<L: DrawingBackend, T, E>(
     width: u32,
     height: u32,
-    draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<T, E>,
+    draw: impl FnOnce(&DrawingArea<SvgBeside<'_, L>, Shift>) -> Result<T, E>,
 ) -> Result<(String, T), E> {
     let mut buf = String::new();
     let out = {
-        let root = SVGBackend::with_string(&mut buf, (width, height)).into_drawing_area();
+        let svg = SVGBackend::with_string(&mut buf, (width, height));
+        let root = EitherBackend::Right(svg).into_drawing_area();
         draw(&root)?
     };
     Ok((buf, out))
@@ -170,8 +181,19 @@ pub fn render_svg_layout<S: Figures>(
     width: u32,
     height: u32,
 ) -> Result<(String, Layout), ChartError> {
+    render_svg_layout_beside::<SvgAlone, S>(kind, scene, width, height)
+}
+
+/// [`render_svg_layout`], drawn on [`SvgBeside`]`<L>`.
+pub fn render_svg_layout_beside<L: DrawingBackend, S: Figures>(
+    kind: S::Kind,
+    scene: &S,
+    width: u32,
+    height: u32,
+) -> Result<(String, Layout), ChartError> {
     let fig = scene.figure(kind)?;
-    render_figure_svg(&fig, &scene.view().style(SVG_FONT_FACTOR), width, height)
+    let style = scene.view().style(SVG_FONT_FACTOR);
+    svg_with::<L, _, _>(width, height, |root| draw_figure(root, &fig, &style))
 }
 
 /// Chart `kind` of `scene` as an SVG document of `width` × `height` px (the same
@@ -196,7 +218,7 @@ pub fn render_figure_svg(
         font_factor: SVG_FONT_FACTOR,
         ..*style
     };
-    svg_with(width, height, |root| draw_figure(root, fig, &style))
+    svg_with::<SvgAlone, _, _>(width, height, |root| draw_figure(root, fig, &style))
 }
 
 /// Draw `chart` on `root` (the whole area is used and cleared): the canvas drawing of
@@ -215,5 +237,14 @@ pub fn render_chart_svg<C: Chart>(
     width: u32,
     height: u32,
 ) -> Result<(String, C::Info), ChartError> {
-    svg_with(width, height, |root| chart.draw_on(root, SVG_FONT_FACTOR))
+    render_chart_svg_beside::<SvgAlone, C>(chart, width, height)
+}
+
+/// [`render_chart_svg`], drawn on [`SvgBeside`]`<L>`.
+pub fn render_chart_svg_beside<L: DrawingBackend, C: Chart>(
+    chart: &C,
+    width: u32,
+    height: u32,
+) -> Result<(String, C::Info), ChartError> {
+    svg_with::<L, _, _>(width, height, |root| chart.draw_on(root, SVG_FONT_FACTOR))
 }

@@ -5,6 +5,7 @@
 //! with `createElement` and text nodes: nothing from the URL becomes HTML.
 
 use crate::app::Dispatcher;
+use crate::canvas::BatchedCanvas;
 use crate::classroom::{self, ClassEffect, ClassMsg, ClassState, SvgChart};
 use crate::dom::{self, by_id, create, listen, log_error, set_text, JsResult};
 use crate::draw_lab;
@@ -327,6 +328,16 @@ fn svg(ui: &Ui, m: &Model, c: SvgChart) -> JsResult<()> {
     export::download_text(&ui.doc, &text, "image/svg+xml", &c.file_name())
 }
 
+/// Chart `kind` of `scene` as SVG, drawn on the page's one backend type.
+fn svg_of<S: aeropad_charts::Figures>(
+    kind: S::Kind,
+    scene: &S,
+    w: u32,
+    h: u32,
+) -> Result<String, aeropad_charts::ChartError> {
+    aeropad_charts::render_svg_layout_beside::<BatchedCanvas, S>(kind, scene, w, h).map(|(s, _)| s)
+}
+
 fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_charts::ChartError>> {
     let dark = m.dark;
     match c {
@@ -335,7 +346,7 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
             let (w, h) = svg_size(&ui.charts.canvases[i]);
             let mut scene = m.scene.clone()?;
             scene.scale = 1.0;
-            Some(aeropad_charts::render_svg(kind, &scene, w, h))
+            Some(svg_of(kind, &scene, w, h))
         }
         SvgChart::Step(kind) => {
             let l = m.lab.as_ref()?;
@@ -356,7 +367,7 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
                 gas_r: m.lab_params.gas_r,
                 ..StepScene::new(run)
             };
-            Some(aeropad_charts::render_svg(kind, &scene, w, h))
+            Some(svg_of(kind, &scene, w, h))
         }
         SvgChart::DynStiff => {
             let sweep = m.lab.as_ref()?.dynamic_stiffness.as_ref()?.as_ref().ok()?;
@@ -365,7 +376,10 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
                 dark,
                 ..DynStiffScene::new(sweep)
             };
-            Some(aeropad_charts::render_chart_svg(&scene, w, h).map(|(svg, _)| svg))
+            Some(
+                aeropad_charts::render_chart_svg_beside::<BatchedCanvas, _>(&scene, w, h)
+                    .map(|(svg, _)| svg),
+            )
         }
         SvgChart::Schematic => {
             let l = m.lab.as_ref()?;
@@ -375,7 +389,7 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
                 Err(_) => aeropad_charts::SchematicScene::from_point(&m.lab_params, &l.operating),
             };
             Some(scene.and_then(|sc| {
-                aeropad_charts::render_chart_svg(
+                aeropad_charts::render_chart_svg_beside::<BatchedCanvas, _>(
                     &aeropad_charts::SchematicScene { dark, ..sc },
                     w,
                     h,

@@ -9,15 +9,19 @@ use crate::effects::Draw;
 use crate::fmt::sig;
 use crate::model::Model;
 use crate::ui::{Ui, CHARTS};
-use aeropad_charts::{ChartKind, Layout, Scene};
+use aeropad_charts::{ChartKind, EitherBackend, Layout, Scene, SvgBeside};
 use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
 use plotters::prelude::IntoDrawingArea;
 use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
+/// The page's one backend type, for its canvases and its SVG downloads alike: every
+/// chart is compiled once for it, not once per backend (`aeropad_charts::either`).
+pub type PageBackend = SvgBeside<'static, BatchedCanvas>;
+
 /// A canvas's drawing area at the device's pixel ratio.
-pub type Root = DrawingArea<BatchedCanvas, Shift>;
+pub type Root = DrawingArea<PageBackend, Shift>;
 
 /// Draw what `what` asks for.
 pub fn draw(ui: &Ui, m: &mut Model, what: Draw) {
@@ -158,7 +162,7 @@ pub fn canvas_root(canvas: &HtmlCanvasElement, dpr: f64) -> Option<Root> {
     if canvas.height() != h {
         canvas.set_height(h);
     }
-    Some(BatchedCanvas::new(canvas.clone())?.into_drawing_area())
+    Some(EitherBackend::Left(BatchedCanvas::new(canvas.clone())?).into_drawing_area())
 }
 
 /// Write `message` on the canvas (a chart that cannot be drawn says why, never blank).

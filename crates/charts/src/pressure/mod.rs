@@ -394,7 +394,7 @@ pub fn render_pressure_svg(
     width: u32,
     height: u32,
 ) -> Result<(String, PressureLayout), PressureError> {
-    crate::render::svg_with(width, height, |root| {
+    crate::render::svg_with::<crate::render::SvgAlone, _, _>(width, height, |root| {
         let layout = draw_pressure(root, map)?;
         root.present().map_err(backend)?;
         Ok(layout)

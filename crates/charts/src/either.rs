@@ -1,0 +1,166 @@
+//! [`EitherBackend`]: one backend type that is one of two, so a program that draws the
+//! same charts on two backends (the page: its canvases, and SVG for the downloads)
+//! compiles every chart once instead of once per backend.
+//!
+//! Every chart function is generic over [`DrawingBackend`]; a program that calls it with
+//! two backend types gets two copies of it. In the page's wasm that was 43 KB of code
+//! (issue 13, by the name section of a build without wasm-opt: the schematic, the
+//! figure painter, the pen, plotters' drawing area). With both backends behind this
+//! enum there is one copy, and each backend call goes through one `match`.
+//!
+//! Every trait method is handed on, defaults included, so a drawing on
+//! `EitherBackend::Right(svg)` is byte for byte the drawing on `svg` (tested).
+
+use plotters_backend::{
+    BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind,
+};
+use std::fmt;
+
+/// `L` or `R`, as one [`DrawingBackend`].
+#[derive(Debug)]
+pub enum EitherBackend<L, R> {
+    /// The first backend (the page: its canvas).
+    Left(L),
+    /// The second backend (the page: the SVG of a download).
+    Right(R),
+}
+
+/// An error of either backend.
+#[derive(Debug)]
+pub enum EitherError<L, R> {
+    /// The first backend's error.
+    Left(L),
+    /// The second backend's error.
+    Right(R),
+}
+
+impl<L: fmt::Display, R: fmt::Display> fmt::Display for EitherError<L, R> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            EitherError::Left(e) => e.fmt(f),
+            EitherError::Right(e) => e.fmt(f),
+        }
+    }
+}
+
+impl<L: std::error::Error, R: std::error::Error> std::error::Error for EitherError<L, R> {}
+
+type Fail<L, R> = DrawingErrorKind<
+    EitherError<<L as DrawingBackend>::ErrorType, <R as DrawingBackend>::ErrorType>,
+>;
+
+/// A backend's error as the pair's: the same kind, its value tagged with its side.
+fn tag<E, T>(e: DrawingErrorKind<E>, side: impl FnOnce(E) -> T) -> DrawingErrorKind<T>
+where
+    E: std::error::Error + Send + Sync,
+    T: std::error::Error + Send + Sync,
+{
+    match e {
+        DrawingErrorKind::DrawingError(e) => DrawingErrorKind::DrawingError(side(e)),
+        DrawingErrorKind::FontError(e) => DrawingErrorKind::FontError(e),
+    }
+}
+
+/// Call `$call` on whichever backend `$self` holds, tagging its error.
+macro_rules! on_either {
+    ($self:expr, $b:ident => $call:expr) => {
+        match $self {
+            EitherBackend::Left($b) => $call.map_err(|e| tag(e, EitherError::Left)),
+            EitherBackend::Right($b) => $call.map_err(|e| tag(e, EitherError::Right)),
+        }
+    };
+}
+
+impl<L: DrawingBackend, R: DrawingBackend> DrawingBackend for EitherBackend<L, R> {
+    type ErrorType = EitherError<L::ErrorType, R::ErrorType>;
+
+    fn get_size(&self) -> (u32, u32) {
+        match self {
+            EitherBackend::Left(b) => b.get_size(),
+            EitherBackend::Right(b) => b.get_size(),
+        }
+    }
+
+    fn ensure_prepared(&mut self) -> Result<(), Fail<L, R>> {
+        on_either!(self, b => b.ensure_prepared())
+    }
+
+    fn present(&mut self) -> Result<(), Fail<L, R>> {
+        on_either!(self, b => b.present())
+    }
+
+    fn draw_pixel(&mut self, point: BackendCoord, color: BackendColor) -> Result<(), Fail<L, R>> {
+        on_either!(self, b => b.draw_pixel(point, color))
+    }
+
+    fn draw_line<S: BackendStyle>(
+        &mut self,
+        from: BackendCoord,
+        to: BackendCoord,
+        style: &S,
+    ) -> Result<(), Fail<L, R>> {
+        on_either!(self, b => b.draw_line(from, to, style))
+    }
+
+    fn draw_rect<S: BackendStyle>(
+        &mut self,
+        upper_left: BackendCoord,
+        bottom_right: BackendCoord,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), Fail<L, R>> {
+        on_either!(self, b => b.draw_rect(upper_left, bottom_right, style, fill))
+    }
+
+    fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        path: I,
+        style: &S,
+    ) -> Result<(), Fail<L, R>> {
+        on_either!(self, b => b.draw_path(path, style))
+    }
+
+    fn draw_circle<S: BackendStyle>(
+        &mut self,
+        center: BackendCoord,
+        radius: u32,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), Fail<L, R>> {
+        on_either!(self, b => b.draw_circle(center, radius, style, fill))
+    }
+
+    fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        vert: I,
+        style: &S,
+    ) -> Result<(), Fail<L, R>> {
+        on_either!(self, b => b.fill_polygon(vert, style))
+    }
+
+    fn draw_text<S: BackendTextStyle>(
+        &mut self,
+        text: &str,
+        style: &S,
+        pos: BackendCoord,
+    ) -> Result<(), Fail<L, R>> {
+        on_either!(self, b => b.draw_text(text, style, pos))
+    }
+
+    fn estimate_text_size<S: BackendTextStyle>(
+        &self,
+        text: &str,
+        style: &S,
+    ) -> Result<(u32, u32), Fail<L, R>> {
+        on_either!(self, b => b.estimate_text_size(text, style))
+    }
+
+    fn blit_bitmap(
+        &mut self,
+        pos: BackendCoord,
+        size: (u32, u32),
+        src: &[u8],
+    ) -> Result<(), Fail<L, R>> {
+        on_either!(self, b => b.blit_bitmap(pos, size, src))
+    }
+}
