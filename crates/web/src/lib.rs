@@ -104,6 +104,8 @@ pub mod state;
 pub mod test_hook;
 pub mod timing;
 pub mod ui;
+#[cfg(test)]
+mod ui_html;
 pub mod update;
 pub mod view;
 pub mod wire;

@@ -1,11 +1,12 @@
-//! The page's elements: the static skeleton of index.html looked up by id, and one
+//! The page's elements: the static skeleton of index.html looked up by id, with one
 //! labelled slider + number field + reset button per row of
-//! [`aeropad_model::params::KEYS`], generated from the table (label, unit, range, step).
+//! [`aeropad_model::params::KEYS`] (label, unit, range, step), written into index.html
+//! from the table and kept equal to it by a test (`ui_html`).
 
-use crate::dom::{self, append_text, by_id, create, JsResult};
+use crate::dom::{self, by_id, JsResult};
 use crate::state::unit_suffix;
 use aeropad_charts::ChartKind;
-use aeropad_model::params::{Group, Key, Params, KEYS};
+use aeropad_model::params::{Key, Params, KEYS};
 use aeropad_model::query::format_number;
 use std::cell::RefCell;
 use web_sys::{
@@ -209,24 +210,15 @@ pub struct PressureUi {
 }
 
 impl Ui {
-    /// Look up the skeleton and generate the parameter controls.
+    /// Look up the skeleton, the parameter controls included.
     pub fn build(doc: &Document) -> JsResult<Ui> {
         let body = doc
             .body()
             .ok_or_else(|| wasm_bindgen::JsValue::from_str("no <body>"))?;
-        let main_box: Element = by_id(doc, "main-controls")?;
-        let adv_box: Element = by_id(doc, "advanced-controls")?;
-        // The moving mass lives with the stability view, in plain sight.
-        let stab_box: Element = by_id(doc, "stability-controls")?;
-        let mut controls = Vec::with_capacity(KEYS.len());
-        for key in KEYS {
-            let parent = match key.group {
-                _ if key.key == "mass" => &stab_box,
-                Group::Main => &main_box,
-                Group::Advanced => &adv_box,
-            };
-            controls.push(build_control(doc, parent, key)?);
-        }
+        let controls = KEYS
+            .iter()
+            .map(|key| find_control(doc, key))
+            .collect::<JsResult<Vec<_>>>()?;
         let mut presets = Vec::new();
         for name in aeropad_model::presets::NAMES {
             presets.push((*name, by_id(doc, &format!("preset-{name}"))?));
@@ -328,143 +320,18 @@ impl LabUi {
     }
 }
 
-/// Append the symbol (`k_m` → k<sub>m</sub>) as text nodes and a `<sub>`.
-fn append_symbol(doc: &Document, parent: &Element, symbol: &str) -> JsResult<()> {
-    let sym: Element = create(doc, "span", "sym")?;
-    match symbol.split_once('_') {
-        Some((base, sub)) => {
-            append_text(doc, &sym, base)?;
-            let s: Element = create(doc, "sub", "")?;
-            append_text(doc, &s, sub)?;
-            sym.append_child(&s)?;
-        }
-        None => append_text(doc, &sym, symbol)?,
-    }
-    parent.append_child(&sym)?;
-    Ok(())
-}
-
-/// Plain-text symbol for accessible names (`k_m` → `k m`).
-fn spoken_symbol(symbol: &str) -> String {
-    symbol.replace('_', " ")
-}
-
-fn build_control(doc: &Document, parent: &Element, key: &'static Key) -> JsResult<Control> {
+/// The control of `key` in `index.html` (generated there from the key table,
+/// [`crate::ui_html`]'s test keeps it so).
+fn find_control(doc: &Document, key: &'static Key) -> JsResult<Control> {
     let id = key.key;
-    let row: Element = create(doc, "div", "param")?;
-    row.set_attribute("data-key", id)?;
-
-    let label = control_label(doc, key)?;
-    row.append_child(&label)?;
-
-    let inputs: Element = create(doc, "div", "param-inputs")?;
-    let range: HtmlInputElement = create(doc, "input", "param-range")?;
-    range.set_type("range");
-    range.set_id(id);
-    range.set_min(&format_number(key.slider.0));
-    range.set_max(&format_number(key.slider.1));
-    range.set_step(&format_number(key.step));
-    range.set_attribute("aria-describedby", &format!("{id}-err"))?;
-    inputs.append_child(&range)?;
-
-    let number = number_field(doc, key)?;
-    inputs.append_child(&number)?;
-
-    let reset = reset_button(doc, key)?;
-    inputs.append_child(&reset)?;
-    row.append_child(&inputs)?;
-
-    let range_hint: Element = create(doc, "span", "visually-hidden")?;
-    range_hint.set_id(&format!("{id}-range"));
-    append_text(
-        doc,
-        &range_hint,
-        &format!(
-            "allowed {} to {}{}",
-            format_number(key.min),
-            format_number(key.max),
-            unit_suffix(key.unit)
-        ),
-    )?;
-    row.append_child(&range_hint)?;
-
-    let error: HtmlElement = create(doc, "p", "field-error")?;
-    error.set_id(&format!("{id}-err"));
-    error.set_attribute("aria-live", "polite")?;
-    error.set_hidden(true);
-    row.append_child(&error)?;
-
-    parent.append_child(&row)?;
     Ok(Control {
         key,
-        range,
-        number,
-        reset,
-        error,
+        range: by_id(doc, id)?,
+        number: by_id(doc, &format!("{id}-num"))?,
+        reset: by_id(doc, &format!("{id}-reset"))?,
+        error: by_id(doc, &format!("{id}-err"))?,
         shown: RefCell::new(None),
     })
-}
-
-/// The control's label: symbol, name and unit.
-fn control_label(doc: &Document, key: &Key) -> JsResult<Element> {
-    let id = key.key;
-    let label: Element = create(doc, "label", "param-label")?;
-    label.set_attribute("for", id)?;
-    label.set_id(&format!("{id}-label"));
-    append_symbol(doc, &label, key.symbol)?;
-    append_text(doc, &label, &format!(" {}", key.label))?;
-    if !key.unit.is_empty() {
-        let unit: Element = create(doc, "span", "unit")?;
-        append_text(doc, &unit, &format!(" [{}]", key.unit))?;
-        label.append_child(&unit)?;
-    }
-    Ok(label)
-}
-
-/// The control's number field (the exact value, inside the allowed range).
-fn number_field(doc: &Document, key: &Key) -> JsResult<HtmlInputElement> {
-    let id = key.key;
-    let number: HtmlInputElement = create(doc, "input", "param-number")?;
-    number.set_type("number");
-    number.set_id(&format!("{id}-num"));
-    number.set_min(&format_number(key.min));
-    number.set_max(&format_number(key.max));
-    number.set_step(if key.integer { "1" } else { "any" });
-    number.set_attribute("inputmode", if key.integer { "numeric" } else { "decimal" })?;
-    number.set_attribute(
-        "aria-label",
-        &format!(
-            "{} {}{}, exact value",
-            spoken_symbol(key.symbol),
-            key.label,
-            unit_suffix(key.unit)
-        ),
-    )?;
-    number.set_attribute("aria-describedby", &format!("{id}-err {id}-range"))?;
-    Ok(number)
-}
-
-/// The control's reset button (to the key's default).
-fn reset_button(doc: &Document, key: &Key) -> JsResult<HtmlButtonElement> {
-    let id = key.key;
-    let reset: HtmlButtonElement = create(doc, "button", "param-reset")?;
-    reset.set_type("button");
-    reset.set_id(&format!("{id}-reset"));
-    let default_text = format!(
-        "{}{}",
-        format_number(key.default_display()),
-        unit_suffix(key.unit)
-    );
-    reset.set_attribute(
-        "aria-label",
-        &format!(
-            "Reset {} to its default, {default_text}",
-            spoken_symbol(key.symbol)
-        ),
-    )?;
-    reset.set_title(&format!("Reset to {default_text}"));
-    append_text(doc, &reset, "↺")?;
-    Ok(reset)
 }
 
 impl Control {
