@@ -14,6 +14,21 @@
   var START_TIMEOUT_MS = 10000;
   var state = { started: false, ok: false, failed: false };
   var offline = document.documentElement.hasAttribute('data-aeropad-offline');
+  // A query is another state than the default page's: no default-chart previews
+  // (style.css), set before the body is parsed, so none is even fetched. Without one,
+  // the load chart's preview (the file style.css picks: phone, theme) is asked for now,
+  // with the page's first requests, not once the styles have been applied.
+  if (location.search) {
+    document.documentElement.setAttribute('data-query', '');
+  } else if (!offline) {
+    var phone = window.matchMedia('(max-width: 719px)').matches;
+    var dark = window.matchMedia('(prefers-color-scheme: dark)').matches;
+    var preload = document.createElement('link');
+    preload.rel = 'preload';
+    preload.as = 'image';
+    preload.href = 'preview/load' + (phone ? '-phone' : '') + (dark ? '-dark' : '-light') + '.svg';
+    document.head.appendChild(preload);
+  }
 
   function show(reason) {
     if (state.failed || state.ok) return;

@@ -45,19 +45,30 @@ pub fn draw(ui: &Ui, m: &mut Model, what: Draw) {
     }
 }
 
+/// Make the model's scene (if there is one yet) the one the steady charts draw at
+/// `dpr`: the picked point's marker, the theme, the lesson's zoom, the design's load
+/// range. The default charts' previews in `web/preview/` are this scene's SVG.
+pub fn dress_scene(m: &mut Model, dpr: f64) {
+    let marker = m.picked_point();
+    let zoom = m.lesson.chart_zoom();
+    let (dark, load_range) = (m.dark, m.state.design.and_then(|d| d.load_range()));
+    if let Some(scene) = m.scene.as_mut() {
+        scene.scale = dpr * zoom;
+        scene.dark = dark;
+        scene.marker = marker;
+        scene.load_range = load_range;
+    }
+}
+
 /// The steady charts `charts` (indices into [`CHARTS`]) of the current scene at the
 /// canvases' current size; with the last of them the status line and the test hooks
 /// `data-render-seq` and `data-curves-seq` (a redraw in parts completes with its last).
 fn steady(ui: &Ui, m: &mut Model, dpr: f64, charts: std::ops::Range<usize>) {
-    let marker = m.picked_point();
+    let t0 = now_ms();
+    dress_scene(m, dpr);
     let Some(scene) = m.scene.as_mut() else {
         return;
     };
-    let t0 = now_ms();
-    scene.scale = dpr * m.lesson.chart_zoom();
-    scene.dark = m.dark;
-    scene.marker = marker;
-    scene.load_range = m.state.design.and_then(|d| d.load_range());
     for i in charts.clone() {
         let kind = CHARTS[i].0;
         m.layouts[i] = draw_chart(&ui.charts.canvases[i], kind, scene, dpr);

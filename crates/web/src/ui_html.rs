@@ -5,7 +5,7 @@
 //! task at 4× CPU in a profile of the load, and nothing to see until the wasm ran. The
 //! markup is now in `index.html`, so the controls show at first paint and the start only
 //! looks them up. This test keeps the HTML equal to what the table says; after a change
-//! to the table, `UPDATE_INDEX_HTML=1 cargo test -p aeropad-web index_html_has` writes it.
+//! to the table, `UPDATE_GOLDEN=1 cargo test -p aeropad-web` writes it.
 //!
 //! Each control (one line of HTML, no white space inside it, so the DOM has exactly the
 //! nodes the page built before): a `div.param[data-key]` with the label (symbol with its
@@ -196,14 +196,14 @@ mod tests {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../index.html");
         let html = std::fs::read_to_string(&path).expect("index.html");
         let want = with_controls(&html).expect("the markers");
-        if std::env::var_os("UPDATE_INDEX_HTML").is_some() {
+        if std::env::var_os("UPDATE_GOLDEN").is_some() {
             std::fs::write(&path, &want).expect("index.html written");
             return;
         }
         assert!(
             html == want,
             "index.html's controls differ from the key table: \
-             run `UPDATE_INDEX_HTML=1 cargo test -p aeropad-web index_html_has`"
+             run `UPDATE_GOLDEN=1 cargo test -p aeropad-web`"
         );
     }
 
@@ -220,6 +220,9 @@ mod tests {
     #[test]
     fn text_is_escaped() {
         assert_eq!(esc(r#"a<b & "c">"#), "a&lt;b &amp; &quot;c&quot;&gt;");
-        assert_eq!(symbol_html("x_bp"), r#"<span class="sym">x<sub>bp</sub></span>"#);
+        assert_eq!(
+            symbol_html("x_bp"),
+            r#"<span class="sym">x<sub>bp</sub></span>"#
+        );
     }
 }

@@ -18,6 +18,8 @@ mod map;
 mod map_tests;
 mod pressure;
 #[cfg(test)]
+mod preview_tests;
+#[cfg(test)]
 mod start_tests;
 #[cfg(test)]
 mod tests;

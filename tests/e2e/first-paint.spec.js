@@ -1,0 +1,136 @@
+// Issue 13: what a first visit shows before the page's wasm has arrived and answered.
+// The parameter controls are in index.html (from the key table); a visit with no query
+// shows the default page's four charts (web/preview/, drawn by the charts' own code from
+// the page's first answer) behind the canvases, which cover them once drawn. A link with
+// a query (another state) fetches no preview. Nothing moves when the rest of the file
+// arrives (no first paint before the load chart's figure is parsed).
+import { test, expect } from '@playwright/test';
+import http from 'node:http';
+import path from 'node:path';
+import { readFile } from 'node:fs/promises';
+import { CHART_IDS, openApp, waitIdle } from './helpers.js';
+
+const NAMES = ['load', 'flow', 'membrane', 'stiffness'];
+
+/** Open `path` with the wasm never answered: the page as the slowest line shows it. */
+async function openWithoutWasm(page, path) {
+  const previews = [];
+  page.on('response', (r) => {
+    if (r.url().includes('/preview/')) previews.push([r.url().split('/preview/')[1], r.status()]);
+  });
+  await page.route(/\.wasm$/, () => {}); // never fulfilled
+  await page.goto(path);
+  return previews;
+}
+
+const backgrounds = (page) => page.evaluate(() =>
+  [...document.querySelectorAll('.plot[data-preview]')].map((p) => getComputedStyle(p).backgroundImage));
+
+test('issue13_a_first_visit_shows_the_controls_and_the_default_charts_before_the_wasm', async ({ page }) => {
+  const previews = await openWithoutWasm(page, '/');
+  await expect(page.locator('#km')).toHaveValue('180000');
+  await expect(page.locator('#xn-num')).toHaveValue('-20');
+  // Every control of the key table is there, whole: slider, field, reset, error line.
+  const parts = await page.evaluate(() => [...document.querySelectorAll('.param[data-key]')].map((p) => {
+    const k = p.dataset.key;
+    return ['', '-num', '-reset', '-err'].every((s) => document.getElementById(k + s));
+  }));
+  expect(parts.length).toBeGreaterThan(20);
+  expect(parts.every(Boolean)).toBe(true);
+  await expect.poll(() => previews.length).toBe(4);
+  expect(previews.map(([f, s]) => `${f} ${s}`).sort()).toEqual(NAMES.map((n) => `${n}-light.svg 200`).sort());
+  const bg = await backgrounds(page);
+  NAMES.forEach((n, i) => expect(bg[i]).toContain(`/preview/${n}-light.svg`));
+  // The preview is drawn: its image has decoded at the box's size.
+  const size = await page.evaluate(async () => {
+    const img = new Image();
+    img.src = 'preview/load-light.svg';
+    await img.decode();
+    return [img.naturalWidth, img.naturalHeight];
+  });
+  expect(size).toEqual([400, 330]);
+  await expect(page.locator('#charts')).toHaveAttribute('aria-busy', 'true');
+});
+
+test('issue13_a_link_with_a_query_fetches_no_preview', async ({ page }) => {
+  const previews = await openWithoutWasm(page, '/?km=150000');
+  await expect(page.locator('#km')).toBeAttached();
+  await page.waitForTimeout(500);
+  expect(previews).toEqual([]);
+  expect(await backgrounds(page)).toEqual(NAMES.map(() => 'none'));
+});
+
+test.describe('phone, dark', () => {
+  test.use({ viewport: { width: 390, height: 844 }, colorScheme: 'dark' });
+  test('issue13_a_phone_gets_the_flatter_load_preview_and_dark_ones_in_the_dark', async ({ page }) => {
+    const previews = await openWithoutWasm(page, '/');
+    await expect.poll(() => previews.length).toBe(4);
+    const bg = await backgrounds(page);
+    expect(bg[0]).toContain('/preview/load-phone-dark.svg');
+    expect(bg.slice(1).map((b) => b.split('/preview/')[1])).toEqual(['flow-dark.svg")', 'membrane-dark.svg")', 'stiffness-dark.svg")']);
+  });
+});
+
+test('issue13_the_drawn_canvases_cover_their_previews', async ({ page }) => {
+  await openApp(page, '/');
+  await waitIdle(page);
+  // Every pixel of a drawn chart is opaque: nothing of the preview behind shows through.
+  for (const id of CHART_IDS) {
+    const transparent = await page.evaluate((cid) => {
+      const c = document.getElementById(cid);
+      const data = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 3; i < data.length; i += 4) if (data[i] < 255) n++;
+      return n;
+    }, id);
+    expect(transparent, `${id}: transparent pixels`).toBe(0);
+  }
+});
+
+/**
+ * dist/ served with index.html in two parts, 600 ms apart, cut where the results column
+ * begins: the controls arrive first, the charts (the phone's first screen) later.
+ */
+async function serveInTwoParts() {
+  const dist = path.resolve('dist');
+  const types = { html: 'text/html', js: 'text/javascript', css: 'text/css', wasm: 'application/wasm', svg: 'image/svg+xml' };
+  const server = http.createServer(async (req, res) => {
+    const name = new URL(req.url, 'http://x').pathname.slice(1) || 'index.html';
+    let body;
+    try {
+      body = await readFile(path.join(dist, decodeURIComponent(name)));
+    } catch {
+      res.writeHead(404).end();
+      return;
+    }
+    res.writeHead(200, { 'content-type': types[name.split('.').pop()] || 'application/octet-stream' });
+    if (name !== 'index.html') return res.end(body);
+    const cut = body.indexOf('<div class="results">');
+    res.write(body.subarray(0, cut));
+    await new Promise((r) => setTimeout(r, 600));
+    res.end(body.subarray(cut));
+  });
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  return server;
+}
+
+test('issue13_nothing_moves_while_the_page_arrives', async ({ page }) => {
+  // A phone: the load chart comes first on screen but after the controls in the file.
+  // Before, a paint of the first part showed the controls at the top, and the chart
+  // pushed them down by its height when the rest arrived (a shift of 0.43).
+  await page.setViewportSize({ width: 412, height: 823 });
+  const server = await serveInTwoParts();
+  try {
+    await page.addInitScript(() => {
+      window.__shifts = [];
+      new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__shifts.push(e.value); })
+        .observe({ type: 'layout-shift', buffered: true });
+    });
+    await page.goto(`http://127.0.0.1:${server.address().port}/`);
+    await waitIdle(page);
+    const shift = await page.evaluate(() => window.__shifts.reduce((a, b) => a + b, 0));
+    expect(shift, 'cumulative layout shift').toBeLessThan(0.01);
+  } finally {
+    server.close();
+  }
+});
