@@ -40,6 +40,9 @@ pub fn draw(ui: &Ui, m: &mut Model, what: Draw) {
     if what.lab_frame {
         draw_lab::frame(ui, m, dpr);
     }
+    if what.schematic {
+        draw_lab::schematic_now(ui, m, dpr);
+    }
     if what.pressure {
         crate::draw_pressure::pressure(ui, m, dpr);
     }

@@ -1,5 +1,5 @@
 //! The lab's canvases: the dynamic stiffness chart, and one animation frame (the four
-//! step charts, the schematic and the step readouts at the clock's time).
+//! step charts and the step readouts at the clock's time; the schematic at that time).
 
 use crate::dom::set_text;
 use crate::draw::{canvas_message, canvas_root};
@@ -38,8 +38,8 @@ pub fn dynstiff(ui: &Ui, m: &Model, dpr: f64) {
     }
 }
 
-/// The step charts and the schematic at the animation clock, and the lab's readouts
-/// and test hooks (`data-step-state`, `data-step-t` on `#lab`).
+/// The step charts at the animation clock, and the lab's readouts and test hooks
+/// (`data-step-state`, `data-step-t` on `#lab`).
 pub fn frame(ui: &Ui, m: &Model, dpr: f64) {
     let Some(l) = &m.lab else { return };
     let lab_ui = &ui.lab;
@@ -63,8 +63,6 @@ pub fn frame(ui: &Ui, m: &Model, dpr: f64) {
                 set_text(el, "—");
             }
             set_text(outcome, &format!("not computed: {}", e.message));
-            let scene = SchematicScene::from_point(&m.lab_params, &l.operating);
-            schematic(ui, m, scene, dpr);
             return;
         }
     };
@@ -87,7 +85,17 @@ pub fn frame(ui: &Ui, m: &Model, dpr: f64) {
         text.push_str("; the operating point is dynamically unstable");
     }
     set_text(outcome, &text);
-    schematic(ui, m, schematic_scene(m, l, run), dpr);
+}
+
+/// The schematic at the animation clock (at the operating point when the step
+/// response could not be computed).
+pub fn schematic_now(ui: &Ui, m: &Model, dpr: f64) {
+    let Some(l) = &m.lab else { return };
+    let scene = match &l.transient {
+        Ok(run) => schematic_scene(m, l, run),
+        Err(_) => SchematicScene::from_point(&m.lab_params, &l.operating),
+    };
+    schematic(ui, m, scene, dpr);
 }
 
 fn prediction_text(l: &LabResult) -> String {

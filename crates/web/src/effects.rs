@@ -74,8 +74,11 @@ pub struct Draw {
     pub steady_rest: bool,
     /// The dynamic stiffness chart.
     pub dynstiff: bool,
-    /// The step charts and the schematic at the animation clock, with the lab readouts.
+    /// The step charts at the animation clock, with the lab readouts.
     pub lab_frame: bool,
+    /// The schematic at the animation clock (with every [`Draw::lab_frame`] but the
+    /// lab's first, after which it comes a frame later: issue 13).
+    pub schematic: bool,
     /// The pressure map (`#chart-pressure`) and its texts.
     pub pressure: bool,
     /// The design map (`#chart-map`).
@@ -90,6 +93,7 @@ impl Draw {
             || self.steady_rest
             || self.dynstiff
             || self.lab_frame
+            || self.schematic
             || self.pressure
             || self.map
     }

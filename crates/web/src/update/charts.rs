@@ -36,6 +36,7 @@ pub(super) fn charts(m: &mut Model, msg: Msg, fx: &mut Effects) {
             }
             m.anim.last_ms = None;
             fx.draw.lab_frame = true;
+            fx.draw.schematic = true;
             schedule_anim(m, fx);
         }
         Msg::Speed(text) => {
@@ -101,9 +102,13 @@ fn frame(m: &mut Model, fx: &mut Effects, ts: f64) {
         // This frame drew another canvas group: the step charts at the next one (the
         // last frame is not lost).
         m.after_steady.lab_frame |= !playing;
+        m.after_steady.schematic |= !playing;
         fx.frame |= !playing;
     } else if !playing || (due && !m.busy()) {
         fx.draw.lab_frame = true;
+        // A frame that drew the lab's first step charts leaves the schematic to the
+        // next (it is waiting in `after_steady`).
+        fx.draw.schematic = !staged;
         m.anim.drawn_ms = Some(ts);
     }
     if playing {

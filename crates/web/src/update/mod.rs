@@ -214,6 +214,7 @@ fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
     if std::mem::take(&mut m.lab_dirty) {
         later.dynstiff = true;
         later.lab_frame = true;
+        later.schematic = true;
     }
     if std::mem::take(&mut m.pressure_dirty) {
         later.pressure = true;
@@ -230,8 +231,8 @@ fn describe(m: &mut Model, fx: &mut Effects) {
 }
 
 /// At an animation frame: the first canvas group [`draw_steady`] left (the rest of the
-/// page's first steady charts, the dynamic stiffness chart, then the step charts and
-/// the schematic, then the pressure map),
+/// page's first steady charts, the dynamic stiffness chart, then the step charts, the
+/// schematic, then the pressure map),
 /// and another frame while any is left. Not while a newer curve request is out: its
 /// answer goes first (as the animation, it waits). Returns whether it drew one.
 fn draw_after_steady(m: &mut Model, fx: &mut Effects) -> bool {
@@ -249,6 +250,9 @@ fn draw_after_steady(m: &mut Model, fx: &mut Effects) -> bool {
         true
     } else if std::mem::take(&mut later.lab_frame) {
         fx.draw.lab_frame = true;
+        true
+    } else if std::mem::take(&mut later.schematic) {
+        fx.draw.schematic = true;
         true
     } else {
         std::mem::take(&mut later.pressure) && {

@@ -313,7 +313,11 @@ fn issue13_the_step_animation_stands_still_while_the_lab_is_off_screen() {
     assert_eq!(m.anim.clock.t_s, t_on, "the clock stands still");
     let fx = update(&mut m, Msg::LabOnScreen(true));
     assert!(fx.frame, "back on screen: the animation goes on");
-    update(&mut m, Msg::Frame(5000.0));
+    let fx = update(&mut m, Msg::Frame(5000.0));
+    assert!(
+        fx.draw.lab_frame && fx.draw.schematic,
+        "a playing frame draws the step charts and the schematic together"
+    );
     update(&mut m, Msg::Frame(5016.0));
     let step = 16e-3 * 0.01;
     assert!(
@@ -520,30 +524,30 @@ fn issue13_the_lab_and_the_pressure_map_are_drawn_a_frame_after_the_curves() {
     );
     assert!(fx.frame, "a frame is asked for");
     // Then one canvas group a frame: the other three steady charts, the dynamic
-    // stiffness, the step charts and the schematic, then the pressure map.
+    // stiffness, the step charts, the schematic, then the pressure map.
     let mut groups = Vec::new();
-    for k in 0..4 {
+    for k in 0..5 {
         let fx = update(&mut m, Msg::Frame(50.0 + 40.0 * f64::from(k)));
         assert!(!fx.draw.steady, "without drawing the curves again");
         let d = fx.draw;
-        groups.push([d.steady_rest, d.dynstiff, d.lab_frame, d.pressure]);
+        groups.push([
+            d.steady_rest,
+            d.dynstiff,
+            d.lab_frame,
+            d.schematic,
+            d.pressure,
+        ]);
     }
-    assert_eq!(
-        groups[0],
-        [true, false, false, false],
-        "the rest of the curves"
-    );
-    assert_eq!(
-        groups[1],
-        [false, true, false, false],
-        "the dynamic stiffness"
-    );
-    assert_eq!(
-        groups[2],
-        [false, false, true, false],
-        "then the step charts"
-    );
-    assert!(!groups[3][0] && !groups[3][1], "each only once");
+    let expected = [
+        ("the rest of the curves", [true, false, false, false, false]),
+        ("the dynamic stiffness", [false, true, false, false, false]),
+        ("then the step charts", [false, false, true, false, false]),
+        ("then the schematic", [false, false, false, true, false]),
+    ];
+    for (k, (what, group)) in expected.into_iter().enumerate() {
+        assert_eq!(groups[k], group, "frame {k}: {what}");
+    }
+    assert!(!groups[4][0] && !groups[4][1], "each only once");
 }
 
 #[test]
@@ -570,6 +574,7 @@ fn frames(m: &mut Model, t0: f64) -> crate::effects::Draw {
         all.steady |= fx.draw.steady;
         all.dynstiff |= fx.draw.dynstiff;
         all.lab_frame |= fx.draw.lab_frame;
+        all.schematic |= fx.draw.schematic;
         all.pressure |= fx.draw.pressure;
         if !fx.frame {
             break;
