@@ -71,6 +71,15 @@ macro_rules! on_either {
     };
 }
 
+/// `fn name[generics](args);` → the trait method `name`, handed on with [`on_either`].
+macro_rules! hand_on {
+    ($(fn $name:ident[$($gen:tt)*]($($arg:ident: $ty:ty),*);)*) => {$(
+        fn $name<$($gen)*>(&mut self, $($arg: $ty),*) -> Result<(), Fail<L, R>> {
+            on_either!(self, b => b.$name($($arg),*))
+        }
+    )*};
+}
+
 impl<L: DrawingBackend, R: DrawingBackend> DrawingBackend for EitherBackend<L, R> {
     type ErrorType = EitherError<L::ErrorType, R::ErrorType>;
 
@@ -81,70 +90,22 @@ impl<L: DrawingBackend, R: DrawingBackend> DrawingBackend for EitherBackend<L, R
         }
     }
 
-    fn ensure_prepared(&mut self) -> Result<(), Fail<L, R>> {
-        on_either!(self, b => b.ensure_prepared())
-    }
-
-    fn present(&mut self) -> Result<(), Fail<L, R>> {
-        on_either!(self, b => b.present())
-    }
-
-    fn draw_pixel(&mut self, point: BackendCoord, color: BackendColor) -> Result<(), Fail<L, R>> {
-        on_either!(self, b => b.draw_pixel(point, color))
-    }
-
-    fn draw_line<S: BackendStyle>(
-        &mut self,
-        from: BackendCoord,
-        to: BackendCoord,
-        style: &S,
-    ) -> Result<(), Fail<L, R>> {
-        on_either!(self, b => b.draw_line(from, to, style))
-    }
-
-    fn draw_rect<S: BackendStyle>(
-        &mut self,
-        upper_left: BackendCoord,
-        bottom_right: BackendCoord,
-        style: &S,
-        fill: bool,
-    ) -> Result<(), Fail<L, R>> {
-        on_either!(self, b => b.draw_rect(upper_left, bottom_right, style, fill))
-    }
-
-    fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
-        &mut self,
-        path: I,
-        style: &S,
-    ) -> Result<(), Fail<L, R>> {
-        on_either!(self, b => b.draw_path(path, style))
-    }
-
-    fn draw_circle<S: BackendStyle>(
-        &mut self,
-        center: BackendCoord,
-        radius: u32,
-        style: &S,
-        fill: bool,
-    ) -> Result<(), Fail<L, R>> {
-        on_either!(self, b => b.draw_circle(center, radius, style, fill))
-    }
-
-    fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
-        &mut self,
-        vert: I,
-        style: &S,
-    ) -> Result<(), Fail<L, R>> {
-        on_either!(self, b => b.fill_polygon(vert, style))
-    }
-
-    fn draw_text<S: BackendTextStyle>(
-        &mut self,
-        text: &str,
-        style: &S,
-        pos: BackendCoord,
-    ) -> Result<(), Fail<L, R>> {
-        on_either!(self, b => b.draw_text(text, style, pos))
+    // Each `&mut self` method: its signature (the trait's), handed on to the side held.
+    hand_on! {
+        fn ensure_prepared[]();
+        fn present[]();
+        fn draw_pixel[](point: BackendCoord, color: BackendColor);
+        fn draw_line[S: BackendStyle](from: BackendCoord, to: BackendCoord, style: &S);
+        fn draw_rect[S: BackendStyle](
+            corner: BackendCoord, opposite: BackendCoord, style: &S, fill: bool
+        );
+        fn draw_path[S: BackendStyle, I: IntoIterator<Item = BackendCoord>](path: I, style: &S);
+        fn draw_circle[S: BackendStyle](
+            center: BackendCoord, radius: u32, style: &S, fill: bool
+        );
+        fn fill_polygon[S: BackendStyle, I: IntoIterator<Item = BackendCoord>](vert: I, style: &S);
+        fn draw_text[S: BackendTextStyle](text: &str, style: &S, pos: BackendCoord);
+        fn blit_bitmap[](pos: BackendCoord, size: (u32, u32), src: &[u8]);
     }
 
     fn estimate_text_size<S: BackendTextStyle>(
@@ -153,14 +114,5 @@ impl<L: DrawingBackend, R: DrawingBackend> DrawingBackend for EitherBackend<L, R
         style: &S,
     ) -> Result<(u32, u32), Fail<L, R>> {
         on_either!(self, b => b.estimate_text_size(text, style))
-    }
-
-    fn blit_bitmap(
-        &mut self,
-        pos: BackendCoord,
-        size: (u32, u32),
-        src: &[u8],
-    ) -> Result<(), Fail<L, R>> {
-        on_either!(self, b => b.blit_bitmap(pos, size, src))
     }
 }
