@@ -37,7 +37,8 @@
 //!   dynamic stiffness), [`draw_pressure`] (the pressure map), [`export`] (address bar,
 //!   clipboard, CSV, PNG).
 //! - [`classroom_dom`]: the classroom features' elements and listeners.
-//! - [`ui`] (the elements, controls generated from `KEYS`), [`dom`], [`test_hook`].
+//! - [`ui`] (the elements, looked up by id; the parameter controls are written into
+//!   `index.html` from `KEYS` by the test in `ui_html.rs`), [`dom`], [`test_hook`].
 //! - [`canvas`]: the backend every chart draws through (plotters-canvas with batched
 //!   strokes and context state written only when it changes).
 //! - [`pool`]: the map's pool of workers (spawn, post; their events → `Msg::Map`
@@ -54,6 +55,9 @@
 //!
 //! # How to add …
 //!
+//! - **a parameter**: a row of `KEYS`, then `UPDATE_GOLDEN=1 cargo test -p aeropad-web`
+//!   writes its control into `index.html` (and the charts' previews, if the default
+//!   curves change).
 //! - **a control**: an element in `index.html` and [`ui::Ui`]; a `Msg` variant; one
 //!   line in [`wire`]; its case in `update` (change the model, call `state_changed`
 //!   when the request or URL must follow); a `Render` variant if it needs DOM writes.

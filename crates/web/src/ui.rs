@@ -321,7 +321,7 @@ impl LabUi {
 }
 
 /// The control of `key` in `index.html` (generated there from the key table,
-/// [`crate::ui_html`]'s test keeps it so).
+/// the test in `ui_html.rs` keeps it so).
 fn find_control(doc: &Document, key: &'static Key) -> JsResult<Control> {
     let id = key.key;
     Ok(Control {
