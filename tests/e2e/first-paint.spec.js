@@ -3,7 +3,7 @@
 // shows the default page's four charts (web/preview/, drawn by the charts' own code from
 // the page's first answer) behind the canvases, which cover them once drawn. A link with
 // a query (another state) fetches no preview. Nothing moves when the rest of the file
-// arrives (no first paint before the load chart's figure is parsed).
+// arrives (on a phone, no first paint before the load chart's figure is parsed).
 import { test, expect } from '@playwright/test';
 import http from 'node:http';
 import path from 'node:path';
@@ -108,11 +108,16 @@ async function serveInTwoParts() {
     const cut = body.indexOf('<div class="results">');
     res.write(body.subarray(0, cut));
     await new Promise((r) => setTimeout(r, 600));
+    server.secondPartAt = Date.now();
     res.end(body.subarray(cut));
   });
   await new Promise((r) => server.listen(0, '127.0.0.1', r));
   return server;
 }
+
+/** The first contentful paint, in ms since the epoch (the server's clock, same machine). */
+const firstPaintAt = (page) => page.evaluate(() =>
+  performance.timeOrigin + performance.getEntriesByName('first-contentful-paint')[0].startTime);
 
 test('issue13_nothing_moves_while_the_page_arrives', async ({ page }) => {
   // A phone: the load chart comes first on screen but after the controls in the file.
@@ -130,6 +135,20 @@ test('issue13_nothing_moves_while_the_page_arrives', async ({ page }) => {
     await waitIdle(page);
     const shift = await page.evaluate(() => window.__shifts.reduce((a, b) => a + b, 0));
     expect(shift, 'cumulative layout shift').toBeLessThan(0.01);
+    expect(await firstPaintAt(page), 'the phone waits for its first chart').toBeGreaterThan(server.secondPartAt);
+  } finally {
+    server.close();
+  }
+});
+
+test('issue13_a_wide_screen_paints_before_the_charts_part_of_the_file_arrives', async ({ page }) => {
+  // Beside or below the controls, the charts move nothing when they arrive: only a
+  // phone holds its first paint for them (index.html's `<link rel="expect" media>`).
+  const server = await serveInTwoParts();
+  try {
+    await page.goto(`http://127.0.0.1:${server.address().port}/`);
+    await waitIdle(page);
+    expect(await firstPaintAt(page)).toBeLessThan(server.secondPartAt);
   } finally {
     server.close();
   }
