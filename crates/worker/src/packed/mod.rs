@@ -74,9 +74,7 @@ pub fn pack(points: &[CurvePoint]) -> Vec<u8> {
     let mut out = Vec::with_capacity(points.len() * POINT_BYTES);
     for p in points {
         let tail = [zone_code(p.zone), if p.fold { 1.0 } else { 0.0 }];
-        for v in p.numbers().into_iter().chain(tail) {
-            out.extend_from_slice(&v.to_le_bytes());
-        }
+        push_f64s(&mut out, p.numbers().into_iter().chain(tail));
     }
     out
 }
@@ -96,6 +94,14 @@ pub fn unpack(bytes: &[u8]) -> Result<Vec<CurvePoint>, PackError> {
         points.push(CurvePoint::from_numbers(numbers, zone, v[ZONE + 1] != 0.0));
     }
     Ok(points)
+}
+
+/// Append a row of numbers to `out`, each as 8 little-endian bytes ([`read_f64s`] reads
+/// it back).
+pub(crate) fn push_f64s(out: &mut Vec<u8>, row: impl IntoIterator<Item = f64>) {
+    for v in row {
+        out.extend_from_slice(&v.to_le_bytes());
+    }
 }
 
 /// The `N` little-endian `f64`s of a row of `8 N` bytes (a `chunks_exact` row).

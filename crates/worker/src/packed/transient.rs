@@ -6,7 +6,7 @@
 //! integrator's statistics and the last state cross as they are; the Rust types are
 //! unchanged (`#[serde(with = "crate::packed::transient")]` on the lab's field).
 
-use super::{read_f64s, Block, PackError};
+use super::{push_f64s, read_f64s, Block, PackError};
 use crate::protocol::WorkerError;
 use aeropad_model::dynamics::{Outcome, Sample, Stats, Transient};
 use aeropad_model::ode::State;
@@ -46,9 +46,7 @@ fn sample(v: [f64; SAMPLE_FIELDS]) -> Sample {
 pub fn pack(samples: &[Sample]) -> Vec<u8> {
     let mut out = Vec::with_capacity(samples.len() * SAMPLE_BYTES);
     for s in samples {
-        for v in numbers(s) {
-            out.extend_from_slice(&v.to_le_bytes());
-        }
+        push_f64s(&mut out, numbers(s));
     }
     out
 }
