@@ -94,6 +94,8 @@ pub mod effects;
 pub mod export;
 pub mod film;
 pub mod fmt;
+#[cfg(test)]
+mod golden;
 pub mod lab;
 pub mod lesson;
 pub mod link;

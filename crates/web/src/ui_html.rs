@@ -196,12 +196,8 @@ mod tests {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../index.html");
         let html = std::fs::read_to_string(&path).expect("index.html");
         let want = with_controls(&html).expect("the markers");
-        if std::env::var_os("UPDATE_GOLDEN").is_some() {
-            std::fs::write(&path, &want).expect("index.html written");
-            return;
-        }
         assert!(
-            html == want,
+            crate::golden::matches(&path, &want),
             "index.html's controls differ from the key table: \
              run `UPDATE_GOLDEN=1 cargo test -p aeropad-web`"
         );

@@ -46,17 +46,11 @@ fn previews() -> Vec<(String, String)> {
 #[test]
 fn issue13_the_previews_are_the_default_pages_first_charts() {
     let dir = preview_dir();
-    let update = std::env::var_os("UPDATE_GOLDEN").is_some();
-    let mut stale = Vec::new();
-    for (file, svg) in previews() {
-        let path = dir.join(&file);
-        if update {
-            std::fs::create_dir_all(&dir).expect("web/preview");
-            std::fs::write(&path, &svg).expect("written");
-        } else if std::fs::read_to_string(&path).ok().as_deref() != Some(svg.as_str()) {
-            stale.push(file);
-        }
-    }
+    let stale: Vec<String> = previews()
+        .into_iter()
+        .filter(|(file, svg)| !crate::golden::matches(&dir.join(file), svg))
+        .map(|(file, _)| file)
+        .collect();
     assert!(
         stale.is_empty(),
         "web/preview/ differs from the default page's charts ({stale:?}): \
