@@ -143,7 +143,8 @@ pub use either::{EitherBackend, EitherError};
 pub use figure::{draw_figure, Figure, Style};
 pub use render::{
     draw, draw_chart, render_chart_svg, render_chart_svg_beside, render_figure_svg, render_svg,
-    render_svg_layout, render_svg_layout_beside, Chart, Figures, Render, SvgBeside, View,
+    render_svg_beside, render_svg_layout, render_svg_layout_beside, Chart, Figures, Render,
+    SvgBeside, View,
 };
 pub use schematic::{pressure_color, SchematicInfo, SchematicScene};
 pub use steady::{

@@ -204,7 +204,17 @@ pub fn render_svg<S: Figures>(
     width: u32,
     height: u32,
 ) -> Result<String, ChartError> {
-    render_svg_layout(kind, scene, width, height).map(|(svg, _)| svg)
+    render_svg_beside::<SvgAlone, S>(kind, scene, width, height)
+}
+
+/// [`render_svg`], drawn on [`SvgBeside`]`<L>`.
+pub fn render_svg_beside<L: DrawingBackend, S: Figures>(
+    kind: S::Kind,
+    scene: &S,
+    width: u32,
+    height: u32,
+) -> Result<String, ChartError> {
+    render_svg_layout_beside::<L, S>(kind, scene, width, height).map(|(svg, _)| svg)
 }
 
 /// Any [`Figure`] as an SVG document (`style.font_factor` is set for SVG here).

@@ -328,16 +328,6 @@ fn svg(ui: &Ui, m: &Model, c: SvgChart) -> JsResult<()> {
     export::download_text(&ui.doc, &text, "image/svg+xml", &c.file_name())
 }
 
-/// Chart `kind` of `scene` as SVG, drawn on the page's one backend type.
-fn svg_of<S: aeropad_charts::Figures>(
-    kind: S::Kind,
-    scene: &S,
-    w: u32,
-    h: u32,
-) -> Result<String, aeropad_charts::ChartError> {
-    aeropad_charts::render_svg_layout_beside::<BatchedCanvas, S>(kind, scene, w, h).map(|(s, _)| s)
-}
-
 fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_charts::ChartError>> {
     let dark = m.dark;
     match c {
@@ -346,7 +336,9 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
             let (w, h) = svg_size(&ui.charts.canvases[i]);
             let mut scene = m.scene.clone()?;
             scene.scale = 1.0;
-            Some(svg_of(kind, &scene, w, h))
+            Some(aeropad_charts::render_svg_beside::<BatchedCanvas, _>(
+                kind, &scene, w, h,
+            ))
         }
         SvgChart::Step(kind) => {
             let l = m.lab.as_ref()?;
@@ -367,7 +359,9 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
                 gas_r: m.lab_params.gas_r,
                 ..StepScene::new(run)
             };
-            Some(svg_of(kind, &scene, w, h))
+            Some(aeropad_charts::render_svg_beside::<BatchedCanvas, _>(
+                kind, &scene, w, h,
+            ))
         }
         SvgChart::DynStiff => {
             let sweep = m.lab.as_ref()?.dynamic_stiffness.as_ref()?.as_ref().ok()?;
