@@ -6,7 +6,7 @@
 use crate::app::Dispatcher;
 use crate::dom::{listen, JsResult};
 use crate::msg::{Loss, Msg};
-use aeropad_worker::js::{from_js, to_js};
+use aeropad_worker::js::{from_js, to_js, transferables};
 use aeropad_worker::protocol::{FromWorker, ToWorker, TEST_FAULTS_WORKER_NAME, WORKER_NAME};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -103,7 +103,7 @@ impl Link {
             .as_ref()
             .ok_or_else(|| JsValue::from_str("no model worker is running"))?;
         let value = to_js(msg).map_err(|e| JsValue::from_str(&e.to_string()))?;
-        worker.post_message(&value)
+        worker.post_message_with_transfer(&value, &transferables(&value))
     }
 }
 

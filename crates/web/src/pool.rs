@@ -6,7 +6,7 @@ use crate::app::Dispatcher;
 use crate::dom::{listen, log_error, JsResult};
 use crate::map::{MapMsg, PoolFx};
 use crate::msg::Msg;
-use aeropad_worker::js::{from_js, to_js};
+use aeropad_worker::js::{from_js, to_js, transferables};
 use aeropad_worker::protocol::{FromWorker, ToWorker};
 use wasm_bindgen::prelude::*;
 use web_sys::{MessageEvent, Worker, WorkerOptions, WorkerType};
@@ -79,7 +79,7 @@ impl Pool {
             .map(|(_, w)| w)
             .ok_or_else(|| JsValue::from_str("no such map worker"))?;
         let value = to_js(msg).map_err(|e| JsValue::from_str(&e.to_string()))?;
-        w.post_message(&value)
+        w.post_message_with_transfer(&value, &transferables(&value))
     }
 
     /// Terminate member `member` (test hook: a crashed member).

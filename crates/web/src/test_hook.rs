@@ -2,14 +2,17 @@
 //! defines before the page loads (Playwright's `addInitScript`). No link can create it:
 //! with the page's Content-Security-Policy only the page's own scripts run.
 //!
-//! Read once at start: `workerTimeoutMs` (number, 100 … 600000) replaces the answer
-//! timeout of [`crate::schedule::ANSWER_TIMEOUT_MS`]; `faults: true` starts the worker
-//! under the name that makes it honour [`aeropad_worker::protocol::Fault`]s and puts
-//! `panicWorker()` and `hangWorker(ms)` on the object.
+//! Read once at start, with serde-wasm-bindgen (a JS object into [`HookOptions`]):
+//! `workerTimeoutMs` (number, 100 … 600000) replaces the answer timeout of
+//! [`crate::schedule::ANSWER_TIMEOUT_MS`]; `faults: true` starts the worker under the
+//! name that makes it honour [`aeropad_worker::protocol::Fault`]s and puts
+//! `panicWorker()` and `hangWorker(ms)` on the object. An object that does not read as
+//! these options (a field of another type) is taken as no options: the defaults.
 
 use crate::dom::JsResult;
 use crate::schedule::ANSWER_TIMEOUT_MS;
 use js_sys::{Object, Reflect};
+use serde::Deserialize;
 use wasm_bindgen::{JsCast, JsValue};
 
 /// Name of the hook object on `window`.
@@ -17,6 +20,18 @@ pub const HOOK_NAME: &str = "__aeropadTest";
 
 /// Shortest and longest answer timeout the hook may set \[ms\].
 pub const TIMEOUT_RANGE_MS: (f64, f64) = (100.0, 600_000.0);
+
+/// The options a test writes on the hook object; other properties are ignored.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct HookOptions {
+    /// `faults`: honour test faults.
+    #[serde(default)]
+    pub faults: bool,
+    /// `workerTimeoutMs`: the answer timeout \[ms\].
+    #[serde(default)]
+    pub worker_timeout_ms: Option<f64>,
+}
 
 /// What the hook asked for (defaults when there is no hook).
 #[derive(Debug, Clone)]
@@ -36,17 +51,14 @@ impl TestHook {
             .ok()
             .filter(|v| v.is_object())
             .map(|v| v.unchecked_into::<Object>());
-        let field = |name: &str| {
-            object
-                .as_ref()
-                .and_then(|o| Reflect::get(o, &JsValue::from_str(name)).ok())
-        };
-        let faults = field("faults").and_then(|v| v.as_bool()) == Some(true);
-        let answer_timeout_ms = timeout_ms(field("workerTimeoutMs").and_then(|v| v.as_f64()));
+        let options: HookOptions = object
+            .as_ref()
+            .and_then(|o| serde_wasm_bindgen::from_value(o.clone().into()).ok())
+            .unwrap_or_default();
         TestHook {
             object,
-            faults,
-            answer_timeout_ms,
+            faults: options.faults,
+            answer_timeout_ms: timeout_ms(options.worker_timeout_ms),
         }
     }
 

@@ -1,35 +1,82 @@
-//! Moving protocol messages across the JS boundary with serde-wasm-bindgen (structured
-//! JS objects, so ±∞ stiffness at folds survives, unlike JSON). Used by the worker
-//! binary, by the page (through the same functions) and by the wasm-bindgen tests.
+//! Moving protocol messages across the JS boundary (protocol version 12, issue 13): a
+//! message crosses as ONE `Uint8Array`, the message's [postcard] bytes, whose buffer is
+//! transferred, not copied. Postcard is compact and exact: every `f64` is its 8 bits, so
+//! ±∞ stiffness at folds and NaN survive (unlike JSON). Used by the worker, by the page
+//! (through the same functions) and by the wasm-bindgen tests.
+//!
+//! Through protocol 11 the messages were JS objects made by serde-wasm-bindgen. The
+//! bytes took 40 KB off the gzipped module (README, "Bundle size"), and decoding them
+//! makes no call into JS.
 
 use crate::compute::{handle, Config};
 use crate::protocol::{FromWorker, ToWorker, WorkerError};
+use js_sys::Uint8Array;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
-use wasm_bindgen::JsValue;
+use thiserror::Error;
+use wasm_bindgen::{JsCast, JsValue};
 
-/// Convert a message to a JS value (plain objects, numbers as JS numbers).
-pub fn to_js<T: Serialize>(msg: &T) -> Result<JsValue, serde_wasm_bindgen::Error> {
-    msg.serialize(&serde_wasm_bindgen::Serializer::new())
+/// A message that could not be encoded or decoded.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum CodecError {
+    /// What arrived is not a byte array (a message of another program, or a stale
+    /// worker of a version before 12).
+    #[error("a protocol message is a Uint8Array, not {0}")]
+    NotBytes(String),
+    /// The bytes are not a message of this protocol version.
+    #[error("protocol message: {0}")]
+    Postcard(#[from] postcard::Error),
 }
 
-/// Read a message from a JS value.
-pub fn from_js<T: DeserializeOwned>(value: JsValue) -> Result<T, serde_wasm_bindgen::Error> {
-    serde_wasm_bindgen::from_value(value)
+/// A message's bytes as a `Uint8Array`.
+pub fn to_js<T: Serialize>(msg: &T) -> Result<JsValue, CodecError> {
+    let bytes = to_bytes(msg)?;
+    Ok(Uint8Array::from(&bytes[..]).into())
 }
 
-/// The worker's whole job for one incoming message: decode it, answer it, encode the
-/// answer (`None`: no answer is due, see [`handle`]). An undecodable message is answered
-/// with [`FromWorker::Failed`] (`id: None`).
-pub fn handle_js(value: JsValue, config: Config, clock: &dyn Fn() -> f64) -> Option<JsValue> {
-    let answer = match from_js::<ToWorker>(value) {
-        Ok(msg) => handle(&msg, config, clock)?,
-        Err(e) => FromWorker::Failed {
+/// Read a message from the `Uint8Array` made by [`to_js`].
+pub fn from_js<T: DeserializeOwned>(value: JsValue) -> Result<T, CodecError> {
+    match value.dyn_into::<Uint8Array>() {
+        Ok(array) => from_bytes(&array.to_vec()),
+        Err(other) => Err(CodecError::NotBytes(
+            other.js_typeof().as_string().unwrap_or_default(),
+        )),
+    }
+}
+
+/// A message's bytes (what [`to_js`] puts in its `Uint8Array`).
+pub fn to_bytes<T: Serialize>(msg: &T) -> Result<Vec<u8>, CodecError> {
+    Ok(postcard::to_allocvec(msg)?)
+}
+
+/// Read a message from the bytes made by [`to_bytes`]; bytes left over are an error.
+pub fn from_bytes<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, CodecError> {
+    let (msg, rest) = postcard::take_from_bytes(bytes)?;
+    if rest.is_empty() {
+        Ok(msg)
+    } else {
+        Err(CodecError::Postcard(
+            postcard::Error::DeserializeBadEncoding,
+        ))
+    }
+}
+
+/// The worker's answer to one incoming message (`None`: no answer is due, see
+/// [`handle`]). An undecodable message is answered with [`FromWorker::Failed`]
+/// (`id: None`).
+pub fn answer(value: JsValue, config: Config, clock: &dyn Fn() -> f64) -> Option<FromWorker> {
+    match from_js::<ToWorker>(value) {
+        Ok(msg) => handle(&msg, config, clock),
+        Err(e) => Some(FromWorker::Failed {
             id: None,
             error: WorkerError::protocol(format!("undecodable request: {e}")),
-        },
-    };
-    Some(encode_answer(&answer))
+        }),
+    }
+}
+
+/// [`answer`], encoded.
+pub fn handle_js(value: JsValue, config: Config, clock: &dyn Fn() -> f64) -> Option<JsValue> {
+    answer(value, config, clock).map(|a| encode_answer(&a))
 }
 
 /// Encode an answer; if that fails (a bug), a [`FromWorker::Failed`] saying so, or at
@@ -46,42 +93,13 @@ pub fn encode_answer(answer: &FromWorker) -> JsValue {
     })
 }
 
-/// The buffers of the packed point blocks of an encoded [`FromWorker::Done`] (see
-/// [`crate::packed`]), for `postMessage`'s transfer list: each block is its own fresh
-/// `ArrayBuffer`, so the page receives it without a structured-clone copy. Empty for
-/// every other message.
-pub fn transferables(answer: &JsValue) -> js_sys::Array {
-    use js_sys::{Reflect, Uint8Array};
-    use wasm_bindgen::JsCast;
-    let get = |v: &JsValue, k: &str| Reflect::get(v, &JsValue::from_str(k)).ok();
+/// `postMessage`'s transfer list for an encoded message: the buffer of its
+/// `Uint8Array` (a fresh `ArrayBuffer` of its own, so the receiver gets it without a
+/// structured-clone copy). Empty for anything else.
+pub fn transferables(message: &JsValue) -> js_sys::Array {
     let list = js_sys::Array::new();
-    let Some(curves) = get(answer, "Done").and_then(|d| get(&d, "curves")) else {
-        return list;
-    };
-    let push_block = |block: Option<JsValue>| {
-        if let Some(b) = block.and_then(|b| b.dyn_into::<Uint8Array>().ok()) {
-            list.push(&b.buffer());
-        }
-    };
-    let push = |curve: Option<JsValue>| push_block(curve.and_then(|c| get(&c, "points")));
-    push(get(&curves, "primary"));
-    push(get(&curves, "passive"));
-    let family = |c: &JsValue| {
-        if let Some(f) = get(c, "family").and_then(|f| f.dyn_into::<js_sys::Array>().ok()) {
-            f.iter().for_each(|m| push(get(&m, "curve")));
-        }
-    };
-    family(&curves);
-    // Issue 11's lumped comparison curves (with the 2-D film).
-    if let Some(lumped) = get(&curves, "lumped").filter(|l| l.is_object()) {
-        push(get(&lumped, "primary"));
-        family(&lumped);
+    if let Some(bytes) = message.dyn_ref::<Uint8Array>() {
+        list.push(&bytes.buffer());
     }
-    // The lab's step response (protocol version 10: its samples are one block too), its
-    // stability flags and its dynamic-stiffness sweep (version 11).
-    let at = |path: &[&str]| path.iter().try_fold(curves.clone(), |v, k| get(&v, k));
-    push_block(at(&["lab", "transient", "Ok", "samples"]));
-    push_block(at(&["lab", "along", "Ok"]));
-    push_block(at(&["lab", "dynamic_stiffness", "Ok", "points"]));
     list
 }

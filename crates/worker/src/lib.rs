@@ -4,7 +4,7 @@
 //!
 //! The worker has no binary of its own: the site's one wasm module is the page's
 //! (`crates/web`), whose start function calls [`serve::run`] inside a worker. That only
-//! wires `onmessage` to [`js::handle_js`] and installs a panic hook that reports
+//! wires `onmessage` to [`js::answer`] and installs a panic hook that reports
 //! [`FromWorker::Panicked`] before the wasm traps.
 
 #![warn(missing_docs)]

@@ -6,8 +6,8 @@
 //! page sends nothing before that. Each [`ToWorker::Solve`] carries an `id` (strictly
 //! increasing on the page) and is answered by exactly one [`FromWorker::Done`] or
 //! [`FromWorker::Failed`] with the same `id`. All physical values are SI (see
-//! [`aeropad_model::steady::CurvePoint`]); stiffness may be ±∞ at folds, which
-//! serde-wasm-bindgen carries as JS `Infinity` (no JSON on this path).
+//! [`aeropad_model::steady::CurvePoint`]); stiffness may be ±∞ at folds, which the
+//! wire's exact `f64` bits carry (no JSON on this path).
 //!
 //! Version 4 adds the design map's pool jobs ([`ToWorker::Map`] → [`FromWorker::Map`],
 //! types in [`crate::mapjob`]).
@@ -37,6 +37,11 @@
 //! JS, see [`crate::packed`]) instead of one JS object per point; the Rust types are
 //! unchanged.
 //!
+//! Version 12 sends every message as one `Uint8Array` of postcard bytes instead of a
+//! JS object (see [`crate::js`]); the Rust types are unchanged. Postcard cannot read
+//! the model's `kind`-tagged enums, so they cross in the plain enum form
+//! ([`crate::packed::tags`]).
+//!
 //! Failure: a panic in the worker posts [`FromWorker::Panicked`] just before the wasm
 //! traps; the page then restarts the worker. [`ToWorker::Fault`] provokes a panic or a
 //! hang for the end-to-end tests and is honoured only by a worker started under the name
@@ -53,7 +58,7 @@ use thiserror::Error;
 
 /// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
 /// worker that speaks another one (a stale cached worker after a deploy).
-pub const PROTOCOL_VERSION: u32 = 11;
+pub const PROTOCOL_VERSION: u32 = 12;
 
 /// Most family members one request may carry (a preset family, later pinned configurations).
 pub const MAX_FAMILY: usize = 12;
@@ -349,7 +354,9 @@ pub struct LabResult {
     pub mass_kg: f64,
     /// The operating point (the largest-gap equilibrium carrying `load_n`).
     pub operating: CurvePoint,
-    /// Its linear stability at `mass_kg`, with the critical mass.
+    /// Its linear stability at `mass_kg`, with the critical mass (its `kind`-tagged
+    /// critical mass in the plain enum form on the wire, [`crate::packed::tags`]).
+    #[serde(with = "crate::packed::tags::stability")]
     pub stability: Result<Stability, WorkerError>,
     /// Dynamic stability of every point of the primary curve at `mass_kg`; one byte a
     /// point on the wire (protocol version 11, [`crate::packed::lab::along`]).

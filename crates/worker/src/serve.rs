@@ -3,10 +3,10 @@
 //! calls [`run`] when it finds no `window`, that is, inside a worker started from
 //! `aeropad-worker_loader.js`. [`run`] installs a panic hook that reports
 //! [`FromWorker::Panicked`] to the page, answers every message with
-//! [`crate::js::handle_js`], then announces [`FromWorker::Ready`].
+//! [`crate::js::answer`], then announces [`FromWorker::Ready`].
 
 use crate::compute::Config;
-use crate::js::{encode_answer, handle_js, transferables};
+use crate::js::{answer, encode_answer, transferables};
 use crate::protocol::{FromWorker, PROTOCOL_VERSION};
 use wasm_bindgen::prelude::*;
 use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
@@ -33,17 +33,19 @@ pub fn run(before_first_done: fn(&JsValue)) {
     let reply_scope = scope.clone();
     let mut first_done = Some(before_first_done);
     let on_message = Closure::<dyn FnMut(MessageEvent)>::new(move |ev: MessageEvent| {
-        let Some(answer) = handle_js(ev.data(), config, &clock) else {
+        let Some(reply) = answer(ev.data(), config, &clock) else {
             return;
         };
-        if is_done(&answer) {
+        let done = matches!(reply, FromWorker::Done { .. });
+        let encoded = encode_answer(&reply);
+        if done {
             if let Some(hook) = first_done.take() {
-                hook(&answer);
+                hook(&encoded);
             }
         }
-        // The packed curve blocks are moved, not copied (protocol version 7).
-        let transfer = transferables(&answer);
-        if let Err(e) = reply_scope.post_message_with_transfer(&answer, &transfer) {
+        // The answer's bytes are moved, not copied (protocol version 12).
+        let transfer = transferables(&encoded);
+        if let Err(e) = reply_scope.post_message_with_transfer(&encoded, &transfer) {
             web_sys::console::error_2(&"aeropad-worker: postMessage failed".into(), &e);
         }
     });
@@ -56,9 +58,4 @@ pub fn run(before_first_done: fn(&JsValue)) {
     if let Err(e) = scope.post_message(&encode_answer(&ready)) {
         web_sys::console::error_2(&"aeropad-worker: cannot announce readiness".into(), &e);
     }
-}
-
-/// Whether an encoded answer is a [`FromWorker::Done`].
-fn is_done(answer: &JsValue) -> bool {
-    js_sys::Reflect::has(answer, &JsValue::from_str("Done")).unwrap_or(false)
 }

@@ -1,6 +1,6 @@
 //! Issue 13: curves cross the worker boundary packed (one byte block of `f64` per curve,
 //! protocol version 7; 13 numbers a point since version 8). Native round trips through serde_json, which sees the block as an
-//! array of bytes exactly as serde-wasm-bindgen sees a `Uint8Array`.
+//! array of bytes (the byte protocol's own round trips: issue13_byte_protocol.rs).
 
 use aeropad_model::params::Params;
 use aeropad_model::steady::{CurvePoint, Zone};

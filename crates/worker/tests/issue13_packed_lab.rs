@@ -1,7 +1,7 @@
 //! Issue 13: the lab's step response crosses the worker boundary with its samples packed
 //! (one byte block of 10 `f64` a sample, protocol version 10). Native round trips
-//! through serde_json, which sees the block as an array of bytes exactly as
-//! serde-wasm-bindgen sees a `Uint8Array`.
+//! through serde_json, which sees the block as an array of bytes (the byte
+//! protocol's own round trips: issue13_byte_protocol.rs).
 
 use aeropad_model::dynamics::Transient;
 use aeropad_model::presets::preset;
@@ -68,7 +68,7 @@ fn issue13_malformed_sample_blocks_are_typed_errors() {
         unpack(&block[..SAMPLE_BYTES + 3]),
         Err(PackError::SampleLength(SAMPLE_BYTES + 3))
     );
-    let json = serde_json::json!({ "t": { "Ok": { "samples": [1, 2, 3], "outcome": { "kind": "settled" },
+    let json = serde_json::json!({ "t": { "Ok": { "samples": [1, 2, 3], "outcome": "Settled",
         "stats": run.stats, "last": run.last } } });
     let err = serde_json::from_value::<Field>(json).expect_err("refused");
     assert!(err.to_string().contains("samples"), "{err}");

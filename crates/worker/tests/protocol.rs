@@ -1,5 +1,6 @@
 //! The worker protocol in a real browser worker (wasm-bindgen-test in headless
-//! chromium): every message survives a serde-wasm-bindgen round trip, a Solve request
+//! chromium): every message survives a round trip through its `Uint8Array` (protocol
+//! version 12), a Solve request
 //! is answered with curves, a bad parameter with a Failed naming the key, and test
 //! faults are refused unless the worker was started for them.
 //!
@@ -245,6 +246,8 @@ fn garbage_message_yields_failed_without_id() {
         JsValue::from_str("hello"),
         JsValue::NULL,
         js_sys::Object::new().into(),
+        js_sys::Uint8Array::from(&[200u8, 1, 2][..]).into(),
+        js_sys::Uint8Array::new_with_length(0).into(),
     ] {
         let answer: FromWorker = from_js(handle_js(garbage, &clock)).unwrap();
         let FromWorker::Failed { id, error } = answer else {
@@ -338,55 +341,44 @@ fn a_lab_request_survives_the_js_boundary() {
 }
 
 #[wasm_bindgen_test]
-fn issue13_a_lab_answer_transfers_its_curve_and_sample_blocks() {
-    use js_sys::{Reflect, Uint8Array};
+fn issue13_an_answer_crosses_as_one_transferred_byte_array() {
+    use js_sys::Uint8Array;
     use wasm_bindgen::JsCast;
+    let request = lab_request(16);
+    let encoded = handle_js(to_js(&request).unwrap(), &clock);
+    let bytes: Uint8Array = encoded.clone().dyn_into().expect("one byte array");
+    // The same bytes as the native encoding of the native answer.
+    let native = aeropad_worker::handle(&request, Config::default(), &|| 0.0).expect("answer");
+    let FromWorker::Done { curves, .. } = from_js::<FromWorker>(encoded.clone()).unwrap() else {
+        panic!("expected Done")
+    };
+    let FromWorker::Done {
+        curves: mut want,
+        id,
+    } = native
+    else {
+        panic!("expected Done")
+    };
+    want.timings = curves.timings; // the clocks differ
+    let want = aeropad_worker::js::to_bytes(&FromWorker::Done { id, curves: want }).unwrap();
+    assert_eq!(bytes.to_vec(), want);
+    // Its buffer is moved, not copied: the transfer list holds it and nothing else.
+    let list = aeropad_worker::js::transferables(&encoded);
+    assert_eq!(list.length(), 1);
+    assert_eq!(list.get(0), JsValue::from(bytes.buffer()));
+    assert_eq!(
+        aeropad_worker::js::transferables(&JsValue::NULL).length(),
+        0
+    );
+}
+
+fn lab_request(id: u64) -> ToWorker {
     let p = preset("fig11").expect("fig11");
-    let mut req = SolveRequest::new(16, p.params);
+    let mut req = SolveRequest::new(id, p.params);
     req.passive = false;
     req.lab = Some(LabRequest {
         load_n: Some(120.0),
         ..LabRequest::default()
     });
-    let encoded = handle_js(to_js(&ToWorker::Solve(req)).unwrap(), &clock);
-    let get = |v: &JsValue, k: &str| Reflect::get(v, &JsValue::from_str(k)).expect(k);
-    let run = ["Done", "curves", "lab", "transient", "Ok"]
-        .iter()
-        .fold(encoded.clone(), |v, k| get(&v, k));
-    let samples: Uint8Array = get(&run, "samples").dyn_into().expect("one byte block");
-    let FromWorker::Done { curves, .. } = from_js::<FromWorker>(encoded.clone()).unwrap() else {
-        panic!("expected Done")
-    };
-    let n = curves
-        .lab
-        .as_ref()
-        .expect("lab")
-        .transient
-        .as_ref()
-        .expect("run")
-        .samples
-        .len();
-    let bytes = aeropad_worker::packed::transient::SAMPLE_BYTES;
-    assert_eq!(samples.length() as usize, n * bytes);
-    // Protocol 11: the stability flags (a byte a point of the primary curve) and the
-    // dynamic-stiffness sweep are blocks too.
-    let lab = ["Done", "curves", "lab"]
-        .iter()
-        .fold(encoded.clone(), |v, k| get(&v, k));
-    let flags: Uint8Array = get(&get(&lab, "along"), "Ok").dyn_into().expect("flags");
-    assert_eq!(flags.length() as usize, curves.primary.points.len());
-    let sweep = get(&get(&lab, "dynamic_stiffness"), "Ok");
-    let sweep: Uint8Array = get(&sweep, "points").dyn_into().expect("sweep");
-    assert_eq!(
-        sweep.length() as usize % aeropad_worker::packed::lab::POINT_BYTES,
-        0
-    );
-    // The primary curve's block, the samples', the flags' and the sweep's (no passive
-    // curve was asked for), each moved, not copied.
-    let list = aeropad_worker::js::transferables(&encoded);
-    assert_eq!(list.length(), 4);
-    for block in [&samples, &flags, &sweep] {
-        let buffer: JsValue = block.buffer().into();
-        assert!(list.iter().any(|b| b == buffer));
-    }
+    ToWorker::Solve(req)
 }

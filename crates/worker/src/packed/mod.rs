@@ -1,17 +1,20 @@
 //! Packed transport of traced curves across the worker boundary (protocol version 7,
-//! issue 13; 13 numbers a point since version 8). A curve's points cross as ONE byte block — [`FIELDS`] little-endian `f64`
-//! per point, row after row — which serde-wasm-bindgen turns into a single `Uint8Array`
-//! instead of ~570 JS objects of 13 properties each; the page decodes it back into
-//! [`CurvePoint`]s with one copy. Raw `f64` bits keep ±∞ (folds) and NaN exactly.
+//! issue 13; 13 numbers a point since version 8). A curve's points cross as ONE byte
+//! block, [`FIELDS`] little-endian `f64` per point, row after row: through protocol 11
+//! (JS objects made by serde-wasm-bindgen) a single `Uint8Array` instead of ~570 JS
+//! objects of 13 properties each. Since version 12 the whole message is bytes
+//! ([`crate::js`]) and a block is a run inside them, read back in one pass. Raw `f64`
+//! bits keep ±∞ (folds) and NaN exactly.
 //!
 //! Only the encoding changes: the protocol types keep [`SteadyCurve`] (used through
 //! `#[serde(with = "crate::packed::curve")]` and [`opt_curve`]), so page and worker code
 //! stay as they were. A non-wasm serialiser (serde_json in the native tests) sees the block
 //! as an array of bytes and reads it back the same way. The lab's step response packs
 //! its samples the same way ([`transient`], protocol version 10), and its stability
-//! flags and dynamic-stiffness sweep ([`lab`], protocol version 11).
+//! flags and dynamic-stiffness sweep ([`lab`], protocol version 11). The model's
+//! `kind`-tagged enums cross in serde's plain enum form ([`tags`], protocol version 12).
 
-use aeropad_model::steady::{CurveNote, CurvePoint, GapWindow, SteadyCurve, Zone};
+use aeropad_model::steady::{CurvePoint, GapWindow, SteadyCurve, Zone};
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use serde::ser::Serializer;
 use serde::{Deserialize, Serialize};
@@ -19,6 +22,7 @@ use std::fmt;
 use thiserror::Error;
 
 pub mod lab;
+pub mod tags;
 pub mod transient;
 
 /// Numbers per packed point: the 11 `f64` fields of [`CurvePoint`] in declaration order
@@ -191,7 +195,7 @@ struct Wire {
     c: Option<usize>,
     folds: Vec<usize>,
     window: GapWindow,
-    note: Option<CurveNote>,
+    note: Option<tags::Note>,
 }
 
 impl Wire {
@@ -202,7 +206,7 @@ impl Wire {
             c: curve.c,
             folds: curve.folds.clone(),
             window: curve.window,
-            note: curve.note,
+            note: curve.note.map(tags::Note),
         }
     }
 
@@ -213,7 +217,7 @@ impl Wire {
             c: self.c,
             folds: self.folds,
             window: self.window,
-            note: self.note,
+            note: self.note.map(|n| n.0),
         })
     }
 }

@@ -57,6 +57,7 @@ pub fn unpack(bytes: &[u8]) -> Result<Vec<Sample>, PackError> {
 #[derive(Serialize, Deserialize)]
 struct Wire {
     samples: Block,
+    #[serde(with = "super::tags::OutcomeWire")]
     outcome: Outcome,
     stats: Stats,
     last: State,
