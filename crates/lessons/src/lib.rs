@@ -4,7 +4,8 @@
 //! crate renders, as text.
 //!
 //! - [`Library`]: the built-in lessons, lookup by name and step (typed errors)
-//! - [`format`]: [`Lesson`], [`Step`], [`StepState`] and the structural rules
+//! - [`schema`]: [`Lesson`], [`Step`], [`StepState`] as serde reads them; [`format`]:
+//!   the structural rules
 //! - [`template`]: `{quantity:format}` text templates; [`quantities`]: the names
 //! - [`compute`]: the quantities of a state, from the model; [`link`]: `?lesson=&step=`
 
@@ -15,6 +16,7 @@ pub mod error;
 pub mod format;
 pub mod link;
 pub mod quantities;
+pub mod schema;
 pub mod template;
 
 pub use compute::{compute, quantities as quantities_at, resolve, Setup};
@@ -28,7 +30,12 @@ use format::{step_templates, valid_name, valid_target, MAX_STEPS, MIN_STEPS};
 use std::collections::BTreeSet;
 use template::sentence_count;
 
-/// The built-in lesson files, `(file name, JSON)`, in the order the panel lists them.
+/// The built-in lessons as `(file name, lesson)` pairs in postcard bytes, written by
+/// `build.rs` from the files of [`schema::BUILTIN_FILES`].
+const COMPILED: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/builtin-lessons.postcard"));
+
+/// The built-in lesson files, `(file name, JSON)`, in the order the panel lists them
+/// ([`schema::BUILTIN_FILES`]; the page uses their compiled form, [`Library::builtin`]).
 pub const BUILTIN: &[(&str, &str)] = &[
     (
         "why-a-valve.json",
@@ -59,16 +66,31 @@ pub struct Library {
 }
 
 impl Library {
-    /// The lessons of [`BUILTIN`].
+    /// The lessons of [`BUILTIN`], as the build script compiled them: their postcard
+    /// bytes (`build.rs`) decoded and checked as [`parse_lesson`] checks a file. Equal to
+    /// [`Library::from_files`] of [`BUILTIN`] (test
+    /// `issue13_the_compiled_lessons_are_the_json_files`), without a JSON parser.
     pub fn builtin() -> Result<Self, LessonError> {
-        Self::from_files(BUILTIN)
+        let files: Vec<(String, Lesson)> =
+            postcard::from_bytes(COMPILED).map_err(|e| LessonError::Parse {
+                file: "the compiled built-in lessons".into(),
+                message: e.to_string(),
+            })?;
+        Self::from_lessons(files.into_iter().map(|(file, l)| check_lesson(&file, l)))
     }
 
     /// Parse and check `(file name, JSON)` pairs (see [`parse_lesson`]).
     pub fn from_files(files: &[(&str, &str)]) -> Result<Self, LessonError> {
-        let mut lessons: Vec<Lesson> = Vec::with_capacity(files.len());
-        for (file, json) in files {
-            let l = parse_lesson(file, json)?;
+        Self::from_lessons(files.iter().map(|(file, json)| parse_lesson(file, json)))
+    }
+
+    /// Checked lessons with unique names, in order.
+    fn from_lessons(
+        checked: impl Iterator<Item = Result<Lesson, LessonError>>,
+    ) -> Result<Self, LessonError> {
+        let mut lessons: Vec<Lesson> = Vec::new();
+        for l in checked {
+            let l = l?;
             if lessons.iter().any(|o| o.name == l.name) {
                 return Err(LessonError::Duplicate { name: l.name });
             }
@@ -126,6 +148,11 @@ pub fn parse_lesson(file: &str, json: &str) -> Result<Lesson, LessonError> {
         file: file.into(),
         message: e.to_string(),
     })?;
+    check_lesson(file, lesson)
+}
+
+/// [`parse_lesson`]'s checks of a lesson read from file `file`.
+fn check_lesson(file: &str, lesson: Lesson) -> Result<Lesson, LessonError> {
     if !valid_name(&lesson.name) {
         return Err(LessonError::Name { name: lesson.name });
     }

@@ -84,6 +84,23 @@ fn the_lessons_directory_is_exactly_the_builtin_list() {
 }
 
 #[test]
+fn issue13_the_compiled_lessons_are_the_json_files() {
+    // build.rs compiles schema::BUILTIN_FILES to postcard bytes for the page; the JSON
+    // files, read and checked here, are what they must decode to, in the same order.
+    let files: Vec<&str> = BUILTIN.iter().map(|(f, _)| *f).collect();
+    assert_eq!(files, aeropad_lessons::schema::BUILTIN_FILES);
+    let from_json = Library::from_files(BUILTIN).expect("the JSON files parse");
+    assert_eq!(
+        Library::builtin().expect("the compiled lessons decode"),
+        from_json
+    );
+    assert_eq!(
+        from_json.names(),
+        ["why-a-valve", "overcompensation", "tuning"]
+    );
+}
+
+#[test]
 fn the_teachers_readme_documents_every_quantity() {
     let readme = include_str!("../../../lessons/README.md");
     for q in QUANTITIES {

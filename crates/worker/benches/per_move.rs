@@ -9,6 +9,8 @@
 //! - `drag_pad`: curves and the passive pad (a pad slider moved);
 //! - `idle`: everything, the lab included (sent once the drag pauses);
 //!
+//! `drag_bytes`: `drag` as the worker's message handler does it since protocol 12,
+//! from the request's bytes to the answer's (decode, answer, encode: `aeropad_worker::js`);
 //! and each part of `idle` alone: primary curve, family, passive curve, the operating
 //! point, stability along the curve, stability at the operating point, the step
 //! transient, the dynamic stiffness. After criterion, one line per page prints the
@@ -23,6 +25,7 @@ use aeropad_model::ode::State;
 use aeropad_model::params::Params;
 use aeropad_model::presets::preset;
 use aeropad_model::steady::{point_on_curve, solve_curve, solve_passive, CurveOptions, Tracer};
+use aeropad_worker::js::{from_bytes, to_bytes};
 use aeropad_worker::protocol::LabRequest;
 use aeropad_worker::{handle, Config, FamilyMember, FromWorker, SolveRequest, Timings, ToWorker};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
@@ -93,6 +96,14 @@ fn whole_requests(c: &mut Criterion, page: &Page) {
         let msg = request(page, passive, lab);
         g.bench_function(label, |b| b.iter(|| answer(black_box(&msg), &clock)));
     }
+    let bytes = to_bytes(&request(page, false, false)).expect("encodes");
+    g.bench_function("drag_bytes", |b| {
+        b.iter(|| {
+            let msg: ToWorker = from_bytes(black_box(&bytes)).expect("decodes");
+            let reply = handle(&msg, Config::default(), &clock).expect("an answer");
+            to_bytes(&reply).expect("encodes").len()
+        })
+    });
     g.finish();
 }
 
