@@ -28,6 +28,29 @@
     preload.as = 'image';
     preload.href = 'preview/load' + (phone ? '-phone' : '') + (dark ? '-dark' : '-light') + '.svg';
     document.head.appendChild(preload);
+    if (phone) whenReady(previewsWhenNear);
+  }
+
+  /**
+   * On a phone, style.css shows the previews of the charts below the load chart only
+   * once their box is marked `data-near`: within half a screen of the viewport.
+   */
+  function previewsWhenNear() {
+    var boxes = document.querySelectorAll('.plot[data-preview]:not([data-preview="load"])');
+    var near = function (box) { box.setAttribute('data-near', ''); };
+    if (typeof IntersectionObserver !== 'function') {
+      Array.prototype.forEach.call(boxes, near);
+      return;
+    }
+    var watch = new IntersectionObserver(function (entries) {
+      entries.forEach(function (e) {
+        if (e.isIntersecting) {
+          near(e.target);
+          watch.unobserve(e.target);
+        }
+      });
+    }, { rootMargin: '50% 0px' });
+    Array.prototype.forEach.call(boxes, function (box) { watch.observe(box); });
   }
 
   function show(reason) {

@@ -1,7 +1,8 @@
 // Issue 13: what a first visit shows before the page's wasm has arrived and answered.
 // The parameter controls are in index.html (from the key table); a visit with no query
 // shows the default page's four charts (web/preview/, drawn by the charts' own code from
-// the page's first answer) behind the canvases, which cover them once drawn. A link with
+// the page's first answer) behind the canvases, which cover them once drawn; on a phone
+// the three below the load chart only once they come within half a screen. A link with
 // a query (another state) fetches no preview. Nothing moves when the rest of the file
 // arrives (on a phone, no first paint before the load chart's figure is parsed).
 import { test, expect } from '@playwright/test';
@@ -64,6 +65,14 @@ test.describe('phone, dark', () => {
   test.use({ viewport: { width: 390, height: 844 }, colorScheme: 'dark' });
   test('issue13_a_phone_gets_the_flatter_load_preview_and_dark_ones_in_the_dark', async ({ page }) => {
     const previews = await openWithoutWasm(page, '/');
+    await expect.poll(() => previews.length).toBe(1);
+    expect(previews[0][0]).toBe('load-phone-dark.svg');
+    // The three charts below are more than half a screen away: no preview until they
+    // come near.
+    await page.waitForTimeout(500);
+    expect(previews).toHaveLength(1);
+    expect((await backgrounds(page)).slice(1)).toEqual(['none', 'none', 'none']);
+    await page.locator('.plot[data-preview="stiffness"]').scrollIntoViewIfNeeded();
     await expect.poll(() => previews.length).toBe(4);
     const bg = await backgrounds(page);
     expect(bg[0]).toContain('/preview/load-phone-dark.svg');
