@@ -6,7 +6,7 @@
 // children summed by name), and the wasm functions compiled lazily inside it (how many,
 // bytes of body, ms of `wasm.CompileBaseline`), then the main thread's total compile.
 // Reported, never a pass/fail test.
-//   node scripts/trace-load.mjs [--dist dist] [--port 8126] [--throttle 4] [--min 60] [--top 8]
+//   node scripts/trace-load.mjs [--dist dist] [--port 8126] [--throttle 4] [--min 60] [--top 8] [--init 'js']
 import { readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -18,6 +18,8 @@ const opt = {
   rate: Number(arg('throttle', 4)),
   minMs: Number(arg('min', 60)),
   top: Number(arg('top', 8)),
+  // A script run before the page's own (e.g. to try a change without a build).
+  init: arg('init', null),
 };
 requireBuild(opt.dist, 'trace-load');
 
@@ -31,6 +33,7 @@ async function traceLoad(path) {
   try {
     const ctx = await browser.newContext({ viewport: { width: 412, height: 823 }, deviceScaleFactor: 1.75 });
     const page = await ctx.newPage();
+    if (opt.init) await page.addInitScript({ content: opt.init });
     const cdp = await ctx.newCDPSession(page);
     await cdp.send('Emulation.setCPUThrottlingRate', { rate: opt.rate });
     await browser.startTracing(page, { path, categories: CATEGORIES });
