@@ -21,7 +21,7 @@ use wasm_bindgen::{JsCast, JsValue};
 pub enum CodecError {
     /// What arrived is not a byte array (a message of another program, or a stale
     /// worker of a version before 12).
-    #[error("a protocol message is a Uint8Array, not {0}")]
+    #[error("a protocol message is a Uint8Array, not {0} (a worker of another version? reload the page)")]
     NotBytes(String),
     /// The bytes are not a message of this protocol version.
     #[error("protocol message: {0}")]
