@@ -4,7 +4,7 @@
 //! little-endian `f64` a frequency ([`dynstiff`]), instead of ~570 JS booleans and ~100
 //! JS objects of 4 properties (one of them an object). With the curves and the step
 //! response packed, those two were ~1 300 of the ~1 350 JS values of the page's first
-//! answer, each read through serde-wasm-bindgen. The Rust types are unchanged
+//! answer, each read through serde-wasm-bindgen (protocol 11). The Rust types are unchanged
 //! (`#[serde(with = …)]` on the lab's fields).
 
 use super::{pack_rows, read_f64s, rows, Block, PackError};
