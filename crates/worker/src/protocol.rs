@@ -225,7 +225,9 @@ impl From<aeropad_model::presets::Member> for FamilyMember {
 // `Done` is large, but it is built once per answer and moved straight into a JsValue.
 #[allow(clippy::large_enum_variant)]
 pub enum FromWorker {
-    /// The worker's wasm has started and it listens; sent once, first.
+    /// The worker's wasm has started and it listens; sent once, first. Keep it the first
+    /// variant, with its one field: postcard writes a variant as its index, so every
+    /// version reads another version's `Ready` (bytes `[0, protocol]`) and can refuse it.
     Ready {
         /// [`PROTOCOL_VERSION`] of the worker.
         protocol: u32,

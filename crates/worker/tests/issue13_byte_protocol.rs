@@ -219,3 +219,13 @@ fn issue13_bytes_that_are_no_message_are_a_typed_error() {
     let e = from_bytes::<ToWorker>(&[]).expect_err("empty");
     assert!(e.to_string().starts_with("protocol message: "), "{e}");
 }
+
+#[test]
+fn issue13_ready_reads_the_same_in_every_protocol_version() {
+    // Ready is variant 0 with one varint: a page of another version still reads it and
+    // can name both versions (update/worker.rs) instead of failing to decode.
+    let ready = FromWorker::Ready { protocol: 12 };
+    assert_eq!(to_bytes(&ready).expect("encodes"), [0, 12]);
+    let other: FromWorker = from_bytes(&[0, 99]).expect("another version's Ready");
+    assert_eq!(other, FromWorker::Ready { protocol: 99 });
+}
