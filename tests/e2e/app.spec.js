@@ -25,7 +25,7 @@ test('the four charts draw, sharp at the device pixel ratio', async ({ page }) =
   }
   await expect(page.locator('#status')).toContainText(/Model worker: [\d.]+ ms for \d+ points/);
   // Desktop: a 2 × 2 grid.
-  const [a, b, c] = await Promise.all(CHART_IDS.slice(0, 3).map((id) => sampleCanvas(page, id)));
+  const [a, b, c] = await sampleEach(page, CHART_IDS.slice(0, 3));
   expect(Math.abs(a.top - b.top)).toBeLessThan(2);
   expect(b.left).toBeGreaterThan(a.left + 100);
   expect(c.top).toBeGreaterThan(a.top + 100);
@@ -46,7 +46,7 @@ test.describe('on a phone', () => {
   test('one column of sharp charts, no horizontal scrolling', async ({ page }) => {
     await openApp(page);
     await expectChartsDrawn(page);
-    const samples = await Promise.all(CHART_IDS.map((id) => sampleCanvas(page, id)));
+    const samples = await sampleEach(page, CHART_IDS);
     for (const s of samples) {
       expect(s.dpr).toBe(3);
       expect(s.width).toBe(Math.round(s.cssWidth * 3));
@@ -277,3 +277,10 @@ test('issue13: data-curves-seq moves only when the steady charts show a new answ
   await page.waitForFunction((n) => Number(document.body.dataset.curvesSeq || 0) > n, first);
   await waitIdle(page);
 });
+
+/** The canvases `ids` sampled one after the other (each is scrolled near first). */
+async function sampleEach(page, ids) {
+  const samples = [];
+  for (const id of ids) samples.push(await sampleCanvas(page, id));
+  return samples;
+}

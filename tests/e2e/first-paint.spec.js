@@ -9,7 +9,7 @@ import { test, expect } from '@playwright/test';
 import http from 'node:http';
 import path from 'node:path';
 import { readFile } from 'node:fs/promises';
-import { CHART_IDS, openApp, waitIdle } from './helpers.js';
+import { CHART_IDS, openApp, sampleCanvas, showCanvas, waitIdle } from './helpers.js';
 
 const NAMES = ['load', 'flow', 'membrane', 'stiffness'];
 
@@ -80,11 +80,52 @@ test.describe('phone, dark', () => {
   });
 });
 
+test.describe('phone, canvases far below', () => {
+  test.use({ viewport: { width: 412, height: 823 } });
+  const LAB = ['chart-step-gap', 'chart-step-p1', 'chart-step-x', 'chart-step-flow', 'schematic', 'chart-dynstiff'];
+  const stale = (page) => page.evaluate(() =>
+    [...document.querySelectorAll('canvas[data-stale]')].map((c) => c.id).sort());
+
+  test('issue13_a_canvas_far_below_is_drawn_when_it_comes_near', async ({ page }) => {
+    await openApp(page, '/');
+    await waitIdle(page);
+    // The first screen shows the load chart; the charts more than half a screen
+    // below are not painted yet, and say so.
+    await expect.poll(async () => {
+      const now = await stale(page);
+      return [...LAB, 'chart-stiffness'].every((id) => now.includes(id)) && !now.includes('chart-load');
+    }).toBe(true);
+    expect((await sampleCanvas(page, 'chart-load')).colours).toBeGreaterThan(12);
+    // Scrolled to, each is drawn with the page's newest answer.
+    const seq = await page.evaluate(() => document.body.dataset.curvesSeq);
+    for (const id of ['chart-stiffness', ...LAB]) {
+      const s = await sampleCanvas(page, id);
+      expect(s.differingFraction, `${id} drawn pixels`).toBeGreaterThan(0.02);
+    }
+    expect(await page.evaluate(() => document.body.dataset.curvesSeq)).toBe(seq);
+    // Scrolled back up, a new state redraws only what is near; the rest is stale again.
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.click('#preset-fig10');
+    await expect(page.locator('#chart-step-gap')).toHaveAttribute('data-stale', '');
+    await waitIdle(page);
+    expect((await sampleCanvas(page, 'chart-step-gap')).differingFraction).toBeGreaterThan(0.02);
+  });
+
+  test('issue13_printing_paints_every_canvas', async ({ page }) => {
+    await openApp(page, '/');
+    await waitIdle(page);
+    await expect.poll(async () => (await stale(page)).length).toBeGreaterThan(4);
+    await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+    expect(await stale(page)).toEqual([]);
+  });
+});
+
 test('issue13_the_drawn_canvases_cover_their_previews', async ({ page }) => {
   await openApp(page, '/');
   await waitIdle(page);
   // Every pixel of a drawn chart is opaque: nothing of the preview behind shows through.
   for (const id of CHART_IDS) {
+    await showCanvas(page, id);
     const transparent = await page.evaluate((cid) => {
       const c = document.getElementById(cid);
       const data = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;

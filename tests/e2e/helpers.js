@@ -52,10 +52,22 @@ export async function openApp(page, path = '/') {
 }
 
 /**
- * Sample a canvas: backing size, CSS size, how many pixels differ from the corner
+ * Bring canvas `id` near the screen, as a reader scrolling to it does, and wait until it
+ * shows the newest state: a canvas far from the screen is drawn only when it comes
+ * within half a screen, and carries `data-stale` until then (issue 13).
+ */
+export async function showCanvas(page, id) {
+  const canvas = page.locator(`#${id}`);
+  await canvas.scrollIntoViewIfNeeded();
+  await expect(canvas).not.toHaveAttribute('data-stale');
+}
+
+/**
+ * Sample a canvas (brought near the screen first: `showCanvas`): backing size, CSS size, how many pixels differ from the corner
  * (background) colour, and how many distinct colours there are (4-bit per channel).
  */
 export async function sampleCanvas(page, id) {
+  await showCanvas(page, id);
   return page.evaluate((canvasId) => {
     const c = document.getElementById(canvasId);
     const ctx = c.getContext('2d');

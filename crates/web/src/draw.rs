@@ -8,6 +8,7 @@ use crate::draw_lab;
 use crate::effects::Draw;
 use crate::fmt::sig;
 use crate::model::Model;
+use crate::near::{Canvas, Canvases};
 use crate::ui::{Ui, CHARTS};
 use aeropad_charts::{ChartKind, EitherBackend, Layout, Scene, SvgBeside};
 use plotters::coord::Shift;
@@ -24,29 +25,72 @@ pub type PageBackend = SvgBeside<'static, BatchedCanvas>;
 /// A canvas's drawing area at the device's pixel ratio.
 pub type Root = DrawingArea<PageBackend, Shift>;
 
-/// Draw what `what` asks for.
+/// Draw what `what` asks for, but for the canvases it skips (far from the screen:
+/// [`crate::near`]); then mark the stale canvases (`data-stale`).
 pub fn draw(ui: &Ui, m: &mut Model, what: Draw) {
     let dpr = device_pixel_ratio();
     let all = CHARTS.len();
+    let skip = what.skip;
     if what.steady {
-        steady(ui, m, dpr, 0..all);
+        steady(ui, m, dpr, 0..all, skip);
     } else if let Some(i) = what.steady_part {
-        steady(ui, m, dpr, i..i + 1);
+        steady(ui, m, dpr, i..i + 1, skip);
     }
-    if what.dynstiff {
+    if what.dynstiff && !skip.contains(Canvas::Dynstiff) {
         draw_lab::dynstiff(ui, m, dpr);
     }
+    let steps = aeropad_charts::StepKind::ALL.len();
     if what.lab_frame {
-        draw_lab::frame(ui, m, dpr, 0..aeropad_charts::StepKind::ALL.len());
+        draw_lab::frame(ui, m, dpr, 0..steps, skip);
     } else if let Some(i) = what.lab_part {
-        draw_lab::frame(ui, m, dpr, i..i + 1);
+        draw_lab::frame(ui, m, dpr, i..i + 1, skip);
     }
-    if what.schematic {
+    if what.schematic && !skip.contains(Canvas::Schematic) {
         draw_lab::schematic_now(ui, m, dpr);
     }
     if what.pressure {
-        crate::draw_pressure::pressure(ui, m, dpr);
+        crate::draw_pressure::pressure(ui, m, dpr, skip.contains(Canvas::Pressure));
     }
+    if let Some(c) = what.revive {
+        revive(ui, m, dpr, c);
+    }
+    mark_stale(ui, m);
+}
+
+/// Draw stale canvas `c` alone, now that it is near the screen.
+fn revive(ui: &Ui, m: &mut Model, dpr: f64, c: Canvas) {
+    match c {
+        Canvas::Steady(i) => {
+            dress_scene(m, dpr);
+            if let Some(scene) = m.scene.as_ref() {
+                draw_steady_chart(ui, m.layouts.get_mut(i), scene, i, dpr);
+            }
+        }
+        Canvas::Step(i) => draw_lab::frame(ui, m, dpr, i..i + 1, Canvases::NONE),
+        Canvas::Dynstiff => draw_lab::dynstiff(ui, m, dpr),
+        Canvas::Schematic => draw_lab::schematic_now(ui, m, dpr),
+        Canvas::Pressure => crate::draw_pressure::pressure(ui, m, dpr, false),
+    }
+}
+
+/// `data-stale` on the canvases a draw left out, written where it changed.
+fn mark_stale(ui: &Ui, m: &mut Model) {
+    let (stale, shown) = (m.near.stale, m.stale_marked);
+    if stale == shown {
+        return;
+    }
+    for c in Canvas::all() {
+        if stale.contains(c) != shown.contains(c) {
+            if let Some(el) = ui.doc.get_element_by_id(c.id()) {
+                let _ = if stale.contains(c) {
+                    el.set_attribute("data-stale", "")
+                } else {
+                    el.remove_attribute("data-stale")
+                };
+            }
+        }
+    }
+    m.stale_marked = stale;
 }
 
 /// Make the model's scene (if there is one yet) the one the steady charts draw at
@@ -67,16 +111,16 @@ pub fn dress_scene(m: &mut Model, dpr: f64) {
 /// The steady charts `charts` (indices into [`CHARTS`]) of the current scene at the
 /// canvases' current size; with the last of them the status line and the test hooks
 /// `data-render-seq` and `data-curves-seq` (a redraw in parts completes with its last).
-fn steady(ui: &Ui, m: &mut Model, dpr: f64, charts: std::ops::Range<usize>) {
+fn steady(ui: &Ui, m: &mut Model, dpr: f64, charts: std::ops::Range<usize>, skip: Canvases) {
     let t0 = now_ms();
     dress_scene(m, dpr);
     let Some(scene) = m.scene.as_mut() else {
         return;
     };
     for i in charts.clone() {
-        let kind = CHARTS[i].0;
-        m.layouts[i] = draw_chart(&ui.charts.canvases[i], kind, scene, dpr);
-        clipped_hook(&ui.charts.canvases[i], kind, scene, m.layouts[i].as_ref());
+        if !skip.contains(Canvas::Steady(i)) {
+            draw_steady_chart(ui, m.layouts.get_mut(i), scene, i, dpr);
+        }
     }
     // The time of the redraw's earlier parts, if it came in parts.
     let draw_ms = std::mem::take(&mut m.steady_part_ms) + now_ms() - t0;
@@ -107,6 +151,22 @@ fn steady(ui: &Ui, m: &mut Model, dpr: f64, charts: std::ops::Range<usize>) {
             sig(draw_ms, 3)
         ),
     );
+}
+
+/// Steady chart `i` of `scene`, its layout kept in `layout` (for picking) and its hooks.
+fn draw_steady_chart(
+    ui: &Ui,
+    layout: Option<&mut Option<Layout>>,
+    scene: &Scene,
+    i: usize,
+    dpr: f64,
+) {
+    let (kind, canvas) = (CHARTS[i].0, &ui.charts.canvases[i]);
+    let drawn = draw_chart(canvas, kind, scene, dpr);
+    clipped_hook(canvas, kind, scene, drawn.as_ref());
+    if let Some(layout) = layout {
+        *layout = drawn;
+    }
 }
 
 /// Test hooks on a chart's canvas: `data-drawn` ("chart", or "message" when it could

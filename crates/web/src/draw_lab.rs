@@ -6,6 +6,7 @@ use crate::draw::{canvas_message, canvas_root};
 use crate::fmt::sig;
 use crate::lab;
 use crate::model::Model;
+use crate::near::{Canvas, Canvases};
 use crate::ui::Ui;
 use aeropad_charts::{ChartError, DynStiffScene, Prediction, SchematicScene, StepKind, StepScene};
 use aeropad_model::dynamics::{DynamicStiffness, Transient};
@@ -45,9 +46,13 @@ pub fn dynstiff_scene<'a>(m: &Model, sweep: &'a DynamicStiffness, dpr: f64) -> D
 }
 
 /// The step charts `charts` (indices into [`StepKind::ALL`]) at the animation clock,
-/// and the lab's readouts and test hooks (`data-step-state`, `data-step-t` on `#lab`).
-pub fn frame(ui: &Ui, m: &Model, dpr: f64, charts: Range<usize>) {
+/// but for those in `skip` (far from the screen), and the lab's readouts and test hooks
+/// (`data-step-state`, `data-step-t` on `#lab`).
+pub fn frame(ui: &Ui, m: &Model, dpr: f64, charts: Range<usize>, skip: Canvases) {
     let Some(l) = &m.lab else { return };
+    let charts: Vec<usize> = charts
+        .filter(|i| !skip.contains(Canvas::Step(*i)))
+        .collect();
     let lab_ui = &ui.lab;
     let t = m.anim.clock.t_s;
     let [time, gap_now, final_gap, predicted, outcome] = &lab_ui.step_ro;
@@ -61,7 +66,7 @@ pub fn frame(ui: &Ui, m: &Model, dpr: f64, charts: Range<usize>) {
     let run = match &l.transient {
         Ok(run) => run,
         Err(e) => {
-            for canvas in &lab_ui.step_canvases[charts] {
+            for canvas in charts.iter().filter_map(|i| lab_ui.step_canvases.get(*i)) {
                 let text = format!("Step response: {}", e.message);
                 canvas_message(canvas, &text, m.dark, dpr);
             }
@@ -72,7 +77,7 @@ pub fn frame(ui: &Ui, m: &Model, dpr: f64, charts: Range<usize>) {
             return;
         }
     };
-    step_charts(ui, m, l, run, dpr, charts);
+    step_charts(ui, m, l, run, dpr, &charts);
     set_text(time, &format!("{} ms", sig(t * 1e3, 3)));
     set_text(
         gap_now,
@@ -143,10 +148,16 @@ fn unstable(l: &LabResult) -> bool {
 }
 
 /// The step charts `charts` of the run `run` of lab `l`.
-fn step_charts(ui: &Ui, m: &Model, l: &LabResult, run: &Transient, dpr: f64, charts: Range<usize>) {
+fn step_charts(ui: &Ui, m: &Model, l: &LabResult, run: &Transient, dpr: f64, charts: &[usize]) {
+    if charts.is_empty() {
+        return;
+    }
     let scene = step_scene(m, l, run, dpr);
     let canvases = ui.lab.step_canvases.iter().zip(StepKind::ALL);
-    for (canvas, kind) in canvases.skip(charts.start).take(charts.len()) {
+    for (i, (canvas, kind)) in canvases.enumerate() {
+        if !charts.contains(&i) {
+            continue;
+        }
         let Some(root) = canvas_root(canvas, dpr) else {
             continue;
         };

@@ -11,8 +11,9 @@ use aeropad_charts::pressure::{draw_pressure_image, HeatImage};
 use wasm_bindgen::{Clamped, JsCast};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
 
-/// Draw the field of `m.field_view` (nothing before the first one).
-pub fn pressure(ui: &Ui, m: &mut Model, dpr: f64) {
+/// Draw the field of `m.field_view` (nothing before the first one); `far`: only its
+/// texts and hooks, not the canvas (far from the screen: [`crate::near`]).
+pub fn pressure(ui: &Ui, m: &mut Model, dpr: f64, far: bool) {
     let Some(view) = &m.field_view else { return };
     let p = &ui.pressure;
     set_text(&p.summary, &pressure::summary(view));
@@ -28,7 +29,9 @@ pub fn pressure(ui: &Ui, m: &mut Model, dpr: f64) {
             let text = format!("Pressure map: {}", e.message);
             set_text(&p.note, &text);
             p.note.set_hidden(false);
-            canvas_message(&p.canvas, &text, m.dark, dpr);
+            if !far {
+                canvas_message(&p.canvas, &text, m.dark, dpr);
+            }
             m.pressure_layout = None;
             return;
         }
@@ -36,6 +39,9 @@ pub fn pressure(ui: &Ui, m: &mut Model, dpr: f64) {
     if !p.note.hidden() {
         p.note.set_text_content(None);
         p.note.set_hidden(true);
+    }
+    if far {
+        return;
     }
     let Some(root) = canvas_root(&p.canvas, dpr) else {
         return;

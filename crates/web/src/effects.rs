@@ -84,6 +84,12 @@ pub struct Draw {
     pub pressure: bool,
     /// The design map (`#chart-map`).
     pub map: bool,
+    /// A stale canvas that came near, drawn alone ([`crate::near`]).
+    pub revive: Option<crate::near::Canvas>,
+    /// The canvases this draw leaves out because they are far from the screen
+    /// ([`crate::near::defer_far`] sets it): the rest of their draw (texts, hooks) is
+    /// done.
+    pub skip: crate::near::Canvases,
 }
 
 impl Draw {
@@ -97,6 +103,7 @@ impl Draw {
             || self.schematic
             || self.pressure
             || self.map
+            || self.revive.is_some()
     }
 }
 

@@ -23,6 +23,8 @@
 //!   its messages are `update::lesson`, its text comes from the worker
 //!   (`ToWorker::Lesson`), never from the page.
 //! - [`classroom`]: issue 15 (embed mode, chart tables, live region, SVG export).
+//! - [`near`]: which canvases are far from the screen (more than half a screen away);
+//!   a draw leaves them out and they are drawn, one a frame, when they come near.
 //!
 //! DOM side (thin; each turns events into messages or effects into DOM writes):
 //! - [`app`]: `start()`, the [`app::Dispatcher`] (borrows the page once per message,
@@ -75,6 +77,8 @@
 //! `data-worker-gen` (workers started); `aria-busy` on `#charts` (a request in flight
 //! or waiting); `data-worker-ms`, `data-primary-ms` on `#status` (the drawn answer's
 //! worker times); `data-field-seq` (fields drawn), `data-field-ms` on `#chart-pressure`;
+//! `data-stale` on a chart canvas that a draw left out because it was far from the
+//! screen (it is drawn, and the attribute goes, when the canvas comes near);
 //! `data-map-cells`, `data-map-first-ms`, `data-map-done-ms`, `data-design-ms` (the
 //! design map).
 
@@ -102,6 +106,7 @@ pub mod link;
 pub mod map;
 pub mod model;
 pub mod msg;
+pub mod near;
 pub mod pick;
 pub mod pool;
 pub mod pressure;

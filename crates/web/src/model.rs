@@ -133,6 +133,10 @@ pub struct Model {
     pub settle: Settle,
     /// The canvases a steady redraw left for the next frames (one group a frame).
     pub after_steady: crate::effects::Draw,
+    /// Which canvases are far from the screen, and which of them a draw left out.
+    pub near: crate::near::Nearness,
+    /// The stale canvases as their `data-stale` attributes show them (`draw.rs`).
+    pub stale_marked: crate::near::Canvases,
     /// What the newest request's curves were computed for.
     pub requested_curves: Option<CurvesKey>,
     /// What the drawn curves were computed for.
@@ -201,6 +205,8 @@ impl Model {
             lab_missing: false,
             settle: Default::default(),
             after_steady: Default::default(),
+            near: Default::default(),
+            stale_marked: Default::default(),
             requested_curves: None,
             drawn_curves: None,
             drawn_passive: None,

@@ -96,6 +96,16 @@ pub enum Msg {
     /// The step-force lab (`#lab`) came into view (`true`) or left it (issue 13: the
     /// animation does not run off screen).
     LabOnScreen(bool),
+    /// The canvases' observer reported canvases that came within half a screen
+    /// (`near`) or left that band (`far`): [`crate::near`].
+    CanvasesSeen {
+        /// Canvases now near the screen.
+        near: crate::near::Canvases,
+        /// Canvases now far from it.
+        far: crate::near::Canvases,
+    },
+    /// The page is about to print (`beforeprint`): every canvas is painted now.
+    Print,
     /// The address bar's timer fired: write the URL if the state has stood still
     /// [`crate::update::URL_QUIET_MS`].
     UrlDue,

@@ -180,6 +180,9 @@ fn environment(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
         observer.observe(canvas);
     }
     lab_visibility(ui, d)?;
+    canvas_nearness(ui, d)?;
+    // A printed page shows every canvas: the far ones are painted first.
+    on_msg(&window, "beforeprint", d, Msg::Print)?;
     // devicePixelRatio changes (zoom, moving to another screen) fire `resize`.
     on_msg(&window, "resize", d, Msg::Resized)?;
     if let Some(mq) = window.match_media("(prefers-color-scheme: dark)")? {
@@ -207,6 +210,49 @@ fn lab_visibility(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
     observer.observe(&ui.lab.lab);
     Ok(())
 }
+
+/// Which chart canvases come within half a screen of the viewport, or leave that band
+/// → `Msg::CanvasesSeen` ([`crate::near`]: a far canvas is drawn when it comes near).
+fn canvas_nearness(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
+    use crate::near::{Canvas, Canvases};
+    let d1 = d.clone();
+    let on_change = Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
+        let (mut near, mut far) = (Canvases::NONE, Canvases::NONE);
+        for entry in entries.iter() {
+            let entry: web_sys::IntersectionObserverEntry = entry.unchecked_into();
+            let id = entry.target().id();
+            if let Some(c) = Canvas::all().find(|c| c.id() == id) {
+                // Entries come in time order: the last one of a canvas stands.
+                near.remove(c);
+                far.remove(c);
+                let set = if entry.is_intersecting() {
+                    &mut near
+                } else {
+                    &mut far
+                };
+                set.insert(c);
+            }
+        }
+        d1.send(Msg::CanvasesSeen { near, far });
+    });
+    let options = web_sys::IntersectionObserverInit::new();
+    options.set_root_margin(NEAR_MARGIN);
+    let observer = web_sys::IntersectionObserver::new_with_options(
+        on_change.as_ref().unchecked_ref(),
+        &options,
+    )?;
+    on_change.forget();
+    for c in Canvas::all() {
+        if let Some(el) = ui.doc.get_element_by_id(c.id()) {
+            observer.observe(&el);
+        }
+    }
+    Ok(())
+}
+
+/// How far from the viewport a canvas counts as near: half a screen above and below
+/// (as `watchdog.js` for the previews).
+const NEAR_MARGIN: &str = "50% 0px";
 
 /// Pointer position (CSS px inside the canvas) → backend pixels of its backing store.
 pub(crate) fn backend_px(canvas: &HtmlCanvasElement, x: f64, y: f64) -> (f64, f64) {

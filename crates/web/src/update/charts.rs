@@ -63,6 +63,9 @@ pub(super) fn charts(m: &mut Model, msg: Msg, fx: &mut Effects) {
             m.anim.last_ms = None;
             schedule_anim(m, fx);
         }
+        Msg::CanvasesSeen { near, far } => {
+            fx.frame |= crate::near::seen(&mut m.near, near, far);
+        }
         _ => {}
     }
 }

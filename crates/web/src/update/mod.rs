@@ -16,6 +16,8 @@ mod lesson;
 mod map;
 #[cfg(test)]
 mod map_tests;
+#[cfg(test)]
+mod near_tests;
 mod pressure;
 #[cfg(test)]
 mod preview_tests;
@@ -46,6 +48,8 @@ pub const URL_MAX_WAIT_MS: f64 = 2000.0;
 /// Handle one message: change `m`, say what the page must do.
 pub fn update(m: &mut Model, msg: Msg) -> Effects {
     let mut fx = Effects::default();
+    // Printing paints the far canvases too.
+    let printing = matches!(msg, Msg::Print);
     if matches!(msg, Msg::Resized | Msg::Theme(_)) {
         m.map.dirty = true;
     }
@@ -81,7 +85,9 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         | Msg::Resized
         | Msg::Theme(_)
         | Msg::Frame(_)
-        | Msg::LabOnScreen(_) => charts::charts(m, msg, &mut fx),
+        | Msg::LabOnScreen(_)
+        | Msg::CanvasesSeen { .. } => charts::charts(m, msg, &mut fx),
+        Msg::Print => fx.draw = crate::near::print_all(&m.near),
         Msg::PressurePointer(at) => pressure::pointer(m, &mut fx, at),
         Msg::UrlDue => {
             m.url_settle.fired(m.now_ms);
@@ -106,6 +112,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
     }
     map::sync(m, &mut fx);
     crate::classroom::after_answer(m, &mut fx);
+    crate::near::defer_far(&mut m.near, &mut fx.draw, printing);
     fx
 }
 
@@ -255,13 +262,13 @@ fn lab_part_due(later: &mut crate::effects::Draw) -> Option<usize> {
 
 /// At an animation frame: the first canvas [`draw_steady`] left (the page's first steady
 /// charts one by one, the dynamic stiffness chart, then the step charts one by one, the
-/// schematic, then the pressure map),
+/// schematic, then the pressure map; then a stale canvas that came near),
 /// and another frame while any is left. Not while a newer curve request is out: its
 /// answer goes first (as the animation, it waits). Returns whether it drew one.
 fn draw_after_steady(m: &mut Model, fx: &mut Effects) -> bool {
     let newer_curves = m.busy() && m.requested_curves != m.drawn_curves;
     let later = &mut m.after_steady;
-    if newer_curves && later.any() {
+    if newer_curves && (later.any() || !m.near.due.is_empty()) {
         fx.frame = true;
         return false;
     }
@@ -280,12 +287,14 @@ fn draw_after_steady(m: &mut Model, fx: &mut Effects) -> bool {
     } else if std::mem::take(&mut later.schematic) {
         fx.draw.schematic = true;
         true
+    } else if std::mem::take(&mut later.pressure) {
+        fx.draw.pressure = true;
+        true
     } else {
-        std::mem::take(&mut later.pressure) && {
-            fx.draw.pressure = true;
-            true
-        }
+        // Last, a stale canvas that came near ([`crate::near`]).
+        fx.draw.revive = crate::near::next_due(&mut m.near);
+        fx.draw.revive.is_some()
     };
-    fx.frame |= later.any();
+    fx.frame |= m.after_steady.any() || !m.near.due.is_empty();
     drew
 }

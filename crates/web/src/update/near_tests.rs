@@ -1,0 +1,172 @@
+//! Issue 13: canvases far from the screen are left out of a draw, marked stale, and
+//! drawn one a frame when they come near ([`crate::near`]).
+
+use super::tests::{answer, move_km, started};
+use super::update;
+use crate::effects::{Draw, Effects};
+use crate::model::Model;
+use crate::msg::Msg;
+use crate::near::{painted, Canvas, Canvases};
+
+/// A phone's first screen: the load chart near, every other canvas far.
+fn phone(m: &mut Model) {
+    let near: Canvases = [Canvas::Steady(0)].into_iter().collect();
+    let far = Canvas::all().filter(|c| *c != Canvas::Steady(0)).collect();
+    update(m, Msg::CanvasesSeen { near, far });
+}
+
+/// What `d` paints on screen: what it asks for, less what it skips.
+fn shown(d: &Draw) -> Canvases {
+    painted(d).minus(d.skip)
+}
+
+/// Whether canvases are left for the next frames (the animation's frames aside).
+fn left(m: &Model) -> bool {
+    m.after_steady.any() || !m.near.due.is_empty()
+}
+
+/// Run animation frames until no canvas is left for them (at most `max`); what they
+/// drew (`fx`'s first).
+fn frames(m: &mut Model, fx: Effects, max: usize) -> Vec<Draw> {
+    let (mut drawn, mut t) = (vec![fx.draw], 1000.0);
+    for _ in 0..max {
+        if !left(m) {
+            break;
+        }
+        t += 16.0;
+        drawn.push(update(m, Msg::Frame(t)).draw);
+    }
+    assert!(!left(m), "the frames end");
+    drawn
+}
+
+#[test]
+fn issue13_a_phone_draws_only_the_load_chart_of_its_first_answer() {
+    let (mut m, first) = started();
+    phone(&mut m);
+    let fx = answer(&mut m, &first);
+    let drawn = frames(&mut m, fx, 40);
+    let on_screen: Vec<Canvas> = drawn.iter().flat_map(|d| shown(d).iter()).collect();
+    assert_eq!(on_screen, [Canvas::Steady(0)], "one canvas painted");
+    // The steady redraw still completes (its last part carries the hooks and status).
+    assert!(drawn.iter().any(|d| d.steady_part == Some(3)));
+    assert_eq!((m.render_seq, m.curves_seq), (1, 1));
+    let stale: Vec<Canvas> = m.near.stale.iter().collect();
+    assert_eq!(
+        stale.len(),
+        crate::near::COUNT - 1,
+        "the rest is stale: {stale:?}"
+    );
+}
+
+#[test]
+fn issue13_stale_canvases_that_come_near_are_drawn_one_a_frame() {
+    let (mut m, first) = started();
+    phone(&mut m);
+    let fx = answer(&mut m, &first);
+    frames(&mut m, fx, 40);
+    // Scrolled down: the flow chart and the first two step charts come near.
+    let near: Canvases = [Canvas::Steady(1), Canvas::Step(0), Canvas::Step(1)]
+        .into_iter()
+        .collect();
+    let fx = update(
+        &mut m,
+        Msg::CanvasesSeen {
+            near,
+            far: Canvases::NONE,
+        },
+    );
+    assert!(
+        fx.frame && !fx.draw.any() && left(&m),
+        "drawn at the next frames, not now"
+    );
+    let drawn = frames(&mut m, fx, 10);
+    let revived: Vec<Canvas> = drawn.iter().filter_map(|d| d.revive).collect();
+    assert_eq!(revived, near.iter().collect::<Vec<_>>());
+    assert!(
+        drawn.iter().all(|d| shown(d).iter().count() <= 1),
+        "one a frame"
+    );
+    assert!(m.near.stale.and(near).is_empty(), "current again");
+    // Coming near again draws nothing: they are current.
+    update(
+        &mut m,
+        Msg::CanvasesSeen {
+            near: Canvases::NONE,
+            far: near,
+        },
+    );
+    update(
+        &mut m,
+        Msg::CanvasesSeen {
+            near,
+            far: Canvases::NONE,
+        },
+    );
+    assert!(!left(&m));
+}
+
+#[test]
+fn issue13_a_drag_on_a_phone_redraws_only_the_near_steady_chart() {
+    let (mut m, first) = started();
+    phone(&mut m);
+    let fx = answer(&mut m, &first);
+    frames(&mut m, fx, 40);
+    m.now_ms += 5000.0;
+    let req = move_km(&mut m, 1.5e5);
+    let fx = answer(&mut m, &req);
+    assert!(fx.draw.steady, "the steady redraw of the move");
+    assert_eq!(
+        shown(&fx.draw).iter().collect::<Vec<_>>(),
+        [Canvas::Steady(0)]
+    );
+    assert_eq!(m.curves_seq, 2, "the move's answer is shown");
+}
+
+#[test]
+fn issue13_a_canvas_that_leaves_before_its_frame_waits_until_it_is_back() {
+    let (mut m, first) = started();
+    phone(&mut m);
+    let fx = answer(&mut m, &first);
+    frames(&mut m, fx, 40);
+    let flow: Canvases = [Canvas::Steady(1)].into_iter().collect();
+    update(
+        &mut m,
+        Msg::CanvasesSeen {
+            near: flow,
+            far: Canvases::NONE,
+        },
+    );
+    update(
+        &mut m,
+        Msg::CanvasesSeen {
+            near: Canvases::NONE,
+            far: flow,
+        },
+    );
+    let fx = update(&mut m, Msg::Frame(5000.0));
+    assert!(fx.draw.revive.is_none() && !left(&m));
+    assert!(m.near.stale.contains(Canvas::Steady(1)), "still stale");
+}
+
+#[test]
+fn issue13_printing_paints_every_stale_canvas_at_once() {
+    let (mut m, first) = started();
+    phone(&mut m);
+    let fx = answer(&mut m, &first);
+    frames(&mut m, fx, 40);
+    let fx = update(&mut m, Msg::Print);
+    let d = fx.draw;
+    assert!(d.steady && d.lab_frame && d.dynstiff && d.schematic && d.pressure);
+    assert!(d.skip.is_empty());
+    assert!(m.near.stale.is_empty());
+}
+
+#[test]
+fn issue13_until_the_observer_speaks_every_canvas_is_near() {
+    let (mut m, first) = started();
+    let fx = answer(&mut m, &first);
+    let drawn = frames(&mut m, fx, 40);
+    assert!(drawn.iter().all(|d| d.skip.is_empty()));
+    assert!(m.near.stale.is_empty());
+}
