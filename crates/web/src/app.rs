@@ -60,6 +60,22 @@ impl std::fmt::Debug for Dispatcher {
 }
 
 impl Dispatcher {
+    /// Run `f` with the page (`Err` before it is built), then handle what was sent
+    /// meanwhile.
+    fn with_page<T>(&self, f: impl FnOnce(&Page) -> JsResult<T>) -> JsResult<T> {
+        let out = match self.0.page.try_borrow() {
+            Ok(page) => match page.as_ref() {
+                Some(page) => f(page),
+                None => Err(JsValue::from_str("the page is not built")),
+            },
+            Err(_) => Err(JsValue::from_str("the page is busy")),
+        };
+        if let Some(msg) = self.0.queue.borrow_mut().pop_front() {
+            self.send(msg);
+        }
+        out
+    }
+
     /// Handle `msg` now, or right after the message being handled.
     pub fn send(&self, msg: Msg) {
         self.0.queue.borrow_mut().push_back(msg);
@@ -76,13 +92,17 @@ impl Dispatcher {
     }
 }
 
-/// Build the page and start the worker. Called once from `main`.
+/// Build the page and start the worker. Called once from `main`. The start comes in
+/// two tasks (issue 13: at 4× CPU it was one task of 120–220 ms, most of it compiling
+/// the code it ran for the first time): this one shows the link's state, builds what
+/// the page shows and sends the first request; the next adds the listeners.
 pub fn start() -> JsResult<()> {
     console_error_panic_hook::set_once();
     let doc = dom::document()?;
     let ui = Ui::build(&doc)?;
     let window = dom::window()?;
-    let restored = PageState::from_query(crate::lesson::free_query(&window.location().search()?));
+    let search = window.location().search()?;
+    let restored = PageState::from_query(crate::lesson::free_query(&search));
     let dark = window
         .match_media("(prefers-color-scheme: dark)")?
         .is_some_and(|m| m.matches());
@@ -103,8 +123,7 @@ pub fn start() -> JsResult<()> {
     let map_ui = crate::draw_map::MapUi::build(&doc)?;
     map_ui.show_state(&model);
     let d = Dispatcher::default();
-    wire::all(&ui, &d)?;
-    map_ui.wire(&d)?;
+    // The embed mode and the classroom's elements change the layout: in this task.
     classroom_dom::install(&ui, &d, &model.state.to_query())?;
     let frames = Frames::new(&d);
     *d.0.page.borrow_mut() = Some(Page {
@@ -119,9 +138,34 @@ pub fn start() -> JsResult<()> {
         install_fault_hooks(&d, &hook)?;
     }
     d.send(Msg::Start);
-    view::lesson::build(&doc, &d)?;
-    lesson_from_url(&d, &window.location().search()?);
+    lesson_from_url(&d, &search);
+    timing::next_task(move || {
+        if let Err(e) = listen_all(&d) {
+            show_start_failure(&e);
+        }
+    });
     Ok(())
+}
+
+/// The start's second task: every listener of the controls, charts, map and lessons.
+fn listen_all(d: &Dispatcher) -> JsResult<()> {
+    d.with_page(|page| {
+        wire::all(&page.ui, d)?;
+        page.map_ui.wire(d)?;
+        view::lesson::build(&page.ui.doc, d)
+    })
+}
+
+/// A failure to start, logged and shown where the status line is.
+pub fn show_start_failure(e: &JsValue) {
+    log_error("the page could not start", e);
+    if let Some(el) = dom::document()
+        .ok()
+        .and_then(|d| d.get_element_by_id("status"))
+    {
+        let what = e.as_string().unwrap_or_else(|| format!("{e:?}"));
+        el.set_text_content(Some(&format!("The page could not start: {what}")));
+    }
 }
 
 /// The lesson part of the page's URL (issue 14): open its step, or say what is wrong.

@@ -7,20 +7,12 @@
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
-    let Some(window) = web_sys::window() else {
+    if web_sys::window().is_none() {
         aeropad_worker::serve::run(aeropad_web::rehearsal::before_first_done);
         return;
-    };
+    }
     if let Err(e) = aeropad_web::app::start() {
-        aeropad_web::dom::log_error("the page could not start", &e);
-        // Best effort: say so where the status line is.
-        if let Some(el) = window
-            .document()
-            .and_then(|d| d.get_element_by_id("status"))
-        {
-            let what = e.as_string().unwrap_or_else(|| format!("{e:?}"));
-            el.set_text_content(Some(&format!("The page could not start: {what}")));
-        }
+        aeropad_web::app::show_start_failure(&e);
     }
 }
 

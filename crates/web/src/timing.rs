@@ -54,3 +54,15 @@ pub fn after(d: &Dispatcher, wait_ms: f64, msg: Msg) {
         log_error("cannot start a timer", &e);
     }
 }
+
+/// Run `f` in a task of its own, after the tasks already queued (a zero timeout): the
+/// page's start in parts (issue 13: no task of the start is a long one).
+pub fn next_task(f: impl FnOnce() + 'static) {
+    let cb = Closure::once_into_js(f);
+    let set = dom::window().and_then(|w| {
+        w.set_timeout_with_callback_and_timeout_and_arguments_0(cb.unchecked_ref(), 0)
+    });
+    if let Err(e) = set {
+        log_error("cannot start a timer", &e);
+    }
+}

@@ -211,19 +211,14 @@ fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
     // after this one ([`draw_after_steady`]): no one task draws every canvas of the
     // page (issue 13: at 4× CPU the first answers drew them all in 460 ms tasks).
     let later = &mut m.after_steady;
-    // The page's first answer: its load chart now, each of the other three at one of
-    // the next frames (issue 13: the task of the first answer, which also decodes it,
-    // renders the lab panel and the descriptions, compiles the chart code and draws
-    // every label for the first time, was the page's longest at 4× CPU; and a canvas's
-    // first hand-over to the compositor costs as much as its drawing).
+    // The page's first answer: its load chart at the next frame, each of the other
+    // three at one of the frames after (issue 13: the task of the first answer, which
+    // also decodes it and renders the lab panel and the descriptions, was the page's
+    // longest at 4× CPU with the load chart in it; and a canvas's first hand-over to
+    // the compositor costs as much as its drawing). The next frame paints what it drew.
     let first_answer = new_answer && m.curves_seq == 1;
     fx.draw.steady = !first_answer;
-    fx.draw.steady_part = first_answer.then_some(0);
-    later.steady_part = if first_answer {
-        next_part(0, CHARTS.len())
-    } else {
-        None
-    };
+    later.steady_part = first_answer.then_some(0);
     if std::mem::take(&mut m.lab_dirty) {
         later.dynstiff = true;
         later.lab_frame = true;

@@ -1,6 +1,6 @@
 //! Issue 13: the page's start. Its first curves come with their lab, in one answer; the
-//! load chart is drawn in that answer's task, each of the other three at one of the next
-//! frames.
+//! load chart is drawn at the next frame after that answer's task, each of the other
+//! three at one of the frames after.
 
 use super::tests::{answer, move_km, started};
 use super::update;
@@ -13,7 +13,7 @@ fn issue13_the_page_asks_for_its_first_curves_and_their_lab_at_once() {
     let (mut m, first) = started();
     assert!(first.lab.is_some(), "the first request has the lab");
     let fx = answer(&mut m, &first);
-    assert!(fx.draw.steady_part == Some(0) && m.lab.is_some());
+    assert!(fx.frame && m.after_steady.steady_part == Some(0) && m.lab.is_some());
     assert_eq!(fx.solves().count(), 0, "no second request for the lab");
     assert!(!m.busy());
     m.now_ms += 5000.0;
@@ -22,18 +22,16 @@ fn issue13_the_page_asks_for_its_first_curves_and_their_lab_at_once() {
 }
 
 #[test]
-fn issue13_the_first_answer_draws_the_load_chart_then_one_chart_a_frame() {
+fn issue13_the_first_answer_draws_one_chart_a_frame_from_the_next() {
+    // The answer's task decodes it and renders the lab panel and the descriptions; the
+    // load chart comes at the next frame, which paints it (a 173 ms task at 4× CPU was
+    // both, in a trace of the load).
     let (mut m, first) = started();
     let fx = answer(&mut m, &first);
-    assert_eq!(
-        fx.draw.steady_part,
-        Some(0),
-        "the load chart in the answer's task"
-    );
-    assert!(!fx.draw.steady && fx.frame);
-    for (k, chart) in (1..4).enumerate() {
-        let fx = update(&mut m, Msg::Frame(16.0 * (k + 1) as f64));
-        assert_eq!(fx.draw.steady_part, Some(chart), "frame {k}");
+    assert!(fx.draw.steady_part.is_none() && !fx.draw.steady && fx.frame);
+    for chart in 0..4 {
+        let fx = update(&mut m, Msg::Frame(16.0 * (chart + 1) as f64));
+        assert_eq!(fx.draw.steady_part, Some(chart), "frame {chart}");
         assert!(!fx.draw.steady);
     }
     assert_eq!(

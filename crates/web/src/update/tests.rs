@@ -204,7 +204,11 @@ fn issue9_an_answer_that_is_not_the_newest_is_ignored() {
     // The pending (newest) request goes out instead, and its answer is drawn.
     let newest = only_solve(&fx);
     let fx = answer(&mut m, &newest);
-    assert_eq!(fx.draw.steady_part, Some(0), "the page's first answer");
+    assert_eq!(
+        (fx.draw.steady, m.after_steady.steady_part),
+        (false, Some(0)),
+        "the page's first answer: its load chart at the next frame"
+    );
     assert_eq!(m.curves_seq, 1);
     assert_eq!(m.scene.as_ref().unwrap().series.len(), 1);
 }
@@ -229,7 +233,11 @@ fn issue9_a_lost_worker_is_restarted_and_the_newest_request_resent() {
     let resent = only_solve(&ready(&mut m));
     assert_eq!(resent.id, first.id, "the newest request keeps its id");
     let fx = answer(&mut m, &resent);
-    assert_eq!(fx.draw.steady_part, Some(0), "the page's first answer");
+    assert_eq!(
+        (fx.draw.steady, m.after_steady.steady_part),
+        (false, Some(0)),
+        "the page's first answer: its load chart at the next frame"
+    );
     assert_eq!(m.curves_seq, 1);
 }
 
@@ -517,20 +525,19 @@ fn issue13_the_lab_and_the_pressure_map_are_drawn_a_frame_after_the_curves() {
     let (mut m, first) = started();
     let fx = answer(&mut m, &first);
     assert!(m.lab.is_some());
-    assert_eq!(
-        fx.draw.steady_part,
-        Some(0),
-        "the load chart is drawn at once"
+    assert!(
+        !fx.draw.steady && fx.draw.steady_part.is_none(),
+        "the load chart waits for the next frame"
     );
     assert!(
         !fx.draw.lab_frame && !fx.draw.dynstiff,
         "not the lab in the same task"
     );
     assert!(fx.frame, "a frame is asked for");
-    // Then one canvas a frame: the other three steady charts, the dynamic stiffness,
+    // Then one canvas a frame: the four steady charts, the dynamic stiffness,
     // the four step charts, the schematic, then the pressure map.
     let mut drawn = Vec::new();
-    for k in 0..12 {
+    for k in 0..13 {
         let fx = update(&mut m, Msg::Frame(50.0 + 40.0 * f64::from(k)));
         assert!(!fx.draw.steady, "without drawing the curves again");
         let d = fx.draw;
@@ -553,6 +560,7 @@ fn issue13_the_lab_and_the_pressure_map_are_drawn_a_frame_after_the_curves() {
         }
     }
     let expected = [
+        "steady 0",
         "steady 1",
         "steady 2",
         "steady 3",
