@@ -13,7 +13,9 @@
 // report says which.
 // Needs a release build in dist/ (trunk build --release) and Debian's chromium.
 //   node scripts/web-bench-drag.mjs [--port 8108] [--moves 40] [--throttle 1,4] [--dist dist]
-//        [--compressed] [--json bench-results/web-bench-drag.json]
+//        [--compressed] [--viewport 1280x900] [--json bench-results/web-bench-drag.json]
+// --viewport WxH: the window's size in CSS px (412x823: a phone, whose first screen
+// shows the load chart only).
 import { join } from 'node:path';
 import { arg, launchChromium, requireBuild, root, serve, stats, writeJson } from './bench-common.mjs';
 
@@ -23,6 +25,7 @@ const port = Number(arg('port', 8108));
 const moves = Number(arg('moves', 40));
 const throttles = String(arg('throttle', '1,4')).split(',').map(Number);
 const compressed = process.argv.includes('--compressed');
+const [vw, vh] = String(arg('viewport', '1280x900')).split('x').map(Number);
 const jsonOut = arg('json', join(root, 'bench-results', 'web-bench-drag.json'));
 
 requireBuild(dist, 'web-bench-drag');
@@ -154,7 +157,7 @@ const runs = [];
 try {
   for (const rate of throttles) {
     // No service worker: its install (the precache download) would run beside the drags.
-    const ctx = await browser.newContext({ viewport: { width: 1280, height: 900 }, serviceWorkers: 'block' });
+    const ctx = await browser.newContext({ viewport: { width: vw, height: vh }, serviceWorkers: 'block' });
     const page = await ctx.newPage();
     page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
     page.on('pageerror', (e) => errors.push(String(e)));
@@ -194,6 +197,7 @@ try {
     date: new Date().toISOString(),
     chromium: browser.version(),
     served: compressed ? 'scripts/serve-compressed.py' : 'python3 -m http.server',
+    viewport: { width: vw, height: vh },
     runs,
     console_errors: errors,
   };

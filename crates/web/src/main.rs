@@ -8,7 +8,10 @@
 #[cfg(target_arch = "wasm32")]
 fn main() {
     if web_sys::window().is_none() {
-        aeropad_worker::serve::run(aeropad_web::rehearsal::before_first_done);
+        aeropad_worker::serve::run(aeropad_worker::serve::Rehearsals {
+            after_ready: aeropad_web::rehearsal::after_ready,
+            before_first_done: aeropad_web::rehearsal::before_first_done,
+        });
         return;
     }
     if let Err(e) = aeropad_web::app::start() {

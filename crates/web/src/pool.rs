@@ -11,6 +11,9 @@ use aeropad_worker::protocol::{FromWorker, ToWorker};
 use wasm_bindgen::prelude::*;
 use web_sys::{MessageEvent, Worker, WorkerOptions, WorkerType};
 
+/// The start of a map worker's name (`WorkerOptions.name`): `aeropad-map-<member>`.
+pub const MEMBER_NAME_PREFIX: &str = "aeropad-map-";
+
 /// The members' workers.
 #[derive(Debug, Default)]
 pub struct Pool {
@@ -49,7 +52,7 @@ impl Pool {
         }
         let opts = WorkerOptions::new();
         opts.set_type(WorkerType::Module);
-        opts.set_name(&format!("aeropad-map-{member}"));
+        opts.set_name(&format!("{MEMBER_NAME_PREFIX}{member}"));
         let worker = Worker::new_with_options(&crate::link::worker_url(), &opts)?;
         let d1 = d.clone();
         listen(&worker, "message", move |ev: MessageEvent| {

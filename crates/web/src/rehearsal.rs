@@ -1,4 +1,4 @@
-//! The page's first answer, rehearsed in the model worker (issue 13).
+//! The page's start and first answer, rehearsed in the model worker (issue 13).
 //!
 //! V8 compiles a wasm function the first time it is called, on the thread that calls
 //! it. The page's first answer was the load's longest task at 4× CPU (`scripts/
@@ -10,6 +10,12 @@
 //! the page's backend type (its SVG side: the same chart code as the canvases, which
 //! are the other side). The page then finds the code compiled. The drawings are thrown
 //! away; nothing the page shows comes from here.
+//!
+//! The page's start is rehearsed too, earlier: the model worker starts with the page
+//! (`web/boot.js`), and just after it says `Ready` it runs the pure part of the start
+//! ([`rehearse_start`]) while the page is still building its elements. In seven traces
+//! each at 4× CPU the page's first task then compiled 107–149 functions (57–75 KB of
+//! body) instead of 227–258 (123–143 KB).
 
 use crate::draw::dress_scene;
 use crate::draw_lab;
@@ -21,6 +27,7 @@ use crate::state::PageState;
 use crate::ui::CHARTS;
 use crate::update::update;
 use aeropad_charts::{render_chart_svg_beside, render_svg_beside, StepKind};
+use aeropad_worker::js::{from_bytes, to_bytes};
 use aeropad_worker::protocol::{Curves, FromWorker, PROTOCOL_VERSION};
 
 /// The `L` side of the page's backend type ([`crate::draw::PageBackend`]): its canvas.
@@ -28,6 +35,38 @@ type CanvasSide = crate::canvas::BatchedCanvas;
 
 /// Size of the rehearsal's drawings \[px\] (what is compiled does not depend on it).
 const SIZE: (u32, u32) = (400, 330);
+
+/// Just after worker `name` said it is ready: the model worker (not a map worker)
+/// rehearses the page's start ([`rehearse_start`]). It starts with the page, which is
+/// then still building its elements, so the page's own start finds that code compiled;
+/// the page's first request comes after it.
+pub fn after_ready(name: &str) {
+    if !name.starts_with(crate::pool::MEMBER_NAME_PREFIX) {
+        rehearse_start();
+    }
+}
+
+/// The pure part of the page's start, on a default page: its link's state read and
+/// written, its model, its update of `Msg::Start` and of the worker's `Ready` (which
+/// asks for the first curves), the request encoded and the `Ready` decoded as the page
+/// does. Returns whether the update asked for the first curves.
+pub fn rehearse_start() -> bool {
+    let restored = PageState::from_query(crate::lesson::free_query(REHEARSAL_QUERY));
+    let mut m = Model::new(restored.state, false, Watchdog::default());
+    let _ = m.state.to_query();
+    update(&mut m, Msg::Start);
+    let ready = FromWorker::Ready {
+        protocol: PROTOCOL_VERSION,
+    };
+    let decoded = to_bytes(&ready).and_then(|bytes| from_bytes::<FromWorker>(&bytes));
+    let Ok(ready) = decoded else { return false };
+    let fx = from_worker(&mut m, ready);
+    let encoded = fx.post.iter().map(to_bytes).all(|b| b.is_ok());
+    encoded && fx.solves().next().is_some()
+}
+
+/// A link's query for [`rehearse_start`]: a number, an exponent and a preset read.
+const REHEARSAL_QUERY: &str = "?km=1.5e5&xn=-20&preset=fig7";
 
 /// The encoded first answer `answer` of the model worker, decoded as the page decodes it
 /// and [`rehearse`]d (called by `aeropad_worker::serve::run` before it posts it).
@@ -123,6 +162,11 @@ mod tests {
             Some(FromWorker::Done { curves, .. }) => curves,
             other => panic!("expected Done, got {other:?}"),
         }
+    }
+
+    #[test]
+    fn issue13_the_start_rehearsal_reaches_the_first_request() {
+        assert!(rehearse_start());
     }
 
     #[test]

@@ -11,12 +11,22 @@ use crate::protocol::{FromWorker, PROTOCOL_VERSION};
 use wasm_bindgen::prelude::*;
 use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
 
+/// What the site's module runs in the worker so that the page finds its code compiled
+/// (`aeropad_web::rehearsal`; the page and its workers share one module's code).
+#[derive(Debug, Clone, Copy)]
+pub struct Rehearsals {
+    /// Called once, with the worker's name, just after it has posted
+    /// [`FromWorker::Ready`] and before it handles any message: the page's start.
+    pub after_ready: fn(&str),
+    /// Called once, with this worker's first encoded [`FromWorker::Done`], just before
+    /// that answer is posted: the page's handling of it.
+    pub before_first_done: fn(&JsValue),
+}
+
 /// Serve the page from this worker: its name (`WorkerOptions.name`) selects the
-/// [`Config`]; the `onmessage` handler lives as long as the worker. `before_first_done`
-/// is called once, with this worker's first encoded [`FromWorker::Done`], just before
-/// that answer is posted: the site's module runs the page's handling of it there
-/// (`aeropad_web::rehearsal`), so that the code is compiled before the page needs it.
-pub fn run(before_first_done: fn(&JsValue)) {
+/// [`Config`]; the `onmessage` handler lives as long as the worker; `rehearsals` run
+/// the page's code here first ([`Rehearsals`]).
+pub fn run(rehearsals: Rehearsals) {
     // A panic aborts (panic = "abort": the wasm traps right after the hook). Log it to
     // the worker's console and tell the page, which restarts the worker.
     std::panic::set_hook(Box::new(|info| {
@@ -31,7 +41,7 @@ pub fn run(before_first_done: fn(&JsValue)) {
     let perf = scope.performance();
     let clock = move || perf.as_ref().map_or_else(js_sys::Date::now, |p| p.now());
     let reply_scope = scope.clone();
-    let mut first_done = Some(before_first_done);
+    let mut first_done = Some(rehearsals.before_first_done);
     let on_message = Closure::<dyn FnMut(MessageEvent)>::new(move |ev: MessageEvent| {
         let Some(reply) = answer(ev.data(), config, &clock) else {
             return;
@@ -58,4 +68,5 @@ pub fn run(before_first_done: fn(&JsValue)) {
     if let Err(e) = scope.post_message(&encode_answer(&ready)) {
         web_sys::console::error_2(&"aeropad-worker: cannot announce readiness".into(), &e);
     }
+    (rehearsals.after_ready)(&scope.name());
 }
