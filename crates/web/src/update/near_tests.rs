@@ -15,6 +15,15 @@ fn phone(m: &mut Model) {
     update(m, Msg::CanvasesSeen { near, far });
 }
 
+/// A phone's page whose first answer is drawn (the frames after it too).
+fn phone_after_first_answer() -> Model {
+    let (mut m, first) = started();
+    phone(&mut m);
+    let fx = answer(&mut m, &first);
+    frames(&mut m, fx, 40);
+    m
+}
+
 /// What `d` paints on screen: what it asks for, less what it skips.
 fn shown(d: &Draw) -> Canvases {
     painted(d).minus(d.skip)
@@ -61,10 +70,7 @@ fn issue13_a_phone_draws_only_the_load_chart_of_its_first_answer() {
 
 #[test]
 fn issue13_stale_canvases_that_come_near_are_drawn_one_a_frame() {
-    let (mut m, first) = started();
-    phone(&mut m);
-    let fx = answer(&mut m, &first);
-    frames(&mut m, fx, 40);
+    let mut m = phone_after_first_answer();
     // Scrolled down: the flow chart and the first two step charts come near.
     let near: Canvases = [Canvas::Steady(1), Canvas::Step(0), Canvas::Step(1)]
         .into_iter()
@@ -108,10 +114,7 @@ fn issue13_stale_canvases_that_come_near_are_drawn_one_a_frame() {
 
 #[test]
 fn issue13_a_drag_on_a_phone_redraws_only_the_near_steady_chart() {
-    let (mut m, first) = started();
-    phone(&mut m);
-    let fx = answer(&mut m, &first);
-    frames(&mut m, fx, 40);
+    let mut m = phone_after_first_answer();
     m.now_ms += 5000.0;
     let req = move_km(&mut m, 1.5e5);
     let fx = answer(&mut m, &req);
@@ -125,10 +128,7 @@ fn issue13_a_drag_on_a_phone_redraws_only_the_near_steady_chart() {
 
 #[test]
 fn issue13_a_canvas_that_leaves_before_its_frame_waits_until_it_is_back() {
-    let (mut m, first) = started();
-    phone(&mut m);
-    let fx = answer(&mut m, &first);
-    frames(&mut m, fx, 40);
+    let mut m = phone_after_first_answer();
     let flow: Canvases = [Canvas::Steady(1)].into_iter().collect();
     update(
         &mut m,
@@ -151,10 +151,7 @@ fn issue13_a_canvas_that_leaves_before_its_frame_waits_until_it_is_back() {
 
 #[test]
 fn issue13_printing_paints_every_stale_canvas_at_once() {
-    let (mut m, first) = started();
-    phone(&mut m);
-    let fx = answer(&mut m, &first);
-    frames(&mut m, fx, 40);
+    let mut m = phone_after_first_answer();
     let fx = update(&mut m, Msg::Print);
     let d = fx.draw;
     assert!(d.steady && d.lab_frame && d.dynstiff && d.schematic && d.pressure);
