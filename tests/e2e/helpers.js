@@ -63,8 +63,9 @@ export async function showCanvas(page, id) {
 }
 
 /**
- * Sample a canvas (brought near the screen first: `showCanvas`): backing size, CSS size, how many pixels differ from the corner
- * (background) colour, and how many distinct colours there are (4-bit per channel).
+ * Sample a canvas (brought near the screen first: `showCanvas`): backing size, CSS size,
+ * how many pixels differ from the corner (background) colour, and how many distinct
+ * colours there are (4-bit per channel).
  */
 export async function sampleCanvas(page, id) {
   await showCanvas(page, id);

@@ -70,17 +70,21 @@ impl Dispatcher {
             },
             Err(_) => Err(JsValue::from_str("the page is busy")),
         };
-        if let Some(msg) = self.0.queue.borrow_mut().pop_front() {
-            self.send(msg);
-        }
+        self.drain();
         out
     }
 
     /// Handle `msg` now, or right after the message being handled.
     pub fn send(&self, msg: Msg) {
         self.0.queue.borrow_mut().push_back(msg);
+        self.drain();
+    }
+
+    /// Handle the queued messages in order, unless the page is borrowed (then its
+    /// borrower drains them).
+    fn drain(&self) {
         let Ok(mut page) = self.0.page.try_borrow_mut() else {
-            return; // the outer send drains the queue
+            return;
         };
         loop {
             let next = self.0.queue.borrow_mut().pop_front();

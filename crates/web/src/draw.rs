@@ -81,13 +81,12 @@ fn mark_stale(ui: &Ui, m: &mut Model) {
     }
     for c in Canvas::all() {
         if stale.contains(c) != shown.contains(c) {
-            if let Some(el) = ui.doc.get_element_by_id(c.id()) {
-                let _ = if stale.contains(c) {
-                    el.set_attribute("data-stale", "")
-                } else {
-                    el.remove_attribute("data-stale")
-                };
-            }
+            let el = ui.canvas(c);
+            let _ = if stale.contains(c) {
+                el.set_attribute("data-stale", "")
+            } else {
+                el.remove_attribute("data-stale")
+            };
         }
     }
     m.stale_marked = stale;

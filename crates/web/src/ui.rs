@@ -210,6 +210,18 @@ pub struct PressureUi {
 }
 
 impl Ui {
+    /// The element of canvas `c` (one drawn only near the screen: [`crate::near`]).
+    pub fn canvas(&self, c: crate::near::Canvas) -> &HtmlCanvasElement {
+        use crate::near::Canvas;
+        match c {
+            Canvas::Steady(i) => &self.charts.canvases[i],
+            Canvas::Step(i) => &self.lab.step_canvases[i],
+            Canvas::Dynstiff => &self.lab.dynstiff,
+            Canvas::Schematic => &self.lab.schematic,
+            Canvas::Pressure => &self.pressure.canvas,
+        }
+    }
+
     /// Look up the skeleton, the parameter controls included.
     pub fn build(doc: &Document) -> JsResult<Ui> {
         let body = doc

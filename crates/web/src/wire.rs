@@ -243,9 +243,7 @@ fn canvas_nearness(ui: &Ui, d: &Dispatcher) -> JsResult<()> {
     )?;
     on_change.forget();
     for c in Canvas::all() {
-        if let Some(el) = ui.doc.get_element_by_id(c.id()) {
-            observer.observe(&el);
-        }
+        observer.observe(ui.canvas(c));
     }
     Ok(())
 }
