@@ -85,6 +85,24 @@ test.describe('phone, canvases far below', () => {
   const LAB = ['chart-step-gap', 'chart-step-p1', 'chart-step-x', 'chart-step-flow', 'schematic', 'chart-dynstiff'];
   const stale = (page) => page.evaluate(() =>
     [...document.querySelectorAll('canvas[data-stale]')].map((c) => c.id).sort());
+  // In the page: print (`beforeprint`) and read the canvases in the same task, as the
+  // browser prints the page once the handlers return. Which chart canvases are stale,
+  // and which are laid out but blank (the design map draws on its own; the pressure map
+  // is blank until its first field arrives: `data-field-seq` 0).
+  const printNow = () => {
+    window.dispatchEvent(new Event('beforeprint'));
+    const blank = (c) => {
+      const px = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      for (let i = 3; i < px.length; i += 4) if (px[i] !== 0) return false;
+      return true;
+    };
+    const canvases = [...document.querySelectorAll('canvas:not(#chart-map)')];
+    return {
+      stale: canvases.filter((c) => c.hasAttribute('data-stale')).map((c) => c.id),
+      blank: canvases.filter((c) => c.id !== 'chart-pressure' || c.dataset.fieldSeq !== '0')
+        .filter((c) => c.width > 0 && c.getClientRects().length > 0 && blank(c)).map((c) => c.id),
+    };
+  };
 
   test('issue13_a_canvas_far_below_is_drawn_when_it_comes_near', async ({ page }) => {
     await openApp(page, '/');
@@ -115,8 +133,24 @@ test.describe('phone, canvases far below', () => {
     await openApp(page, '/');
     await waitIdle(page);
     await expect.poll(async () => (await stale(page)).length).toBeGreaterThan(4);
-    await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
-    expect(await stale(page)).toEqual([]);
+    expect(await page.evaluate(printNow)).toEqual({ stale: [], blank: [] });
+  });
+
+  test('issue13_printing_at_the_first_answer_paints_what_is_left_for_later_frames', async ({ page }) => {
+    // Printed in the task that shows the first answer, while the lab's canvases still
+    // wait for their frames: they are painted too, not left blank.
+    await page.addInitScript(`(${(print) => {
+      const watch = new MutationObserver(() => {
+        if (document.body.dataset.curvesSeq === '1') {
+          watch.disconnect();
+          window.__printed = print();
+        }
+      });
+      document.addEventListener('DOMContentLoaded', () =>
+        watch.observe(document.body, { attributes: true, attributeFilter: ['data-curves-seq'] }));
+    }})(${printNow})`);
+    await openApp(page, '/');
+    await expect.poll(() => page.evaluate(() => window.__printed)).toEqual({ stale: [], blank: [] });
   });
 });
 

@@ -193,11 +193,13 @@ pub fn next_due(n: &mut Nearness) -> Option<Canvas> {
     Some(c)
 }
 
-/// Printing: every stale canvas is painted now (the page prints as it is laid out,
-/// near or not).
-pub fn print_all(n: &Nearness) -> Draw {
+/// Printing: every stale canvas is painted now, and every canvas a redraw left for the
+/// next frames (`pending`, emptied: the page prints as it is laid out at `beforeprint`,
+/// and a part drawn at a later frame would be drawn far, so stale again).
+pub fn print_all(n: &Nearness, pending: &mut Draw) -> Draw {
+    let left = std::mem::take(pending);
     let mut d = Draw::default();
-    for c in n.stale.iter() {
+    for c in n.stale.union(painted(&left)).iter() {
         match c {
             Canvas::Steady(_) => d.steady = true,
             Canvas::Step(_) => d.lab_frame = true,

@@ -87,7 +87,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         | Msg::Frame(_)
         | Msg::LabOnScreen(_)
         | Msg::CanvasesSeen { .. } => charts::charts(m, msg, &mut fx),
-        Msg::Print => fx.draw = crate::near::print_all(&m.near),
+        Msg::Print => fx.draw = crate::near::print_all(&m.near, &mut m.after_steady),
         Msg::PressurePointer(at) => pressure::pointer(m, &mut fx, at),
         Msg::UrlDue => {
             m.url_settle.fired(m.now_ms);

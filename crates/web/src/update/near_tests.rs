@@ -160,6 +160,25 @@ fn issue13_printing_paints_every_stale_canvas_at_once() {
 }
 
 #[test]
+fn issue13_printing_paints_what_a_redraw_left_for_later_frames() {
+    // A phone's first answer, printed before its frames have drawn the rest (the e2e
+    // test of printing once found the schematic stale: it was drawn, far, a frame after
+    // `beforeprint` had painted the stale canvases).
+    let (mut m, first) = started();
+    phone(&mut m);
+    answer(&mut m, &first);
+    assert!(m.after_steady.any(), "parts are left for the next frames");
+    let d = update(&mut m, Msg::Print).draw;
+    assert!(d.steady && d.lab_frame && d.dynstiff && d.schematic && d.pressure);
+    assert!(d.skip.is_empty() && m.near.stale.is_empty());
+    assert!(
+        !left(&m),
+        "nothing is left to be drawn far at a later frame"
+    );
+    assert_eq!(m.curves_seq, 1, "the same answer, drawn whole");
+}
+
+#[test]
 fn issue13_until_the_observer_speaks_every_canvas_is_near() {
     let (mut m, first) = started();
     let fx = answer(&mut m, &first);
