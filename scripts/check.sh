@@ -9,8 +9,8 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh --browser
 export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
 export CHROMEDRIVER=/usr/bin/chromedriver
-# One pass over everything: no incremental cache (it doubled target/debug's size), unless
-# the caller asks for one (CARGO_INCREMENTAL=1 bash scripts/check.sh).
+# One pass over everything: no incremental cache (1.0 GB of target/debug in a check run),
+# unless the caller asks for one (CARGO_INCREMENTAL=1 bash scripts/check.sh).
 export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 
 step() { printf '\n=== %s\n' "$*"; }
