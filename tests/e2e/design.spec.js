@@ -16,7 +16,7 @@ async function mapComplete(page) {
 const km = (page) => page.locator('#km-num').inputValue();
 const xn = (page) => page.locator('#xn-num').inputValue();
 
-test('issue10_the_map_draws_refines_to_100_percent_and_a_click_sets_km_xn_and_the_url', async ({ page }) => {
+test('the_map_draws_refines_to_100_percent_and_a_click_sets_km_xn_and_the_url', async ({ page }) => {
   const errors = watchErrors(page);
   await openApp(page, '/');
   await expect(page.locator('#map-figure')).toBeHidden();
@@ -42,7 +42,7 @@ test('issue10_the_map_draws_refines_to_100_percent_and_a_click_sets_km_xn_and_th
   expect(errors).toEqual([]);
 });
 
-test('issue10_arrow_keys_move_the_cursor_and_enter_sets_the_sliders', async ({ page }) => {
+test('arrow_keys_move_the_cursor_and_enter_sets_the_sliders', async ({ page }) => {
   await openApp(page, '/?map=1');
   await mapComplete(page);
   const km0 = await km(page);
@@ -55,7 +55,7 @@ test('issue10_arrow_keys_move_the_cursor_and_enter_sets_the_sliders', async ({ p
   await expect.poll(() => km(page)).not.toBe(km0);
 });
 
-test('issue10_the_design_button_sets_the_sliders_and_fills_the_result', async ({ page }) => {
+test('the_design_button_sets_the_sliders_and_fills_the_result', async ({ page }) => {
   const errors = watchErrors(page);
   await openApp(page, '/');
   await waitIdle(page);
@@ -79,7 +79,7 @@ for (const [name, field, value, names] of [
   ['tolerance_not_a_number', 'design-tol', '', 'tolerance'],
   ['hi_above_any_load', 'design-hi', '100000', 'F_hi'],
 ]) {
-  test(`issue10_a_bad_design_input_${name}_shows_the_alert_and_changes_nothing`, async ({ page }) => {
+  test(`a_bad_design_input_${name}_shows_the_alert_and_changes_nothing`, async ({ page }) => {
     await openApp(page, '/');
     await waitIdle(page);
     const [km0, xn0, url0] = [await km(page), await xn(page), page.url()];
@@ -94,7 +94,7 @@ for (const [name, field, value, names] of [
   });
 }
 
-test('issue10_a_curve_slider_moved_while_the_map_computes_still_redraws_the_curves', async ({ page }) => {
+test('a_curve_slider_moved_while_the_map_computes_still_redraws_the_curves', async ({ page }) => {
   await openApp(page, '/?map=1');
   await waitIdle(page);
   const progress = page.locator('#map-progress');
@@ -112,7 +112,7 @@ test('issue10_a_curve_slider_moved_while_the_map_computes_still_redraws_the_curv
   await mapComplete(page);
 });
 
-test('issue10_a_link_restores_the_map_and_the_design_range', async ({ page }) => {
+test('a_link_restores_the_map_and_the_design_range', async ({ page }) => {
   await openApp(page, '/?map=1&dlo=100&dhi=200&dtol=0.5');
   await expect(page.locator('#map-show')).toBeChecked();
   await expect(page.locator('#map-figure')).toBeVisible();

@@ -28,7 +28,7 @@ async function openWithoutWasm(page, path) {
 const backgrounds = (page) => page.evaluate(() =>
   [...document.querySelectorAll('.plot[data-preview]')].map((p) => getComputedStyle(p).backgroundImage));
 
-test('issue13_a_first_visit_shows_the_controls_and_the_default_charts_before_the_wasm', async ({ page }) => {
+test('a_first_visit_shows_the_controls_and_the_default_charts_before_the_wasm', async ({ page }) => {
   const previews = await openWithoutWasm(page, '/');
   await expect(page.locator('#km')).toHaveValue('180000');
   await expect(page.locator('#xn-num')).toHaveValue('-20');
@@ -54,7 +54,7 @@ test('issue13_a_first_visit_shows_the_controls_and_the_default_charts_before_the
   await expect(page.locator('#charts')).toHaveAttribute('aria-busy', 'true');
 });
 
-test('issue13_a_link_with_a_query_fetches_no_preview', async ({ page }) => {
+test('a_link_with_a_query_fetches_no_preview', async ({ page }) => {
   const previews = await openWithoutWasm(page, '/?km=150000');
   await expect(page.locator('#km')).toBeAttached();
   await page.waitForTimeout(500);
@@ -64,7 +64,7 @@ test('issue13_a_link_with_a_query_fetches_no_preview', async ({ page }) => {
 
 test.describe('phone, dark', () => {
   test.use({ viewport: { width: 390, height: 844 }, colorScheme: 'dark' });
-  test('issue13_a_phone_gets_the_flatter_load_preview_and_dark_ones_in_the_dark', async ({ page }) => {
+  test('a_phone_gets_the_flatter_load_preview_and_dark_ones_in_the_dark', async ({ page }) => {
     const previews = await openWithoutWasm(page, '/');
     await expect.poll(() => previews.length).toBe(1);
     expect(previews[0][0]).toBe('load-phone-dark.svg');
@@ -105,7 +105,7 @@ test.describe('phone, canvases far below', () => {
     };
   };
 
-  test('issue13_a_canvas_far_below_is_drawn_when_it_comes_near', async ({ page }) => {
+  test('a_canvas_far_below_is_drawn_when_it_comes_near', async ({ page }) => {
     await openApp(page, '/');
     await waitIdle(page);
     // The first screen shows the load chart; the charts more than half a screen
@@ -135,7 +135,7 @@ test.describe('phone, canvases far below', () => {
   const skipped = (page, id) => page.evaluate((i) =>
     !document.getElementById(i).checkVisibility({ contentVisibilityAuto: true }), id);
 
-  test('issue13_the_panels_below_are_laid_out_when_near_and_drawn_at_their_size', async ({ page }) => {
+  test('the_panels_below_are_laid_out_when_near_and_drawn_at_their_size', async ({ page }) => {
     await page.addInitScript(() => {
       window.__shifts = [];
       new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__shifts.push(e.value); })
@@ -158,7 +158,7 @@ test.describe('phone, canvases far below', () => {
     expect(await page.evaluate(() => window.__shifts.reduce((a, b) => a + b, 0))).toBeLessThan(0.01);
   });
 
-  test('issue13_a_printed_page_lays_out_every_panel', async ({ page }) => {
+  test('a_printed_page_lays_out_every_panel', async ({ page }) => {
     await openApp(page, '/');
     await waitIdle(page);
     expect(await skipped(page, 'chart-dynstiff')).toBe(true);
@@ -166,14 +166,14 @@ test.describe('phone, canvases far below', () => {
     await expect.poll(() => skipped(page, 'chart-dynstiff')).toBe(false);
   });
 
-  test('issue13_printing_paints_every_canvas', async ({ page }) => {
+  test('printing_paints_every_canvas', async ({ page }) => {
     await openApp(page, '/');
     await waitIdle(page);
     await expect.poll(async () => (await stale(page)).length).toBeGreaterThan(4);
     expect(await page.evaluate(printNow)).toEqual({ stale: [], blank: [] });
   });
 
-  test('issue13_printing_at_the_first_answer_paints_what_is_left_for_later_frames', async ({ page }) => {
+  test('printing_at_the_first_answer_paints_what_is_left_for_later_frames', async ({ page }) => {
     // Printed in the task that shows the first answer, while the lab's canvases still
     // wait for their frames: they are painted too, not left blank.
     await page.addInitScript(`(${(print) => {
@@ -191,7 +191,7 @@ test.describe('phone, canvases far below', () => {
   });
 });
 
-test('issue13_the_drawn_canvases_cover_their_previews', async ({ page }) => {
+test('the_drawn_canvases_cover_their_previews', async ({ page }) => {
   await openApp(page, '/');
   await waitIdle(page);
   // Every pixel of a drawn chart is opaque: nothing of the preview behind shows through.
@@ -240,7 +240,7 @@ async function serveInTwoParts() {
 const firstPaintAt = (page) => page.evaluate(() =>
   performance.timeOrigin + performance.getEntriesByName('first-contentful-paint')[0].startTime);
 
-test('issue13_nothing_moves_while_the_page_arrives', async ({ page }) => {
+test('nothing_moves_while_the_page_arrives', async ({ page }) => {
   // A phone: the load chart comes first on screen but after the controls in the file.
   // Before, a paint of the first part showed the controls at the top, and the chart
   // pushed them down by its height when the rest arrived (a shift of 0.43).
@@ -262,7 +262,7 @@ test('issue13_nothing_moves_while_the_page_arrives', async ({ page }) => {
   }
 });
 
-test('issue13_a_wide_screen_paints_before_the_charts_part_of_the_file_arrives', async ({ page }) => {
+test('a_wide_screen_paints_before_the_charts_part_of_the_file_arrives', async ({ page }) => {
   // Beside or below the controls, the charts move nothing when they arrive: only a
   // phone holds its first paint for them (index.html's `<link rel="expect" media>`).
   const server = await serveInTwoParts();

@@ -12,7 +12,7 @@ import { expectChartsDrawn, openApp, waitIdle, waitForRender } from './helpers.j
 
 const stepT = (page) => page.locator('#lab').getAttribute('data-step-t').then(Number);
 
-test('issue13_the_step_animation_stands_still_while_the_lab_is_off_screen', async ({ page }) => {
+test('the_step_animation_stands_still_while_the_lab_is_off_screen', async ({ page }) => {
   await openApp(page, '/?preset=fig11&load=120&step=-20');
   await waitIdle(page);
   await page.locator('#lab').scrollIntoViewIfNeeded();
@@ -34,7 +34,7 @@ test('issue13_the_step_animation_stands_still_while_the_lab_is_off_screen', asyn
   await expect.poll(() => stepT(page)).toBeGreaterThan(stopped);
 });
 
-test('issue13_the_model_worker_boot_js_started_is_the_one_the_page_uses', async ({ page }) => {
+test('the_model_worker_boot_js_started_is_the_one_the_page_uses', async ({ page }) => {
   // web/boot.js starts the model worker before the page's wasm; the page adopts it as
   // worker number 1 instead of starting a second one.
   const workers = [];
@@ -65,7 +65,7 @@ test('issue13_the_model_worker_boot_js_started_is_the_one_the_page_uses', async 
   await expect.poll(async () => Number(await page.locator('body').getAttribute('data-curves-seq'))).toBeGreaterThan(seq);
 });
 
-test('issue13_the_page_and_its_workers_run_one_wasm_file', async ({ page }) => {
+test('the_page_and_its_workers_run_one_wasm_file', async ({ page }) => {
   // One module for the page and its workers: every wasm request, the page's and the
   // workers', is for the file the boot tag names, and the workers start from the loader
   // with the boot tag's glue and wasm in its query.
@@ -87,7 +87,7 @@ test('issue13_the_page_and_its_workers_run_one_wasm_file', async ({ page }) => {
   expect(query.get('js')).toBe(boot.js);
 });
 
-test('issue13_the_worker_loader_runs_only_files_beside_it', async ({ page }) => {
+test('the_worker_loader_runs_only_files_beside_it', async ({ page }) => {
   await openApp(page, '/');
   const outcome = (query) => page.evaluate((q) => new Promise((resolve) => {
     const w = new Worker(`./aeropad-worker_loader.js${q}`, { type: 'module', name: 'aeropad-model' });
@@ -108,7 +108,7 @@ test('issue13_the_worker_loader_runs_only_files_beside_it', async ({ page }) => 
   }
 });
 
-test('issue13_a_redraw_strokes_its_paths_in_batches_and_sets_the_font_only_when_it_changes', async ({ page }) => {
+test('a_redraw_strokes_its_paths_in_batches_and_sets_the_font_only_when_it_changes', async ({ page }) => {
   // Count the canvas calls of one hover redraw of the four steady charts.
   await page.addInitScript(() => {
     window.__calls = {};
@@ -139,7 +139,7 @@ test('issue13_a_redraw_strokes_its_paths_in_batches_and_sets_the_font_only_when_
   await expectChartsDrawn(page);
 });
 
-test('issue13_a_redraw_hands_the_canvas_the_strings_it_made_before', async ({ page }) => {
+test('a_redraw_hands_the_canvas_the_strings_it_made_before', async ({ page }) => {
   // A label, font or colour drawn before goes to the canvas as the JS string kept from
   // then: a redraw decodes none of them from the wasm's memory again.
   await page.addInitScript(() => {
@@ -189,7 +189,7 @@ test('issue13_a_redraw_hands_the_canvas_the_strings_it_made_before', async ({ pa
   await expectChartsDrawn(page);
 });
 
-test('issue13_a_drag_sizes_its_canvases_without_reading_layout', async ({ page }) => {
+test('a_drag_sizes_its_canvases_without_reading_layout', async ({ page }) => {
   // Each canvas's CSS size is its resize observer's last report: a drag move's redraw
   // calls no getBoundingClientRect on a canvas (each was a forced layout).
   await page.addInitScript(() => {
@@ -220,7 +220,7 @@ test('issue13_a_drag_sizes_its_canvases_without_reading_layout', async ({ page }
 test.describe('issue13 service worker', () => {
   test.use({ serviceWorkers: 'allow' });
 
-  test('issue13_the_service_worker_is_registered_after_the_first_answer_is_drawn', async ({ page }) => {
+  test('the_service_worker_is_registered_after_the_first_answer_is_drawn', async ({ page }) => {
     // Its install downloads every built file again: not while the page starts.
     await page.addInitScript(() => {
       window.__marks = {};

@@ -12,7 +12,7 @@ async function expectNoAlert(page) {
   await expect(alerts).toHaveCount(0);
 }
 
-test('issue12_fig11_at_120N_marks_the_clipped_stiffness_with_minus_97', async ({ page }) => {
+test('fig11_at_120N_marks_the_clipped_stiffness_with_minus_97', async ({ page }) => {
   const errors = watchErrors(page);
   await openApp(page, '/?preset=fig11&load=120');
   await waitIdle(page);
@@ -25,7 +25,7 @@ test('issue12_fig11_at_120N_marks_the_clipped_stiffness_with_minus_97', async ({
   expect(errors).toEqual([]);
 });
 
-// The kinds of set the random sweep used to refuse (crates/model/tests/issue12.rs).
+// The kinds of set the random sweep used to refuse (crates/model/tests/every_parameter_set_gives_a_curve.rs).
 const SETS = {
   'soft large membrane':
     'ps=0.242689&pa=97.8012&r=137.488&temp=293.403&mu=6.72472&kt=0.999012&bc=0.10744' +
@@ -37,7 +37,7 @@ const SETS = {
 };
 
 for (const [name, query] of Object.entries(SETS)) {
-  test(`issue12_${name.replaceAll(' ', '_')}_draws_a_curve_or_the_sentence`, async ({ page }) => {
+  test(`${name.replaceAll(' ', '_')}_draws_a_curve_or_the_sentence`, async ({ page }) => {
     const errors = watchErrors(page);
     await openApp(page, `/?${query}`);
     await waitIdle(page);

@@ -54,7 +54,7 @@ mod tests {
     }
 
     #[test]
-    fn issue12_clipped_operating_point_is_labelled_with_its_true_value() {
+    fn clipped_operating_point_is_labelled_with_its_true_value() {
         let s = scene(-97.0);
         let (_, layout) = render_svg_layout(ChartKind::Stiffness, &s, 640, 400).unwrap();
         assert!(layout.y.min > -97.0, "the axis does not reach the value");
@@ -62,7 +62,7 @@ mod tests {
     }
 
     #[test]
-    fn issue12_a_marker_inside_the_axes_is_not_listed() {
+    fn a_marker_inside_the_axes_is_not_listed() {
         let s = scene(-20.0);
         let (_, layout) = render_svg_layout(ChartKind::Stiffness, &s, 640, 400).unwrap();
         assert!(clipped_labels(ChartKind::Stiffness, &s, &layout).is_empty());

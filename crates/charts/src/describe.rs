@@ -260,7 +260,7 @@ mod tests {
     }
 
     #[test]
-    fn issue15_load_description_names_the_zones_and_the_maximum() {
+    fn load_description_names_the_zones_and_the_maximum() {
         assert_eq!(
             describe(ChartKind::Load, &scene()),
             "Load capacity: by-pass above 10.9 µm, regulation from 10.9 to 8.2 µm with \
@@ -270,7 +270,7 @@ mod tests {
     }
 
     #[test]
-    fn issue15_other_descriptions_give_their_numbers() {
+    fn other_descriptions_give_their_numbers() {
         let sc = scene();
         // Flow is 0.5 Nl/min per µm of gap in the constructed points.
         assert_eq!(
@@ -292,7 +292,7 @@ mod tests {
     }
 
     #[test]
-    fn issue15_description_follows_the_window_and_a_valve_that_never_regulates() {
+    fn description_follows_the_window_and_a_valve_that_never_regulates() {
         let mut sc = scene();
         sc.h_range_um = (9.5, 40.0);
         assert!(describe(ChartKind::Load, &sc).ends_with("maximum load 280 N at 10.2 µm"));
@@ -311,7 +311,7 @@ mod tests {
     }
 
     #[test]
-    fn issue15_table_lists_the_plotted_points_in_display_units() {
+    fn table_lists_the_plotted_points_in_display_units() {
         let mut sc = scene();
         let t = table(ChartKind::Load, &sc);
         assert_eq!(t.caption, "Load capacity F vs gap h");

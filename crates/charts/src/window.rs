@@ -108,7 +108,7 @@ mod tests {
     }
 
     #[test]
-    fn issue12_the_window_keeps_the_paper_unless_the_curve_lies_beyond_it() {
+    fn the_window_keeps_the_paper_unless_the_curve_lies_beyond_it() {
         use Zone::{Bypass, Regulation, Saturation};
         // (what, the window, one curve's points)
         #[rustfmt::skip]

@@ -30,7 +30,7 @@ fn horizontal_lines_at(svg: &str, color: &str, y: i32) -> usize {
 }
 
 #[test]
-fn issue10_the_load_chart_marks_the_design_range_with_a_label_and_two_lines() {
+fn the_load_chart_marks_the_design_range_with_a_label_and_two_lines() {
     let sc = scene(Some((150.0, 250.0)));
     let (svg, layout) = render_svg_layout(ChartKind::Load, &sc, W, H).expect("render");
     let all = texts(&svg);
@@ -49,7 +49,7 @@ fn issue10_the_load_chart_marks_the_design_range_with_a_label_and_two_lines() {
 }
 
 #[test]
-fn issue10_no_range_or_an_empty_range_marks_nothing_and_other_charts_never() {
+fn no_range_or_an_empty_range_marks_nothing_and_other_charts_never() {
     let (plain, _) = render_svg_layout(ChartKind::Load, &scene(None), W, H).expect("render");
     let (empty, _) =
         render_svg_layout(ChartKind::Load, &scene(Some((250.0, 150.0))), W, H).expect("render");

@@ -51,7 +51,7 @@ fn fill_of(tag: &str) -> Option<String> {
 }
 
 #[test]
-fn issue10_map_draws_cells_legend_and_colour_bar() {
+fn map_draws_cells_legend_and_colour_bar() {
     let (svg, layout) = render_chart_svg(&scene(), 640, 480).expect("drawn");
     let t = texts(&svg);
     for label in [
@@ -97,7 +97,7 @@ fn issue10_map_draws_cells_legend_and_colour_bar() {
 }
 
 #[test]
-fn issue10_pick_maps_pixels_to_cells_and_back() {
+fn pick_maps_pixels_to_cells_and_back() {
     let (_, layout) = render_chart_svg(&scene(), 640, 480).unwrap();
     for (i, j) in [(0, 0), (3, 5), (7, 7)] {
         let (l, t, r, b) = layout.cell_rect(i, j);

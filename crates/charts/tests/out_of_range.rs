@@ -45,7 +45,7 @@ fn scene(curve: SteadyCurve, operating: Option<CurvePoint>) -> Scene {
 }
 
 #[test]
-fn issue12_fig11_at_120_n_stiffness_marker_is_at_the_edge_with_an_arrow_and_minus_97() {
+fn fig11_at_120_n_stiffness_marker_is_at_the_edge_with_an_arrow_and_minus_97() {
     let (curve, op) = fig11_at_120_n();
     let k = op.stiffness * 1e-6;
     assert_eq!(
@@ -72,7 +72,7 @@ fn issue12_fig11_at_120_n_stiffness_marker_is_at_the_edge_with_an_arrow_and_minu
 }
 
 #[test]
-fn issue12_hover_marker_beyond_the_gap_window_points_right_with_its_gap() {
+fn hover_marker_beyond_the_gap_window_points_right_with_its_gap() {
     let (curve, op) = fig11_at_120_n();
     let mut wide = op;
     wide.h = 52.4e-6;
@@ -132,7 +132,7 @@ fn inside(layout: &Layout, (x, y): (i32, i32)) -> bool {
 }
 
 #[test]
-fn issue12_a_curve_beyond_the_axis_leaves_the_plot_at_the_edge() {
+fn a_curve_beyond_the_axis_leaves_the_plot_at_the_edge() {
     let sc = spiky();
     let (svg, layout) = render_svg_layout(ChartKind::Stiffness, &sc, W, H).expect("render");
     // The spike does not set the axis: it is far above its top.

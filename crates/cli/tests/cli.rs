@@ -467,7 +467,7 @@ fn keys_prints_every_key_with_unit_default_and_range() {
 /// Issue 12: a degenerate curve still prints its CSV, with the model's sentence on
 /// stderr; an ordinary curve (the default) prints nothing there.
 #[test]
-fn issue12_curve_note_goes_to_stderr() {
+fn curve_note_goes_to_stderr() {
     let (csv, err) = ok_out(&["curve", "--xn", "-200"]);
     assert!(
         csv.starts_with(HEADER),

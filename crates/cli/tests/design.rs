@@ -5,7 +5,7 @@ mod common;
 use common::{bad, ok, Csv};
 
 #[test]
-fn issue10_design_prints_the_json_fields() {
+fn design_prints_the_json_fields() {
     let out = ok(&["design", "--load-min", "150", "--load-max", "250"]);
     let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
     for field in [
@@ -38,7 +38,7 @@ fn issue10_design_prints_the_json_fields() {
 }
 
 #[test]
-fn issue10_design_tolerance_decides_meets_tolerance() {
+fn design_tolerance_decides_meets_tolerance() {
     let tight = ok(&[
         "design",
         "--load-min",
@@ -53,7 +53,7 @@ fn issue10_design_tolerance_decides_meets_tolerance() {
 }
 
 #[test]
-fn issue10_design_impossible_inputs_name_the_flag() {
+fn design_impossible_inputs_name_the_flag() {
     // (--load-min, --load-max, further arguments, the flag the line must name)
     let cases: [(&str, &str, &[&str], &str); 6] = [
         ("250", "150", &[], "--load-min"),
@@ -72,7 +72,7 @@ fn issue10_design_impossible_inputs_name_the_flag() {
 }
 
 #[test]
-fn issue10_map_csv_has_the_columns_and_one_row_per_cell() {
+fn map_csv_has_the_columns_and_one_row_per_cell() {
     // The columns the README promises, in its words.
     const DOCUMENTED: &str = "km_n_per_m,xn_um,class,band_n,band_lo_n,band_hi_n,band_h_um";
     assert!(include_str!("../../../README.md").contains(DOCUMENTED));

@@ -69,7 +69,7 @@ impl Library {
     /// The lessons of [`BUILTIN`], as the build script compiled them: their postcard
     /// bytes (`build.rs`) decoded and checked as [`parse_lesson`] checks a file. Equal to
     /// [`Library::from_files`] of [`BUILTIN`] (test
-    /// `issue13_the_compiled_lessons_are_the_json_files`), without a JSON parser.
+    /// `the_compiled_lessons_are_the_json_files`), without a JSON parser.
     pub fn builtin() -> Result<Self, LessonError> {
         let files: Vec<(String, Lesson)> =
             postcard::from_bytes(COMPILED).map_err(|e| LessonError::Parse {

@@ -84,7 +84,7 @@ fn the_lessons_directory_is_exactly_the_builtin_list() {
 }
 
 #[test]
-fn issue13_the_compiled_lessons_are_the_json_files() {
+fn the_compiled_lessons_are_the_json_files() {
     // build.rs compiles schema::BUILTIN_FILES to postcard bytes for the page; the JSON
     // files, read and checked here, are what they must decode to, in the same order.
     let files: Vec<&str> = BUILTIN.iter().map(|(f, _)| *f).collect();
@@ -115,7 +115,7 @@ fn the_teachers_readme_documents_every_quantity() {
 /// The issue's own example: fig11 at 120 N, "−97 N/µm: the valve's share −103
 /// outweighs the pad's +6" — and the same numbers straight from the model.
 #[test]
-fn issue14_fig11_at_120_n_renders_the_models_stiffness() {
+fn fig11_at_120_n_renders_the_models_stiffness() {
     let state: StepState = serde_json::from_str(r#"{"preset":"fig11","load_n":120}"#).unwrap();
     let t = Template::parse(
         "at {load_n:0} N the stiffness is {k_n_per_um:0} N/µm: the valve's share \

@@ -190,7 +190,7 @@ mod tests {
     }
 
     #[test]
-    fn issue9_unconverged_cd_is_a_typed_error() {
+    fn unconverged_cd_is_a_typed_error() {
         let iso = Iso {
             kc: 1e-3,
             bc: 0.528,

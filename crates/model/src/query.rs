@@ -268,7 +268,7 @@ mod tests {
     /// Fuzz finding (issue 6): a cross-field rule broken by the *other* key of the pair
     /// reset everything to defaults and reported the rule 20 times.
     #[test]
-    fn issue6_cross_rule_names_the_given_key_and_keeps_the_rest() {
+    fn cross_rule_names_the_given_key_and_keeps_the_rest() {
         let r = parse_query("km=250000&pad_a=20", &[]);
         assert_eq!(r.errors.len(), 1, "{:?}", r.errors);
         assert_eq!(r.errors[0].key(), "pad_a");
@@ -278,7 +278,7 @@ mod tests {
 
     /// Fuzz finding (issue 6): encoding must be a fixed point after one round trip.
     #[test]
-    fn issue6_encoding_is_stable_near_the_default() {
+    fn encoding_is_stable_near_the_default() {
         for q in ["km=180000.0000004", "xn=-20.00000000004"] {
             let once = encode_query(&parse_query(q, &[]).params, &[]);
             let twice = encode_query(&parse_query(&once, &[]).params, &[]);
@@ -288,7 +288,7 @@ mod tests {
 
     /// Fuzz finding (issue 6): an accepted extra survives re-encoding.
     #[test]
-    fn issue6_accepted_extras_survive_reencoding() {
+    fn accepted_extras_survive_reencoding() {
         let q = format!("load={}", "+".repeat(1000));
         let r = parse_query(&q, &["load"]);
         let again = parse_query(

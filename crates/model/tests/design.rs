@@ -50,7 +50,7 @@ fn hand_curve(pts: &[(f64, f64)]) -> SteadyCurve {
 }
 
 #[test]
-fn issue10_classes_either_side_of_the_threshold() {
+fn classes_either_side_of_the_threshold() {
     let xn = 0.0;
     let km_t = threshold_km(&Params::default(), xn).expect("a threshold at x_n = 0");
     let stiff = class_of(&with(3.0 * km_t, xn));
@@ -71,7 +71,7 @@ fn issue10_classes_either_side_of_the_threshold() {
 }
 
 #[test]
-fn issue10_never_leaving_bypass_is_none() {
+fn never_leaving_bypass_is_none() {
     // A membrane far too stiff for the preload: the valve stays in by-pass.
     let stiff = class_of(&with(1e7, -20.0 * UM));
     assert_eq!(stiff.class, Class::Unregulated);
@@ -97,7 +97,7 @@ fn unresolved_curves_are_none_with_the_reason_other_errors_pass() {
 }
 
 #[test]
-fn issue10_band_on_a_hand_checked_curve() {
+fn band_on_a_hand_checked_curve() {
     // Gap falls 5 µm per 100 N, then 0.2 µm over 200 N, then 3.8 µm per 100 N. With
     // δ = 0.2 µm the window [4.8, 5.0] µm holds exactly 100…300 N; moving the window up
     // gains 1/0.05 N per µm on the left but loses 1/0.001 on the right (and down: gains
@@ -268,7 +268,7 @@ fn brute_force_best(p: &Params, lo: f64, hi: f64, n: usize) -> (f64, f64, f64) {
 }
 
 #[test]
-fn issue10_optimiser_beats_a_finer_brute_force_grid() {
+fn optimiser_beats_a_finer_brute_force_grid() {
     let p = Params::default();
     for (lo, hi) in [(150.0, 250.0), (50.0, 120.0), (300.0, 420.0)] {
         let req = DesignRequest {
@@ -294,7 +294,7 @@ fn issue10_optimiser_beats_a_finer_brute_force_grid() {
 }
 
 #[test]
-fn issue10_reported_spread_is_recomputed_from_the_curve() {
+fn reported_spread_is_recomputed_from_the_curve() {
     let p = Params::default();
     let req = DesignRequest::default();
     let d = design(&p, &req).unwrap();
@@ -331,7 +331,7 @@ fn impossible_requests_name_the_field() {
 }
 
 #[test]
-fn issue10_threshold_line_separates_the_classes_along_each_row() {
+fn threshold_line_separates_the_classes_along_each_row() {
     let spec = MapSpec::new(6);
     let p = Params::default();
     let line = spec.threshold(&p);

@@ -14,7 +14,7 @@ fn nearest_load(c: &SteadyCurve, h: f64) -> f64 {
 /// x_n far positive: the valve is always wide open, so the curve tends to the passive
 /// pad from below, with no regulation zone and no fold.
 #[test]
-fn issue6_xn_far_positive_tends_to_the_passive_pad() {
+fn xn_far_positive_tends_to_the_passive_pad() {
     let base = Params::default();
     let passive = Circuit::new(&base)
         .unwrap()
@@ -49,7 +49,7 @@ fn issue6_xn_far_positive_tends_to_the_passive_pad() {
 /// k_m at both ends of its range: a membrane that never leaves by-pass, and one so soft
 /// that regulation starts at once. Both give finite curves.
 #[test]
-fn issue6_membrane_stiffness_huge_and_tiny() {
+fn membrane_stiffness_huge_and_tiny() {
     let curve = |km| {
         let p = Params {
             km,
@@ -79,7 +79,7 @@ fn issue6_membrane_stiffness_huge_and_tiny() {
 
 /// Supply just above ambient (the smallest ratio the ranges allow): a weak but sane pad.
 #[test]
-fn issue6_supply_just_above_ambient() {
+fn supply_just_above_ambient() {
     let p = Params {
         ps: 0.15e6,
         pa: 120e3,
@@ -98,7 +98,7 @@ fn issue6_supply_just_above_ambient() {
 /// Micro gaps: loads approaching the largest any equilibrium carries, fc·(Ps − Pa),
 /// give ever smaller gaps; the bound itself is a typed error, never NaN.
 #[test]
-fn issue6_micro_gaps_near_the_largest_load() {
+fn micro_gaps_near_the_largest_load() {
     let p = Params::default();
     let fmax = Circuit::new(&p).unwrap().load(p.ps);
     let mut last_h = f64::INFINITY;

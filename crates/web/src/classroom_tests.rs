@@ -7,7 +7,7 @@ use crate::state::PageState;
 use crate::update::update;
 
 #[test]
-fn issue15_embed_is_requested_only_by_embed_1() {
+fn embed_is_requested_only_by_embed_1() {
     assert!(embed_requested("?embed=1"));
     assert!(embed_requested("preset=fig11&embed=1&km=250000"));
     assert!(embed_requested("embed"));
@@ -17,7 +17,7 @@ fn issue15_embed_is_requested_only_by_embed_1() {
 }
 
 #[test]
-fn issue15_embed_key_is_known_and_not_in_the_state() {
+fn embed_key_is_known_and_not_in_the_state() {
     let r = PageState::from_query("?embed=1&preset=fig11");
     assert!(r.problems.is_empty(), "{:?}", r.problems);
     assert_eq!(r.state.preset, Some("fig11"));
@@ -25,7 +25,7 @@ fn issue15_embed_key_is_known_and_not_in_the_state() {
 }
 
 #[test]
-fn issue15_snippet_is_an_iframe_of_the_state_with_embed() {
+fn snippet_is_an_iframe_of_the_state_with_embed() {
     let s = embed_snippet("https://x.org/aeropad/", "preset=fig11&load=120");
     assert!(
         s.starts_with(
@@ -40,7 +40,7 @@ fn issue15_snippet_is_an_iframe_of_the_state_with_embed() {
 }
 
 #[test]
-fn issue15_snippet_escapes_quotes_and_brackets() {
+fn snippet_escapes_quotes_and_brackets() {
     let s = embed_snippet("https://x.org/\"><script>", "");
     assert!(!s.contains("<script>"), "{s}");
     assert_eq!(s.matches('"').count(), 8, "{s}");
@@ -51,7 +51,7 @@ fn model() -> Model {
 }
 
 #[test]
-fn issue15_table_toggle_flips_one_chart() {
+fn table_toggle_flips_one_chart() {
     let mut m = model();
     let fx = update(&mut m, Msg::Classroom(ClassMsg::ToggleTable(1)));
     assert_eq!(m.class.tables, [false, true, false, false]);
@@ -63,7 +63,7 @@ fn issue15_table_toggle_flips_one_chart() {
 }
 
 #[test]
-fn issue15_settled_slider_waits_for_the_lab_then_announces_once() {
+fn settled_slider_waits_for_the_lab_then_announces_once() {
     let mut m = model();
     let fx = update(&mut m, Msg::Classroom(ClassMsg::Settled));
     assert!(fx.classroom.is_empty(), "no lab yet: nothing to say");
@@ -73,7 +73,7 @@ fn issue15_settled_slider_waits_for_the_lab_then_announces_once() {
 }
 
 #[test]
-fn issue15_announcement_names_gap_and_stiffness() {
+fn announcement_names_gap_and_stiffness() {
     let p = aeropad_model::CurvePoint {
         p1: 0.3e6,
         p2: 0.2e6,
@@ -97,7 +97,7 @@ fn issue15_announcement_names_gap_and_stiffness() {
 }
 
 #[test]
-fn issue15_svg_file_names_are_distinct() {
+fn svg_file_names_are_distinct() {
     let names: Vec<String> = SvgChart::all().into_iter().map(|c| c.file_name()).collect();
     assert_eq!(names.len(), 10);
     let mut d = names.clone();

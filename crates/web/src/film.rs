@@ -36,7 +36,7 @@ mod tests {
     use aeropad_model::film2d::Film;
 
     #[test]
-    fn issue11_film_round_trips_through_the_url() {
+    fn film_round_trips_through_the_url() {
         let mut s = PageState::from_query("preset=fig7").state;
         assert_eq!(s.film, Film::Lumped);
         assert!(!s.to_query().contains("film"), "the default is not written");
@@ -49,7 +49,7 @@ mod tests {
     }
 
     #[test]
-    fn issue11_a_bad_film_is_a_problem_naming_film() {
+    fn a_bad_film_is_a_problem_naming_film() {
         let r = PageState::from_query("film=finite-elements&km=2e5");
         assert_eq!(r.state.film, Film::Lumped);
         assert_eq!(r.problems.len(), 1, "{:?}", r.problems);

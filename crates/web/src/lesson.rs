@@ -151,7 +151,7 @@ mod tests {
     use crate::msg::LessonMsg;
 
     #[test]
-    fn issue14_lesson_url_carries_lesson_step_and_presenter() {
+    fn lesson_url_carries_lesson_step_and_presenter() {
         let mut s = LessonState::default();
         assert_eq!(s.query(), None);
         s.open(LessonLink::new("overcompensation", 2)).unwrap();
@@ -168,14 +168,14 @@ mod tests {
     }
 
     #[test]
-    fn issue14_step_is_the_lessons_inside_a_lesson() {
+    fn step_is_the_lessons_inside_a_lesson() {
         assert_eq!(free_query("?step=-30&km=1"), "?step=-30&km=1");
         assert_eq!(free_query("?lesson=tuning&step=2"), "");
         assert_eq!(free_query("?lesson=bad%20name"), "");
     }
 
     #[test]
-    fn issue14_unknown_lesson_or_step_is_named() {
+    fn unknown_lesson_or_step_is_named() {
         let mut s = LessonState::default();
         let e = s.open(LessonLink::new("nope", 1)).unwrap_err();
         assert!(e.contains("nope"), "{e}");
@@ -185,7 +185,7 @@ mod tests {
     }
 
     #[test]
-    fn issue14_steps_move_within_the_lesson() {
+    fn steps_move_within_the_lesson() {
         let mut s = LessonState::default();
         s.open(LessonLink::new("why-a-valve", 1)).unwrap();
         assert_eq!(s.moved(-1), None);
@@ -196,7 +196,7 @@ mod tests {
     }
 
     #[test]
-    fn issue14_every_panel_is_an_element_of_the_page() {
+    fn every_panel_is_an_element_of_the_page() {
         let html = include_str!("../../../index.html");
         for p in [
             Panel::Charts,
@@ -212,7 +212,7 @@ mod tests {
     }
 
     #[test]
-    fn issue14_keys_step_but_not_while_typing() {
+    fn keys_step_but_not_while_typing() {
         assert_eq!(lesson_key("PageDown", "BODY"), Some(LessonMsg::Next));
         assert_eq!(lesson_key("ArrowLeft", "BUTTON"), Some(LessonMsg::Prev));
         assert_eq!(lesson_key("Escape", "DIV"), Some(LessonMsg::Leave));

@@ -206,7 +206,7 @@ mod tests {
     }
 
     #[test]
-    fn issue11_field_slot_waits_for_idle_and_keeps_only_the_newest() {
+    fn field_slot_waits_for_idle_and_keeps_only_the_newest() {
         let mut s = FieldSlot::default();
         assert!(s.want(key(4.0e5)));
         assert!(!s.want(key(4.0e5)), "the same point is not asked twice");
@@ -237,7 +237,7 @@ mod tests {
     }
 
     #[test]
-    fn issue11_operating_point_lies_on_the_curve_at_the_load() {
+    fn operating_point_lies_on_the_curve_at_the_load() {
         let c = solve_curve(&Params::default(), &Default::default()).expect("curve");
         let (lo, hi) = c.load_span();
         let f = lo + 0.3 * (hi - lo);
@@ -257,7 +257,7 @@ mod tests {
     }
 
     #[test]
-    fn issue11_hover_reads_the_field_and_the_summary_names_the_point() {
+    fn hover_reads_the_field_and_the_summary_names_the_point() {
         let p = Params::default();
         let sol = solve_field(&p, 0.45e6, 12e-6, 0.25e-3).expect("field");
         let map = map_of(&sol, &p, false, 1.0);

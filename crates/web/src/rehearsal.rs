@@ -165,19 +165,19 @@ mod tests {
     }
 
     #[test]
-    fn issue13_the_start_rehearsal_reaches_the_first_request() {
+    fn the_start_rehearsal_reaches_the_first_request() {
         assert!(rehearse_start());
     }
 
     #[test]
-    fn issue13_the_rehearsal_draws_every_chart_of_the_first_answer() {
+    fn the_rehearsal_draws_every_chart_of_the_first_answer() {
         // Four steady charts, four step charts, the schematic, the dynamic stiffness.
         let default = SolveRequest::new(1, aeropad_model::params::Params::default());
         assert_eq!(rehearse(first_answer(default)), 10);
     }
 
     #[test]
-    fn issue13_the_rehearsal_takes_any_first_answer_the_default_page_would_not_ask_for() {
+    fn the_rehearsal_takes_any_first_answer_the_default_page_would_not_ask_for() {
         // A link's first answer: a preset's family, or an unstable operating point
         // with marks at the charts' edges; the rehearsal's page is the default one.
         let fig7 = aeropad_model::presets::preset("fig7").expect("fig7");

@@ -197,7 +197,7 @@ fn script_in_a_value_is_only_text() {
 }
 
 #[test]
-fn issue10_a_link_restores_the_map_and_the_design_range() {
+fn a_link_restores_the_map_and_the_design_range() {
     let r = PageState::from_query("map=1&dlo=100&dhi=180.5");
     assert!(r.problems.is_empty(), "{:?}", r.problems);
     assert!(r.state.map);
@@ -214,7 +214,7 @@ fn issue10_a_link_restores_the_map_and_the_design_range() {
 }
 
 #[test]
-fn issue10_a_bad_map_or_design_entry_is_named_and_ignored() {
+fn a_bad_map_or_design_entry_is_named_and_ignored() {
     let r = PageState::from_query("map=yes&dlo=abc&dtol=-1&dhi=200&dhi=300");
     let keys: Vec<&str> = r.problems.iter().map(|p| p.key.as_str()).collect();
     assert_eq!(keys, ["map", "dlo", "dtol", "dhi"], "{:?}", r.problems);

@@ -116,7 +116,7 @@ mod tests {
     }
 
     #[test]
-    fn issue11_reynolds_answers_the_2d_curve_and_the_lumped_one() {
+    fn reynolds_answers_the_2d_curve_and_the_lumped_one() {
         let FromWorker::Done { curves: l, .. } = solve(Film::Lumped, 4) else {
             panic!("lumped failed")
         };
@@ -135,7 +135,7 @@ mod tests {
     }
 
     #[test]
-    fn issue11_field_answers_the_2d_field_at_the_requested_point() {
+    fn field_answers_the_2d_field_at_the_requested_point() {
         use crate::protocol::FieldRequest;
         let ask = |n: u32, h: f64| {
             let req = FieldRequest {
@@ -189,7 +189,7 @@ mod tests {
     }
 
     #[test]
-    fn issue11_reynolds_with_other_than_four_orifices_names_n() {
+    fn reynolds_with_other_than_four_orifices_names_n() {
         let FromWorker::Failed { error, .. } = solve(Film::Reynolds, 6) else {
             panic!("n = 6 must fail with the 2-D film")
         };

@@ -104,7 +104,7 @@ mod tests {
     }
 
     #[test]
-    fn issue14_worker_renders_the_step_it_was_asked_for() {
+    fn worker_renders_the_step_it_was_asked_for() {
         let lib = Library::builtin().unwrap();
         let l = &lib.lessons()[0];
         let FromWorker::Lesson { id, answer } = ask(&l.name, 1) else {
@@ -119,7 +119,7 @@ mod tests {
     }
 
     #[test]
-    fn issue14_worker_names_an_unknown_lesson_or_step() {
+    fn worker_names_an_unknown_lesson_or_step() {
         let FromWorker::Failed { id, error } = ask("no-such-lesson", 1) else {
             panic!("an unknown lesson must fail");
         };
@@ -138,7 +138,7 @@ mod tests {
     }
 
     #[test]
-    fn issue14_lesson_messages_cross_the_json_boundary() {
+    fn lesson_messages_cross_the_json_boundary() {
         let FromWorker::Lesson { answer, .. } = ask("overcompensation", 1) else {
             panic!("not a lesson answer");
         };

@@ -136,7 +136,7 @@ mod tests {
     }
 
     #[test]
-    fn issue10_cells_batch_matches_the_model_cell() {
+    fn cells_batch_matches_the_model_cell() {
         let spec = MapSpec::new(8);
         let params = Params::default();
         let job = MapJob {
@@ -159,7 +159,7 @@ mod tests {
     }
 
     #[test]
-    fn issue10_out_of_grid_batch_is_refused() {
+    fn out_of_grid_batch_is_refused() {
         let job = MapJob {
             job: 1,
             params: Params::default(),
@@ -175,7 +175,7 @@ mod tests {
     }
 
     #[test]
-    fn issue10_bad_design_names_the_field() {
+    fn bad_design_names_the_field() {
         let job = MapJob {
             job: 2,
             params: Params::default(),

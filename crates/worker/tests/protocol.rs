@@ -341,7 +341,7 @@ fn a_lab_request_survives_the_js_boundary() {
 }
 
 #[wasm_bindgen_test]
-fn issue13_an_answer_crosses_as_one_transferred_byte_array() {
+fn an_answer_crosses_as_one_transferred_byte_array() {
     use js_sys::Uint8Array;
     use wasm_bindgen::JsCast;
     let request = lab_request(16);

@@ -164,7 +164,7 @@ mod tests {
     use super::edge_value;
 
     #[test]
-    fn issue12_edge_values_keep_two_significant_digits_and_a_true_minus() {
+    fn edge_values_keep_two_significant_digits_and_a_true_minus() {
         assert_eq!(edge_value(-97.3), "\u{2212}97");
         assert_eq!(edge_value(52.4), "52");
         assert_eq!(edge_value(3.44), "3.4");

@@ -107,7 +107,7 @@ mod tests {
     }
 
     #[test]
-    fn issue13_the_image_holds_the_pixels_the_blocks_paint() {
+    fn the_image_holds_the_pixels_the_blocks_paint() {
         let p = Params::default();
         let s = solve_field(&p, 0.45e6, 12e-6, 0.5e-3).expect("field");
         let bg = RGBColor(255, 255, 255);

@@ -48,7 +48,7 @@ mod tests {
     use aeropad_model::{solve_curve, CurveOptions, Params};
 
     #[test]
-    fn issue11_comparison_curves_are_dashed_with_one_legend_entry() {
+    fn comparison_curves_are_dashed_with_one_legend_entry() {
         let p = Params::default();
         let opts = CurveOptions {
             min_points: 30,

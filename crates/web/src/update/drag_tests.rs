@@ -13,7 +13,7 @@ fn describes(fx: &Effects) -> bool {
 }
 
 #[test]
-fn issue13_the_chart_descriptions_wait_for_a_drag_to_pause() {
+fn the_chart_descriptions_wait_for_a_drag_to_pause() {
     let (mut m, first) = started();
     // The page's first curves come with their lab.
     let fx = answer(&mut m, &first);
@@ -49,7 +49,7 @@ fn issue13_the_chart_descriptions_wait_for_a_drag_to_pause() {
 }
 
 #[test]
-fn issue13_a_slider_move_shows_only_its_own_control() {
+fn a_slider_move_shows_only_its_own_control() {
     let (mut m, first) = started();
     answer(&mut m, &first);
     let km = key_index("km");

@@ -147,7 +147,7 @@ mod tests {
     }
 
     #[test]
-    fn issue14_a_step_is_computed_in_the_worker_and_sets_the_page_state() {
+    fn a_step_is_computed_in_the_worker_and_sets_the_page_state() {
         let mut m = Model::new(PageState::default(), false, Watchdog::new(5000.0, 5000.0));
         let link = LessonLink::new("overcompensation", 2);
         let fx = update(&mut m, Msg::Lesson(LessonMsg::Open(link)));

@@ -69,7 +69,7 @@ fn run_all(m: &mut Model, mut posts: Vec<PoolFx>, limit: usize) -> usize {
 }
 
 #[test]
-fn issue10_map_fills_every_cell_and_reaches_100_percent() {
+fn map_fills_every_cell_and_reaches_100_percent() {
     let (mut m, posts) = shown();
     assert_eq!(posts.len(), 2, "each ready member gets a task");
     run_all(&mut m, posts, 10_000);
@@ -83,7 +83,7 @@ fn issue10_map_fills_every_cell_and_reaches_100_percent() {
 }
 
 #[test]
-fn issue10_km_xn_move_the_crosshair_but_never_restart_the_map() {
+fn km_xn_move_the_crosshair_but_never_restart_the_map() {
     let (mut m, posts) = shown();
     run_all(&mut m, posts, 3);
     let job = m.map.map_job;
@@ -109,7 +109,7 @@ fn issue10_km_xn_move_the_crosshair_but_never_restart_the_map() {
 }
 
 #[test]
-fn issue10_cancelled_answers_are_ignored() {
+fn cancelled_answers_are_ignored() {
     let (mut m, posts) = shown();
     let ps = KEYS.iter().position(|k| k.key == "ps").unwrap();
     let v = KEYS[ps].default_display() * 0.9;
@@ -132,7 +132,7 @@ fn issue10_cancelled_answers_are_ignored() {
 }
 
 #[test]
-fn issue10_a_lost_member_is_restarted_and_its_cells_recomputed() {
+fn a_lost_member_is_restarted_and_its_cells_recomputed() {
     let (mut m, posts) = shown();
     let PoolFx::Post { member, job } = posts[0].clone() else {
         panic!("not a post");
@@ -155,7 +155,7 @@ fn issue10_a_lost_member_is_restarted_and_its_cells_recomputed() {
 }
 
 #[test]
-fn issue10_click_sets_both_sliders_and_the_url() {
+fn click_sets_both_sliders_and_the_url() {
     let (mut m, posts) = shown();
     run_all(&mut m, posts, 4);
     let spec = m.map.spec.unwrap();
@@ -187,7 +187,7 @@ fn issue10_click_sets_both_sliders_and_the_url() {
 }
 
 #[test]
-fn issue10_bad_design_input_names_the_field_and_changes_nothing() {
+fn bad_design_input_names_the_field_and_changes_nothing() {
     let (mut m, _) = shown();
     let before = m.state.params;
     send(&mut m, MapMsg::DesignField(1, "abc".into()));
@@ -201,7 +201,7 @@ fn issue10_bad_design_input_names_the_field_and_changes_nothing() {
 }
 
 #[test]
-fn issue10_design_sets_the_sliders_to_the_optimum() {
+fn design_sets_the_sliders_to_the_optimum() {
     let (mut m, _) = shown();
     // Give every member's current task back, so the design goes out at once.
     for w in &mut m.map.members {

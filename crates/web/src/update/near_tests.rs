@@ -50,7 +50,7 @@ fn frames(m: &mut Model, fx: Effects, max: usize) -> Vec<Draw> {
 }
 
 #[test]
-fn issue13_a_phone_draws_only_the_load_chart_of_its_first_answer() {
+fn a_phone_draws_only_the_load_chart_of_its_first_answer() {
     let (mut m, first) = started();
     phone(&mut m);
     let fx = answer(&mut m, &first);
@@ -69,7 +69,7 @@ fn issue13_a_phone_draws_only_the_load_chart_of_its_first_answer() {
 }
 
 #[test]
-fn issue13_stale_canvases_that_come_near_are_drawn_one_a_frame() {
+fn stale_canvases_that_come_near_are_drawn_one_a_frame() {
     let mut m = phone_after_first_answer();
     // Scrolled down: the flow chart and the first two step charts come near.
     let near: Canvases = [Canvas::Steady(1), Canvas::Step(0), Canvas::Step(1)]
@@ -113,7 +113,7 @@ fn issue13_stale_canvases_that_come_near_are_drawn_one_a_frame() {
 }
 
 #[test]
-fn issue13_a_drag_on_a_phone_redraws_only_the_near_steady_chart() {
+fn a_drag_on_a_phone_redraws_only_the_near_steady_chart() {
     let mut m = phone_after_first_answer();
     m.now_ms += 5000.0;
     let req = move_km(&mut m, 1.5e5);
@@ -127,7 +127,7 @@ fn issue13_a_drag_on_a_phone_redraws_only_the_near_steady_chart() {
 }
 
 #[test]
-fn issue13_a_canvas_that_leaves_before_its_frame_waits_until_it_is_back() {
+fn a_canvas_that_leaves_before_its_frame_waits_until_it_is_back() {
     let mut m = phone_after_first_answer();
     let flow: Canvases = [Canvas::Steady(1)].into_iter().collect();
     update(
@@ -150,7 +150,7 @@ fn issue13_a_canvas_that_leaves_before_its_frame_waits_until_it_is_back() {
 }
 
 #[test]
-fn issue13_printing_paints_every_stale_canvas_at_once() {
+fn printing_paints_every_stale_canvas_at_once() {
     let mut m = phone_after_first_answer();
     let fx = update(&mut m, Msg::Print);
     let d = fx.draw;
@@ -160,7 +160,7 @@ fn issue13_printing_paints_every_stale_canvas_at_once() {
 }
 
 #[test]
-fn issue13_printing_paints_what_a_redraw_left_for_later_frames() {
+fn printing_paints_what_a_redraw_left_for_later_frames() {
     // A phone's first answer, printed before its frames have drawn the rest (the e2e
     // test of printing once found the schematic stale: it was drawn, far, a frame after
     // `beforeprint` had painted the stale canvases).
@@ -179,7 +179,7 @@ fn issue13_printing_paints_what_a_redraw_left_for_later_frames() {
 }
 
 #[test]
-fn issue13_until_the_observer_speaks_every_canvas_is_near() {
+fn until_the_observer_speaks_every_canvas_is_near() {
     let (mut m, first) = started();
     let fx = answer(&mut m, &first);
     let drawn = frames(&mut m, fx, 40);

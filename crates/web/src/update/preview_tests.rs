@@ -44,7 +44,7 @@ fn previews() -> Vec<(String, String)> {
 }
 
 #[test]
-fn issue13_the_previews_are_the_default_pages_first_charts() {
+fn the_previews_are_the_default_pages_first_charts() {
     let dir = preview_dir();
     let stale: Vec<String> = previews()
         .into_iter()
@@ -59,7 +59,7 @@ fn issue13_the_previews_are_the_default_pages_first_charts() {
 }
 
 #[test]
-fn issue13_the_previews_show_the_curves_and_follow_the_theme() {
+fn the_previews_show_the_curves_and_follow_the_theme() {
     let all = previews();
     let per_theme = CHARTS.len() + 1;
     assert_eq!(all.len(), 2 * per_theme);

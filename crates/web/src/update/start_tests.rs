@@ -7,9 +7,9 @@ use super::update;
 use crate::msg::Msg;
 
 #[test]
-fn issue13_the_page_asks_for_its_first_curves_and_their_lab_at_once() {
+fn the_page_asks_for_its_first_curves_and_their_lab_at_once() {
     // One answer, one redraw of the four charts, at the start; a move's curves come
-    // alone and their lab follows at the pause (issue13_a_drag_holds_back_…).
+    // alone and their lab follows at the pause (a_drag_holds_back_…).
     let (mut m, first) = started();
     assert!(first.lab.is_some(), "the first request has the lab");
     let fx = answer(&mut m, &first);
@@ -22,7 +22,7 @@ fn issue13_the_page_asks_for_its_first_curves_and_their_lab_at_once() {
 }
 
 #[test]
-fn issue13_the_first_answer_draws_one_chart_a_frame_from_the_next() {
+fn the_first_answer_draws_one_chart_a_frame_from_the_next() {
     // The answer's task decodes it and renders the lab panel and the descriptions; the
     // load chart comes at the next frame, which paints it (a 173 ms task at 4× CPU was
     // both, in a trace of the load).
@@ -47,7 +47,7 @@ fn issue13_the_first_answer_draws_one_chart_a_frame_from_the_next() {
 }
 
 #[test]
-fn issue13_a_full_redraw_before_the_rest_of_the_first_answer_drops_the_rest() {
+fn a_full_redraw_before_the_rest_of_the_first_answer_drops_the_rest() {
     let (mut m, first) = started();
     answer(&mut m, &first);
     // A hover before the next frame: that frame draws all four, and not the rest again.

@@ -97,7 +97,7 @@ fn idle_after_start() -> (Model, SolveRequest) {
 }
 
 #[test]
-fn issue9_slider_move_posts_a_request_and_writes_the_url() {
+fn slider_move_posts_a_request_and_writes_the_url() {
     let (mut m, first) = idle_after_start();
     let km = key_index("km");
     let value = KEYS[km].default_display() * 1.5;
@@ -124,7 +124,7 @@ fn issue9_slider_move_posts_a_request_and_writes_the_url() {
 }
 
 #[test]
-fn issue13_a_drag_writes_the_address_bar_once_when_it_pauses() {
+fn a_drag_writes_the_address_bar_once_when_it_pauses() {
     let (mut m, _) = idle_after_start();
     let km = key_index("km");
     let start = KEYS[km].default_display();
@@ -168,7 +168,7 @@ fn issue13_a_drag_writes_the_address_bar_once_when_it_pauses() {
 }
 
 #[test]
-fn issue13_a_drag_that_never_pauses_still_reaches_the_address_bar() {
+fn a_drag_that_never_pauses_still_reaches_the_address_bar() {
     let (mut m, _) = idle_after_start();
     let km = key_index("km");
     let start = KEYS[km].default_display();
@@ -191,7 +191,7 @@ fn issue13_a_drag_that_never_pauses_still_reaches_the_address_bar() {
 }
 
 #[test]
-fn issue9_an_answer_that_is_not_the_newest_is_ignored() {
+fn an_answer_that_is_not_the_newest_is_ignored() {
     let (mut m, first) = started();
     let km = key_index("km");
     let value = KEYS[km].default_display() * 1.5;
@@ -214,7 +214,7 @@ fn issue9_an_answer_that_is_not_the_newest_is_ignored() {
 }
 
 #[test]
-fn issue9_a_lost_worker_is_restarted_and_the_newest_request_resent() {
+fn a_lost_worker_is_restarted_and_the_newest_request_resent() {
     let (mut m, first) = started();
     let fx = update(
         &mut m,
@@ -242,7 +242,7 @@ fn issue9_a_lost_worker_is_restarted_and_the_newest_request_resent() {
 }
 
 #[test]
-fn issue9_a_hung_worker_is_lost_at_the_watchdog_deadline() {
+fn a_hung_worker_is_lost_at_the_watchdog_deadline() {
     let (mut m, first) = started();
     let (at, _) = m.watchdog.deadline().unwrap();
     let fire_at = m.watchdog_timer_at.unwrap();
@@ -255,7 +255,7 @@ fn issue9_a_hung_worker_is_lost_at_the_watchdog_deadline() {
 }
 
 #[test]
-fn issue9_a_pin_is_added_and_removed() {
+fn a_pin_is_added_and_removed() {
     let (mut m, first) = started();
     settle(&mut m, &first);
     let fx = update(&mut m, Msg::Pin);
@@ -278,7 +278,7 @@ fn issue9_a_pin_is_added_and_removed() {
 }
 
 #[test]
-fn issue13_curves_seq_counts_only_new_answers() {
+fn curves_seq_counts_only_new_answers() {
     let (mut m, first) = started();
     answer(&mut m, &first);
     assert_eq!((m.render_seq, m.curves_seq), (1, 1));
@@ -299,7 +299,7 @@ fn issue13_curves_seq_counts_only_new_answers() {
 }
 
 #[test]
-fn issue13_the_step_animation_stands_still_while_the_lab_is_off_screen() {
+fn the_step_animation_stands_still_while_the_lab_is_off_screen() {
     let (mut m, first) = started();
     answer(&mut m, &first);
     frames(&mut m, 16.0); // the charts the first answer left for the next frames
@@ -337,7 +337,7 @@ fn issue13_the_step_animation_stands_still_while_the_lab_is_off_screen() {
 }
 
 #[test]
-fn issue11_film_choice_reaches_the_request_the_url_and_the_dashed_comparison() {
+fn film_choice_reaches_the_request_the_url_and_the_dashed_comparison() {
     use aeropad_model::film2d::Film;
     let (mut m, first) = started();
     assert_eq!(first.film, Film::Lumped);
@@ -395,7 +395,7 @@ fn answer_field(m: &mut Model, req: &aeropad_worker::protocol::FieldRequest) -> 
 }
 
 #[test]
-fn issue11_pressure_field_comes_after_the_curves_and_follows_the_operating_point() {
+fn pressure_field_comes_after_the_curves_and_follows_the_operating_point() {
     let (mut m, first) = started();
     let asked = settle_fields(&mut m, &first);
     assert_eq!(asked.len(), 1, "one field for the drawn operating point");
@@ -428,7 +428,7 @@ fn issue11_pressure_field_comes_after_the_curves_and_follows_the_operating_point
 }
 
 #[test]
-fn issue13_a_new_curve_answer_leaves_the_pressure_map_as_drawn() {
+fn a_new_curve_answer_leaves_the_pressure_map_as_drawn() {
     let (mut m, first) = started();
     let asked = settle_fields(&mut m, &first);
     let fx = answer_field(&mut m, &asked[0]);
@@ -467,7 +467,7 @@ fn issue13_a_new_curve_answer_leaves_the_pressure_map_as_drawn() {
 }
 
 #[test]
-fn issue13_a_drag_holds_back_the_lab_and_the_field_until_it_pauses() {
+fn a_drag_holds_back_the_lab_and_the_field_until_it_pauses() {
     use crate::schedule::{FIELD_SETTLE_MS, SETTLE_MS};
     let (mut m, first) = started();
     // The page's first curves come with their lab (no drag yet).
@@ -521,7 +521,7 @@ fn issue13_a_drag_holds_back_the_lab_and_the_field_until_it_pauses() {
 }
 
 #[test]
-fn issue13_the_lab_and_the_pressure_map_are_drawn_a_frame_after_the_curves() {
+fn the_lab_and_the_pressure_map_are_drawn_a_frame_after_the_curves() {
     let (mut m, first) = started();
     let fx = answer(&mut m, &first);
     assert!(m.lab.is_some());
@@ -576,7 +576,7 @@ fn issue13_the_lab_and_the_pressure_map_are_drawn_a_frame_after_the_curves() {
 }
 
 #[test]
-fn issue13_a_field_answer_after_a_resize_draws_the_map_once() {
+fn a_field_answer_after_a_resize_draws_the_map_once() {
     let (mut m, first) = started();
     // The resize observer's first call comes before any answer (as at load).
     update(&mut m, Msg::Resized);
@@ -609,7 +609,7 @@ fn frames(m: &mut Model, t0: f64) -> crate::effects::Draw {
 }
 
 #[test]
-fn issue13_a_move_right_after_a_lab_goes_before_the_lab_charts() {
+fn a_move_right_after_a_lab_goes_before_the_lab_charts() {
     let (mut m, first) = started();
     answer(&mut m, &first);
     // A move before the lab's charts are drawn: its curves go first.

@@ -106,7 +106,7 @@ fn map(task: MapTask) -> ToWorker {
 }
 
 #[test]
-fn issue13_every_request_and_answer_round_trips_through_its_bytes() {
+fn every_request_and_answer_round_trips_through_its_bytes() {
     let talk = conversation();
     let kinds: Vec<&str> = talk.iter().map(|(_, a)| kind(a)).collect();
     for want in ["Done", "Failed", "Field", "Lesson", "Map"] {
@@ -137,7 +137,7 @@ fn kind(a: &FromWorker) -> &'static str {
 }
 
 #[test]
-fn issue13_every_variant_of_the_kind_tagged_enums_crosses_the_bytes() {
+fn every_variant_of_the_kind_tagged_enums_crosses_the_bytes() {
     let FromWorker::Done { id, mut curves } = answer(&lab_request(8)) else {
         panic!("expected Done");
     };
@@ -198,7 +198,7 @@ fn issue13_every_variant_of_the_kind_tagged_enums_crosses_the_bytes() {
 }
 
 #[test]
-fn issue13_bytes_that_are_no_message_are_a_typed_error() {
+fn bytes_that_are_no_message_are_a_typed_error() {
     let good = to_bytes(&answer(&lab_request(10))).expect("encodes");
     let cut = &good[..good.len() / 2];
     assert!(matches!(
@@ -221,7 +221,7 @@ fn issue13_bytes_that_are_no_message_are_a_typed_error() {
 }
 
 #[test]
-fn issue13_ready_reads_the_same_in_every_protocol_version() {
+fn ready_reads_the_same_in_every_protocol_version() {
     // Ready is variant 0 with one varint: a page of another version still reads it and
     // can name both versions (update/worker.rs) instead of failing to decode.
     let ready = FromWorker::Ready { protocol: 12 };

@@ -1,7 +1,7 @@
 //! Issue 13: the lab's step response crosses the worker boundary with its samples packed
 //! (one byte block of 10 `f64` a sample, protocol version 10). Native round trips
 //! through serde_json, which sees the block as an array of bytes (the byte
-//! protocol's own round trips: issue13_byte_protocol.rs).
+//! protocol's own round trips: byte_protocol.rs).
 
 use aeropad_model::dynamics::Transient;
 use aeropad_model::presets::preset;
@@ -22,7 +22,7 @@ fn lab_answer() -> FromWorker {
 }
 
 #[test]
-fn issue13_a_lab_answer_round_trips_with_its_samples_packed_and_bit_exact() {
+fn a_lab_answer_round_trips_with_its_samples_packed_and_bit_exact() {
     let answer = lab_answer();
     let FromWorker::Done { curves, .. } = &answer else {
         panic!("expected Done, got {answer:?}");
@@ -46,7 +46,7 @@ struct Field {
 }
 
 #[test]
-fn issue13_a_refused_step_response_crosses_as_its_error() {
+fn a_refused_step_response_crosses_as_its_error() {
     let f = Field {
         t: Err(WorkerError::protocol("no step response")),
     };
@@ -57,7 +57,7 @@ fn issue13_a_refused_step_response_crosses_as_its_error() {
 }
 
 #[test]
-fn issue13_malformed_sample_blocks_are_typed_errors() {
+fn malformed_sample_blocks_are_typed_errors() {
     let FromWorker::Done { curves, .. } = lab_answer() else {
         panic!("expected Done")
     };
@@ -75,7 +75,7 @@ fn issue13_malformed_sample_blocks_are_typed_errors() {
 }
 
 #[test]
-fn issue13_the_labs_stability_flags_and_sweep_cross_as_blocks() {
+fn the_labs_stability_flags_and_sweep_cross_as_blocks() {
     // Protocol 11: one byte a curve point, 5 f64 a frequency (`packed::lab`).
     let answer = lab_answer();
     let FromWorker::Done { curves, .. } = &answer else {
@@ -103,7 +103,7 @@ fn issue13_the_labs_stability_flags_and_sweep_cross_as_blocks() {
 }
 
 #[test]
-fn issue13_malformed_flag_and_sweep_blocks_are_typed_errors() {
+fn malformed_flag_and_sweep_blocks_are_typed_errors() {
     assert_eq!(lab::unpack_flags(&[0, 1, 1]), Ok(vec![false, true, true]));
     assert_eq!(
         lab::unpack_flags(&[0, 2]),

@@ -40,7 +40,7 @@ fn default_scene(p: &Params) -> Scene {
 }
 
 #[test]
-fn issue13_a_steady_chart_on_the_pair_is_the_chart_on_svg() {
+fn a_steady_chart_on_the_pair_is_the_chart_on_svg() {
     let scene = default_scene(&Params::default());
     for kind in ChartKind::ALL {
         let plain = svg_on!(|b| b, root => draw(&root, kind, &scene).expect("draws"));
@@ -51,7 +51,7 @@ fn issue13_a_steady_chart_on_the_pair_is_the_chart_on_svg() {
 }
 
 #[test]
-fn issue13_the_schematic_on_the_pair_is_the_schematic_on_svg() {
+fn the_schematic_on_the_pair_is_the_schematic_on_svg() {
     let p = Params::default();
     let curve = solve_curve(&p, &CurveOptions::default()).expect("default curve");
     let point = &curve.points[curve.points.len() / 2];

@@ -39,7 +39,7 @@ fn check(p: &Params) -> SteadyCurve {
 }
 
 #[test]
-fn issue12_presets_keep_the_paper_window_and_no_note() {
+fn presets_keep_the_paper_window_and_no_note() {
     for name in ["fig7", "fig10", "fig11"] {
         let c = check(&presets::preset(name).unwrap().params);
         assert_eq!(c.window, GapWindow::default(), "{name}");
@@ -64,7 +64,7 @@ fn refused_before(ps: f64, km: f64, dm: f64, dp: f64, n: u32, wg: f64, hg: f64) 
 }
 
 #[test]
-fn issue12_soft_large_membrane() {
+fn soft_large_membrane() {
     // k_m = 11 kN/m on a 22 mm membrane: the valve opens at a few kPa.
     let p = Params {
         ps: 242689.14749336758,
@@ -109,7 +109,7 @@ fn issue12_soft_large_membrane() {
 }
 
 #[test]
-fn issue12_tiny_orifices() {
+fn tiny_orifices() {
     // One 0.09 mm orifice fed through a soft 5.4 mm membrane.
     let p = Params {
         ps: 968207.9495216222,
@@ -146,7 +146,7 @@ fn issue12_tiny_orifices() {
 }
 
 #[test]
-fn issue12_tiny_grooves() {
+fn tiny_grooves() {
     // 1.4 µm deep grooves, two 0.16 mm orifices.
     let p = Params {
         ps: 1255572.9946235984,
@@ -182,7 +182,7 @@ fn issue12_tiny_grooves() {
 }
 
 #[test]
-fn issue12_valve_that_never_regulates_is_a_fixed_restrictor() {
+fn valve_that_never_regulates_is_a_fixed_restrictor() {
     // Preload so strong that the membrane would leave x_bp only above the supply.
     let p = with(|p| p.xn = -200e-6);
     let c = check(&p);
@@ -197,7 +197,7 @@ fn issue12_valve_that_never_regulates_is_a_fixed_restrictor() {
 }
 
 #[test]
-fn issue12_window_follows_a_characteristic_that_lies_elsewhere() {
+fn window_follows_a_characteristic_that_lies_elsewhere() {
     // Ask for 2–3 mm: no equilibrium gap is that large (the tracer stops at 1 mm).
     let opts = CurveOptions {
         h_min: 2e-3,

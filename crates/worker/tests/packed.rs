@@ -1,6 +1,6 @@
 //! Issue 13: curves cross the worker boundary packed (one byte block of `f64` per curve,
 //! protocol version 7; 13 numbers a point since version 8). Native round trips through serde_json, which sees the block as an
-//! array of bytes (the byte protocol's own round trips: issue13_byte_protocol.rs).
+//! array of bytes (the byte protocol's own round trips: byte_protocol.rs).
 
 use aeropad_model::params::Params;
 use aeropad_model::steady::{CurvePoint, Zone};
@@ -19,7 +19,7 @@ fn fold_point(stiffness: f64) -> CurvePoint {
 }
 
 #[test]
-fn issue13_traced_answer_round_trips_packed_and_bit_exact() {
+fn traced_answer_round_trips_packed_and_bit_exact() {
     let answer = answer_to(SolveRequest::new(7, Params::default()));
     let FromWorker::Done { curves, .. } = &answer else {
         panic!("expected Done, got {answer:?}");
@@ -36,7 +36,7 @@ fn issue13_traced_answer_round_trips_packed_and_bit_exact() {
 }
 
 #[test]
-fn issue13_infinite_stiffness_and_every_zone_survive_packing() {
+fn infinite_stiffness_and_every_zone_survive_packing() {
     let mut pts: Vec<CurvePoint> = [f64::INFINITY, f64::NEG_INFINITY, -3.5e6, 0.0]
         .into_iter()
         .map(fold_point)
@@ -57,7 +57,7 @@ fn issue13_infinite_stiffness_and_every_zone_survive_packing() {
 }
 
 #[test]
-fn issue13_malformed_blocks_are_typed_errors() {
+fn malformed_blocks_are_typed_errors() {
     let good = pack(&[fold_point(1.0)]);
     assert_eq!(
         unpack(&good[..POINT_BYTES - 1]),
