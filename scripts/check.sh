@@ -18,6 +18,9 @@ step() { printf '\n=== %s\n' "$*"; }
 step "cargo fmt --check"
 cargo fmt --all --check
 
+step "import circles between files (python3 scripts/circles.py: every crates/*/src)"
+python3 scripts/circles.py
+
 step "clippy (native, all targets)"
 cargo clippy --workspace --all-targets -- -D warnings
 
