@@ -3,6 +3,8 @@
 //! pressure (eq 10) and load (eq 13). Steady solvers, linearisation, the paper's
 //! procedure and the transient all evaluate the pad through this one type.
 
+pub use crate::params::rho_anr;
+
 use crate::error::SolveError;
 use crate::flow::{Flow, Iso};
 use crate::params::Params;
@@ -10,11 +12,6 @@ use std::f64::consts::PI;
 
 /// ln(0.14) · 5 µm: L(h) = 1 − exp(LN_L / h) with h in metres.
 const LN_L: f64 = -1.966_112_856_372_833 * 5e-6;
-
-/// Air density at ANR (20 °C, 100 kPa) \[kg/m³\] for gas constant `r`.
-pub fn rho_anr(r: f64) -> f64 {
-    1e5 / (r * 293.15)
-}
 
 /// Precomputed constants of one parameter set. Cheap to build (no allocation).
 #[derive(Debug, Clone, Copy)]

@@ -411,8 +411,24 @@ pub const AIR_CONSUMPTION: OutputKey = OutputKey {
     symbol: "Q",
     label: "air consumption (ANR: 20 °C, 100 kPa)",
     unit: "Nl/min",
-    convert: |gas_r, g| g / crate::circuit::rho_anr(gas_r) * 1e3 * 60.0,
+    convert: |gas_r, g| g / rho_anr(gas_r) * 1e3 * 60.0,
 };
+
+/// Air density at ANR (20 °C, 100 kPa) \[kg/m³\] for gas constant `r`. Defined here,
+/// beside the key that converts flows with it, so that the circuit depends on the
+/// parameters and never the other way round (re-exported as `circuit::rho_anr`).
+pub fn rho_anr(r: f64) -> f64 {
+    1e5 / (r * 293.15)
+}
+
+/// Shortest text of `v` rounded to 12 significant digits (so 25.000000000000004 → "25").
+/// The one number format of links and default comparisons (re-exported as
+/// `query::format_number`, where links are written).
+pub fn format_number(v: f64) -> String {
+    let rounded: f64 = format!("{v:.11e}").parse().unwrap_or(v);
+    let rounded = if rounded == 0.0 { 0.0 } else { rounded };
+    format!("{rounded}")
+}
 
 /// Comma-separated list of all keys (for error messages).
 pub fn known_keys() -> String {
@@ -471,10 +487,9 @@ impl Params {
     }
 
     /// Keys whose value differs from the default as written in a link (12 significant
-    /// digits, [`crate::query::format_number`]), with display values. Comparing the text
+    /// digits, [`format_number`]), with display values. Comparing the text
     /// keeps encoding stable: a value that prints like the default is the default.
     pub fn non_defaults(&self) -> Vec<(&'static Key, f64)> {
-        use crate::query::format_number;
         let d = Params::default();
         KEYS.iter()
             .filter(|k| format_number(k.display(self)) != format_number(k.display(&d)))

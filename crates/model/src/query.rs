@@ -2,6 +2,7 @@
 //! units of [`crate::params::KEYS`]. Parsing never fails as a whole: each bad entry
 //! becomes a [`ParamError`] naming its key, and that key keeps its default.
 
+pub use crate::params::format_number;
 use crate::params::{self, ParamError, Params};
 
 /// Longest value text considered; longer values are rejected without being parsed.
@@ -143,13 +144,6 @@ pub fn encode_query(params: &Params, extras: &[(&str, String)]) -> String {
             .map(|(k, v)| format!("{}={}", percent_encode(k), percent_encode(v))),
     );
     parts.join("&")
-}
-
-/// Shortest text of `v` rounded to 12 significant digits (so 25.000000000000004 → "25").
-pub fn format_number(v: f64) -> String {
-    let rounded: f64 = format!("{v:.11e}").parse().unwrap_or(v);
-    let rounded = if rounded == 0.0 { 0.0 } else { rounded };
-    format!("{rounded}")
 }
 
 /// Decode `%XX` escapes and `+` (space). Invalid escapes are kept literally; invalid
