@@ -37,7 +37,11 @@ import sys
 
 IDENT = r"[A-Za-z_][A-Za-z0-9_]*"
 ITEM_DEF = re.compile(
-    r"\b(?:struct|enum|fn|const|static|type|trait|union|mod)\s+(" + IDENT + r")|\bmacro_rules!\s*(" + IDENT + r")"
+    r"(?<!')\b(?:struct|enum|fn|const|static|type|trait|union|mod)\s+(?!fn\b|unsafe\b|extern\b)("
+    + IDENT
+    + r")|\bmacro_rules!\s*("
+    + IDENT
+    + r")"
 )
 MOD_DECL = re.compile(r"\bmod\s+(" + IDENT + r")\s*([;{])")
 CFG_TEST = re.compile(r"#\[\s*cfg\s*\(\s*(?:all\s*\(\s*)?test\b")
@@ -345,6 +349,10 @@ class Resolver:
             src_mod, target = mod.imports[segs[0]]
             return self.resolve(src_mod, list(target) + list(segs[1:]), seen)
         m, rest = start
+        return self.walk(m, rest, seen)
+
+    def walk(self, m, rest, seen):
+        """Down the child modules of m that `rest` names, then the item it names."""
         while rest and rest[0] in m.children:
             m, rest = m.children[rest[0]], rest[1:]
         if not rest:
@@ -352,22 +360,19 @@ class Resolver:
         return self.lookup(m, rest, seen)
 
     def lookup(self, m, rest, seen):
-        """The file behind name rest[0] inside module m."""
+        """The file behind name rest[0] inside module m; None if it comes from outside
+        the crate. A name m neither defines nor imports counts as m's own (an item made
+        by a macro, say)."""
         name = rest[0]
         if name in m.defs:
             return m.file, False
         if name in m.imports:
             src_mod, target = m.imports[name]
-            hit = self.resolve(src_mod, list(target) + list(rest[1:]), seen)
-            return hit if hit else (m.file, False)
+            return self.resolve(src_mod, list(target) + list(rest[1:]), seen)
         for src_mod, target in m.globs:
-            base = self.resolve(src_mod, list(target), seen)
-            if base and base[1]:
-                inner = self.module_of_file_path(src_mod, target, seen)
-                if inner and self.defines(inner, name, set()):
-                    hit = self.lookup(inner, rest, seen)
-                    if hit:
-                        return hit
+            inner = self.module_of_file_path(src_mod, target, set())
+            if inner is not None and self.defines(inner, name, set()):
+                return self.walk(inner, rest, seen)
         return m.file, False
 
     def module_of_file_path(self, module, segs, seen):

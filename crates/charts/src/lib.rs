@@ -120,11 +120,13 @@ pub mod clipped;
 pub mod describe;
 pub mod dynstiff;
 pub mod either;
+mod error;
 pub mod figure;
 pub mod map;
 mod pen;
 pub mod pressure;
 pub mod render;
+mod scene;
 pub mod schematic;
 pub mod simplify;
 pub mod steady;
@@ -132,6 +134,7 @@ pub mod step;
 #[cfg(test)]
 mod test_util;
 pub mod theme;
+mod view;
 pub mod window;
 
 pub use aeropad_model::{CurvePoint, SteadyCurve};
@@ -140,12 +143,15 @@ pub use clipped::clipped_labels;
 pub use describe::{describe, table, Table};
 pub use dynstiff::{DynStiffLayout, DynStiffScene, LEGEND_MAGNITUDE, LEGEND_PHASE};
 pub use either::{EitherBackend, EitherError};
+pub use error::ChartError;
 pub use figure::{draw_figure, Figure, Style};
+pub use plotters::prelude::DrawingBackend;
 pub use render::{
-    draw, draw_chart, render_chart_svg, render_chart_svg_beside, render_figure_svg, render_svg,
-    render_svg_beside, render_svg_layout, render_svg_layout_beside, Chart, Figures, Render,
-    SvgBeside, View,
+    draw, draw_chart, draw_message, render_chart_svg, render_chart_svg_beside, render_figure_svg,
+    render_svg, render_svg_beside, render_svg_layout, render_svg_layout_beside, Chart, Figures,
+    SvgBeside,
 };
+pub use scene::{ChartKind, Scene, Series, StabilityMarks, LEGEND_COMPARISON};
 pub use schematic::{pressure_color, SchematicInfo, SchematicScene};
 pub use steady::{
     chart_xy, legend_unstable, nearest, Hit, LEGEND_FOLD, LEGEND_NEGATIVE, LEGEND_OPERATING,
@@ -153,246 +159,5 @@ pub use steady::{
 };
 pub use step::{Prediction, StepKind, StepScene, LEGEND_RESPONSE, NOTE_UNSTABLE};
 pub use theme::Theme;
+pub use view::{Render, View};
 pub use window::{gap_window_um, PAPER_GAP_WINDOW_UM};
-
-use plotters::coord::Shift;
-use plotters::drawing::DrawingArea;
-pub use plotters::prelude::DrawingBackend;
-
-/// The four steady charts of the page.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum ChartKind {
-    /// Load capacity F \[N\] vs gap h \[µm\] (`#chart-load`).
-    Load,
-    /// Air consumption Q \[Nl/min\] vs gap h \[µm\] (`#chart-flow`).
-    Flow,
-    /// Membrane–nozzle distance x \[µm\] vs valve pressure P1 \[MPa\] (`#chart-membrane`).
-    Membrane,
-    /// Static stiffness k \[N/µm\] vs gap h \[µm\] (`#chart-stiffness`).
-    Stiffness,
-}
-
-impl ChartKind {
-    /// All charts, in page order.
-    pub const ALL: [ChartKind; 4] = [
-        ChartKind::Load,
-        ChartKind::Flow,
-        ChartKind::Membrane,
-        ChartKind::Stiffness,
-    ];
-
-    /// Short name: `load`, `flow`, `membrane`, `stiffness`.
-    pub fn name(self) -> &'static str {
-        match self {
-            ChartKind::Load => "load",
-            ChartKind::Flow => "flow",
-            ChartKind::Membrane => "membrane",
-            ChartKind::Stiffness => "stiffness",
-        }
-    }
-
-    /// The canvas element id in the page: `chart-load`, …
-    pub fn element_id(self) -> &'static str {
-        match self {
-            ChartKind::Load => "chart-load",
-            ChartKind::Flow => "chart-flow",
-            ChartKind::Membrane => "chart-membrane",
-            ChartKind::Stiffness => "chart-stiffness",
-        }
-    }
-
-    /// The kind with this [`ChartKind::name`] or [`ChartKind::element_id`].
-    pub fn from_name(name: &str) -> Option<ChartKind> {
-        ChartKind::ALL
-            .into_iter()
-            .find(|k| k.name() == name || k.element_id() == name)
-    }
-}
-
-/// One curve to draw.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Series {
-    /// Legend text (empty: no legend entry), e.g. `x_n = −30 µm`.
-    pub label: String,
-    /// Palette index ([`Theme::series`], cycled).
-    pub color: usize,
-    /// The traced characteristic (SI units).
-    pub curve: SteadyCurve,
-    /// The primary curve gets the zone bands, B and C, and the thickest line. If no
-    /// series is flagged, the first one is primary.
-    pub primary: bool,
-}
-
-impl Series {
-    /// A series with palette colour `color`, not primary.
-    pub fn new(label: impl Into<String>, color: usize, curve: SteadyCurve) -> Series {
-        Series {
-            label: label.into(),
-            color,
-            curve,
-            primary: false,
-        }
-    }
-}
-
-/// Everything the four charts show at one moment.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Scene {
-    /// One curve, or a preset family (fig7: 4 curves, fig10: 3). Must not be empty.
-    pub series: Vec<Series>,
-    /// The passive pad (no valve), drawn dashed grey; not on the membrane chart.
-    pub passive: Option<SteadyCurve>,
-    /// Hovered (or picked) point, marked on every chart as a filled disc with dashed
-    /// guides to the axes. Outside the axes (e.g. near a fold on the stiffness chart)
-    /// it is drawn at the plot edge with an arrow pointing out and its true value.
-    pub marker: Option<CurvePoint>,
-    /// The operating point (the load the lab is set to), marked on every chart as a
-    /// large ring with a crosshair, distinct from [`Scene::marker`]; outside the axes
-    /// it gets the edge arrow and its true value likewise (k = −97 N/µm on an axis
-    /// that stops at −35: an arrow on the bottom edge labelled "−97").
-    pub operating: Option<CurvePoint>,
-    /// Dynamic stability along the curves at one moving mass: the unstable stretches
-    /// are overdrawn thick, dashed in [`Theme::unstable`], on every chart.
-    pub stability: Option<StabilityMarks>,
-    /// Gap window \[µm\]: the h axis range, and the points that set the other ranges
-    /// (the load, flow and stiffness axes follow the data inside it). Default (0, 40),
-    /// the paper's; [`gap_window_um`] picks it from the curves. Must satisfy
-    /// 0 ≤ min < max.
-    pub h_range_um: (f64, f64),
-    /// A load range \[N\] to mark on the load chart (the design's F_lo–F_hi, issue 10):
-    /// a band labelled with it between two dashed lines. Ignored unless lo < hi, both
-    /// finite; not drawn on the other charts.
-    pub load_range: Option<(f64, f64)>,
-    /// Dark theme.
-    pub dark: bool,
-    /// Backend pixels per CSS pixel (devicePixelRatio): scales lines, markers and
-    /// text. Default 1; accepted range (0, 16].
-    pub scale: f64,
-    /// Draw the chart's title inside the drawing (useful in PNG exports). Default true.
-    pub title: bool,
-    /// Curves drawn thin and dashed in their series' colours for comparison (the
-    /// lumped film's curves when [`Scene::series`] come from the 2-D film), with one
-    /// legend entry [`LEGEND_COMPARISON`]. Not used for the axis ranges. Default empty.
-    pub comparison: Vec<Series>,
-    /// Gas constant R of the curves' parameters \[J/(kg K)\]: the air-consumption chart
-    /// shows their mass flow in Nl/min of that gas (`params::AIR_CONSUMPTION`). Default
-    /// the parameters' default (air).
-    pub gas_r: f64,
-}
-
-/// Legend text of [`Scene::comparison`].
-pub const LEGEND_COMPARISON: &str = "lumped film (dashed)";
-
-impl Default for Scene {
-    fn default() -> Self {
-        Scene {
-            series: Vec::new(),
-            passive: None,
-            marker: None,
-            operating: None,
-            stability: None,
-            h_range_um: (0.0, 40.0),
-            load_range: None,
-            dark: false,
-            scale: 1.0,
-            title: true,
-            comparison: Vec::new(),
-            gas_r: aeropad_model::Params::default().gas_r,
-        }
-    }
-}
-
-/// Dynamic stability flags along the scene's curves, for one moving mass (from
-/// `aeropad_model::dynamics::stability_along`).
-#[derive(Debug, Clone, PartialEq)]
-pub struct StabilityMarks {
-    /// The moving mass M the flags hold for \[kg\] (named in the legend). Finite, > 0.
-    pub mass_kg: f64,
-    /// Per entry of [`Scene::series`], in order: `None` = not computed, or one flag per
-    /// point of that curve (`true` = dynamically stable). Missing trailing entries
-    /// count as `None`; a flag list of the wrong length is an error.
-    pub series: Vec<Option<Vec<bool>>>,
-    /// Flags for [`Scene::passive`] (same rules).
-    pub passive: Option<Vec<bool>>,
-}
-
-/// Why a chart could not be drawn.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum ChartError {
-    /// `Scene::series` is empty.
-    #[error("nothing to draw: the scene has no series")]
-    NoSeries,
-    /// No drawable point has its gap inside `Scene::h_range_um`.
-    #[error("{chart} chart: no finite point with the gap in {h_min_um}…{h_max_um} µm")]
-    NoData {
-        /// Chart name.
-        chart: &'static str,
-        /// Window lower end \[µm\].
-        h_min_um: f64,
-        /// Window upper end \[µm\].
-        h_max_um: f64,
-    },
-    /// A range that is not finite, empty or reversed (`axis` names it: `h_range_um`,
-    /// `x`, `y`).
-    #[error("invalid {axis} range {min}…{max}: it must be finite with min < max")]
-    BadRange {
-        /// Which range.
-        axis: &'static str,
-        /// Lower end.
-        min: f64,
-        /// Upper end.
-        max: f64,
-    },
-    /// `Scene::scale` outside (0, 16].
-    #[error("invalid scale {0}: it must be a finite pixel ratio in (0, 16]")]
-    BadScale(f64),
-    /// The drawing area cannot hold a plot at this scale.
-    #[error("drawing area {width}×{height} px is too small for a chart at scale {scale}")]
-    AreaTooSmall {
-        /// Width \[backend px\].
-        width: u32,
-        /// Height \[backend px\].
-        height: u32,
-        /// The scale asked for.
-        scale: f64,
-    },
-    /// A step or dynamic-stiffness scene without any data point.
-    #[error("nothing to draw: the run or sweep has no samples")]
-    NoSamples,
-    /// A scene value that is not usable (`field` names it, e.g. `t_now_s`, `mass_kg`).
-    #[error("invalid {field}: {value} ({rule})")]
-    BadValue {
-        /// The field at fault.
-        field: &'static str,
-        /// Its value.
-        value: f64,
-        /// What it must satisfy.
-        rule: &'static str,
-    },
-    /// A per-point list does not match its curve (`what` names it, e.g.
-    /// `stability.series[0]`).
-    #[error("{what} has {got} entries for a curve of {expected} points")]
-    LengthMismatch {
-        /// Which list.
-        what: String,
-        /// Points of the curve.
-        expected: usize,
-        /// Entries given.
-        got: usize,
-    },
-    /// The model rejected the parameters a scene was built from.
-    #[error("parameters: {0}")]
-    Model(String),
-    /// The drawing backend failed (canvas / SVG error text).
-    #[error("drawing backend: {0}")]
-    Backend(String),
-}
-
-/// Clear `root` and write `message` centred on it, in the scene's theme and scale.
-pub fn draw_message<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    message: &str,
-    scene: &Scene,
-) -> Result<(), ChartError> {
-    figure::draw_message(root, message, &scene.view().style(1.0))
-}

@@ -1,65 +1,18 @@
-//! The one render style every scene shares ([`View`]: dark, scale, title), and the
-//! SVG output of every chart kind (plotters' `SVGBackend::with_string`, pure Rust, so
+//! Drawing every chart kind on a canvas, and its SVG output (plotters' `SVGBackend::with_string`, pure Rust, so
 //! it runs in the page too: the SVG download is drawn by the same code as the canvas).
 
+pub use crate::view::{Render, View};
+
+use crate::dynstiff::{self, DynStiffLayout, DynStiffScene};
 use crate::either::EitherBackend;
-use crate::figure::{draw_figure, Figure, Style};
+use crate::figure::{self, draw_figure, Figure, Style};
 use crate::map::{self, MapLayout, MapScene};
+use crate::scene::{ChartKind, Scene};
+use crate::schematic::{self, SchematicInfo, SchematicScene};
 use crate::step::{self, StepKind, StepScene};
-use crate::{dynstiff, schematic, steady};
-use crate::{ChartError, ChartKind, DynStiffLayout, DynStiffScene, Layout, Scene};
-use crate::{SchematicInfo, SchematicScene, Theme};
+use crate::{steady, ChartError, Layout};
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingBackend, IntoDrawingArea, SVGBackend};
-
-/// How a drawing looks, independent of what it shows: every scene type carries these
-/// three fields and hands them over through [`Render::view`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct View {
-    /// Dark theme.
-    pub dark: bool,
-    /// Backend pixels per CSS pixel (devicePixelRatio), in (0, 16].
-    pub scale: f64,
-    /// Draw the chart's title inside the drawing.
-    pub title: bool,
-}
-
-impl Default for View {
-    fn default() -> Self {
-        View {
-            dark: false,
-            scale: 1.0,
-            title: true,
-        }
-    }
-}
-
-impl View {
-    /// The figure style of this view; `font_factor` corrects the backend's text size
-    /// (1 on a canvas, [`SVG_FONT_FACTOR`] in SVG).
-    pub fn style(self, font_factor: f64) -> Style {
-        Style {
-            scale: self.scale,
-            theme: Theme::new(self.dark),
-            font_factor,
-        }
-    }
-
-    /// [`ChartError::BadScale`] unless the scale is a finite ratio in (0, 16].
-    pub fn check_scale(self) -> Result<(), ChartError> {
-        if self.scale.is_finite() && self.scale > 0.0 && self.scale <= 16.0 {
-            Ok(())
-        } else {
-            Err(ChartError::BadScale(self.scale))
-        }
-    }
-}
-
-/// A scene that can be drawn: it knows its [`View`].
-pub trait Render {
-    /// Theme, scale and title of this scene.
-    fn view(&self) -> View;
-}
 
 macro_rules! impl_render {
     ($($t:ty),*) => {$(
@@ -257,4 +210,13 @@ pub fn render_chart_svg_beside<L: DrawingBackend, C: Chart>(
     height: u32,
 ) -> Result<(String, C::Info), ChartError> {
     svg_with::<L, _, _>(width, height, |root| chart.draw_on(root, SVG_FONT_FACTOR))
+}
+
+/// Clear `root` and write `message` centred on it, in the scene's theme and scale.
+pub fn draw_message<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    message: &str,
+    scene: &Scene,
+) -> Result<(), ChartError> {
+    figure::draw_message(root, message, &scene.view().style(1.0))
 }

@@ -3,7 +3,7 @@
 
 use super::layout::*;
 use super::occupancy::{label_at_best, Occupancy};
-use super::paint::Canvas;
+use super::canvas::Canvas;
 use super::{Dash, Marker};
 use crate::pen::{stroke_style, text_width, DrawResult, Pen};
 use plotters::prelude::DrawingBackend;

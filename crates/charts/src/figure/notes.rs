@@ -3,7 +3,7 @@
 
 use super::layout::*;
 use super::occupancy::{Occupancy, OUT_OF_AREA};
-use super::paint::Canvas;
+use super::canvas::Canvas;
 use super::{Dash, Style};
 use crate::pen::{backend_err, stroke_style, text_width, DrawResult, Pen, CHAR_EM};
 use plotters::coord::Shift;

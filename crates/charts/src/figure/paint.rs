@@ -1,6 +1,7 @@
 //! Painting a planned [`Figure`]: bands, grid, axes, lines, markers (with the edge
 //! arrow of an out-of-range value), notes, title and legend.
 
+use super::canvas::Canvas;
 use super::layout::*;
 use super::marks::paint_markers;
 pub use super::notes::draw_message;
@@ -55,45 +56,6 @@ pub fn paint_figure<DB: DrawingBackend>(
     paint_title(&c)?;
     paint_legend(&c)?;
     Ok(c.plan.layout)
-}
-
-/// What every painting step shares: the pen, the figure, its plan, the plot's `edges`
-/// (l, t, r, b) in backend px.
-pub(crate) struct Canvas<'a, DB: DrawingBackend> {
-    pub(crate) pen: Pen<'a, DB>,
-    pub(crate) fig: &'a Figure,
-    pub(crate) plan: Plan,
-    pub(crate) theme: &'a Theme,
-    pub(crate) text_c: RGBAColor,
-    pub(crate) s: f64,
-    pub(crate) wf: f64,
-    pub(crate) edges: (f64, f64, f64, f64),
-}
-
-impl<'a, DB: DrawingBackend> Canvas<'a, DB> {
-    fn new(
-        root: &'a DrawingArea<DB, Shift>,
-        fig: &'a Figure,
-        style: &'a Style,
-        plan: Plan,
-    ) -> Self {
-        let plot = plan.layout.plot;
-        Canvas {
-            pen: Pen::new(root, style),
-            fig,
-            theme: &style.theme,
-            text_c: style.theme.text.to_rgba(),
-            s: style.scale,
-            wf: root.dim_in_pixel().0 as f64,
-            edges: (
-                plot.left as f64,
-                plot.top as f64,
-                plot.right as f64,
-                plot.bottom as f64,
-            ),
-            plan,
-        }
-    }
 }
 
 /// The visible runs of one data line (backend px).

@@ -1,7 +1,7 @@
 //! Painting the map: cells, threshold line, crosshair, optimum, frame and colour bar
 //! over the axes and legend that [`crate::figure::paint_figure`] draws.
 
-use super::{MapLayout, MapScene, COLORBAR_LABEL};
+use super::scene::{MapLayout, MapScene, COLORBAR_LABEL};
 use crate::figure::{backend_err, mix, paint_figure, Figure, Style};
 use crate::theme::Theme;
 use crate::ChartError;

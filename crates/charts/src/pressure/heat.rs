@@ -3,7 +3,9 @@
 //! a block ([`heat_map`], any backend) or as one image of the same pixels
 //! ([`heat_image`], for a surface that writes pixels at once).
 
-use super::{backend, interpolate, PressureError, PressureLayout, PressureMap};
+use super::field::{interpolate, PressureLayout, PressureMap};
+use crate::pen::backend_err;
+use crate::ChartError;
 use crate::schematic::pressure_color;
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingBackend, Rectangle};
@@ -58,10 +60,10 @@ pub(super) fn heat_map<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     map: &PressureMap,
     layout: &PressureLayout,
-) -> Result<(), PressureError> {
+) -> Result<(), ChartError> {
     for b in blocks(map, layout) {
         root.draw(&Rectangle::new([b.from, b.to], b.color.filled()))
-            .map_err(backend)?;
+            .map_err(backend_err)?;
     }
     Ok(())
 }

@@ -6,183 +6,19 @@
 //! The input [`PressureMap`] is this crate's own type (grid dimensions, spacing, values
 //! in Pa, geometry in m): the page converts the model's field into it.
 
+mod field;
 mod heat;
 
-use crate::schematic::pressure_color;
-use aeropad_model::film2d::FieldSolution;
-use aeropad_model::Params;
+pub use field::{pressure_at, PressureLayout, PressureMap};
 pub use heat::HeatImage;
+
+use crate::pen::backend_err;
+use crate::schematic::pressure_color;
+use crate::ChartError;
 use plotters::coord::Shift;
 use plotters::prelude::{Circle, DrawingArea, DrawingBackend, PathElement, Rectangle};
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{Color, FontDesc, FontFamily, FontStyle, RGBColor, TextStyle};
-use thiserror::Error;
-
-/// The field on the quarter pad x ≥ 0, y ≥ 0 (node (0, 0) at the pad's centre).
-#[derive(Debug, Clone, PartialEq)]
-pub struct PressureMap {
-    /// Nodes along x (0 … A/2).
-    pub nx: usize,
-    /// Nodes along y (0 … B/2).
-    pub ny: usize,
-    /// Node spacing \[m\].
-    pub cell_m: f64,
-    /// Pressure per node, index i·ny + j (y fastest) \[Pa\].
-    pub p_pa: Vec<f64>,
-    /// Ambient pressure (bottom of the colour bar) \[Pa\].
-    pub pa_pa: f64,
-    /// Top of the colour bar \[Pa\] (e.g. P1 or Ps); `None`: the field's maximum.
-    pub p_top_pa: Option<f64>,
-    /// Groove loop a × b \[m\].
-    pub loop_m: (f64, f64),
-    /// Orifice (pocket) diameter \[m\].
-    pub orifice_d_m: f64,
-    /// Backend pixels per CSS pixel.
-    pub scale: f64,
-    /// Dark theme.
-    pub dark: bool,
-}
-
-/// Why the map cannot be drawn.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum PressureError {
-    /// `p_pa` does not hold nx · ny values, or the grid has fewer than 2 × 2 nodes.
-    #[error("pressure map: {len} values for a {nx} × {ny} grid")]
-    Shape {
-        /// Values given.
-        len: usize,
-        /// Nodes along x.
-        nx: usize,
-        /// Nodes along y.
-        ny: usize,
-    },
-    /// A value, the spacing or the scale is not finite and positive.
-    #[error("pressure map: `{field}` must be finite and positive")]
-    NotFinite {
-        /// Which input.
-        field: &'static str,
-    },
-    /// The area is too small (needs 200 × 120 CSS px).
-    #[error("pressure map: drawing area {width}×{height} px is too small")]
-    AreaTooSmall {
-        /// Width \[px\].
-        width: u32,
-        /// Height \[px\].
-        height: u32,
-    },
-    /// The backend failed.
-    #[error("drawing failed: {0}")]
-    Backend(String),
-}
-
-/// Where the pad was drawn: its rectangle in backend pixels.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PressureLayout {
-    /// Left, top, right, bottom of the pad \[px\].
-    pub pad_px: (f64, f64, f64, f64),
-    /// Pad half-lengths A/2, B/2 \[m\].
-    pub half_m: (f64, f64),
-    /// Colour bar range \[Pa\].
-    pub range_pa: (f64, f64),
-}
-
-impl PressureLayout {
-    /// Pad coordinates (x, y) \[m\] under the pixel (px, py), or `None` off the pad.
-    pub fn to_xy(&self, px: f64, py: f64) -> Option<(f64, f64)> {
-        let (l, t, r, b) = self.pad_px;
-        if !(px >= l && px <= r && py >= t && py <= b) {
-            return None;
-        }
-        let x = -self.half_m.0 + (px - l) / (r - l) * 2.0 * self.half_m.0;
-        let y = self.half_m.1 - (py - t) / (b - t) * 2.0 * self.half_m.1;
-        Some((x, y))
-    }
-}
-
-impl PressureMap {
-    /// The map of a 2-D film solution `sol` of the pad `params`: the quarter field, the
-    /// colour bar from Pa to the solution's P1, light, at scale 1.
-    pub fn from_field(sol: &FieldSolution, params: &Params) -> PressureMap {
-        PressureMap {
-            nx: sol.nodes.0,
-            ny: sol.nodes.1,
-            cell_m: sol.cell,
-            p_pa: sol.p.clone(),
-            pa_pa: params.pa,
-            p_top_pa: Some(sol.p1),
-            loop_m: (params.sup_a, params.sup_b),
-            orifice_d_m: params.dp,
-            scale: 1.0,
-            dark: false,
-        }
-    }
-
-    /// Pad half-lengths A/2, B/2 \[m\].
-    pub fn half(&self) -> (f64, f64) {
-        (
-            (self.nx - 1) as f64 * self.cell_m,
-            (self.ny - 1) as f64 * self.cell_m,
-        )
-    }
-
-    fn validate(&self) -> Result<(), PressureError> {
-        if self.nx < 2 || self.ny < 2 || self.p_pa.len() != self.nx * self.ny {
-            return Err(PressureError::Shape {
-                len: self.p_pa.len(),
-                nx: self.nx,
-                ny: self.ny,
-            });
-        }
-        let pos = |v: f64| v.is_finite() && v > 0.0;
-        for (field, ok) in [
-            ("cell_m", pos(self.cell_m)),
-            ("pa_pa", pos(self.pa_pa)),
-            ("scale", pos(self.scale) && self.scale <= 16.0),
-            ("p_pa", self.p_pa.iter().all(|&v| pos(v))),
-            ("p_top_pa", self.p_top_pa.is_none_or(pos)),
-        ] {
-            if !ok {
-                return Err(PressureError::NotFinite { field });
-            }
-        }
-        Ok(())
-    }
-}
-
-/// Pressure at pad point (x, y) \[m\] by bilinear interpolation (mirrored quarter);
-/// `None` off the pad or for a malformed map.
-pub fn pressure_at(map: &PressureMap, x: f64, y: f64) -> Option<f64> {
-    map.validate().ok()?;
-    interpolate(map, x, y)
-}
-
-/// [`pressure_at`] for a map already validated: the heat map calls it once a block, so
-/// it must not walk the whole field again each time (issue 13: a 160-block-wide map
-/// validated per block cost ~200 ms a paint).
-fn interpolate(map: &PressureMap, x: f64, y: f64) -> Option<f64> {
-    let (ax, ay) = (x.abs() / map.cell_m, y.abs() / map.cell_m);
-    let (mx, my) = ((map.nx - 1) as f64, (map.ny - 1) as f64);
-    if !(ax <= mx * (1.0 + 1e-12) && ay <= my * (1.0 + 1e-12)) {
-        return None;
-    }
-    let (ax, ay) = (ax.min(mx), ay.min(my));
-    let (i, j) = (
-        (ax.floor() as usize).min(map.nx - 2),
-        (ay.floor() as usize).min(map.ny - 2),
-    );
-    let (fx, fy) = (ax - i as f64, ay - j as f64);
-    let v = |i: usize, j: usize| map.p_pa[i * map.ny + j];
-    Some(
-        (1.0 - fx) * (1.0 - fy) * v(i, j)
-            + fx * (1.0 - fy) * v(i + 1, j)
-            + (1.0 - fx) * fy * v(i, j + 1)
-            + fx * fy * v(i + 1, j + 1),
-    )
-}
-
-fn backend<E: std::fmt::Debug>(e: E) -> PressureError {
-    PressureError::Backend(format!("{e:?}"))
-}
 
 /// Colour-bar tick values \[MPa\]: 3–6 round steps across (lo, hi).
 pub fn ticks_mpa(lo: f64, hi: f64) -> Vec<f64> {
@@ -214,7 +50,7 @@ pub fn ticks_mpa(lo: f64, hi: f64) -> Vec<f64> {
 pub fn draw_pressure<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     map: &PressureMap,
-) -> Result<PressureLayout, PressureError> {
+) -> Result<PressureLayout, ChartError> {
     draw_with(root, map, |layout| heat::heat_map(root, map, layout))
 }
 
@@ -225,9 +61,9 @@ pub fn draw_pressure_image<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     map: &PressureMap,
     put: impl FnOnce(&HeatImage) -> Result<(), String>,
-) -> Result<PressureLayout, PressureError> {
+) -> Result<PressureLayout, ChartError> {
     draw_with(root, map, |layout| {
-        put(&heat::heat_image(map, layout, colors(map.dark).0)).map_err(PressureError::Backend)
+        put(&heat::heat_image(map, layout, colors(map.dark).0)).map_err(ChartError::Backend)
     })
 }
 
@@ -244,20 +80,21 @@ fn colors(dark: bool) -> (RGBColor, RGBColor) {
 fn draw_with<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     map: &PressureMap,
-    heat: impl FnOnce(&PressureLayout) -> Result<(), PressureError>,
-) -> Result<PressureLayout, PressureError> {
+    heat: impl FnOnce(&PressureLayout) -> Result<(), ChartError>,
+) -> Result<PressureLayout, ChartError> {
     map.validate()?;
     let s = map.scale;
     let (wp, hp) = root.dim_in_pixel();
     let (w, h) = (f64::from(wp), f64::from(hp));
     if w < 200.0 * s || h < 120.0 * s {
-        return Err(PressureError::AreaTooSmall {
+        return Err(ChartError::AreaTooSmall {
             width: wp,
             height: hp,
+            scale: s,
         });
     }
     let (bg, fg) = colors(map.dark);
-    root.fill(&bg).map_err(backend)?;
+    root.fill(&bg).map_err(backend_err)?;
     let lo = map.pa_pa;
     let hi = map
         .p_top_pa
@@ -288,7 +125,7 @@ fn draw_with<DB: DrawingBackend>(
         &font(13.0).pos(Pos::new(HPos::Left, VPos::Top)),
         (left as i32, (4.0 * s) as i32),
     )
-    .map_err(backend)?;
+    .map_err(backend_err)?;
     heat(&layout)?;
     outlines(root, map, &layout, &fg)?;
     draw_bar(
@@ -307,7 +144,7 @@ fn outlines<DB: DrawingBackend>(
     map: &PressureMap,
     layout: &PressureLayout,
     fg: &RGBColor,
-) -> Result<(), PressureError> {
+) -> Result<(), ChartError> {
     let s = map.scale;
     let (l, t, r, b) = layout.pad_px;
     let (hx, hy) = layout.half_m;
@@ -320,15 +157,15 @@ fn outlines<DB: DrawingBackend>(
     let outline = fg.stroke_width((1.5 * s).max(1.0) as u32);
     let rect = |a: f64, b: f64| vec![px(-a, -b), px(a, -b), px(a, b), px(-a, b), px(-a, -b)];
     root.draw(&PathElement::new(rect(hx, hy), outline))
-        .map_err(backend)?;
+        .map_err(backend_err)?;
     let (la, lb) = (map.loop_m.0 / 2.0, map.loop_m.1 / 2.0);
     root.draw(&PathElement::new(rect(la, lb), outline))
-        .map_err(backend)?;
+        .map_err(backend_err)?;
     let k = (r - l) / (2.0 * hx);
     let rad = ((map.orifice_d_m / 2.0 * k) as i32).max((3.0 * s) as i32);
     for (x, y) in [(la, 0.0), (-la, 0.0), (0.0, lb), (0.0, -lb)] {
         root.draw(&Circle::new(px(x, y), rad, outline))
-            .map_err(backend)?;
+            .map_err(backend_err)?;
     }
     Ok(())
 }
@@ -340,7 +177,7 @@ fn draw_bar<DB: DrawingBackend>(
     (x, y, bw, bh): (f64, f64, f64, f64),
     (lo, hi): (f64, f64),
     fg: &RGBColor,
-) -> Result<(), PressureError> {
+) -> Result<(), ChartError> {
     let s = map.scale;
     let steps = 48;
     for i in 0..steps {
@@ -354,7 +191,7 @@ fn draw_bar<DB: DrawingBackend>(
             [(x as i32, y0 as i32), ((x + bw) as i32, y1.ceil() as i32)],
             col.filled(),
         ))
-        .map_err(backend)?;
+        .map_err(backend_err)?;
     }
     let font = TextStyle::from(FontDesc::new(
         FontFamily::SansSerif,
@@ -371,20 +208,20 @@ fn draw_bar<DB: DrawingBackend>(
             ],
             fg.stroke_width(1),
         ))
-        .map_err(backend)?;
+        .map_err(backend_err)?;
         root.draw_text(
             &format!("{t:.2}"),
             &font.pos(Pos::new(HPos::Left, VPos::Center)),
             ((x + bw + 6.0 * s) as i32, py as i32),
         )
-        .map_err(backend)?;
+        .map_err(backend_err)?;
     }
     root.draw_text(
         "p [MPa]",
         &font.pos(Pos::new(HPos::Left, VPos::Bottom)),
         ((x - 4.0 * s) as i32, (y - 3.0 * s) as i32),
     )
-    .map_err(backend)?;
+    .map_err(backend_err)?;
     Ok(())
 }
 
@@ -393,10 +230,10 @@ pub fn render_pressure_svg(
     map: &PressureMap,
     width: u32,
     height: u32,
-) -> Result<(String, PressureLayout), PressureError> {
+) -> Result<(String, PressureLayout), ChartError> {
     crate::render::svg_with::<crate::render::SvgAlone, _, _>(width, height, |root| {
         let layout = draw_pressure(root, map)?;
-        root.present().map_err(backend)?;
+        root.present().map_err(backend_err)?;
         Ok(layout)
     })
 }

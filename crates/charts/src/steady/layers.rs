@@ -4,6 +4,7 @@
 
 use super::*;
 use crate::axis::AxisRange;
+use aeropad_model::{SteadyCurve, Zone};
 use crate::figure::{
     Band, BandAxis, Dash, LegendEntry, Line, Marker, RefLine, Shape, Swatch, HALO_WIDTH,
 };

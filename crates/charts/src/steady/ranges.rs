@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::axis::{widen_degenerate, AxisRange, AxisScale};
+use aeropad_model::SteadyCurve;
 
 /// The data ranges of chart `kind` for `scene` (display units).
 pub(crate) fn ranges(kind: ChartKind, scene: &Scene) -> Result<(AxisRange, AxisRange), ChartError> {

@@ -1,7 +1,11 @@
 //! The layers of a step chart: title, reference lines, trajectory with the moving
 //! dot, notes, legend.
 
-use super::*;
+use super::run::{signed_n, value_at, Run};
+use super::scene::{Prediction, StepKind, LEGEND_RESPONSE, NOTE_UNSTABLE};
+use crate::axis::num;
+use crate::figure::{Dash, Figure, LegendEntry, Line, Marker, Note, RefLine, Shape, Swatch};
+use aeropad_model::dynamics::Outcome;
 
 /// The title with the step, "… after a −20 N step (120 → 100 N)".
 pub(super) fn add_title(r: &Run<'_>, fig: &mut Figure) {
