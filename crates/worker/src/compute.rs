@@ -61,7 +61,7 @@ pub fn handle(msg: &ToWorker, config: Config, clock: &dyn Fn() -> f64) -> Option
                 error,
             },
         }),
-        ToWorker::Map(job) => Some(crate::mapjob::run(job, clock)),
+        ToWorker::Map(job) => Some(FromWorker::Map(crate::mapjob::run(job, clock))),
         ToWorker::Fault(_) if !config.test_faults => Some(FromWorker::Failed {
             id: None,
             error: WorkerError::protocol(format!(

@@ -3,7 +3,7 @@
 //! carries the rendered text (plain text, inserted with `textContent`), the numbers it
 //! was rendered from, and the free app's query of the step's state.
 
-use crate::protocol::{ErrorKind, WorkerError};
+use crate::error::{ErrorKind, WorkerError};
 use aeropad_lessons::Library;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;

@@ -10,6 +10,7 @@
 #![warn(missing_docs)]
 
 pub mod compute;
+mod error;
 pub mod film;
 pub mod js;
 pub mod lesson;

@@ -4,7 +4,7 @@
 //! cell is independent ([`aeropad_model::design::MapSpec::cell`]), so any member can
 //! take any batch; cancelling a map is the page ignoring answers of an old `job`.
 
-use crate::protocol::{FromWorker, WorkerError};
+use crate::error::WorkerError;
 use aeropad_model::design::{design, Design, DesignRequest, MapCell, MapSpec};
 use aeropad_model::params::Params;
 use serde::{Deserialize, Serialize};
@@ -64,7 +64,7 @@ pub enum MapResult {
     Failed(WorkerError),
 }
 
-/// The answer as a [`FromWorker`] message.
+/// The answer, carried by a [`crate::protocol::FromWorker::Map`] message.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MapAnswer {
     /// The job's number.
@@ -75,15 +75,16 @@ pub struct MapAnswer {
     pub ms: f64,
 }
 
-/// Compute `job` (pure; `clock` in ms as in [`crate::compute::handle`]).
-pub fn run(job: &MapJob, clock: &dyn Fn() -> f64) -> FromWorker {
+/// Compute `job` (pure; `clock` in ms as in [`crate::compute::handle`]), answered as
+/// [`crate::protocol::FromWorker::Map`] by the caller.
+pub fn run(job: &MapJob, clock: &dyn Fn() -> f64) -> MapAnswer {
     let t0 = clock();
     let result = compute(job);
-    FromWorker::Map(MapAnswer {
+    MapAnswer {
         job: job.job,
         result,
         ms: clock() - t0,
-    })
+    }
 }
 
 fn compute(job: &MapJob) -> MapResult {
@@ -147,9 +148,7 @@ mod tests {
                 cells: vec![(0, 0), (5, 3)],
             },
         };
-        let FromWorker::Map(a) = run(&job, &clock) else {
-            panic!("not a map answer");
-        };
+        let a = run(&job, &clock);
         assert_eq!(a.job, 7);
         let MapResult::Cells(cells) = a.result else {
             panic!("not cells: {:?}", a.result);
@@ -168,9 +167,7 @@ mod tests {
                 cells: vec![(4, 0)],
             },
         };
-        let FromWorker::Map(a) = run(&job, &clock) else {
-            panic!("not a map answer");
-        };
+        let a = run(&job, &clock);
         assert!(matches!(a.result, MapResult::Failed(_)));
     }
 
@@ -185,9 +182,7 @@ mod tests {
                 tol: 0.2e-6,
             }),
         };
-        let FromWorker::Map(a) = run(&job, &clock) else {
-            panic!("not a map answer");
-        };
+        let a = run(&job, &clock);
         assert!(
             matches!(&a.result, MapResult::DesignRefused { field, .. } if field == "load_min"),
             "{:?}",

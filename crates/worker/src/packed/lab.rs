@@ -7,18 +7,13 @@
 //! answer, each read through serde-wasm-bindgen (protocol 11). The Rust types are unchanged
 //! (`#[serde(with = …)]` on the lab's fields).
 
-use super::{pack_rows, read_f64s, rows, Block, PackError};
-use crate::protocol::WorkerError;
+use super::block::{pack_rows, read_f64s, rows, Block, PackError};
+pub use super::block::{LAB_POINT_BYTES as POINT_BYTES, LAB_POINT_FIELDS as POINT_FIELDS};
+use crate::error::WorkerError;
 use aeropad_model::dynamics::{Complex, DynStiffPoint, DynamicStiffness};
 use serde::de::{self, Deserializer};
 use serde::ser::Serializer;
 use serde::{Deserialize, Serialize};
-
-/// Numbers per packed sweep point: frequency, K's real and imaginary parts, |K|, arg K.
-pub const POINT_FIELDS: usize = 5;
-
-/// Bytes per packed sweep point.
-pub const POINT_BYTES: usize = POINT_FIELDS * 8;
 
 /// The flags as one byte each (0 or 1).
 pub fn pack_flags(flags: &[bool]) -> Vec<u8> {

@@ -9,7 +9,7 @@
 //! the model's type, so a variant added there fails to compile here until it is
 //! mirrored.
 
-use crate::protocol::WorkerError;
+use crate::error::WorkerError;
 use aeropad_model::dynamics::{Complex, CriticalMass, Outcome, Stability};
 use aeropad_model::steady::{CurveNote, GapWindow};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};

@@ -6,19 +6,14 @@
 //! integrator's statistics and the last state cross as they are; the Rust types are
 //! unchanged (`#[serde(with = "crate::packed::transient")]` on the lab's field).
 
-use super::{pack_rows, read_f64s, rows, Block, PackError};
-use crate::protocol::WorkerError;
+use super::block::{pack_rows, read_f64s, rows, Block, PackError};
+pub use super::block::{SAMPLE_BYTES, SAMPLE_FIELDS};
+use crate::error::WorkerError;
 use aeropad_model::dynamics::{Outcome, Sample, Stats, Transient};
 use aeropad_model::ode::State;
 use serde::de::{self, Deserializer};
 use serde::ser::Serializer;
 use serde::{Deserialize, Serialize};
-
-/// Numbers per packed sample: the fields of [`Sample`] in declaration order.
-pub const SAMPLE_FIELDS: usize = 10;
-
-/// Bytes per packed sample.
-pub const SAMPLE_BYTES: usize = SAMPLE_FIELDS * 8;
 
 fn numbers(s: &Sample) -> [f64; SAMPLE_FIELDS] {
     [
