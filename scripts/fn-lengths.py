@@ -3,18 +3,29 @@
 
 Usage: python3 scripts/fn-lengths.py DIR [DIR ...] [--max 80]
 
-A function's length is counted from its `fn` line to the line of the brace
-that closes its body, both included. Strings, chars and comments are skipped
-while matching braces. Closures are part of the function that holds them.
-Prints one line per offender (`path:line name length`), longest first, then a
-summary line. Always exits 0: it reports, it does not judge.
+Every function with a body counts: free functions, methods of `impl` blocks, trait
+default methods, generic and const-generic ones (`fn f<const N: usize>() -> [f64; N]`),
+with any of `pub(...)`, `const`, `async`, `unsafe`, `extern "C"`, `default`; and
+closures bound to a name (`let f = |x| { ... };`, counted as `f (closure)`). A
+function's length is counted from its `fn` (or `let`) line to the line of the brace
+that closes its body (a closure without braces: to its `;`), both included. Strings,
+chars and comments are skipped while matching braces; a `;` inside the signature's
+parentheses or brackets (an array type) does not end it. A named closure is also
+part of the function that holds it. Prints one line per offender
+(`path:line name length`), longest first, then a summary line. Always exits 0: it
+reports, it does not judge.
 """
 
 import os
 import re
 import sys
 
-FN = re.compile(r"^\s*(?:pub(?:\([^)]*\))?\s+)?(?:const\s+|async\s+|unsafe\s+|extern\s+\"[^\"]*\"\s+)*fn\s+(\w+)")
+FN = re.compile(
+    r"^\s*(?:pub(?:\s*\([^)]*\))?\s+)?"
+    r"(?:(?:const|async|unsafe|default|safe)\s+|extern\s+(?:\"[^\"]*\"\s+)?)*"
+    r"fn\s+(\w+)"
+)
+CLOSURE = re.compile(r"^\s*let\s+(?:mut\s+)?(\w+)\s*(?::[^=]*)?=\s*(?:async\s+)?(?:move\s+)?\|")
 
 
 def strip(text):
@@ -60,29 +71,49 @@ def strip(text):
     return "".join(out)
 
 
+def body_end(lines, start, closure):
+    """The index of the line that ends the item starting at line `start`: the line of
+    the brace closing its body, or (a closure without braces) of its `;`. None for a
+    declaration without a body (`fn f();` in a trait)."""
+    depth, group, opened = 0, 0, False
+    head = lines[start]
+    if closure:  # skip to the closure's parameter list: braces before it are a pattern
+        head = head[head.index("=") + 1:]
+    for k in range(start, len(lines)):
+        for ch in head if k == start else lines[k]:
+            if ch in "([":
+                group += 1
+            elif ch in ")]":
+                group -= 1
+            elif ch == ";" and depth == 0 and group <= 0:
+                return k if closure else None
+            elif ch == "{":
+                depth, opened = depth + 1, True
+            elif ch == "}":
+                depth -= 1
+                if opened and depth == 0 and not closure:
+                    return k
+            if closure and opened and depth == 0 and ch == "}":
+                return k
+    return None
+
+
 def functions(path):
-    """Yields (line, name, length) for every fn with a body in the file at `path`."""
+    """Yields (line, name, length) for every fn with a body and every named closure in
+    the file at `path`."""
     with open(path, encoding="utf-8") as f:
         lines = strip(f.read()).split("\n")
     for start, line in enumerate(lines):
         m = FN.match(line)
-        if not m:
-            continue
-        depth, opened = 0, False
-        for k in range(start, len(lines)):
-            for ch in lines[k]:
-                if ch == ";" and not opened and depth == 0:
-                    break  # a declaration without a body (trait item)
-                if ch == "{":
-                    depth, opened = depth + 1, True
-                elif ch == "}":
-                    depth -= 1
-                if opened and depth == 0:
-                    yield start + 1, m.group(1), k - start + 1
-                    break
-            else:
+        closure = m is None
+        if closure:
+            m = CLOSURE.match(line)
+            if not m:
                 continue
-            break
+        end = body_end(lines, start, closure)
+        if end is not None:
+            name = m.group(1) + (" (closure)" if closure else "")
+            yield start + 1, name, end - start + 1
 
 
 def rust_files(root):

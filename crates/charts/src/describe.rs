@@ -20,6 +20,31 @@ pub struct Table {
     pub rows: Vec<Vec<String>>,
 }
 
+impl Table {
+    /// The table as CSV (RFC 4180: a header line, then one line a row, `\r\n` line
+    /// ends; a cell with a comma, a quote or a line break is quoted). Numbers are
+    /// written with an ASCII `-` in place of the display's minus sign (U+2212) and `∞`
+    /// as `inf`, so that a spreadsheet reads them as numbers.
+    pub fn csv(&self) -> String {
+        let cell = |c: &str| {
+            let c = c.replace('\u{2212}', "-").replace('∞', "inf");
+            if c.contains([',', '"', '\n', '\r']) {
+                format!("\"{}\"", c.replace('"', "\"\""))
+            } else {
+                c
+            }
+        };
+        let line = |cells: &[String]| {
+            let v: Vec<String> = cells.iter().map(|c| cell(c)).collect();
+            v.join(",") + "\r\n"
+        };
+        std::iter::once(&self.headers)
+            .chain(&self.rows)
+            .map(|r| line(r))
+            .collect()
+    }
+}
+
 /// Gap \[µm\] of point `i` of `c`, one decimal.
 fn gap_at(c: &SteadyCurve, i: Option<usize>) -> Option<f64> {
     i.and_then(|i| c.points.get(i)).map(|p| p.h * 1e6)
@@ -335,5 +360,21 @@ mod tests {
         assert_eq!(t.rows[0][0], "valve");
         // The membrane chart has no passive pad.
         assert_eq!(table(ChartKind::Membrane, &sc).headers.len(), 3);
+    }
+
+    #[test]
+    fn csv_quotes_what_needs_it_and_writes_plain_numbers() {
+        let t = Table {
+            caption: "c".into(),
+            headers: vec!["x [µm]".into(), "note".into()],
+            rows: vec![
+                vec!["\u{2212}8.00".into(), "a, b".into()],
+                vec!["\u{2212}∞".into(), "say \"hi\"".into()],
+            ],
+        };
+        assert_eq!(
+            t.csv(),
+            "x [µm],note\r\n-8.00,\"a, b\"\r\n-inf,\"say \"\"hi\"\"\"\r\n"
+        );
     }
 }

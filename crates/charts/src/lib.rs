@@ -131,6 +131,7 @@ pub mod schematic;
 pub mod simplify;
 pub mod steady;
 pub mod step;
+mod svg;
 #[cfg(test)]
 mod test_util;
 pub mod theme;
@@ -145,7 +146,9 @@ pub use dynstiff::{DynStiffLayout, DynStiffScene, LEGEND_MAGNITUDE, LEGEND_PHASE
 pub use either::{EitherBackend, EitherError};
 pub use error::ChartError;
 pub use figure::{draw_figure, Figure, Style};
+pub use map::{describe_map, map_table};
 pub use plotters::prelude::DrawingBackend;
+pub use pressure::{describe_pressure, pressure_table};
 pub use render::{
     draw, draw_chart, draw_message, render_chart_svg, render_chart_svg_beside, render_figure_svg,
     render_svg, render_svg_beside, render_svg_layout, render_svg_layout_beside, Chart, Figures,

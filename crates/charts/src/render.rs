@@ -1,18 +1,20 @@
 //! Drawing every chart kind on a canvas, and its SVG output (plotters' `SVGBackend::with_string`, pure Rust, so
 //! it runs in the page too: the SVG download is drawn by the same code as the canvas).
 
+pub use crate::svg::{SvgBeside, SVG_FONT_FACTOR};
 pub use crate::view::{Render, View};
 
 use crate::dynstiff::{self, DynStiffLayout, DynStiffScene};
-use crate::either::EitherBackend;
 use crate::figure::{self, draw_figure, Figure, Style};
 use crate::map::{self, MapLayout, MapScene};
+use crate::pressure::{self, PressureLayout, PressureMap};
 use crate::scene::{ChartKind, Scene};
 use crate::schematic::{self, SchematicInfo, SchematicScene};
 use crate::step::{self, StepKind, StepScene};
+use crate::svg::{svg_with, SvgAlone};
 use crate::{steady, ChartError, Layout};
 use plotters::coord::Shift;
-use plotters::prelude::{DrawingArea, DrawingBackend, IntoDrawingArea, SVGBackend};
+use plotters::prelude::{DrawingArea, DrawingBackend};
 
 macro_rules! impl_render {
     ($($t:ty),*) => {$(
@@ -30,6 +32,17 @@ impl_render!(
     SchematicScene,
     MapScene
 );
+
+/// The pressure map has no title switch: its title is always drawn.
+impl Render for PressureMap {
+    fn view(&self) -> View {
+        View {
+            dark: self.dark,
+            scale: self.scale,
+            title: true,
+        }
+    }
+}
 
 /// A scene drawn as one of several [`Figure`]s, chosen by its `Kind`: the steady
 /// charts ([`Scene`], [`ChartKind`]) and the step lab ([`StepScene`], [`StepKind`]).
@@ -55,7 +68,7 @@ impl Figures for StepScene<'_> {
 }
 
 /// A scene that is one drawing of its own make (not a [`Figure`]): the design map, the
-/// schematic, the dynamic stiffness chart.
+/// pressure map, the schematic, the dynamic stiffness chart.
 pub trait Chart {
     /// What the drawing reports back: its layout, or the scales it used.
     type Info;
@@ -85,38 +98,10 @@ macro_rules! impl_chart {
 }
 impl_chart!(
     MapScene => map, MapLayout;
+    PressureMap => pressure, PressureLayout;
     SchematicScene => schematic, SchematicInfo;
     DynStiffScene<'_> => dynstiff, DynStiffLayout;
 );
-
-/// plotters-svg writes `font-size = size / 1.24`; this undoes it so SVG text has the
-/// size the canvas gets.
-pub const SVG_FONT_FACTOR: f64 = 1.24;
-
-/// The SVG backend paired with a program's other backend `L` ([`EitherBackend`]): a
-/// program that draws on an `L` too (the page: [`EitherBackend::Left`] of its canvas)
-/// asks for its SVG documents on this type through the `_beside` functions, and gets
-/// one copy of every chart instead of one per backend.
-pub type SvgBeside<'a, L> = EitherBackend<L, SVGBackend<'a>>;
-
-/// The `L` of the SVG-only functions ([`render_svg`] and friends): SVG is both sides.
-pub(crate) type SvgAlone = SVGBackend<'static>;
-
-/// Run `draw` on a fresh SVG drawing of `width` × `height` px; the document and what
-/// `draw` returned.
-pub(crate) fn svg_with<L: DrawingBackend, T, E>(
-    width: u32,
-    height: u32,
-    draw: impl FnOnce(&DrawingArea<SvgBeside<'_, L>, Shift>) -> Result<T, E>,
-) -> Result<(String, T), E> {
-    let mut buf = String::new();
-    let out = {
-        let svg = SVGBackend::with_string(&mut buf, (width, height));
-        let root = EitherBackend::Right(svg).into_drawing_area();
-        draw(&root)?
-    };
-    Ok((buf, out))
-}
 
 /// Draw chart `kind` of `scene` on `root` (the whole area is used and cleared).
 pub fn draw<DB: DrawingBackend, S: Figures>(

@@ -2,7 +2,6 @@
 //! pad, the marked points, the stability flags, the gap window) and which of them is
 //! drawn ([`ChartKind`]).
 
-use crate::theme::Theme;
 use aeropad_model::{CurvePoint, SteadyCurve};
 
 /// The four steady charts of the page.
@@ -60,7 +59,7 @@ impl ChartKind {
 pub struct Series {
     /// Legend text (empty: no legend entry), e.g. `x_n = −30 µm`.
     pub label: String,
-    /// Palette index ([`Theme::series`], cycled).
+    /// Palette index ([`crate::Theme::series`], cycled).
     pub color: usize,
     /// The traced characteristic (SI units).
     pub curve: SteadyCurve,
@@ -98,11 +97,11 @@ pub struct Scene {
     /// that stops at −35: an arrow on the bottom edge labelled "−97").
     pub operating: Option<CurvePoint>,
     /// Dynamic stability along the curves at one moving mass: the unstable stretches
-    /// are overdrawn thick, dashed in [`Theme::unstable`], on every chart.
+    /// are overdrawn thick, dashed in [`crate::Theme::unstable`], on every chart.
     pub stability: Option<StabilityMarks>,
     /// Gap window \[µm\]: the h axis range, and the points that set the other ranges
     /// (the load, flow and stiffness axes follow the data inside it). Default (0, 40),
-    /// the paper's; [`gap_window_um`] picks it from the curves. Must satisfy
+    /// the paper's; [`crate::gap_window_um`] picks it from the curves. Must satisfy
     /// 0 ≤ min < max.
     pub h_range_um: (f64, f64),
     /// A load range \[N\] to mark on the load chart (the design's F_lo–F_hi, issue 10):

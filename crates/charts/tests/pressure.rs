@@ -3,6 +3,7 @@
 
 mod common;
 use aeropad_charts::pressure::*;
+use aeropad_charts::{draw_chart, render_chart_svg, ChartError};
 use aeropad_model::film2d::solve_field;
 use aeropad_model::Params;
 use common::{attr, tags, texts};
@@ -74,19 +75,44 @@ fn bad_maps_are_refused_with_the_field_named() {
     m.p_pa.pop();
     assert!(matches!(
         render_pressure_svg(&m, 640, 360),
-        Err(PressureError::Shape { .. })
+        Err(ChartError::GridShape { .. })
     ));
     let mut m = map();
     m.p_pa[3] = f64::NAN;
-    assert_eq!(
-        render_pressure_svg(&m, 640, 360).unwrap_err(),
-        PressureError::NotFinite { field: "p_pa" }
-    );
+    assert!(matches!(
+        render_pressure_svg(&m, 640, 360),
+        Err(ChartError::BadValue { field: "p_pa", value, .. }) if value.is_nan()
+    ));
     assert_eq!(pressure_at(&m, 0.0, 0.0), None);
     assert!(matches!(
         render_pressure_svg(&map(), 100, 60),
-        Err(PressureError::AreaTooSmall { .. })
+        Err(ChartError::AreaTooSmall { .. })
     ));
+    let m = PressureMap {
+        scale: 20.0,
+        ..map()
+    };
+    assert_eq!(
+        render_pressure_svg(&m, 640, 360).unwrap_err(),
+        ChartError::BadScale(20.0)
+    );
+}
+
+#[test]
+fn the_pressure_map_is_a_chart_like_the_others() {
+    let m = map();
+    let (own, own_layout) = render_pressure_svg(&m, 640, 360).expect("svg");
+    let (chart, chart_layout) = render_chart_svg(&m, 640, 360).expect("svg");
+    assert_eq!(own, chart);
+    assert_eq!(own_layout, chart_layout);
+    // The same drawing on any backend: a canvas-sized SVG through draw_chart.
+    let mut buf = String::new();
+    {
+        use plotters::prelude::*;
+        let root = SVGBackend::with_string(&mut buf, (640, 360)).into_drawing_area();
+        assert_eq!(draw_chart(&root, &m).expect("drawn"), own_layout);
+    }
+    assert_eq!(buf, own);
 }
 
 #[test]

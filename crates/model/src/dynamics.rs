@@ -8,17 +8,17 @@
 //! - [`stiffness`]: [`dynamic_stiffness`], [`film_stiffness`]
 //! - [`mod@jacobian`], [`eigen`], [`integrator`]: the numerical building blocks
 
-mod error;
 pub mod eigen;
+mod error;
 pub mod integrator;
 pub mod jacobian;
 pub mod stability;
 pub mod stiffness;
 pub mod transient;
 
-pub(crate) use error::{check, positive_finite, positive_range};
 pub use eigen::Complex;
 pub use error::DynamicsError;
+pub(crate) use error::{check, positive_finite, positive_range};
 pub use integrator::Stats;
 pub use jacobian::{jacobian, jacobian_numeric, passive_jacobian, Jacobian};
 pub use stability::{

@@ -1,9 +1,9 @@
 //! Markers: symbols, guides and labels; a marker beyond the axes is drawn at the
 //! edge with an arrow pointing out and its true value.
 
+use super::canvas::Canvas;
 use super::layout::*;
 use super::occupancy::{label_at_best, Occupancy};
-use super::canvas::Canvas;
 use super::{Dash, Marker};
 use crate::pen::{stroke_style, text_width, DrawResult, Pen};
 use plotters::prelude::DrawingBackend;

@@ -1,9 +1,9 @@
 //! Text around the data: boxed notes placed where they hide the least, the title,
 //! the legend rows, and the message drawn instead of a chart.
 
+use super::canvas::Canvas;
 use super::layout::*;
 use super::occupancy::{Occupancy, OUT_OF_AREA};
-use super::canvas::Canvas;
 use super::{Dash, Style};
 use crate::pen::{backend_err, stroke_style, text_width, DrawResult, Pen, CHAR_EM};
 use plotters::coord::Shift;

@@ -9,13 +9,12 @@ use super::notes::{paint_legend, paint_notes, paint_title};
 use super::occupancy::{label_at_best, Occupancy};
 use super::{clip_polyline, BandAxis, Figure, Style};
 use crate::axis::Layout;
-use crate::pen::{backend_err, stroke_style, text_width, DrawResult, Pen};
-use crate::theme::Theme;
+use crate::pen::{backend_err, stroke_style, text_width, DrawResult};
 use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
 use plotters::prelude::DrawingBackend;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::{Color, FontStyle, RGBAColor};
+use plotters::style::{Color, FontStyle};
 
 /// Draw `fig` on `root` and return where the plot area ended up.
 ///

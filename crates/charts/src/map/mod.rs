@@ -7,12 +7,20 @@
 //! coarser parent, see `aeropad_model::design::coarse_to_fine`), call [`crate::draw_chart`],
 //! keep the returned [`MapLayout`] and use [`MapLayout::pick`] for hover and click
 //! (pixel → cell, pure). Moving the crosshair only needs a redraw, not new cells.
+//! [`describe_map`] and [`map_table`] give the map in words and as a table, like the
+//! steady charts' [`crate::describe()`] and [`crate::table()`].
+//!
+//! Files: this one the frame and the drawing order; `scene` what the map shows and
+//! where it went; `paint` the cells and overlays; `describe` the text and the table.
 
+mod describe;
 mod paint;
 mod scene;
 
+pub use describe::{describe_map, map_table};
 pub use scene::{
-    MapLayout, MapScene, COLORBAR_LABEL, LEGEND_CURRENT, LEGEND_OPTIMUM, LEGEND_THRESHOLD,
+    MapLayout, MapScene, COLORBAR_LABEL, KM_AXIS_LABEL, LEGEND_CURRENT, LEGEND_OPTIMUM,
+    LEGEND_THRESHOLD, MAP_CAPTION, XN_AXIS_LABEL,
 };
 
 use crate::axis::{AxisRange, AxisScale};
@@ -56,11 +64,11 @@ fn frame(scene: &MapScene) -> Result<Figure, ChartError> {
     let x = AxisRange::new("x", ka, kb, AxisScale::Log10)?;
     let y = AxisRange::new("y", xa * 1e6, xb * 1e6, AxisScale::Linear)?;
     let mut fig = Figure::new(
-        Axis::new(x, "membrane stiffness k_m [N/m]", Some("k_m [N/m]")),
-        Axis::new(y, "nozzle preload x_n [µm]", Some("x_n [µm]")),
+        Axis::new(x, KM_AXIS_LABEL, Some("k_m [N/m]")),
+        Axis::new(y, XN_AXIS_LABEL, Some("x_n [µm]")),
     );
     if scene.title {
-        fig.title = Some(("Design map: k_m × x_n".into(), "class, flat band".into()));
+        fig.title = Some((MAP_CAPTION.into(), "class, flat band".into()));
     }
     let theme = Theme::new(scene.dark);
     for class in Class::ALL {

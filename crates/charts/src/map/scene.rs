@@ -11,8 +11,14 @@ pub const LEGEND_THRESHOLD: &str = "threshold (tune: S-bend just vanishes)";
 pub const LEGEND_CURRENT: &str = "current k_m, x_n";
 /// Legend text of the optimum marker.
 pub const LEGEND_OPTIMUM: &str = "design optimum";
+/// Title of the map (and caption of its table).
+pub const MAP_CAPTION: &str = "Design map: k_m × x_n";
 /// Label of the colour bar.
 pub const COLORBAR_LABEL: &str = "flat band [N]";
+/// Label of the k_m axis (and the k_m column of the map's table).
+pub const KM_AXIS_LABEL: &str = "membrane stiffness k_m [N/m]";
+/// Label of the x_n axis (and the x_n column of the map's table).
+pub const XN_AXIS_LABEL: &str = "nozzle preload x_n [µm]";
 
 /// Everything the map shows. SI units, as the model's map types.
 #[derive(Debug, Clone, PartialEq)]

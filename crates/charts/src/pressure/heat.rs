@@ -5,8 +5,8 @@
 
 use super::field::{interpolate, PressureLayout, PressureMap};
 use crate::pen::backend_err;
-use crate::ChartError;
 use crate::schematic::pressure_color;
+use crate::ChartError;
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingBackend, Rectangle};
 use plotters::style::{Color, RGBColor};

@@ -4,14 +4,24 @@
 //! helper and [`PressureLayout::to_xy`] turns a pointer position into pad coordinates.
 //!
 //! The input [`PressureMap`] is this crate's own type (grid dimensions, spacing, values
-//! in Pa, geometry in m): the page converts the model's field into it.
+//! in Pa, geometry in m): the page converts the model's field into it. Like every
+//! single drawing it is a [`crate::Chart`] ([`crate::draw_chart`],
+//! [`crate::render_chart_svg`]); [`describe_pressure`] and [`pressure_table`] give it in
+//! words and as a table, like the steady charts' [`crate::describe()`] and
+//! [`crate::table()`].
+//!
+//! Files: this one the drawing (title, outlines, colour bar); `field` the map's data,
+//! checks and hover helper; `heat` the heat map; `describe` the text and the table.
 
+mod describe;
 mod field;
 mod heat;
 
+pub use describe::{describe_pressure, pressure_table, PRESSURE_CAPTION, TABLE_NODES};
 pub use field::{pressure_at, PressureLayout, PressureMap};
 pub use heat::HeatImage;
 
+use crate::figure::Style;
 use crate::pen::backend_err;
 use crate::schematic::pressure_color;
 use crate::ChartError;
@@ -225,15 +235,29 @@ fn draw_bar<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The map as an SVG document of `width` × `height` px.
+/// Draw the map on `root` and present it: the pressure map as a [`crate::Chart`]
+/// ([`crate::draw_chart`] on a canvas, [`crate::render_chart_svg`] for its SVG). The
+/// map keeps its own colours and text sizes, so `style` (the view's theme, scale and
+/// SVG font factor) changes nothing: the canvas and the SVG draw the same picture as
+/// [`draw_pressure`] always has.
+pub(crate) fn draw_styled<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    map: &PressureMap,
+    _style: &Style,
+) -> Result<PressureLayout, ChartError> {
+    let layout = draw_pressure(root, map)?;
+    root.present().map_err(backend_err)?;
+    Ok(layout)
+}
+
+/// The map as an SVG document of `width` × `height` px (the same document as
+/// [`crate::render_chart_svg`]`(map, width, height)`).
 pub fn render_pressure_svg(
     map: &PressureMap,
     width: u32,
     height: u32,
 ) -> Result<(String, PressureLayout), ChartError> {
-    crate::render::svg_with::<crate::render::SvgAlone, _, _>(width, height, |root| {
-        let layout = draw_pressure(root, map)?;
-        root.present().map_err(backend_err)?;
-        Ok(layout)
+    crate::svg::svg_with::<crate::svg::SvgAlone, _, _>(width, height, |root| {
+        draw_styled(root, map, &Style::default())
     })
 }

@@ -128,7 +128,7 @@ pub fn legend_unstable(mass_kg: f64) -> String {
 pub const LEGEND_OPERATING: &str = "operating point";
 
 /// A mass for people: up to 3 significant digits, no trailing zeros.
-fn format_mass(m: f64) -> String {
+pub(super) fn format_mass(m: f64) -> String {
     let digits = if m >= 100.0 {
         0
     } else if m >= 10.0 {

@@ -4,10 +4,10 @@
 
 use super::*;
 use crate::axis::AxisRange;
-use aeropad_model::{SteadyCurve, Zone};
 use crate::figure::{
     Band, BandAxis, Dash, LegendEntry, Line, Marker, RefLine, Shape, Swatch, HALO_WIDTH,
 };
+use aeropad_model::{SteadyCurve, Zone};
 
 /// The chart's line through a curve: display coordinates, broken (NaN) where the
 /// stiffness jumps through infinity between two points (a fold with no exact point)

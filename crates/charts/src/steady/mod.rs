@@ -11,7 +11,7 @@ mod comparison;
 mod layers;
 mod ranges;
 
-use build::*;
+pub(crate) use build::*;
 pub use build::{
     chart_xy, legend_unstable, LEGEND_FOLD, LEGEND_NEGATIVE, LEGEND_OPERATING, LEGEND_PASSIVE,
     UNSTABLE_WIDTH,
@@ -133,7 +133,7 @@ mod tests {
     use crate::axis::AxisRange;
     use crate::figure::BandAxis;
     use crate::Series;
-    use aeropad_model::{solve_curve, CurveOptions, Params};
+    use aeropad_model::{solve_curve, CurveOptions, Params, Zone};
 
     fn default_scene() -> Scene {
         let curve = solve_curve(&Params::default(), &CurveOptions::default()).expect("curve");

@@ -16,11 +16,10 @@ use layers::*;
 use run::Run;
 pub use scene::{Prediction, StepKind, StepScene, LEGEND_RESPONSE, NOTE_UNSTABLE};
 
-use crate::axis::{AxisRange, AxisScale};
+use crate::axis::{widen_degenerate, AxisRange, AxisScale};
 use crate::figure::{Axis, Figure};
 use crate::view::Render;
 use crate::ChartError;
-use aeropad_model::dynamics::Outcome;
 
 pub(crate) fn validate(scene: &StepScene) -> Result<(), ChartError> {
     scene.view().check_scale()?;

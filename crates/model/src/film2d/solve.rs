@@ -2,12 +2,12 @@
 //! ([`Film2d`]), the field, flows and load it gives at (P1, h) ([`FieldSolution`]), and
 //! which film model the steady state uses ([`Film`]).
 
-use crate::circuit::Circuit;
-use crate::error::SolveError;
-use crate::params::Params;
 use super::error::Film2dError;
 use super::grid::{Conductance, Grid, Kind};
 use super::response::{orifice_flows, OrificeState, Responses};
+use crate::circuit::Circuit;
+use crate::error::SolveError;
+use crate::params::Params;
 use serde::{Deserialize, Serialize};
 
 /// Default cell size of the film grid \[m\] (0.25 mm).

@@ -55,7 +55,6 @@ pub struct Tracer {
     pub c: Circuit,
 }
 
-
 impl Tracer {
     /// Validate and build.
     pub fn new(params: &Params) -> Result<Self, SolveError> {

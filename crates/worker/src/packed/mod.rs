@@ -30,7 +30,6 @@ pub use block::{PackError, FIELDS, POINT_BYTES};
 /// Index of the zone code in a packed point (the fold flag follows it).
 const ZONE: usize = FIELDS - 2;
 
-
 fn zone_code(z: Zone) -> f64 {
     match z {
         Zone::Bypass => 0.0,
