@@ -85,36 +85,8 @@ pub fn solve_curve_paper_with_stats(
             what: "paper options need dt, h0, delta_f and tol > 0",
         });
     }
-    let dt = opts.dt;
     let mut stats = PaperStats::default();
-
-    // Part 1 (fig 4a): gap held at h0, volumes filled from ambient until F and G1 settle.
-    let mut s = State {
-        p1: params.pa,
-        p0: params.pa,
-        h: opts.h0,
-        v: 0.0,
-    };
-    let mut prev = rates(&c, &s, 0.0);
-    loop {
-        s.p1 += dt * prev.dp1;
-        s.p0 += dt * prev.dp0;
-        stats.initial_steps += 1;
-        let r = rates(&c, &s, 0.0);
-        let settled =
-            rel_change(r.load, prev.load) < opts.tol && rel_change(r.g1, prev.g1) < opts.tol;
-        prev = r;
-        if settled {
-            break;
-        }
-        if stats.initial_steps >= opts.max_euler_per_point {
-            return Err(SolveError::NotSettled {
-                load_n: r.load,
-                steps: stats.initial_steps,
-            });
-        }
-    }
-    let f0 = prev.load;
+    let (mut s, f0) = fill_volumes(&c, params, opts, &mut stats)?;
 
     // Part 2 (fig 4b): force stepping, F_ext,i = F0 + i ΔF (eq 15), full system (eq 11, 12, 16).
     let mut points = vec![settled_point(&c, &s)];
@@ -125,41 +97,101 @@ pub fn solve_curve_paper_with_stats(
         if f_ext >= c.load(params.ps) {
             break;
         }
-        let mut prev = rates(&c, &s, f_ext);
-        let mut n = 0u64;
-        loop {
-            s.p1 += dt * prev.dp1;
-            s.p0 += dt * prev.dp0;
-            s.h += dt * prev.dh;
-            s.v += dt * prev.dv;
-            n += 1;
-            if s.h <= params.h_contact {
-                // Touchdown: the pad cannot carry this load; the curve ends here.
-                stats.stepping_steps += n;
-                return Ok(finish(params, points, stats));
-            }
-            let r = rates(&c, &s, f_ext);
-            let settled = rel_change(r.load, prev.load) < opts.tol
-                && rel_change(r.g1, prev.g1) < opts.tol
-                && ((r.load - f_ext) / f_ext).abs() < 1e-8;
-            prev = r;
-            if settled {
-                break;
-            }
-            if n >= opts.max_euler_per_point {
-                return Err(SolveError::NotSettled {
-                    load_n: f_ext,
-                    steps: n,
-                });
-            }
-        }
+        let (end, n) = settle_at_load(&c, params, opts, &mut s, f_ext)?;
         stats.stepping_steps += n;
+        if end == StepEnd::Touchdown {
+            // The pad cannot carry this load; the curve ends here.
+            return Ok(finish(params, points, stats));
+        }
         points.push(settled_point(&c, &s));
         if s.h < opts.h_min {
             break;
         }
     }
     Ok(finish(params, points, stats))
+}
+
+/// Part 1 (fig 4a): gap held at h0, volumes filled from ambient until F and G1 settle.
+/// The settled state and its load F0.
+fn fill_volumes(
+    c: &Circuit,
+    params: &Params,
+    opts: &PaperOptions,
+    stats: &mut PaperStats,
+) -> Result<(State, f64), SolveError> {
+    let dt = opts.dt;
+    let mut s = State {
+        p1: params.pa,
+        p0: params.pa,
+        h: opts.h0,
+        v: 0.0,
+    };
+    let mut prev = rates(c, &s, 0.0);
+    loop {
+        s.p1 += dt * prev.dp1;
+        s.p0 += dt * prev.dp0;
+        stats.initial_steps += 1;
+        let r = rates(c, &s, 0.0);
+        let settled =
+            rel_change(r.load, prev.load) < opts.tol && rel_change(r.g1, prev.g1) < opts.tol;
+        prev = r;
+        if settled {
+            return Ok((s, prev.load));
+        }
+        if stats.initial_steps >= opts.max_euler_per_point {
+            return Err(SolveError::NotSettled {
+                load_n: r.load,
+                steps: stats.initial_steps,
+            });
+        }
+    }
+}
+
+/// How one force step of part 2 ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum StepEnd {
+    /// F and G1 settled with the load on F_ext.
+    Settled,
+    /// The gap reached h_contact.
+    Touchdown,
+}
+
+/// Euler steps of the full system under `f_ext` from `s` until the load settles on
+/// `f_ext` (or touchdown); how it ended and the steps taken.
+fn settle_at_load(
+    c: &Circuit,
+    params: &Params,
+    opts: &PaperOptions,
+    s: &mut State,
+    f_ext: f64,
+) -> Result<(StepEnd, u64), SolveError> {
+    let dt = opts.dt;
+    let mut prev = rates(c, s, f_ext);
+    let mut n = 0u64;
+    loop {
+        s.p1 += dt * prev.dp1;
+        s.p0 += dt * prev.dp0;
+        s.h += dt * prev.dh;
+        s.v += dt * prev.dv;
+        n += 1;
+        if s.h <= params.h_contact {
+            return Ok((StepEnd::Touchdown, n));
+        }
+        let r = rates(c, s, f_ext);
+        let settled = rel_change(r.load, prev.load) < opts.tol
+            && rel_change(r.g1, prev.g1) < opts.tol
+            && ((r.load - f_ext) / f_ext).abs() < 1e-8;
+        prev = r;
+        if settled {
+            return Ok((StepEnd::Settled, n));
+        }
+        if n >= opts.max_euler_per_point {
+            return Err(SolveError::NotSettled {
+                load_n: f_ext,
+                steps: n,
+            });
+        }
+    }
 }
 
 fn settled_point(c: &Circuit, s: &State) -> CurvePoint {

@@ -33,19 +33,48 @@ pub struct Query {
 /// are returned in [`Query::extras`]. Any other unknown key is an error.
 pub fn parse_query(query: &str, extra_keys: &[&str]) -> Query {
     let query = query.strip_prefix('?').unwrap_or(query);
-    let mut params = Params::default();
-    let mut extras = Vec::new();
-    let mut errors = Vec::new();
-    let mut total_errors = 0usize;
-    let mut seen: Vec<&'static str> = Vec::new();
-    let mut repeated: Vec<&'static str> = Vec::new();
-    let mut push = |errors: &mut Vec<ParamError>, e: ParamError| {
-        total_errors += 1;
-        if errors.len() < MAX_ERRORS {
-            errors.push(e);
-        }
-    };
+    let mut state = Decoding::default();
     for pair in query.split('&').filter(|s| !s.is_empty()) {
+        state.entry(pair, extra_keys);
+    }
+    state.reset_repeated();
+    state.cross_rules();
+    let mut params = state.params;
+    if params.validate().is_err() {
+        params = Params::default();
+    }
+    Query {
+        params,
+        extras: state.extras,
+        errors: state.errors,
+        total_errors: state.total_errors,
+    }
+}
+
+/// A query string being decoded: what it gave so far and what went wrong.
+#[derive(Default)]
+struct Decoding {
+    params: Params,
+    extras: Vec<(String, String)>,
+    errors: Vec<ParamError>,
+    total_errors: usize,
+    /// Keys given (once or more).
+    seen: Vec<&'static str>,
+    /// Keys given more than once.
+    repeated: Vec<&'static str>,
+}
+
+impl Decoding {
+    /// Count a problem; keep the first [`MAX_ERRORS`].
+    fn error(&mut self, e: ParamError) {
+        self.total_errors += 1;
+        if self.errors.len() < MAX_ERRORS {
+            self.errors.push(e);
+        }
+    }
+
+    /// One `key=value` entry: an extra, a parameter, or an error naming its key.
+    fn entry(&mut self, pair: &str, extra_keys: &[&str]) {
         let (raw_key, raw_value) = pair.split_once('=').unwrap_or((pair, ""));
         let key = percent_decode(raw_key);
         if let Some(extra) = extra_keys.iter().find(|k| **k == key) {
@@ -54,29 +83,26 @@ pub fn parse_query(query: &str, extra_keys: &[&str]) -> Query {
             if raw_value.len() <= 3 * MAX_EXTRA_LEN {
                 let value = percent_decode(raw_value);
                 if value.len() <= MAX_EXTRA_LEN {
-                    extras.push(((*extra).to_string(), value));
+                    self.extras.push(((*extra).to_string(), value));
                 }
             }
-            continue;
+            return;
         }
         let Some(k) = params::key(&key) else {
-            push(
-                &mut errors,
-                ParamError::UnknownKey {
-                    key: key.chars().take(40).collect(),
-                    known: params::known_keys(),
-                },
-            );
-            continue;
+            self.error(ParamError::UnknownKey {
+                key: key.chars().take(40).collect(),
+                known: params::known_keys(),
+            });
+            return;
         };
-        if seen.contains(&k.key) {
-            if !repeated.contains(&k.key) {
-                repeated.push(k.key);
-                push(&mut errors, ParamError::Repeated { key: k.key });
+        if self.seen.contains(&k.key) {
+            if !self.repeated.contains(&k.key) {
+                self.repeated.push(k.key);
+                self.error(ParamError::Repeated { key: k.key });
             }
-            continue;
+            return;
         }
-        seen.push(k.key);
+        self.seen.push(k.key);
         let value = if raw_value.len() > MAX_VALUE_LEN {
             Err(ParamError::NotANumber {
                 key: k.key,
@@ -85,48 +111,49 @@ pub fn parse_query(query: &str, extra_keys: &[&str]) -> Query {
         } else {
             k.parse(&percent_decode(raw_value))
         };
-        if let Err(e) = value.and_then(|v| params.set_display(k, v)) {
-            push(&mut errors, e);
+        if let Err(e) = value.and_then(|v| self.params.set_display(k, v)) {
+            self.error(e);
         }
     }
-    for key in repeated {
-        if let Some(k) = params::key(key) {
-            (k.set)(&mut params, (k.get)(&Params::default()));
+
+    /// A key given more than once keeps its default.
+    fn reset_repeated(&mut self) {
+        for key in std::mem::take(&mut self.repeated) {
+            if let Some(k) = params::key(key) {
+                (k.set)(&mut self.params, (k.get)(&Params::default()));
+            }
         }
     }
-    // Cross-field rules: each links two keys. Put the ones the link gave back to their
-    // defaults, and name the first of them (the rule's own key may not have been given).
-    for _ in 0..CROSS_RULES.len() + 1 {
-        let Err(e) = params.validate() else { break };
-        let ParamError::Inconsistent { key, rule } = e else {
-            // Per-key rules were checked entry by entry; this cannot happen, but never loop.
-            params = Params::default();
-            break;
-        };
-        let pair = CROSS_RULES
-            .iter()
-            .find(|(a, b)| *a == key || *b == key)
-            .map_or([key, key], |(a, b)| [*a, *b]);
-        let given: Vec<&'static str> = pair.iter().copied().filter(|k| seen.contains(k)).collect();
-        push(
-            &mut errors,
-            ParamError::Inconsistent {
+
+    /// Cross-field rules: each links two keys. Put the ones the link gave back to their
+    /// defaults, and name the first of them (the rule's own key may not have been given).
+    fn cross_rules(&mut self) {
+        for _ in 0..CROSS_RULES.len() + 1 {
+            let Err(e) = self.params.validate() else {
+                break;
+            };
+            let ParamError::Inconsistent { key, rule } = e else {
+                // Per-key rules were checked entry by entry; this cannot happen, but never loop.
+                self.params = Params::default();
+                break;
+            };
+            let pair = CROSS_RULES
+                .iter()
+                .find(|(a, b)| *a == key || *b == key)
+                .map_or([key, key], |(a, b)| [*a, *b]);
+            let given: Vec<&'static str> = pair
+                .iter()
+                .copied()
+                .filter(|k| self.seen.contains(k))
+                .collect();
+            self.error(ParamError::Inconsistent {
                 key: given.first().copied().unwrap_or(key),
                 rule,
-            },
-        );
-        for k in pair.iter().filter_map(|k| params::key(k)) {
-            (k.set)(&mut params, (k.get)(&Params::default()));
+            });
+            for k in pair.iter().filter_map(|k| params::key(k)) {
+                (k.set)(&mut self.params, (k.get)(&Params::default()));
+            }
         }
-    }
-    if params.validate().is_err() {
-        params = Params::default();
-    }
-    Query {
-        params,
-        extras,
-        errors,
-        total_errors,
     }
 }
 

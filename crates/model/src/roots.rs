@@ -65,35 +65,7 @@ pub fn brent_with(
         if xm.abs() <= tol1 || fb == 0.0 {
             return Ok(b);
         }
-        if e.abs() >= tol1 && fa.abs() > fb.abs() {
-            // Inverse quadratic interpolation, or secant when only two points differ.
-            let s = fb / fa;
-            let (mut p, mut q);
-            if a == c {
-                p = 2.0 * xm * s;
-                q = 1.0 - s;
-            } else {
-                let qq = fa / fc;
-                let r = fb / fc;
-                p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
-                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            } else {
-                p = -p;
-            }
-            if 2.0 * p < (3.0 * xm * q - (tol1 * q).abs()).min((e * q).abs()) {
-                e = d;
-                d = p / q;
-            } else {
-                d = xm;
-                e = d;
-            }
-        } else {
-            d = xm;
-            e = d;
-        }
+        (d, e) = next_step((a, fa), (b, fb), (c, fc), (xm, tol1), (d, e));
         a = b;
         fa = fb;
         b += if d.abs() > tol1 { d } else { tol1.copysign(xm) };
@@ -103,6 +75,42 @@ pub fn brent_with(
         }
     }
     Err(RootError::NoConvergence)
+}
+
+/// Brent's next step and the one before it, (d, e): inverse quadratic interpolation
+/// (secant when only two points differ) when it is safe and fast enough, else
+/// bisection (d = e = xm, half the bracket [b, c]).
+fn next_step(
+    (a, fa): (f64, f64),
+    (b, fb): (f64, f64),
+    (c, fc): (f64, f64),
+    (xm, tol1): (f64, f64),
+    (d, e): (f64, f64),
+) -> (f64, f64) {
+    if !(e.abs() >= tol1 && fa.abs() > fb.abs()) {
+        return (xm, xm);
+    }
+    let s = fb / fa;
+    let (mut p, mut q);
+    if a == c {
+        p = 2.0 * xm * s;
+        q = 1.0 - s;
+    } else {
+        let qq = fa / fc;
+        let r = fb / fc;
+        p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
+        q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+    }
+    if p > 0.0 {
+        q = -q;
+    } else {
+        p = -p;
+    }
+    if 2.0 * p < (3.0 * xm * q - (tol1 * q).abs()).min((e * q).abs()) {
+        (p / q, d)
+    } else {
+        (xm, xm)
+    }
 }
 
 #[cfg(test)]

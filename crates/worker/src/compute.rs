@@ -83,54 +83,12 @@ pub fn handle(msg: &ToWorker, config: Config, clock: &dyn Fn() -> f64) -> Option
 
 fn solve(req: &SolveRequest, clock: &dyn Fn() -> f64) -> Result<Curves, WorkerError> {
     let t0 = clock();
-    req.check_bounds()?;
-    // Validate everything first, so a bad member is reported before any tracing.
-    req.params
-        .validate()
-        .map_err(|e| WorkerError::from_param(&e, None))?;
-    for m in &req.family {
-        m.params
-            .validate()
-            .map_err(|e| WorkerError::from_param(&e, Some(&m.label)))?;
-    }
-    let (params, tuned) = match req.tune {
-        Some(target) => match tune(&req.params, target) {
-            Ok((params, threshold)) => {
-                let value = match target {
-                    TuneTarget::Km => params.km,
-                    TuneTarget::Xn => params.xn,
-                };
-                (
-                    params,
-                    Some(Tuned::Set {
-                        target,
-                        value,
-                        threshold,
-                        params,
-                    }),
-                )
-            }
-            Err(error) => (req.params, Some(Tuned::Failed { target, error })),
-        },
-        None => (req.params, None),
-    };
+    validate(req)?;
+    let (params, tuned) = tuned_params(req);
     let tune_ms = clock() - t0;
     let primary = film::curve(&params, &req.options, req.film, None)?;
     let t1 = clock();
-    let mut family = Vec::with_capacity(req.family.len());
-    for m in &req.family {
-        let is_primary = same_configuration(&m.params, &params);
-        let curve = if is_primary {
-            primary.clone()
-        } else {
-            film::curve(&m.params, &req.options, req.film, Some(&m.label))?
-        };
-        family.push(MemberCurve {
-            label: m.label.clone(),
-            primary: is_primary,
-            curve,
-        });
-    }
+    let family = family_curves(req, &params, &primary)?;
     let t2 = clock();
     let passive = if req.passive {
         Some(
@@ -164,6 +122,69 @@ fn solve(req: &SolveRequest, clock: &dyn Fn() -> f64) -> Result<Curves, WorkerEr
         },
         lumped,
     })
+}
+
+/// The request's bounds and every configuration's parameters, checked before any
+/// tracing, so that a bad member is reported first.
+fn validate(req: &SolveRequest) -> Result<(), WorkerError> {
+    req.check_bounds()?;
+    req.params
+        .validate()
+        .map_err(|e| WorkerError::from_param(&e, None))?;
+    for m in &req.family {
+        m.params
+            .validate()
+            .map_err(|e| WorkerError::from_param(&e, Some(&m.label)))?;
+    }
+    Ok(())
+}
+
+/// The primary configuration's parameters after the requested tuning (if any), and
+/// what the tuning did.
+fn tuned_params(req: &SolveRequest) -> (Params, Option<Tuned>) {
+    let Some(target) = req.tune else {
+        return (req.params, None);
+    };
+    match tune(&req.params, target) {
+        Ok((params, threshold)) => {
+            let value = match target {
+                TuneTarget::Km => params.km,
+                TuneTarget::Xn => params.xn,
+            };
+            let set = Tuned::Set {
+                target,
+                value,
+                threshold,
+                params,
+            };
+            (params, Some(set))
+        }
+        Err(error) => (req.params, Some(Tuned::Failed { target, error })),
+    }
+}
+
+/// The curve of every family member; a member that is the primary configuration
+/// shares the primary's curve instead of tracing it again.
+fn family_curves(
+    req: &SolveRequest,
+    params: &Params,
+    primary: &SteadyCurve,
+) -> Result<Vec<MemberCurve>, WorkerError> {
+    let mut family = Vec::with_capacity(req.family.len());
+    for m in &req.family {
+        let is_primary = same_configuration(&m.params, params);
+        let curve = if is_primary {
+            primary.clone()
+        } else {
+            film::curve(&m.params, &req.options, req.film, Some(&m.label))?
+        };
+        family.push(MemberCurve {
+            label: m.label.clone(),
+            primary: is_primary,
+            curve,
+        });
+    }
+    Ok(family)
 }
 
 fn dyn_err(e: aeropad_model::DynamicsError) -> WorkerError {

@@ -47,12 +47,11 @@
 //! hang for the end-to-end tests and is honoured only by a worker started under the name
 //! [`TEST_FAULTS_WORKER_NAME`] (the page does that only for a test harness, never for a link).
 
-use aeropad_model::dynamics::{DynamicStiffness, DynamicsError, Stability, Transient};
-use aeropad_model::film2d::{FieldSolution, Film, Film2dError};
-use aeropad_model::params::{ParamError, Params, KEYS};
+use aeropad_model::dynamics::{DynamicStiffness, Stability, Transient};
+use aeropad_model::film2d::{FieldSolution, Film};
+use aeropad_model::params::{Params, KEYS};
 use aeropad_model::query::format_number;
 use aeropad_model::steady::{CurveOptions, CurvePoint, SteadyCurve};
-use aeropad_model::SolveError;
 use serde::{Deserialize, Serialize};
 
 pub use crate::error::{ErrorKind, WorkerError};

@@ -214,154 +214,33 @@ fn hqr<const N: usize>(a: &mut [[f64; N]; N]) -> Result<[Complex; N], EigenFailu
     if N == 0 {
         return Ok(w);
     }
-    let eps = f64::EPSILON;
-    let mut anorm = 0.0;
-    for (i, row) in a.iter().enumerate() {
-        for v in row.iter().skip(i.saturating_sub(1)) {
-            anorm += v.abs();
-        }
-    }
+    let anorm = hessenberg_norm(a);
     let mut nn = N as isize - 1;
     let mut t = 0.0;
     while nn >= 0 {
         let mut its = 0;
         loop {
             let n = nn as usize;
-            // Look for a single small subdiagonal element.
-            let mut l = n;
-            while l > 0 {
-                let mut s = a[l - 1][l - 1].abs() + a[l][l].abs();
-                if s == 0.0 {
-                    s = anorm;
-                }
-                if a[l][l - 1].abs() <= eps * s {
-                    a[l][l - 1] = 0.0;
-                    break;
-                }
-                l -= 1;
-            }
-            let mut x = a[n][n];
+            let l = small_subdiagonal(a, n, anorm);
             if l == n {
                 // One root found.
-                w[n] = Complex::new(x + t, 0.0);
+                w[n] = Complex::new(a[n][n] + t, 0.0);
                 nn -= 1;
+            } else if l + 1 == n {
+                // Two roots found.
+                (w[n - 1], w[n]) = two_roots(a, n, t);
+                nn -= 2;
             } else {
-                let mut y = a[n - 1][n - 1];
-                let mut ww = a[n][n - 1] * a[n - 1][n];
-                if l + 1 == n {
-                    // Two roots found.
-                    let p = 0.5 * (y - x);
-                    let q = p * p + ww;
-                    let mut z = q.abs().sqrt();
-                    x += t;
-                    if q >= 0.0 {
-                        z = p + z.copysign(p);
-                        w[n - 1] = Complex::new(x + z, 0.0);
-                        w[n] = Complex::new(if z != 0.0 { x - ww / z } else { x + z }, 0.0);
-                    } else {
-                        w[n] = Complex::new(x + p, -z);
-                        w[n - 1] = Complex::new(x + p, z);
-                    }
-                    nn -= 2;
-                } else {
-                    // No roots yet: a double-shift QR sweep on rows l..=n.
-                    if its == 30 {
-                        return Err(EigenFailure);
-                    }
-                    if its == 10 || its == 20 {
-                        // Exceptional shift.
-                        t += x;
-                        for (i, row) in a.iter_mut().enumerate().take(n + 1) {
-                            row[i] -= x;
-                        }
-                        let s = a[n][n - 1].abs() + a[n - 1][n - 2].abs();
-                        x = 0.75 * s;
-                        y = x;
-                        ww = -0.4375 * s * s;
-                    }
-                    its += 1;
-                    // Look for two consecutive small subdiagonal elements.
-                    let (mut p, mut q, mut r): (f64, f64, f64);
-                    let mut m = n - 2;
-                    loop {
-                        let z = a[m][m];
-                        let rr = x - z;
-                        let ss = y - z;
-                        p = (rr * ss - ww) / a[m + 1][m] + a[m][m + 1];
-                        q = a[m + 1][m + 1] - z - rr - ss;
-                        r = a[m + 2][m + 1];
-                        let s = p.abs() + q.abs() + r.abs();
-                        p /= s;
-                        q /= s;
-                        r /= s;
-                        if m == l {
-                            break;
-                        }
-                        let u = a[m][m - 1].abs() * (q.abs() + r.abs());
-                        let v = p.abs() * (a[m - 1][m - 1].abs() + z.abs() + a[m + 1][m + 1].abs());
-                        if u <= eps * v {
-                            break;
-                        }
-                        m -= 1;
-                    }
-                    for i in m..n - 1 {
-                        a[i + 2][i] = 0.0;
-                        if i != m {
-                            a[i + 2][i - 1] = 0.0;
-                        }
-                    }
-                    for k in m..n {
-                        if k != m {
-                            p = a[k][k - 1];
-                            q = a[k + 1][k - 1];
-                            r = if k + 1 != n { a[k + 2][k - 1] } else { 0.0 };
-                            x = p.abs() + q.abs() + r.abs();
-                            if x != 0.0 {
-                                p /= x;
-                                q /= x;
-                                r /= x;
-                            }
-                        }
-                        let s = (p * p + q * q + r * r).sqrt().copysign(p);
-                        if s == 0.0 {
-                            continue;
-                        }
-                        if k == m {
-                            if l != m {
-                                a[k][k - 1] = -a[k][k - 1];
-                            }
-                        } else {
-                            a[k][k - 1] = -s * x;
-                        }
-                        p += s;
-                        x = p / s;
-                        y = q / s;
-                        let z = r / s;
-                        q /= p;
-                        r /= p;
-                        // Row modification.
-                        for j in k..=n {
-                            let mut pp = a[k][j] + q * a[k + 1][j];
-                            if k + 1 != n {
-                                pp += r * a[k + 2][j];
-                                a[k + 2][j] -= pp * z;
-                            }
-                            a[k + 1][j] -= pp * y;
-                            a[k][j] -= pp * x;
-                        }
-                        // Column modification.
-                        let mmin = if n < k + 3 { n } else { k + 3 };
-                        for row in a.iter_mut().take(mmin + 1).skip(l) {
-                            let mut pp = x * row[k] + y * row[k + 1];
-                            if k + 1 != n {
-                                pp += z * row[k + 2];
-                                row[k + 2] -= pp * r;
-                            }
-                            row[k + 1] -= pp * q;
-                            row[k] -= pp;
-                        }
-                    }
+                // No roots yet: a double-shift QR sweep on rows l..=n.
+                if its == 30 {
+                    return Err(EigenFailure);
                 }
+                let mut shift = (a[n][n], a[n - 1][n - 1], a[n][n - 1] * a[n - 1][n]);
+                if its == 10 || its == 20 {
+                    shift = exceptional_shift(a, n, shift.0, &mut t);
+                }
+                its += 1;
+                qr_sweep(a, l, n, shift);
             }
             // Continue on the same block while it is not yet split off.
             if nn < 0 || l + 1 >= nn as usize {
@@ -370,6 +249,173 @@ fn hqr<const N: usize>(a: &mut [[f64; N]; N]) -> Result<[Complex; N], EigenFailu
         }
     }
     Ok(w)
+}
+
+/// Σ |a_ij| over the Hessenberg part (j ≥ i − 1): the scale of "small" in [`hqr`].
+fn hessenberg_norm<const N: usize>(a: &[[f64; N]; N]) -> f64 {
+    let mut anorm = 0.0;
+    for (i, row) in a.iter().enumerate() {
+        for v in row.iter().skip(i.saturating_sub(1)) {
+            anorm += v.abs();
+        }
+    }
+    anorm
+}
+
+/// The row l ≤ n of the last negligible subdiagonal element of the active block
+/// (set to 0), or 0: where the block rows l..=n split off.
+fn small_subdiagonal<const N: usize>(a: &mut [[f64; N]; N], n: usize, anorm: f64) -> usize {
+    let mut l = n;
+    while l > 0 {
+        let mut s = a[l - 1][l - 1].abs() + a[l][l].abs();
+        if s == 0.0 {
+            s = anorm;
+        }
+        if a[l][l - 1].abs() <= f64::EPSILON * s {
+            a[l][l - 1] = 0.0;
+            break;
+        }
+        l -= 1;
+    }
+    l
+}
+
+/// The two eigenvalues (w_{n−1}, w_n) of the trailing 2 × 2 block, shifted back by `t`.
+fn two_roots<const N: usize>(a: &[[f64; N]; N], n: usize, t: f64) -> (Complex, Complex) {
+    let (mut x, y) = (a[n][n], a[n - 1][n - 1]);
+    let ww = a[n][n - 1] * a[n - 1][n];
+    let p = 0.5 * (y - x);
+    let q = p * p + ww;
+    let mut z = q.abs().sqrt();
+    x += t;
+    if q >= 0.0 {
+        z = p + z.copysign(p);
+        let lower = Complex::new(if z != 0.0 { x - ww / z } else { x + z }, 0.0);
+        (Complex::new(x + z, 0.0), lower)
+    } else {
+        (Complex::new(x + p, z), Complex::new(x + p, -z))
+    }
+}
+
+/// An exceptional shift after 10 and 20 fruitless sweeps: subtract `x` from the
+/// diagonal (added to `t`) and return the shift (x, y, w) that breaks the cycle.
+fn exceptional_shift<const N: usize>(
+    a: &mut [[f64; N]; N],
+    n: usize,
+    x: f64,
+    t: &mut f64,
+) -> (f64, f64, f64) {
+    *t += x;
+    for (i, row) in a.iter_mut().enumerate().take(n + 1) {
+        row[i] -= x;
+    }
+    let s = a[n][n - 1].abs() + a[n - 1][n - 2].abs();
+    let x = 0.75 * s;
+    (x, x, -0.4375 * s * s)
+}
+
+/// One double-shift QR sweep on rows l..=n with the shift (x, y, w): from the row m
+/// where two consecutive subdiagonal elements are small, a chain of reflections.
+fn qr_sweep<const N: usize>(a: &mut [[f64; N]; N], l: usize, n: usize, shift: (f64, f64, f64)) {
+    let (m, pqr) = sweep_start(a, l, n, shift);
+    for i in m..n - 1 {
+        a[i + 2][i] = 0.0;
+        if i != m {
+            a[i + 2][i - 1] = 0.0;
+        }
+    }
+    for k in m..n {
+        francis_step(a, (l, m, n, k), pqr);
+    }
+}
+
+/// The first row m ≥ l of the sweep (two consecutive small subdiagonal elements) and
+/// the first column (p, q, r) of the double-shifted matrix there, scaled.
+fn sweep_start<const N: usize>(
+    a: &[[f64; N]; N],
+    l: usize,
+    n: usize,
+    (x, y, ww): (f64, f64, f64),
+) -> (usize, (f64, f64, f64)) {
+    let mut m = n - 2;
+    loop {
+        let z = a[m][m];
+        let rr = x - z;
+        let ss = y - z;
+        let mut p = (rr * ss - ww) / a[m + 1][m] + a[m][m + 1];
+        let mut q = a[m + 1][m + 1] - z - rr - ss;
+        let mut r = a[m + 2][m + 1];
+        let s = p.abs() + q.abs() + r.abs();
+        p /= s;
+        q /= s;
+        r /= s;
+        if m == l {
+            return (m, (p, q, r));
+        }
+        let u = a[m][m - 1].abs() * (q.abs() + r.abs());
+        let v = p.abs() * (a[m - 1][m - 1].abs() + z.abs() + a[m + 1][m + 1].abs());
+        if u <= f64::EPSILON * v {
+            return (m, (p, q, r));
+        }
+        m -= 1;
+    }
+}
+
+/// The reflection of the sweep at column `k` (rows k..k+2): from (p, q, r) at k = m,
+/// from the bulge below the subdiagonal after; applied to the rows and the columns.
+fn francis_step<const N: usize>(
+    a: &mut [[f64; N]; N],
+    (l, m, n, k): (usize, usize, usize, usize),
+    (mut p, mut q, mut r): (f64, f64, f64),
+) {
+    let mut x = 0.0;
+    if k != m {
+        p = a[k][k - 1];
+        q = a[k + 1][k - 1];
+        r = if k + 1 != n { a[k + 2][k - 1] } else { 0.0 };
+        x = p.abs() + q.abs() + r.abs();
+        if x != 0.0 {
+            p /= x;
+            q /= x;
+            r /= x;
+        }
+    }
+    let s = (p * p + q * q + r * r).sqrt().copysign(p);
+    if s == 0.0 {
+        return;
+    }
+    if k == m {
+        if l != m {
+            a[k][k - 1] = -a[k][k - 1];
+        }
+    } else {
+        a[k][k - 1] = -s * x;
+    }
+    p += s;
+    let (x, y, z) = (p / s, q / s, r / s);
+    q /= p;
+    r /= p;
+    // Row modification.
+    for j in k..=n {
+        let mut pp = a[k][j] + q * a[k + 1][j];
+        if k + 1 != n {
+            pp += r * a[k + 2][j];
+            a[k + 2][j] -= pp * z;
+        }
+        a[k + 1][j] -= pp * y;
+        a[k][j] -= pp * x;
+    }
+    // Column modification.
+    let mmin = if n < k + 3 { n } else { k + 3 };
+    for row in a.iter_mut().take(mmin + 1).skip(l) {
+        let mut pp = x * row[k] + y * row[k + 1];
+        if k + 1 != n {
+            pp += z * row[k + 2];
+            row[k + 2] -= pp * r;
+        }
+        row[k + 1] -= pp * q;
+        row[k] -= pp;
+    }
 }
 
 /// An LU factorisation with partial pivoting, for repeated solves with one matrix.

@@ -80,9 +80,34 @@ fn steps(len: f64, cell: f64) -> Option<i64> {
     ((s - r).abs() <= 1e-9 * r.max(1.0) && r >= 1.0).then_some(r as i64)
 }
 
-impl Grid {
-    /// Build the grid of `p` with cell `cell` \[m\]; `full` for the whole pad.
-    pub fn new(p: &Params, cell: f64, full: bool) -> Result<Self, Film2dError> {
+/// Where the grid's lines fall, in cells from the pad's centre: the pad's half-sides,
+/// the groove loop's half-sides, the centre's node, the node counts.
+#[derive(Debug, Clone, Copy)]
+struct Lattice {
+    full: bool,
+    cell: f64,
+    /// Half-sides of the pad A/2, B/2 \[cells\].
+    pad: (i64, i64),
+    /// Half-sides of the groove loop a/2, b/2 \[cells\].
+    groove: (i64, i64),
+    /// Node of the pad's centre (0, 0 for the quarter).
+    centre: (i64, i64),
+    nx: usize,
+    ny: usize,
+}
+
+/// ½ where `c` (a node or face on a boundary or symmetry line), else 1.
+fn half_if(c: bool) -> f64 {
+    if c {
+        0.5
+    } else {
+        1.0
+    }
+}
+
+impl Lattice {
+    /// The lattice of `p` at `cell` \[m\], or why the cell does not fit.
+    fn of(p: &Params, cell: f64, full: bool) -> Result<Lattice, Film2dError> {
         if p.n != 4 {
             return Err(Film2dError::Orifices { n: p.n });
         }
@@ -94,86 +119,115 @@ impl Grid {
             return Err(bad_cell("it must be positive"));
         }
         let need = |len: f64| steps(len, cell).ok_or(bad_cell(NOT_ON_NODES));
-        let (k_pad_a, k_pad_b) = (need(p.pad_a / 2.0)?, need(p.pad_b / 2.0)?);
-        let (ka, kb) = (need(p.sup_a / 2.0)?, need(p.sup_b / 2.0)?);
-        let (cx, cy) = if full { (k_pad_a, k_pad_b) } else { (0, 0) };
-        let (nx, ny) = ((cx + k_pad_a + 1) as usize, (cy + k_pad_b + 1) as usize);
+        let pad = (need(p.pad_a / 2.0)?, need(p.pad_b / 2.0)?);
+        let groove = (need(p.sup_a / 2.0)?, need(p.sup_b / 2.0)?);
+        let centre = if full { pad } else { (0, 0) };
+        let (nx, ny) = (
+            (centre.0 + pad.0 + 1) as usize,
+            (centre.1 + pad.1 + 1) as usize,
+        );
         if nx.saturating_mul(ny) > MAX_NODES {
             return Err(bad_cell("it makes more than 5 million grid nodes"));
         }
-        let centres: Vec<(i64, i64, usize)> = if full {
+        Ok(Lattice {
+            full,
+            cell,
+            pad,
+            groove,
+            centre,
+            nx,
+            ny,
+        })
+    }
+
+    /// Node index of the point (ci, cj) cells from the pad's centre.
+    fn id(&self, ci: i64, cj: i64) -> usize {
+        ((ci + self.centre.0) as usize) * self.ny + (cj + self.centre.1) as usize
+    }
+
+    /// Every node as (ci, cj) cells from the centre, in index order.
+    fn nodes(&self) -> impl Iterator<Item = (i64, i64)> + '_ {
+        (0..self.nx as i64).flat_map(move |i| {
+            (0..self.ny as i64).map(move |j| (i - self.centre.0, j - self.centre.1))
+        })
+    }
+
+    /// The orifice centres in this domain: (ci, cj, group).
+    fn orifices(&self) -> Vec<(i64, i64, usize)> {
+        let (ka, kb) = self.groove;
+        if self.full {
             vec![(ka, 0, 0), (-ka, 0, 0), (0, kb, 1), (0, -kb, 1)]
         } else {
             vec![(ka, 0, 0), (0, kb, 1)]
-        };
-        let weight = if full { 1.0 } else { 0.5 };
-        let r2 = (p.dp / 2.0 / cell).powi(2) * (1.0 + 1e-9);
-        let id = |ci: i64, cj: i64| ((ci + cx) as usize) * ny + (cj + cy) as usize;
-        let mut kind = vec![Kind::Edge; nx * ny];
-        let mut n_free = 0;
-        let mut area = vec![0.0; nx * ny];
-        let mut inner = vec![0.0; nx * ny];
-        let half_if = |c: bool| if c { 0.5 } else { 1.0 };
-        for i in 0..nx as i64 {
-            for j in 0..ny as i64 {
-                let (ci, cj) = (i - cx, j - cy);
-                let node = id(ci, cj);
-                let on_sym_x = !full && ci == 0;
-                let on_sym_y = !full && cj == 0;
-                let wx = half_if(on_sym_x || ci.abs() == k_pad_a);
-                let wy = half_if(on_sym_y || cj.abs() == k_pad_b);
-                area[node] = wx * wy * cell * cell;
-                if ci.abs() <= ka && cj.abs() <= kb {
-                    let ix = half_if(on_sym_x || ci.abs() == ka);
-                    let iy = half_if(on_sym_y || cj.abs() == kb);
-                    inner[node] = ix * iy * cell * cell;
-                }
-                if ci.abs() == k_pad_a || cj.abs() == k_pad_b {
-                    continue;
-                }
-                let pocket = centres.iter().position(|&(pi, pj, _)| {
-                    ((ci - pi).pow(2) + (cj - pj).pow(2)) as f64 <= r2.max(0.0)
-                });
-                kind[node] = match pocket {
-                    Some(q) => Kind::Pocket(q),
-                    None => {
-                        n_free += 1;
-                        Kind::Free(n_free - 1)
-                    }
-                };
-            }
         }
-        let pockets = centres
-            .iter()
-            .map(|&(pi, pj, group)| Pocket {
-                centre: id(pi, pj),
-                group,
-                weight,
-            })
-            .collect();
+    }
+
+    /// Area weights of node (ci, cj) over the domain and inside the groove loop \[m²\].
+    fn areas(&self, ci: i64, cj: i64) -> (f64, f64) {
+        let ((pa, pb), (ka, kb)) = (self.pad, self.groove);
+        let on_sym_x = !self.full && ci == 0;
+        let on_sym_y = !self.full && cj == 0;
+        let wx = half_if(on_sym_x || ci.abs() == pa);
+        let wy = half_if(on_sym_y || cj.abs() == pb);
+        let cell = self.cell;
+        let inner = if ci.abs() <= ka && cj.abs() <= kb {
+            let ix = half_if(on_sym_x || ci.abs() == ka);
+            let iy = half_if(on_sym_y || cj.abs() == kb);
+            ix * iy * cell * cell
+        } else {
+            0.0
+        };
+        (wx * wy * cell * cell, inner)
+    }
+
+    /// What each node is (edge, pocket, free unknown) and how many are free, for
+    /// orifices of diameter `dp` \[m\].
+    fn kinds(&self, dp: f64) -> (Vec<Kind>, usize) {
+        let centres = self.orifices();
+        let r2 = (dp / 2.0 / self.cell).powi(2) * (1.0 + 1e-9);
+        let mut kind = vec![Kind::Edge; self.nx * self.ny];
+        let mut n_free = 0;
+        for (ci, cj) in self.nodes() {
+            if ci.abs() == self.pad.0 || cj.abs() == self.pad.1 {
+                continue;
+            }
+            let pocket = centres.iter().position(|&(pi, pj, _)| {
+                ((ci - pi).pow(2) + (cj - pj).pow(2)) as f64 <= r2.max(0.0)
+            });
+            kind[self.id(ci, cj)] = match pocket {
+                Some(q) => Kind::Pocket(q),
+                None => {
+                    n_free += 1;
+                    Kind::Free(n_free - 1)
+                }
+            };
+        }
+        (kind, n_free)
+    }
+
+    /// The edges that carry flow (not edge–edge, not inside one pocket).
+    fn edges(&self, kind: &[Kind]) -> Vec<Edge> {
+        let (ka, kb) = self.groove;
         let on_groove_h = |ci: i64, cj: i64| cj.abs() == kb && ci.abs() <= ka;
         let on_groove_v = |ci: i64, cj: i64| ci.abs() == ka && cj.abs() <= kb;
-        let mut edges = Vec::with_capacity(2 * nx * ny);
-        for i in 0..nx as i64 {
-            for j in 0..ny as i64 {
-                let (ci, cj) = (i - cx, j - cy);
-                let a = id(ci, cj);
-                if i + 1 < nx as i64 {
-                    edges.push(Edge {
-                        a,
-                        b: id(ci + 1, cj),
-                        land: half_if(!full && cj == 0),
-                        groove: on_groove_h(ci, cj) && on_groove_h(ci + 1, cj),
-                    });
-                }
-                if j + 1 < ny as i64 {
-                    edges.push(Edge {
-                        a,
-                        b: id(ci, cj + 1),
-                        land: half_if(!full && ci == 0),
-                        groove: on_groove_v(ci, cj) && on_groove_v(ci, cj + 1),
-                    });
-                }
+        let mut edges = Vec::with_capacity(2 * self.nx * self.ny);
+        for (ci, cj) in self.nodes() {
+            let a = self.id(ci, cj);
+            if ci + self.centre.0 + 1 < self.nx as i64 {
+                edges.push(Edge {
+                    a,
+                    b: self.id(ci + 1, cj),
+                    land: half_if(!self.full && cj == 0),
+                    groove: on_groove_h(ci, cj) && on_groove_h(ci + 1, cj),
+                });
+            }
+            if cj + self.centre.1 + 1 < self.ny as i64 {
+                edges.push(Edge {
+                    a,
+                    b: self.id(ci, cj + 1),
+                    land: half_if(!self.full && ci == 0),
+                    groove: on_groove_v(ci, cj) && on_groove_v(ci, cj + 1),
+                });
             }
         }
         edges.retain(|e| match (kind[e.a], kind[e.b]) {
@@ -181,6 +235,33 @@ impl Grid {
             (Kind::Pocket(x), Kind::Pocket(y)) => x != y,
             _ => true,
         });
+        edges
+    }
+}
+
+impl Grid {
+    /// Build the grid of `p` with cell `cell` \[m\]; `full` for the whole pad.
+    pub fn new(p: &Params, cell: f64, full: bool) -> Result<Self, Film2dError> {
+        let lat = Lattice::of(p, cell, full)?;
+        let (nx, ny) = (lat.nx, lat.ny);
+        let (mut area, mut inner) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);
+        for (ci, cj) in lat.nodes() {
+            let node = lat.id(ci, cj);
+            (area[node], inner[node]) = lat.areas(ci, cj);
+        }
+        let (kind, n_free) = lat.kinds(p.dp);
+        let weight = if full { 1.0 } else { 0.5 };
+        let pockets = lat
+            .orifices()
+            .iter()
+            .map(|&(pi, pj, group)| Pocket {
+                centre: lat.id(pi, pj),
+                group,
+                weight,
+            })
+            .collect();
+        let edges = lat.edges(&kind);
+        let (cx, cy) = lat.centre;
         Ok(Grid {
             full,
             cell,

@@ -38,40 +38,7 @@ impl Tracer {
             let (phi, _) = crate::flow::phi_of_drop((p1g - p2g) / p1, c.iso.bc);
             c.iso.kc * cd_o * c.orifice_area(h) * p1 * phi / g2 - 1.0
         };
-        // Bracket around the guess, widening geometrically.
-        let guess = if h_guess.is_finite() && h_guess > 0.0 {
-            h_guess
-        } else {
-            1e-5
-        };
-        let (mut lo, mut hi) = (guess.ln() - 0.05, guess.ln() + 0.05);
-        let (mut rlo, mut rhi) = (resid(lo.exp()), resid(hi.exp()));
-        let mut widen = 0.1;
-        while rlo > 0.0 {
-            hi = lo;
-            rhi = rlo;
-            lo -= widen;
-            widen *= 2.0;
-            if lo < H_FLOOR.ln() {
-                return Err(SolveError::OutOfDomain {
-                    what: "gap below 1 nm: flow too small for the film",
-                });
-            }
-            rlo = resid(lo.exp());
-        }
-        widen = 0.1;
-        while rhi < 0.0 {
-            lo = hi;
-            rlo = rhi;
-            hi += widen;
-            widen *= 2.0;
-            if hi > H_CAP.ln() {
-                return Err(SolveError::OutOfDomain {
-                    what: "gap above 1 mm: load too small",
-                });
-            }
-            rhi = resid(hi.exp());
-        }
+        let ((lo, rlo), (hi, rhi)) = bracket_ln_h(&resid, h_guess)?;
         // Brent directly in h (not ln h): at sub-µm gaps the orifice runs at P2/P1 → 1,
         // where a 1e-15 change of ln h already moves n·G2 by 1e-9; an absolute tolerance
         // of a few ulps of h keeps the mass balance at the limit f64 allows.
@@ -98,4 +65,50 @@ impl Tracer {
             load: c.load(p0),
         })
     }
+}
+
+/// A point (ln h, r(h)) of the residual.
+type LnPoint = (f64, f64);
+
+/// A bracket (ln h, r) below and above the root of the increasing residual `resid`,
+/// around `h_guess` (1e-5 m if it is not a positive gap), widening geometrically;
+/// refused when it leaves 1 nm … 1 mm.
+fn bracket_ln_h(
+    resid: &impl Fn(f64) -> f64,
+    h_guess: f64,
+) -> Result<(LnPoint, LnPoint), SolveError> {
+    let guess = if h_guess.is_finite() && h_guess > 0.0 {
+        h_guess
+    } else {
+        1e-5
+    };
+    let (mut lo, mut hi) = (guess.ln() - 0.05, guess.ln() + 0.05);
+    let (mut rlo, mut rhi) = (resid(lo.exp()), resid(hi.exp()));
+    let mut widen = 0.1;
+    while rlo > 0.0 {
+        hi = lo;
+        rhi = rlo;
+        lo -= widen;
+        widen *= 2.0;
+        if lo < H_FLOOR.ln() {
+            return Err(SolveError::OutOfDomain {
+                what: "gap below 1 nm: flow too small for the film",
+            });
+        }
+        rlo = resid(lo.exp());
+    }
+    widen = 0.1;
+    while rhi < 0.0 {
+        lo = hi;
+        rlo = rhi;
+        hi += widen;
+        widen *= 2.0;
+        if hi > H_CAP.ln() {
+            return Err(SolveError::OutOfDomain {
+                what: "gap above 1 mm: load too small",
+            });
+        }
+        rhi = resid(hi.exp());
+    }
+    Ok(((lo, rlo), (hi, rhi)))
 }

@@ -48,56 +48,21 @@ impl Tracer {
         nodes: &mut Vec<Node>,
         opts: &CurveOptions,
     ) -> Result<(), SolveError> {
-        let in_window = |h: f64| h >= opts.h_min && h <= opts.h_max;
         let mut spacing_factor = 1.0;
         for _pass in 0..REFINE_PASSES {
-            let mut f_scale: f64 = 1.0;
-            let mut g_scale: f64 = 1e-12;
-            for n in nodes.iter().filter(|n| in_window(n.pt.h)) {
-                f_scale = f_scale.max(n.pt.load);
-                g_scale = g_scale.max(n.pt.flow);
-            }
-            let h_scale = opts.h_max;
-            let coords: Vec<[f64; 3]> = nodes
-                .iter()
-                .map(|n| [n.pt.h / h_scale, n.pt.load / f_scale, n.pt.flow / g_scale])
-                .collect();
-            let seg_len = |i: usize| {
-                let (a, b) = (coords[i], coords[i + 1]);
-                ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
-            };
-            let seg_in = |i: usize| in_window(nodes[i].pt.h) || in_window(nodes[i + 1].pt.h);
+            let coords = scaled_coords(nodes, opts);
+            let seg_len = |i: usize| seg_length(&coords, i);
+            let seg_in =
+                |i: usize| in_window(opts, nodes[i].pt.h) || in_window(opts, nodes[i + 1].pt.h);
             let nseg = nodes.len().saturating_sub(1);
             let total: f64 = (0..nseg).filter(|&i| seg_in(i)).map(seg_len).sum();
-            let count = nodes.iter().filter(|n| in_window(n.pt.h)).count();
+            let count = nodes.iter().filter(|n| in_window(opts, n.pt.h)).count();
             let delta = total / (spacing_factor * opts.min_points as f64);
             let mut split = vec![false; nseg];
             for (i, s) in split.iter_mut().enumerate() {
                 *s = seg_in(i) && seg_len(i) > delta;
             }
-            // Corners: split both sides where the (h, F) direction turns by more than CORNER_DEG.
-            for j in 1..nseg {
-                if !seg_in(j) {
-                    continue;
-                }
-                let d1 = [
-                    coords[j][0] - coords[j - 1][0],
-                    coords[j][1] - coords[j - 1][1],
-                ];
-                let d2 = [
-                    coords[j + 1][0] - coords[j][0],
-                    coords[j + 1][1] - coords[j][1],
-                ];
-                let (l1, l2) = (d1[0].hypot(d1[1]), d2[0].hypot(d2[1]));
-                if l1 * l2 == 0.0 || l1.min(l2) < delta / CORNER_MIN_FRACTION {
-                    continue;
-                }
-                let cos = (d1[0] * d2[0] + d1[1] * d2[1]) / (l1 * l2);
-                if cos < CORNER_DEG.to_radians().cos() {
-                    split[j - 1] = true;
-                    split[j] = true;
-                }
-            }
+            mark_corners(&coords, seg_in, delta, &mut split);
             // Never split below a resolvable step in u.
             for (i, s) in split.iter_mut().enumerate() {
                 if (nodes[i].u - nodes[i + 1].u).abs() < MIN_DU {
@@ -119,23 +84,34 @@ impl Tracer {
             if wanted > budget {
                 keep_longest(&mut split, budget, seg_len);
             }
-            let mut next = Vec::with_capacity(nodes.len() + wanted.min(budget));
-            for i in 0..nodes.len() {
-                next.push(nodes[i]);
-                if i < nseg && split[i] {
-                    let (a, b) = (nodes[i], nodes[i + 1]);
-                    let u = 0.5 * (a.u + b.u);
-                    match self.node(u, (a.pt.h * b.pt.h).sqrt(), None) {
-                        Ok(n) => next.push(n),
-                        // Unresolvable in f64 (only at the extreme ends): leave the gap.
-                        Err(SolveError::OutOfDomain { .. }) => {}
-                        Err(e) => return Err(e),
-                    }
-                }
-            }
-            *nodes = next;
+            *nodes = self.split_marked(nodes, &split, wanted.min(budget))?;
         }
         Ok(())
+    }
+
+    /// `nodes` with a new node at the middle (in u) of every segment marked in `split`
+    /// (`added` of them).
+    fn split_marked(
+        &self,
+        nodes: &[Node],
+        split: &[bool],
+        added: usize,
+    ) -> Result<Vec<Node>, SolveError> {
+        let mut next = Vec::with_capacity(nodes.len() + added);
+        for i in 0..nodes.len() {
+            next.push(nodes[i]);
+            if i < split.len() && split[i] {
+                let (a, b) = (nodes[i], nodes[i + 1]);
+                let u = 0.5 * (a.u + b.u);
+                match self.node(u, (a.pt.h * b.pt.h).sqrt(), None) {
+                    Ok(n) => next.push(n),
+                    // Unresolvable in f64 (only at the extreme ends): leave the gap.
+                    Err(SolveError::OutOfDomain { .. }) => {}
+                    Err(e) => return Err(e),
+                }
+            }
+        }
+        Ok(next)
     }
 
     /// Locate each sign change of D inside the regulation zone and insert the fold there.
@@ -174,6 +150,65 @@ impl Tracer {
         });
         *nodes = out;
         Ok(())
+    }
+}
+
+/// Whether gap `h` lies in the window of `opts`.
+fn in_window(opts: &CurveOptions, h: f64) -> bool {
+    h >= opts.h_min && h <= opts.h_max
+}
+
+/// The nodes in normalised (h, F, G) coordinates: h over the window's top, load and
+/// flow over their largest values inside the window.
+fn scaled_coords(nodes: &[Node], opts: &CurveOptions) -> Vec<[f64; 3]> {
+    let mut f_scale: f64 = 1.0;
+    let mut g_scale: f64 = 1e-12;
+    for n in nodes.iter().filter(|n| in_window(opts, n.pt.h)) {
+        f_scale = f_scale.max(n.pt.load);
+        g_scale = g_scale.max(n.pt.flow);
+    }
+    let h_scale = opts.h_max;
+    nodes
+        .iter()
+        .map(|n| [n.pt.h / h_scale, n.pt.load / f_scale, n.pt.flow / g_scale])
+        .collect()
+}
+
+/// Length of segment `i` (nodes i, i + 1) in normalised coordinates.
+fn seg_length(coords: &[[f64; 3]], i: usize) -> f64 {
+    let (a, b) = (coords[i], coords[i + 1]);
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+/// Corners: mark both segments at a node where the (h, F) direction turns by more
+/// than [`CORNER_DEG`] (segments shorter than δ / [`CORNER_MIN_FRACTION`] excepted).
+fn mark_corners(
+    coords: &[[f64; 3]],
+    seg_in: impl Fn(usize) -> bool,
+    delta: f64,
+    split: &mut [bool],
+) {
+    for j in 1..split.len() {
+        if !seg_in(j) {
+            continue;
+        }
+        let d1 = [
+            coords[j][0] - coords[j - 1][0],
+            coords[j][1] - coords[j - 1][1],
+        ];
+        let d2 = [
+            coords[j + 1][0] - coords[j][0],
+            coords[j + 1][1] - coords[j][1],
+        ];
+        let (l1, l2) = (d1[0].hypot(d1[1]), d2[0].hypot(d2[1]));
+        if l1 * l2 == 0.0 || l1.min(l2) < delta / CORNER_MIN_FRACTION {
+            continue;
+        }
+        let cos = (d1[0] * d2[0] + d1[1] * d2[1]) / (l1 * l2);
+        if cos < CORNER_DEG.to_radians().cos() {
+            split[j - 1] = true;
+            split[j] = true;
+        }
     }
 }
 
