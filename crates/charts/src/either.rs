@@ -4,7 +4,7 @@
 //!
 //! Every chart function is generic over [`DrawingBackend`]; a program that calls it with
 //! two backend types gets two copies of it. In the page's wasm that was 43 KB of code
-//! (issue 13, by the name section of a build without wasm-opt: the schematic, the
+//! (measured by the name section of a build without wasm-opt: the schematic, the
 //! figure painter, the pen, plotters' drawing area). With both backends behind this
 //! enum there is one copy, and each backend call goes through one `match`.
 //!

@@ -104,7 +104,7 @@ pub struct Scene {
     /// the paper's; [`crate::gap_window_um`] picks it from the curves. Must satisfy
     /// 0 ≤ min < max.
     pub h_range_um: (f64, f64),
-    /// A load range \[N\] to mark on the load chart (the design's F_lo–F_hi, issue 10):
+    /// A load range \[N\] to mark on the load chart (the design's F_lo–F_hi):
     /// a band labelled with it between two dashed lines. Ignored unless lo < hi, both
     /// finite; not drawn on the other charts.
     pub load_range: Option<(f64, f64)>,

@@ -1,6 +1,6 @@
 //! Fewer vertices for a polyline in backend pixels, none of them moved: the canvas
 //! strokes a steady curve of ~570 points, many closer together than a pixel, and the
-//! time a canvas takes to stroke a path grows with its vertices (issue 13). A vertex is
+//! time a canvas takes to stroke a path grows with its vertices. A vertex is
 //! dropped only when it lies within `tolerance` px of the simplified line
 //! (Douglas–Peucker), so the drawing moves by less than that; the SVG output keeps
 //! every point.

@@ -1,4 +1,4 @@
-//! Issue 13: the page draws its canvases and its SVG downloads on one backend type,
+//! The page draws its canvases and its SVG downloads on one backend type,
 //! `EitherBackend<Canvas, SVGBackend>`, so that each chart is compiled once. That is only
 //! right if the pair hands every call on unchanged: a chart drawn on
 //! `EitherBackend::Right(svg)` is, byte for byte, the chart drawn on `svg` itself.

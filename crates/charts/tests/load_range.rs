@@ -1,4 +1,4 @@
-//! Issue 10 item 3: the design's load range is marked on the load chart (a band
+//! The design's load range is marked on the load chart (a band
 //! labelled with the range between two dashed lines at F_lo and F_hi), and only there.
 
 use aeropad_charts::{render_svg_layout, ChartKind, Scene, Series, Theme};

@@ -1,4 +1,4 @@
-//! Issue 10: the design map chart, rendered to SVG.
+//! The design map chart, rendered to SVG.
 
 mod common;
 

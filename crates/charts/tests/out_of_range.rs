@@ -1,4 +1,4 @@
-//! Issue 12 item 2: values outside a chart's range are marked, never silently clamped.
+//! Values outside a chart's range are marked, never silently clamped.
 //! A marker beyond the axis sits at the edge with an arrow pointing out of the plot
 //! and its true value as the label; a curve beyond the axis leaves the plot (it is
 //! clipped at the frame, not squashed into the range).

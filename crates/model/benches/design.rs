@@ -1,4 +1,4 @@
-//! Issue 10: one design for 150–250 N at the defaults, and map cells (a 12 × 12 map and
+//! One design for 150–250 N at the defaults, and map cells (a 12 × 12 map and
 //! one cell). Run: `cargo bench -p aeropad-model --bench design`. Kept short: few samples.
 
 use aeropad_model::design::{design, DesignRequest, MapSpec};

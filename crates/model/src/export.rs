@@ -6,7 +6,7 @@ use crate::params::{Params, AIR_CONSUMPTION};
 use crate::steady::SteadyCurve;
 
 /// The curve columns, in order (SI pressures, µm, N, kg/s, Nl/min, N/µm, eq 24 parts).
-/// The first ten are the CLI's contract (issue 2); front ends append their own columns.
+/// The first ten are the CLI's contract (scripts read them by position); front ends append their own columns.
 pub const CURVE_COLUMNS: [&str; 15] = [
     "p1_pa",
     "p2_pa",

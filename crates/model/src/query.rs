@@ -286,7 +286,7 @@ mod tests {
         }
     }
 
-    /// Fuzz finding (issue 6): a cross-field rule broken by the *other* key of the pair
+    /// Found by fuzzing: a cross-field rule broken by the *other* key of the pair
     /// reset everything to defaults and reported the rule 20 times.
     #[test]
     fn cross_rule_names_the_given_key_and_keeps_the_rest() {
@@ -297,7 +297,7 @@ mod tests {
         assert_eq!(r.params.pad_a, Params::default().pad_a);
     }
 
-    /// Fuzz finding (issue 6): encoding must be a fixed point after one round trip.
+    /// Found by fuzzing: encoding must be a fixed point after one round trip.
     #[test]
     fn encoding_is_stable_near_the_default() {
         for q in ["km=180000.0000004", "xn=-20.00000000004"] {
@@ -307,7 +307,7 @@ mod tests {
         }
     }
 
-    /// Fuzz finding (issue 6): an accepted extra survives re-encoding.
+    /// Found by fuzzing: an accepted extra survives re-encoding.
     #[test]
     fn accepted_extras_survive_reencoding() {
         let q = format!("load={}", "+".repeat(1000));

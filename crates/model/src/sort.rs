@@ -2,8 +2,8 @@
 //!
 //! `slice::sort_by` is generic over its comparison closure: every call site with a
 //! closure of its own compiles a sort of its own (driftsort, ~6 KB of wasm each). The
-//! page's wasm had nine of them, 50 KB of its code (issue 13, by the name section of a
-//! build without wasm-opt). Here the one sort is [`order`], of indices by their keys
+//! page's wasm had nine of them, 50 KB of its code (by the name section of a build
+//! without wasm-opt). Here the one sort is [`order`], of indices by their keys
 //! (non-generic); the generic part left at each call site is the key and the gather.
 //!
 //! Order: ascending by [`f64::total_cmp`] (−NaN < −∞ < … < −0 < +0 < … < +∞ < +NaN),

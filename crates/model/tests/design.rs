@@ -1,4 +1,4 @@
-//! Issue 10: the k_m × x_n design space — classes, flat band, map order, optimiser.
+//! The k_m × x_n design space — classes, flat band, map order, optimiser.
 
 use aeropad_model::design::map::MAP_CURVE;
 use aeropad_model::design::optimise::DESIGN_CURVE;

@@ -1,4 +1,4 @@
-//! Numerical edge cases (issue 6, item 6): results are sane or a typed error.
+//! Numerical edge cases: results are sane or a typed error.
 
 use aeropad_model::circuit::Circuit;
 use aeropad_model::*;

@@ -1,4 +1,4 @@
-//! Issue 12: every valid parameter set gives a curve. Where the characteristic lies
+//! Every valid parameter set gives a curve. Where the characteristic lies
 //! outside the paper's 0.5–40 µm the curve carries its own window; where it is
 //! degenerate it carries a [`CurveNote`] whose sentence says which zone the valve stays in.
 
@@ -17,7 +17,7 @@ fn with(f: impl FnOnce(&mut Params)) -> Params {
 /// the sentence that says why).
 fn check(p: &Params) -> SteadyCurve {
     let opts = CurveOptions::default();
-    let curve = solve_curve(p, &opts).expect("issue 12: every valid set gives a curve");
+    let curve = solve_curve(p, &opts).expect("every valid set gives a curve");
     if let Some(note) = &curve.note {
         let s = note.to_string();
         assert!(s.len() > 40 && !s.contains("NaN"), "{s}");

@@ -1,7 +1,7 @@
-//! Parameter sweep (issue 6): random valid parameter sets, every key log-uniform over its
+//! Parameter sweep: random valid parameter sets, every key log-uniform over its
 //! allowed range (uniform for x_n, which changes sign), through the steady solver.
 //! Checks: no panic, no NaN/∞ except flagged fold stiffness, mass balance at every point,
-//! and (issue 12) no refusal at all: every valid set gives a curve, degenerate ones with
+//! and no refusal at all: every valid set gives a curve, degenerate ones with
 //! a [`CurveNote`]. Reports refusals and notes by kind, and the slowest curve.
 //!
 //! The default run takes a few thousand sets; the full sweep is
@@ -106,6 +106,6 @@ fn random_valid_parameters_never_break_the_steady_solver() {
     }
     println!("  slowest: {:?}", slowest.1);
     let refused: usize = errors.values().map(|(c, _)| c).sum();
-    assert_eq!(refused, 0, "issue 12: every valid set gives a curve");
+    assert_eq!(refused, 0, "every valid set gives a curve");
     assert_eq!(ok, n);
 }

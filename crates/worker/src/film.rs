@@ -1,4 +1,4 @@
-//! The film model of a request (issue 11): curves with the lumped or the 2-D film, the
+//! The film model of a request: curves with the lumped or the 2-D film, the
 //! lumped comparison curves next to a 2-D answer, and the 2-D field at an operating
 //! point for the pressure map.
 

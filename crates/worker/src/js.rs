@@ -1,4 +1,4 @@
-//! Moving protocol messages across the JS boundary (protocol version 12, issue 13): a
+//! Moving protocol messages across the JS boundary (protocol version 12): a
 //! message crosses as ONE `Uint8Array`, the message's [postcard] bytes, whose buffer is
 //! transferred, not copied. Postcard is compact and exact: every `f64` is its 8 bits, so
 //! ±∞ stiffness at folds and NaN survive (unlike JSON). Used by the worker, by the page

@@ -1,4 +1,4 @@
-//! A lesson step, computed in the worker (issue 14): the tuning lesson's quantities take
+//! A lesson step, computed in the worker: the tuning lesson's quantities take
 //! ~0.7 s natively, so the page never computes them on its main thread. The answer
 //! carries the rendered text (plain text, inserted with `textContent`), the numbers it
 //! was rendered from, and the free app's query of the step's state.

@@ -19,17 +19,17 @@
 //! stiffness), and a [`TuneTarget`] answered in [`Curves::tuned`] (the primary
 //! configuration is tuned for infinite stiffness before anything is traced).
 //!
-//! Version 5 adds the film model (issue 11): [`SolveRequest::film`] = `Reynolds` traces
+//! Version 5 adds the film model: [`SolveRequest::film`] = `Reynolds` traces
 //! the curves with the 2-D film and also answers the lumped film's curves in
 //! [`Curves::lumped`] for comparison; the lab (dynamics) stays on the lumped curve.
 //!
-//! Version 5 also adds the pressure map (issue 11): [`ToWorker::Field`] asks for the 2-D
+//! Version 5 also adds the pressure map: [`ToWorker::Field`] asks for the 2-D
 //! film's field at one operating point (P1, h), answered by [`FromWorker::Field`]. The
 //! page asks for it only when no curve request is in flight or waiting, so a field
 //! never goes before the curves (a curve request posted during a field solve waits for
 //! that one solve); only the answer to its newest field request is drawn.
 //!
-//! Version 6 adds the lessons (issue 14): [`ToWorker::Lesson`] asks for one lesson
+//! Version 6 adds the lessons: [`ToWorker::Lesson`] asks for one lesson
 //! step's text, rendered from the model at the step's state, answered by
 //! [`FromWorker::Lesson`] (or [`FromWorker::Failed`] naming the unknown lesson or step).
 //!
@@ -82,13 +82,13 @@ pub const MAX_HANG_MS: u32 = 120_000;
 pub enum ToWorker {
     /// Trace the characteristic of a configuration, its family and the passive pad.
     Solve(SolveRequest),
-    /// The 2-D film's pressure field at one operating point (issue 11).
+    /// The 2-D film's pressure field at one operating point.
     Field(FieldRequest),
     /// Test only: misbehave on purpose, so that the page's recovery can be tested.
     /// Refused with [`FromWorker::Failed`] (`id: None`, [`ErrorKind::Protocol`]) unless
     /// the worker runs under [`TEST_FAULTS_WORKER_NAME`].
     Fault(Fault),
-    /// Version 6: compute a lesson step's text and state (issue 14; answered by
+    /// Version 6: compute a lesson step's text and state (answered by
     /// [`FromWorker::Lesson`]).
     Lesson(crate::lesson::LessonRequest),
     /// Version 4: a design-map pool job (cells, threshold rows or a design), answered
@@ -143,7 +143,7 @@ pub struct SolveRequest {
     /// Tune the primary configuration for infinite stiffness first: the curves (and the
     /// lab) are then those of the tuned configuration, reported in [`Curves::tuned`].
     pub tune: Option<TuneTarget>,
-    /// The film model of the curves (issue 11). Default [`Film::Lumped`].
+    /// The film model of the curves. Default [`Film::Lumped`].
     #[serde(default)]
     pub film: Film,
 }

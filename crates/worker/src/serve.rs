@@ -1,5 +1,5 @@
 //! The worker's start (wasm32 only): the site has one wasm module for the page and its
-//! workers (issue 13: the code both need is downloaded once), and its start function
+//! workers (the code both need is downloaded once), and its start function
 //! calls [`run`] when it finds no `window`, that is, inside a worker started from
 //! `aeropad-worker_loader.js`. [`run`] installs a panic hook that reports
 //! [`FromWorker::Panicked`] to the page, answers every message with

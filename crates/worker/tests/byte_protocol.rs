@@ -1,4 +1,4 @@
-//! Issue 13: since protocol version 12 every message crosses the worker boundary as one
+//! Since protocol version 12 every message crosses the worker boundary as one
 //! byte array (postcard, `aeropad_worker::js::to_bytes`). Every kind of message the page
 //! and the worker exchange round-trips through those bytes exactly, the model's
 //! `kind`-tagged enums included (JSON-only forms would fail here), and bytes that are no

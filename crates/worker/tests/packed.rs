@@ -1,4 +1,4 @@
-//! Issue 13: curves cross the worker boundary packed (one byte block of `f64` per curve,
+//! Curves cross the worker boundary packed (one byte block of `f64` per curve,
 //! protocol version 7; 13 numbers a point since version 8). Native round trips through serde_json, which sees the block as an
 //! array of bytes (the byte protocol's own round trips: byte_protocol.rs).
 

@@ -1,4 +1,4 @@
-//! Issue 13: the lab's step response crosses the worker boundary with its samples packed
+//! The lab's step response crosses the worker boundary with its samples packed
 //! (one byte block of 10 `f64` a sample, protocol version 10). Native round trips
 //! through serde_json, which sees the block as an array of bytes (the byte
 //! protocol's own round trips: byte_protocol.rs).

@@ -242,8 +242,8 @@ fn paint_lines<DB: DrawingBackend>(c: &Canvas<'_, DB>, runs: &[Runs]) -> DrawRes
 /// Axis frame, ticks and tick labels.
 ///
 /// The tick marks are drawn before any label: a canvas strokes a run of same-coloured
-/// segments as one path, and a label drawn between two marks ends the run (issue 13:
-/// 15 strokes of one segment each per chart). Marks and labels do not overlap, so the
+/// segments as one path, and a label drawn between two marks ends the run (drawn the
+/// other way round: 15 strokes of one segment each per chart). Marks and labels do not overlap, so the
 /// order does not change a pixel.
 fn paint_axes<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> DrawResult<()> {
     let pen = &c.pen;

@@ -123,8 +123,8 @@ pub fn pressure_at(map: &PressureMap, x: f64, y: f64) -> Option<f64> {
 }
 
 /// [`pressure_at`] for a map already validated: the heat map calls it once a block, so
-/// it must not walk the whole field again each time (issue 13: a 160-block-wide map
-/// validated per block cost ~200 ms a paint).
+/// it must not walk the whole field again each time (a 160-block-wide map validated per
+/// block cost ~200 ms a paint).
 pub(super) fn interpolate(map: &PressureMap, x: f64, y: f64) -> Option<f64> {
     let (ax, ay) = (x.abs() / map.cell_m, y.abs() / map.cell_m);
     let (mx, my) = ((map.nx - 1) as f64, (map.ny - 1) as f64);

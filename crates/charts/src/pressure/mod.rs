@@ -66,7 +66,7 @@ pub fn draw_pressure<DB: DrawingBackend>(
 
 /// [`draw_pressure`] with its heat map written by `put` as one image of the same pixels
 /// (the page's canvas: one `putImageData` instead of ~12 800 rectangles, each a colour
-/// string and a fill call; issue 13). `put`'s error is the backend's.
+/// string and a fill call). `put`'s error is the backend's.
 pub fn draw_pressure_image<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     map: &PressureMap,

@@ -1,4 +1,4 @@
-//! The teaching drawings (issue 5) rendered to SVG from real model runs on preset
+//! The teaching drawings rendered to SVG from real model runs on preset
 //! `fig11` at its 120 N equilibrium with a −20 N step: the step-force lab charts with
 //! their animation clock and outcome notes, the dynamic stiffness chart, the
 //! schematic, and the operating point and unstable stretches on the steady charts.

@@ -115,8 +115,8 @@ impl Tracer {
         })
     }
 
-    /// Trace the valve-fed characteristic. Every valid parameter set gives a curve
-    /// (issue 12): over the window of `opts` where the characteristic passes through it,
+    /// Trace the valve-fed characteristic. Every valid parameter set gives a curve:
+    /// over the window of `opts` where the characteristic passes through it,
     /// otherwise over a window chosen from the curve; degenerate curves carry a
     /// [`CurveNote`] saying which zone the valve stays in and why.
     pub fn curve(&self, opts: &CurveOptions) -> Result<SteadyCurve, SolveError> {

@@ -1,4 +1,4 @@
-//! Where a traced characteristic lies (issue 12): the gap window it is resolved over,
+//! Where a traced characteristic lies: the gap window it is resolved over,
 //! and a physical description when it is degenerate or lies outside the paper's window.
 
 use super::{CurveOptions, Node, Zone};

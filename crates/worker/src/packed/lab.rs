@@ -1,4 +1,4 @@
-//! Packed transport of the rest of the lab's large parts (protocol version 11, issue 13):
+//! Packed transport of the rest of the lab's large parts (protocol version 11):
 //! the stability flag of every point of the primary curve crosses as one byte a point
 //! ([`along`]), and the dynamic-stiffness sweep as one byte block of [`POINT_FIELDS`]
 //! little-endian `f64` a frequency ([`dynstiff`]), instead of ~570 JS booleans and ~100

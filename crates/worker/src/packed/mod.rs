@@ -1,5 +1,5 @@
-//! Packed transport of traced curves across the worker boundary (protocol version 7,
-//! issue 13; 13 numbers a point since version 8). A curve's points cross as ONE byte
+//! Packed transport of traced curves across the worker boundary (protocol version 7;
+//! 13 numbers a point since version 8). A curve's points cross as ONE byte
 //! block, [`FIELDS`] little-endian `f64` per point, row after row: through protocol 11
 //! (JS objects made by serde-wasm-bindgen) a single `Uint8Array` instead of ~570 JS
 //! objects of 13 properties each. Since version 12 the whole message is bytes

@@ -1,4 +1,4 @@
-//! Packed transport of a step response's samples (protocol version 10, issue 13): the
+//! Packed transport of a step response's samples (protocol version 10): the
 //! [`Sample`]s cross as one byte block, [`SAMPLE_FIELDS`] little-endian `f64` per sample
 //! in declaration order, instead of ~600 JS objects of 10 properties each. Decoding those
 //! objects was 40 of the 90 ms the page spent reading the worker's answers during a load
