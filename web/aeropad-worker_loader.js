@@ -1,11 +1,11 @@
 // Aeropad's model and map workers start here (a module worker). The site has one wasm
-// module for the page and its workers (issue 13: the code both need, serde, the model,
+// module for the page and its workers (the code both need, serde, the model,
 // the lessons, is downloaded and compiled once): this loader imports the page's
 // wasm-bindgen glue and instantiates the page's wasm, whose start function sees no
 // `window` and serves the model (crates/worker/src/serve.rs).
 //
 // The hashed file names come in the query, `?js=…&wasm=…`, written by web/boot.js and
-// crates/web/src/link.rs from the boot tag's data attributes. Only files next to this
+// crates/web/src/shell/worker/link.rs from the boot tag's data attributes. Only files next to this
 // loader are accepted. A failure is thrown out of the module, so that the page sees the
 // worker's `error` event and restarts or reports it.
 const here = new URL(self.location.href);

@@ -54,7 +54,7 @@ async function registerServiceWorker() {
 
 /**
  * The worker script: the loader instantiates the page's own glue and wasm (one module
- * for page and workers), named in its query. Same URL as crates/web/src/link.rs.
+ * for page and workers), named in its query. Same URL as crates/web/src/shell/worker/link.rs.
  */
 function workerUrl() {
   const q = (v) => encodeURIComponent(v);
@@ -63,10 +63,10 @@ function workerUrl() {
 
 /**
  * Start the model worker now, while the page's own wasm still downloads and compiles
- * (issue 13: the worker no longer waits for the page to start, which put it last on the
+ * (the worker no longer waits for the page to start, which put it last on the
  * way to the first chart; its request for the same wasm is answered by the HTTP cache
  * once the page's download is in). The page's code adopts it as worker number 1
- * (crates/web/src/link.rs): `take()` hands the worker over, `replay()` then delivers
+ * (crates/web/src/shell/worker/link.rs): `take()` hands the worker over, `replay()` then delivers
  * what it said before the page listened (its Ready). Same URL and name as link.rs.
  */
 function startWorkerEarly() {
@@ -101,7 +101,7 @@ function startWorkerEarly() {
  * Run `then` once the page has finished starting: its first curves and their lab are
  * drawn (`data-curves-seq` > 0, `#charts` no longer `aria-busy`), a second has passed
  * for the pressure map that follows them, and the main thread is idle; at the latest
- * 20 s after the boot. Issue 13: the service worker's install downloads every built
+ * 20 s after the boot. The service worker's install downloads every built
  * file again (its precache, the offline file included); registered as soon as the wasm
  * started, that download ran beside the model worker's wasm and the first answers
  * (README, "Dragging, and a slow laptop").

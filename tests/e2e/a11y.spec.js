@@ -1,4 +1,4 @@
-// Issue 15: axe-core (through @axe-core/playwright, pinned in package.json) finds no
+// axe-core (through @axe-core/playwright, pinned in package.json) finds no
 // violation of any impact on the default page and on a teaching link, at desktop and
 // phone sizes. The wrapper injects axe past the page's strict CSP itself.
 import { test, expect } from '@playwright/test';
@@ -17,19 +17,19 @@ const PAGES = [
 ];
 
 for (const [name, path] of PAGES) {
-  test(`issue15 axe: zero violations on the ${name}`, async ({ page }) => {
+  test(`axe: zero violations on the ${name}`, async ({ page }) => {
     expect(await axe(page, path)).toEqual([]);
   });
 }
 
 test.describe('phone', () => {
   test.use({ viewport: { width: 390, height: 844 } });
-  test('issue15 axe: zero violations on the default page at 390x844', async ({ page }) => {
+  test('axe: zero violations on the default page at 390x844', async ({ page }) => {
     expect(await axe(page, '/')).toEqual([]);
   });
 });
 
-test('issue15 the PNG buttons\' names contain their visible text (label-content-name-mismatch)', async ({ page }) => {
+test('the PNG buttons\' names contain their visible text (label-content-name-mismatch)', async ({ page }) => {
   await page.goto('/');
   for (const button of await page.locator('.png-actions button').all()) {
     const visible = (await button.innerText()).trim();

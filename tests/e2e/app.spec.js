@@ -258,7 +258,7 @@ test('PNG export of each chart', async ({ page }) => {
   }
 });
 
-test('issue13: data-curves-seq moves only when the steady charts show a new answer', async ({ page }) => {
+test('data-curves-seq moves only when the steady charts show a new answer', async ({ page }) => {
   await openApp(page);
   await waitIdle(page);
   const curvesSeq = () => page.evaluate(() => Number(document.body.dataset.curvesSeq || 0));

@@ -1,4 +1,4 @@
-// Issue 10 (page side): the k_m × x_n design map computed by a pool of workers, its
+// The k_m × x_n design map computed by a pool of workers, its
 // click and keyboard, the design for a load range and its alerts, the view in the link.
 // Hooks: #map-progress (aria-valuenow), data-map-cells on <body>, data-render-seq.
 import { test, expect } from '@playwright/test';

@@ -1,10 +1,10 @@
-// Issue 15 (page side): embed mode (?embed=1), chart descriptions, "Show as table",
+// Embed mode (?embed=1), chart descriptions, "Show as table",
 // SVG export, and axe on the embed page.
 import { test, expect } from '@playwright/test';
 import { readFile } from 'node:fs/promises';
 import { axeViolations, openApp, waitForRender, waitIdle, renderSeq, downloadCsv, CHART_IDS } from './helpers.js';
 
-test('issue15 ?embed=1 shows the four charts and the two sliders only, and links to the full app', async ({ page }) => {
+test('?embed=1 shows the four charts and the two sliders only, and links to the full app', async ({ page }) => {
   await openApp(page, '/?embed=1&preset=fig11');
   await expect(page.locator('html')).toHaveAttribute('data-embed', '1');
   for (const id of CHART_IDS) await expect(page.locator(`#${id}`)).toBeVisible();
@@ -33,7 +33,7 @@ test('issue15 ?embed=1 shows the four charts and the two sliders only, and links
   expect(href).not.toContain('embed');
 });
 
-test('issue15 Copy embed code gives an iframe of the current state', async ({ page, context }) => {
+test('Copy embed code gives an iframe of the current state', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']).catch(() => {});
   await openApp(page, '/?preset=fig11');
   await page.click('#copy-embed');
@@ -54,7 +54,7 @@ test('issue15 Copy embed code gives an iframe of the current state', async ({ pa
   for (const [k, v] of here.searchParams) expect(src.searchParams.get(k)).toBe(v);
 });
 
-test('issue15 the chart descriptions are referenced by the canvases and change when #km moves', async ({ page }) => {
+test('the chart descriptions are referenced by the canvases and change when #km moves', async ({ page }) => {
   await openApp(page);
   await waitIdle(page);
   for (const id of CHART_IDS) {
@@ -73,7 +73,7 @@ test('issue15 the chart descriptions are referenced by the canvases and change w
   await expect(desc).not.toHaveText(before);
 });
 
-test('issue15 Show as table lists the load curve\'s points', async ({ page }) => {
+test('Show as table lists the load curve\'s points', async ({ page }) => {
   await openApp(page);
   await waitIdle(page);
   const toggle = page.locator('#table-toggle-load');
@@ -100,7 +100,7 @@ test('issue15 Show as table lists the load curve\'s points', async ({ page }) =>
   await expect(page.locator('#table-load')).toBeHidden();
 });
 
-test('issue15 SVG downloads of the steady charts start with <svg', async ({ page }) => {
+test('SVG downloads of the steady charts start with <svg', async ({ page }) => {
   await openApp(page);
   await waitIdle(page);
   for (const name of ['load', 'flow', 'membrane', 'stiffness']) {
@@ -114,14 +114,14 @@ test('issue15 SVG downloads of the steady charts start with <svg', async ({ page
   }
 });
 
-test('issue15 axe: zero violations on the embed page', async ({ page }) => {
+test('axe: zero violations on the embed page', async ({ page }) => {
   await page.goto('/?embed=1&preset=fig11');
   await waitForRender(page, 0);
   await waitIdle(page);
   expect(await axeViolations(page)).toEqual([]);
 });
 
-test('issue15 the live region speaks the operating point after the slider stops, not on input', async ({ page }) => {
+test('the live region speaks the operating point after the slider stops, not on input', async ({ page }) => {
   await openApp(page);
   await waitIdle(page);
   const live = page.locator('#op-announce');

@@ -1,4 +1,4 @@
-// Issue 11, page side: the film-model choice (URL `film`), the dashed lumped curves,
+// The film-model choice (URL `film`), the dashed lumped curves,
 // and the pressure map #chart-pressure at the operating point in both film modes.
 import { test, expect } from '@playwright/test';
 import { openApp, waitIdle, sampleCanvas, watchErrors } from './helpers.js';
@@ -25,7 +25,7 @@ async function expectMapDrawn(page) {
   return s;
 }
 
-test('issue11: switching to reynolds redraws the curves and puts film=reynolds in the URL', async ({ page }) => {
+test('switching to reynolds redraws the curves and puts film=reynolds in the URL', async ({ page }) => {
   test.setTimeout(120_000);
   const errors = watchErrors(page);
   await openApp(page);
@@ -51,7 +51,7 @@ test('issue11: switching to reynolds redraws the curves and puts film=reynolds i
   expect(errors).toEqual([]);
 });
 
-test('issue11: #chart-pressure draws and follows the operating point', async ({ page }) => {
+test('#chart-pressure draws and follows the operating point', async ({ page }) => {
   test.setTimeout(90_000);
   const errors = watchErrors(page);
   await openApp(page);
@@ -85,7 +85,7 @@ test('issue11: #chart-pressure draws and follows the operating point', async ({ 
   expect(errors).toEqual([]);
 });
 
-test('issue11: with n = 6 the map says (a status, not an alert) that the 2-D film needs 4 orifices', async ({ page }) => {
+test('with n = 6 the map says (a status, not an alert) that the 2-D film needs 4 orifices', async ({ page }) => {
   await openApp(page, '/?n=6');
   await waitIdle(page);
   await waitField(page, 0);
@@ -95,7 +95,7 @@ test('issue11: with n = 6 the map says (a status, not an alert) that the 2-D fil
   await expect(page.locator('[role="alert"]:visible')).toHaveCount(0);
 });
 
-test('issue11: a bad film in the link is one alert naming film', async ({ page }) => {
+test('a bad film in the link is one alert naming film', async ({ page }) => {
   await openApp(page, '/?film=fem');
   const alerts = page.locator('#link-alerts [role="alert"]');
   await expect(alerts).toHaveCount(1);

@@ -1,4 +1,4 @@
-// Issue 13: what a first visit shows before the page's wasm has arrived and answered.
+// What a first visit shows before the page's wasm has arrived and answered.
 // The parameter controls are in index.html (from the key table); a visit with no query
 // shows the default page's four charts (web/preview/, drawn by the charts' own code from
 // the page's first answer) behind the canvases, which cover them once drawn; on a phone

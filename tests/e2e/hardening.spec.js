@@ -1,4 +1,4 @@
-// End-to-end tests of Aeropad's hardening (issue 6): the number fields enforce the key
+// End-to-end tests of Aeropad's hardening: the number fields enforce the key
 // table's ranges; a worker that panics or hangs is replaced and the charts redrawn;
 // hostile links are reported by key, use defaults, execute nothing and never hang;
 // the Content-Security-Policy holds (no violation) while the page is used.

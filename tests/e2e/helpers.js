@@ -54,7 +54,7 @@ export async function openApp(page, path = '/') {
 /**
  * Bring canvas `id` near the screen, as a reader scrolling to it does, and wait until it
  * shows the newest state: a canvas far from the screen is drawn only when it comes
- * within half a screen, and carries `data-stale` until then (issue 13).
+ * within half a screen, and carries `data-stale` until then.
  */
 export async function showCanvas(page, id) {
   const canvas = page.locator(`#${id}`);

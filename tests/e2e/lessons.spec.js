@@ -1,4 +1,4 @@
-// Issue 14: the lessons in the page. Every step of every built-in lesson is walked by
+// The lessons in the page. Every step of every built-in lesson is walked by
 // keyboard (→ to the end, ← back): its text has finite numbers, the URL carries lesson
 // and step, the target is highlighted. A number of a step's text is compared with the
 // CLI's value at the same state; presenter mode fits one 1920×1080 screen in large type
@@ -28,7 +28,7 @@ function numbers(text) {
 }
 
 for (const lesson of LESSONS) {
-  test(`issue14 walk every step of "${lesson.name}" by keyboard`, async ({ page }) => {
+  test(`walk every step of "${lesson.name}" by keyboard`, async ({ page }) => {
     test.setTimeout(240_000);
     const errors = watchErrors(page);
     await page.goto(`/?lesson=${lesson.name}`);
@@ -73,7 +73,7 @@ for (const lesson of LESSONS) {
   });
 }
 
-test('issue14 the overcompensation stiffness at fig11, 120 N matches the CLI', async ({ page }) => {
+test('the overcompensation stiffness at fig11, 120 N matches the CLI', async ({ page }) => {
   test.setTimeout(600_000);
   const out = execFileSync('cargo', ['run', '-q', '--release', '-p', 'aeropad-cli', '--',
     'point', '--preset', 'fig11', '--load', '120'], { cwd: ROOT, encoding: 'utf8', timeout: 540_000 });
@@ -85,7 +85,7 @@ test('issue14 the overcompensation stiffness at fig11, 120 N matches the CLI', a
   expect(Math.abs(Number(m[1]) - cli)).toBeLessThanOrEqual(0.5);
 });
 
-test('issue14 a question is asked and its answer revealed on a click', async ({ page }) => {
+test('a question is asked and its answer revealed on a click', async ({ page }) => {
   await page.goto('/?lesson=overcompensation&step=1');
   await stepText(page, 1);
   await expect(page.locator('#lesson-question')).toBeVisible();
@@ -97,7 +97,7 @@ test('issue14 a question is asked and its answer revealed on a click', async ({ 
   expect(numbers(answer).length, answer).toBeGreaterThan(0);
 });
 
-test('issue14 a link opens its step, Copy link gives it, leaving keeps the state', async ({ page, context }) => {
+test('a link opens its step, Copy link gives it, leaving keeps the state', async ({ page, context }) => {
   test.setTimeout(120_000);
   await page.goto('/?lesson=overcompensation&step=1');
   const text = await stepText(page, 1);
@@ -129,7 +129,7 @@ test('issue14 a link opens its step, Copy link gives it, leaving keeps the state
   await expect(page.locator('#load-num')).toHaveValue('120');
 });
 
-test('issue14 the lesson list links every lesson by name', async ({ page }) => {
+test('the lesson list links every lesson by name', async ({ page }) => {
   await page.goto('/');
   const links = page.locator('#lesson-list a');
   await expect(links).toHaveCount(LESSONS.length);
@@ -145,7 +145,7 @@ for (const [what, query, named] of [
   ['an unknown step', 'lesson=tuning&step=42', '42'],
   ['markup in the name', 'lesson=%3Cimg%20src%3Dx%20onerror%3Dalert(1)%3E', ''],
 ]) {
-  test(`issue14 ${what} is a named alert with the lesson list`, async ({ page }) => {
+  test(`${what} is a named alert with the lesson list`, async ({ page }) => {
     const errors = watchErrors(page);
     await page.goto(`/?${query}`);
     const alert = page.locator('#lesson-alert[role="alert"]');
@@ -160,7 +160,7 @@ for (const [what, query, named] of [
   });
 }
 
-test('issue14 axe: zero violations inside a lesson, question and answer shown', async ({ page }) => {
+test('axe: zero violations inside a lesson, question and answer shown', async ({ page }) => {
   await page.goto('/?lesson=overcompensation&step=1');
   await stepText(page, 1);
   await page.locator('#lesson-show-answer').click();
@@ -172,7 +172,7 @@ test.describe('presenter', () => {
   test.use({ viewport: { width: 1920, height: 1080 } });
 
   for (const lesson of LESSONS) {
-    test(`issue14 presenter mode: every step of "${lesson.name}" fits 1920x1080, text >= 24 px`, async ({ page }, info) => {
+    test(`presenter mode: every step of "${lesson.name}" fits 1920x1080, text >= 24 px`, async ({ page }, info) => {
       test.setTimeout(240_000);
       await page.goto(`/?lesson=${lesson.name}&step=1&presenter=1`);
       for (let i = 1; i <= lesson.steps.length; i++) {
@@ -209,7 +209,7 @@ test.describe('presenter', () => {
     });
   }
 
-  test('issue14 axe: zero violations in presenter mode', async ({ page }) => {
+  test('axe: zero violations in presenter mode', async ({ page }) => {
     await page.goto('/?lesson=tuning&step=2&presenter=1');
     await stepText(page, 2);
     await waitIdle(page);

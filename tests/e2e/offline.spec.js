@@ -1,4 +1,4 @@
-// Issue 15: the classroom package. The single file aeropad-offline.html works from
+// The classroom package. The single file aeropad-offline.html works from
 // file:// alone; the hosted copy works offline after one visit (service worker); a page
 // that cannot start says so in plain words; the phone layout shows the load chart and
 // the k_m / x_n sliders on the first screen.
@@ -30,7 +30,7 @@ async function nudgeKm(page) {
   await waitIdle(page);
 }
 
-test.describe('issue15 single offline file', () => {
+test.describe('single offline file', () => {
   let dir;
   test.beforeEach(async () => {
     dir = await mkdtemp(path.join(tmpdir(), 'aeropad-offline-'));
@@ -40,7 +40,7 @@ test.describe('issue15 single offline file', () => {
     await rm(dir, { recursive: true, force: true });
   });
 
-  test('issue15 aeropad-offline.html alone in a folder, opened from file://, draws and redraws', async ({ page }) => {
+  test('aeropad-offline.html alone in a folder, opened from file://, draws and redraws', async ({ page }) => {
     expect(await readdir(dir)).toEqual(['aeropad-offline.html']);
     const errors = watchErrors(page);
     const requests = [];
@@ -66,7 +66,7 @@ test.describe('issue15 single offline file', () => {
     expect(errors).toEqual([]);
   });
 
-  test('issue15 the offline file keeps the strict CSP: hashes, no unsafe-inline', async () => {
+  test('the offline file keeps the strict CSP: hashes, no unsafe-inline', async () => {
     const html = await readFile(path.join(dir, 'aeropad-offline.html'), 'utf8');
     const csp = html.match(/<meta http-equiv="Content-Security-Policy" content="([^"]*)">/)[1];
     expect(csp).not.toContain('unsafe-inline');
@@ -80,7 +80,7 @@ test.describe('issue15 single offline file', () => {
   });
 });
 
-test.describe('issue15 a page that cannot start says so', () => {
+test.describe('a page that cannot start says so', () => {
   /** The plain boot message is shown saying `says`, and the status line stops loading. */
   async function bootAlert(page, says) {
     const alert = page.locator('#boot-alert');
@@ -90,7 +90,7 @@ test.describe('issue15 a page that cannot start says so', () => {
     return alert;
   }
 
-  test('issue15 dist/index.html opened from file:// shows the plain message', async ({ page }) => {
+  test('dist/index.html opened from file:// shows the plain message', async ({ page }) => {
     await page.goto(pathToFileURL(path.join(dist, 'index.html')).href);
     const alert = await bootAlert(page, 'opened as a file');
     await expect(alert.locator('a[href="aeropad-offline.html"]')).toBeVisible();
@@ -101,7 +101,7 @@ test.describe('issue15 a page that cannot start says so', () => {
     ['a page whose wasm cannot load', '**/*.wasm', 'WebAssembly could not be loaded'],
     ['a blocked boot module', '**/boot.js', 'start-up script'],
   ]) {
-    test(`issue15 ${what} shows the message`, async ({ page }) => {
+    test(`${what} shows the message`, async ({ page }) => {
       await page.route(blocked, (route) => route.abort());
       await page.goto('/');
       await bootAlert(page, says);
@@ -109,10 +109,10 @@ test.describe('issue15 a page that cannot start says so', () => {
   }
 });
 
-test.describe('issue15 service worker', () => {
+test.describe('service worker', () => {
   test.use({ serviceWorkers: 'allow' });
 
-  test('issue15 after one visit the page reloads and draws with the network off', async ({ page, context }) => {
+  test('after one visit the page reloads and draws with the network off', async ({ page, context }) => {
     // A cache of an older build, made on a page of the origin that registers no worker
     // (before this build's worker exists, so its activation must delete it; made after
     // the first visit instead, it raced the activation and could outlive it).
@@ -140,10 +140,10 @@ test.describe('issue15 service worker', () => {
   });
 });
 
-test.describe('issue15 phone layout', () => {
+test.describe('phone layout', () => {
   test.use({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true });
 
-  test('issue15 at 390x844 #km, #xn and #chart-load lie inside the first viewport', async ({ page }) => {
+  test('at 390x844 #km, #xn and #chart-load lie inside the first viewport', async ({ page }) => {
     await page.goto('/');
     await waitForRender(page, 0);
     await waitIdle(page);

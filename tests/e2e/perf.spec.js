@@ -1,4 +1,4 @@
-// Issue 13 (page side): the step animation does not run while the lab is off screen
+// The step animation does not run while the lab is off screen
 // (an IntersectionObserver stops its frames; a hidden tab stops them by itself), and it
 // goes on from where it stood when the lab comes back. Hook: data-step-t on #lab.
 // The model worker boot.js starts is the page's; page and workers run one wasm file, and
@@ -217,7 +217,7 @@ test('a_drag_sizes_its_canvases_without_reading_layout', async ({ page }) => {
   await expectChartsDrawn(page);
 });
 
-test.describe('issue13 service worker', () => {
+test.describe('service worker', () => {
   test.use({ serviceWorkers: 'allow' });
 
   test('the_service_worker_is_registered_after_the_first_answer_is_drawn', async ({ page }) => {

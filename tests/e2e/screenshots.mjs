@@ -49,7 +49,7 @@ const shots = [
   // paused at t ≈ 6 ms (mid-ringing), then the schematic and the dynamic stiffness.
   { name: 'teaching-overview', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: null },
   { name: 'teaching-step-lab', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: '#op-panel' },
-  // Issue 14: a lesson step in presenter mode on a 1920×1080 projector, answer revealed.
+  // A lesson step in presenter mode on a 1920×1080 projector, answer revealed.
   { name: 'lesson-presenter', viewport: { width: 1920, height: 1080 }, dpr: 1, scheme: 'light', path: '?lesson=overcompensation&step=1&presenter=1', lesson: true },
   { name: 'teaching-schematic', viewport: { width: 1280, height: 900 }, dpr: 1, scheme: 'light', path: '?preset=fig11&load=120&step=-20', lab: 6, scroll: '#lab .step-charts' },
   // The README's "Designing a valve": the map complete, the design for 150–250 N run.

@@ -1,4 +1,4 @@
-// End-to-end tests of the teaching lab (issue 5): the operating point moves the readouts
+// End-to-end tests of the teaching lab: the operating point moves the readouts
 // and the marker, the step animation plays and ends at the static prediction, pins
 // travel in links, the infinite-stiffness button removes the S-bend, and a moving mass
 // past the critical one marks the curve unstable. Never a console error.
@@ -76,7 +76,7 @@ test('a step beyond what the pad carries ends in an explicit touchdown', async (
   await waitIdle(page);
   await expect(page.locator('#step-predicted')).toContainText('no equilibrium at F + ΔF = 1620 N');
   await expect(page.locator('#step-outcome')).toContainText('touchdown at t = ');
-  // The animation runs only while the lab is on screen (issue 13).
+  // The animation runs only while the lab is on screen.
   await page.locator('#lab').scrollIntoViewIfNeeded();
   await expect(page.locator('#lab')).toHaveAttribute('data-step-state', 'ended', { timeout: 20_000 });
   const s = await sampleCanvas(page, 'chart-step-gap');

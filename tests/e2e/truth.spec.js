@@ -1,4 +1,4 @@
-// Issue 12 (page side): every valid setting draws a curve or says in one physical
+// Every valid setting draws a curve or says in one physical
 // sentence why it is unusual, and a value beyond a chart's axis is marked with its
 // true value. Hooks: `data-drawn` / `data-clipped` on each chart canvas, `#curve-note`.
 import { test, expect } from '@playwright/test';

@@ -1,57 +1,78 @@
 //! Aeropad's page (main thread, compiled to wasm by Trunk): parameter controls from the
 //! model's key table, the shareable URL, the link to the model worker, the four steady
 //! charts and the teaching lab (operating point, step-force lab, stability, schematic,
-//! tuning, pins), the classroom features and the lessons (guided demos).
+//! tuning, pins), the design map, the pressure map, the classroom features and the
+//! lessons (guided demos).
 //!
 //! # Map
 //!
-//! Pure (no DOM; tested natively with `cargo test -p aeropad-web`):
-//! - [`msg`]: [`msg::Msg`], everything that can happen (controls, charts, worker, timers).
-//! - [`model`]: [`model::Model`], the page's whole state as plain data.
-//! - [`update`]: [`update::update`]`(&mut Model, Msg) -> Effects`, the one place logic
-//!   runs (`controls`, `charts`, `worker`, `accept`, `pressure`, `lesson` inside it).
-//! - [`effects`]: [`effects::Effects`], what the page must do afterwards.
-//! - [`state`] (URL state, pins, the map's view `map`/`dlo`/`dhi`/`dtol`),
-//!   [`schedule`] (request coalescing, watchdog), [`lab`] (lab texts, animation
-//!   clock), [`pick`], [`fmt`], [`csv`].
-//! - [`map`]: the design map's state (issue 10): its pool members and their tasks,
-//!   the cells coarse-to-fine, cursor and design inputs; `update::map` drives it.
-//! - [`film`] (the film-model choice, URL `film`), [`pressure`] (the pressure map: the
-//!   operating point on the drawn curve, the newest-only field request slot, its texts).
-//! - [`lesson`]: the lesson shown (issue 14) as plain data, its URL
-//!   (`lesson=&step=&presenter=1`), the presenter keys and presenter mode's chart zoom;
-//!   its messages are `update::lesson`, its text comes from the worker
-//!   (`ToWorker::Lesson`), never from the page.
-//! - [`classroom`]: issue 15 (embed mode, chart tables, live region, SVG export).
-//! - [`near`]: which canvases are far from the screen (more than half a screen away);
-//!   a draw leaves them out and they are drawn, one a frame, when they come near.
+//! Two rooms: [`core`], the page as plain data and pure logic (no `web-sys`,
+//! `js-sys` or `wasm-bindgen`; tested natively with `cargo test -p aeropad-web`), and
+//! [`shell`], the thin DOM side. The shell depends on the core, never the reverse.
 //!
-//! DOM side (thin; each turns events into messages or effects into DOM writes):
-//! - [`app`]: `start()`, the [`app::Dispatcher`] (borrows the page once per message,
-//!   queues re-entrant sends) and `apply` of the effects.
-//! - [`wire`]: every long-lived listener → one `Msg`. [`link`]: the worker (spawn,
-//!   post, terminate; its events → `Msg` tagged with the worker's number).
-//! - [`timing`]: the one requestAnimationFrame helper (at most one pending frame →
-//!   `Msg::Frame`) and the one timer helper (timeout → a `Msg`).
-//! - [`view`]: each panel's DOM writes (controls, readout, lab panel, pins, alerts;
-//!   `view::lesson`: the lessons panel, the highlighted target, presenter mode).
-//! - [`draw`] (steady charts, canvas sizing), [`draw_lab`] (step charts, schematic,
-//!   dynamic stiffness), [`draw_pressure`] (the pressure map), [`export`] (address bar,
-//!   clipboard, CSV, PNG).
-//! - [`classroom_dom`]: the classroom features' elements and listeners.
-//! - [`ui`] (the elements, looked up by id; the parameter controls are written into
-//!   `index.html` from `KEYS` by the test in `ui_html.rs`), [`dom`], [`test_hook`].
-//! - [`canvas`]: the backend every chart draws through (plotters-canvas with batched
-//!   strokes and context state written only when it changes).
-//! - [`pool`]: the map's pool of workers (spawn, post; their events → `Msg::Map`
-//!   tagged with member and start number). [`draw_map`]: `#chart-map`, the map's
-//!   panels and listeners.
+//! [`core`]:
+//! - [`core::msg`]: [`core::msg::Msg`], everything that can happen (controls, charts,
+//!   worker, timers), with each feature's own messages.
+//! - [`core::model`]: [`core::model::Model`], the page's whole state as plain data.
+//! - [`core::update`]: [`core::update::update`]`(&mut Model, Msg) -> Effects`, the one
+//!   place logic runs; it hands each message to its feature's room. Inside it:
+//!   `redraw` (which canvases are drawn when), `url` (the address bar's pace),
+//!   `timer` (one timer at a time), and the tests of the page's behaviour (`tests/`).
+//! - [`core::effects`]: [`core::effects::Effects`], what the shell must do afterwards.
+//! - [`core::controls`]: parameters, presets, the lab's inputs and the pins.
+//! - [`core::charts`]: picking and keyboard navigation on the steady charts, frames and
+//!   the step animation; `canvases` (the charts' canvases by id, sets of them),
+//!   `near` (which canvases are far from the screen: a draw leaves them out and they
+//!   are drawn, one a frame, when they come near), `pick`, `dress` (the scene as the
+//!   page draws it).
+//! - [`core::worker`]: the worker link's logic (answers, loss and restart);
+//!   `request` (curve requests, each watched), `schedule` (coalescing, watchdog),
+//!   `accept` (an answer becomes the drawn scene).
+//! - [`core::state`]: the URL state (parameters, preset, load, step, pins, the design
+//!   map's view `map`/`dlo`/`dhi`/`dtol` in `design`, link problems in `problem`).
+//! - [`core::map`]: the design map's state: its pool members and their tasks, the cells
+//!   coarse-to-fine, cursor and design inputs; `update` drives it, `text` words it.
+//! - [`core::film`]: the film-model choice (URL `film`), the pressure map (the
+//!   operating point on the drawn curve, the newest-only field request slot, its
+//!   texts) and its messages.
+//! - [`core::lessons`]: the lesson shown as plain data, its URL
+//!   (`lesson=&step=&presenter=1`), the presenter keys and presenter mode's chart
+//!   zoom; its messages in `update`; its text comes from the worker
+//!   (`ToWorker::Lesson`), never from the page.
+//! - [`core::classroom`]: embed mode, chart tables, the live region, which chart an
+//!   SVG download is for; its messages in `update`.
+//! - [`core::lab`] (lab texts, animation clock), [`core::fmt`], [`core::csv`],
+//!   [`core::memo`] (the canvas backend's string cache).
+//!
+//! [`shell`] (each piece turns events into messages or effects into DOM writes):
+//! - [`shell::app`]: `start()`, the dispatcher (borrows the page once per message,
+//!   queues re-entrant sends) and `apply` of the effects. The only piece that knows it.
+//! - [`shell::send`]: [`shell::send::Sender`], what every other piece sends through.
+//! - [`shell::wire`]: every long-lived listener → one `Msg`.
+//! - [`shell::worker`]: `link` (the model worker: spawn, post, terminate; its events →
+//!   `Msg` tagged with the worker's number) and `rehearsal` (the page's code run in
+//!   the worker once, so the page finds it compiled).
+//! - [`shell::timing`]: the one requestAnimationFrame helper (at most one pending
+//!   frame → a frame message) and the one timer helper (timeout → a `Msg`).
+//! - [`shell::view`]: each panel's DOM writes (controls, readout, lab panel, pins,
+//!   alerts; `lesson`: the lessons panel, the highlighted target, presenter mode).
+//! - [`shell::charts`] (the steady charts; `root`: every canvas's drawing area and
+//!   message; `canvas`: the backend every chart draws through, plotters-canvas with
+//!   batched strokes and context state written only when it changes),
+//!   [`shell::lab`] (step charts, schematic, dynamic stiffness),
+//!   [`shell::film`] (the pressure map), [`shell::map`] (`#chart-map`, the map's
+//!   panels and listeners; `pool`: the map's workers, their events → map messages
+//!   tagged with member and start number).
+//! - [`shell::classroom`]: the classroom features' elements and listeners.
+//! - [`shell::export`] (address bar, clipboard, CSV, PNG), [`shell::ui`] (the elements,
+//!   looked up by id; the parameter controls are written into `index.html` from `KEYS`
+//!   by the test in `ui/html.rs`), [`shell::dom`], [`shell::test_hook`].
 //!
 //! # The one direction
 //!
 //! ```text
-//! DOM event / worker message / timer ─▶ Msg ─▶ Dispatcher::send ─▶ update(&mut Model, Msg)
-//!        ▲                                                              │ Effects
+//! DOM event / worker message / timer ─▶ Msg ─▶ Sender ─▶ update(&mut Model, Msg)
+//!        ▲                                                      │ Effects
 //!        └── wire / link / timing ◀── worker, timers, URL, view, draw ◀─┘ (apply)
 //! ```
 //!
@@ -60,17 +81,19 @@
 //! - **a parameter**: a row of `KEYS`, then `UPDATE_GOLDEN=1 cargo test -p aeropad-web`
 //!   writes its control into `index.html` (and the charts' previews, if the default
 //!   curves change).
-//! - **a control**: an element in `index.html` and [`ui::Ui`]; a `Msg` variant; one
-//!   line in [`wire`]; its case in `update` (change the model, call `state_changed`
-//!   when the request or URL must follow); a `Render` variant if it needs DOM writes.
-//! - **a chart**: a canvas in `index.html`/[`ui`]; a `Draw` flag in [`effects`] set by
-//!   `update`; its drawing in [`draw`] or [`draw_lab`] through `draw::canvas_root`
-//!   (which skips a canvas that is not laid out).
+//! - **a control**: an element in `index.html` and [`shell::ui::Ui`]; a message
+//!   variant; one line in [`shell::wire`]; its case in its feature's update (change the
+//!   model, call `worker::request::state_changed` when the request or URL must
+//!   follow); a `Render` variant if it needs DOM writes.
+//! - **a chart**: a canvas in `index.html`/[`shell::ui`]; a `Draw` flag in
+//!   [`core::effects`] set by `update`; its drawing in [`shell::charts`] or
+//!   [`shell::lab`] through `shell::charts::root::canvas_root` (which skips a canvas
+//!   that is not laid out).
 //! - **a worker message**: a variant in `aeropad_worker::protocol`; its case in
-//!   `update::worker::on_message` (curve requests are posted only through
-//!   `worker::post`, which arms the watchdog; the pressure map's `Field` requests only
-//!   through `update::pressure::post_field`, unwatched, while no curve request is
-//!   out; a lesson step's `ToWorker::Lesson` from `update::lesson`, also unwatched).
+//!   `core::worker` (curve requests are posted only through `worker::request::post`,
+//!   which arms the watchdog; the pressure map's `Field` requests only through
+//!   `film::update::post_field`, unwatched, while no curve request is out; a lesson
+//!   step's `ToWorker::Lesson` from `lessons::update`, also unwatched).
 //!
 //! Test hooks on `<body>`: `data-render-seq` (steady redraws), `data-curves-seq` (steady
 //! redraws that show a new worker answer, not hover/resize/lab redraws),
@@ -84,41 +107,5 @@
 
 #![warn(missing_docs)]
 
-pub mod app;
-pub mod canvas;
-pub mod classroom;
-pub mod classroom_dom;
-pub mod csv;
-pub mod dom;
-pub mod draw;
-pub mod draw_lab;
-pub mod draw_map;
-pub mod draw_pressure;
-pub mod effects;
-pub mod export;
-pub mod film;
-pub mod fmt;
-#[cfg(test)]
-mod golden;
-pub mod lab;
-pub mod lesson;
-pub mod link;
-pub mod map;
-pub mod memo;
-pub mod model;
-pub mod msg;
-pub mod near;
-pub mod pick;
-pub mod pool;
-pub mod pressure;
-pub mod rehearsal;
-pub mod schedule;
-pub mod state;
-pub mod test_hook;
-pub mod timing;
-pub mod ui;
-#[cfg(test)]
-mod ui_html;
-pub mod update;
-pub mod view;
-pub mod wire;
+pub mod core;
+pub mod shell;
