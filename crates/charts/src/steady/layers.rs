@@ -7,6 +7,7 @@ use crate::axis::AxisRange;
 use crate::figure::{
     Band, BandAxis, Dash, LegendEntry, Line, Marker, RefLine, Shape, Swatch, HALO_WIDTH,
 };
+use aeropad_model::{SteadyCurve, Zone};
 
 /// The chart's line through a curve: display coordinates, broken (NaN) where the
 /// stiffness jumps through infinity between two points (a fold with no exact point)
