@@ -78,6 +78,9 @@ pub struct Model {
     pub map: crate::core::map::MapModel,
     /// Time of the message being handled \[ms, `performance.now()`\] (set by the dispatcher).
     pub now_ms: f64,
+    /// The device's pixel ratio at this message (the steady charts' scene is dressed
+    /// for it).
+    pub dpr: f64,
     /// What the user set (mirrored in the URL).
     pub state: PageState,
     /// Request coalescing.
@@ -97,8 +100,6 @@ pub struct Model {
     pub scene: Option<Scene>,
     /// The steady charts' layouts as last drawn (`None`: not drawn).
     pub layouts: Vec<Option<Layout>>,
-    /// Drawing time of the first part of a steady redraw drawn in parts \[ms\].
-    pub steady_part_ms: f64,
     /// The picked point.
     pub picked: Option<Picked>,
     /// Dark colour scheme.
@@ -136,8 +137,6 @@ pub struct Model {
     pub after_steady: crate::core::effects::Draw,
     /// Which canvases are far from the screen, and which of them a draw left out.
     pub near: crate::core::charts::near::Nearness,
-    /// The stale canvases as their `data-stale` attributes show them (`shell::charts`).
-    pub stale_marked: crate::core::charts::canvases::Canvases,
     /// What the newest request's curves were computed for.
     pub requested_curves: Option<CurvesKey>,
     /// What the drawn curves were computed for.
@@ -176,10 +175,31 @@ pub struct Model {
 
 impl Model {
     /// The model at start: `state` from the link, the colour scheme, the watchdog.
+    /// The page's model at its start: `duration_text` is the run-duration select's
+    /// value, `cores` the browser's `hardwareConcurrency` (the map's pool size), and a
+    /// design in the link fills the design panel's inputs.
+    pub fn at_start(
+        state: PageState,
+        dark: bool,
+        watchdog: Watchdog,
+        duration_text: &str,
+        cores: f64,
+    ) -> Self {
+        let mut m = Model::new(state, dark, watchdog);
+        m.duration_s = duration_s(duration_text);
+        m.map.pool_size = crate::core::map::pool_size(cores);
+        if let Some(d) = m.state.design {
+            m.map.design = d.into();
+        }
+        m
+    }
+
+    /// A model of `state`: nothing asked for or drawn yet.
     pub fn new(state: PageState, dark: bool, watchdog: Watchdog) -> Self {
         Model {
             map: crate::core::map::MapModel::default(),
             now_ms: 0.0,
+            dpr: 1.0,
             state,
             scheduler: Scheduler::new(),
             watchdog,
@@ -189,7 +209,6 @@ impl Model {
             loss_notice: None,
             scene: None,
             layouts: vec![None; CHARTS.len()],
-            steady_part_ms: 0.0,
             picked: None,
             dark,
             render_seq: 0,
@@ -207,7 +226,6 @@ impl Model {
             settle: Default::default(),
             after_steady: Default::default(),
             near: Default::default(),
-            stale_marked: Default::default(),
             requested_curves: None,
             drawn_curves: None,
             drawn_passive: None,

@@ -6,11 +6,12 @@
 //! and is handled right after it.
 
 use crate::core::effects::{Effects, Export};
-use crate::core::model::{duration_s, Model};
+use crate::core::model::Model;
 use crate::core::msg::{Msg, WorkerMsg};
 use crate::core::state::PageState;
-use crate::core::update::update;
+use crate::core::update::{self, update_at, Env};
 use crate::core::worker::schedule::{Watchdog, STARTUP_TIMEOUT_MS};
+use crate::shell::charts::Painted;
 use crate::shell::dom::{self, log_error, now_ms, JsResult};
 use crate::shell::send::Sender;
 use crate::shell::test_hook::TestHook;
@@ -34,6 +35,7 @@ pub struct Page {
     frames: Frames,
     pool: crate::shell::map::pool::Pool,
     map_ui: crate::shell::map::MapUi,
+    painted: Painted,
     sender: Sender,
 }
 
@@ -119,19 +121,16 @@ pub fn start() -> JsResult<()> {
         .match_media("(prefers-color-scheme: dark)")?
         .is_some_and(|m| m.matches());
     let hook = TestHook::read(&window);
-    let mut model = Model::new(
+    let model = Model::at_start(
         restored.state,
         dark,
         Watchdog::new(hook.answer_timeout_ms, STARTUP_TIMEOUT_MS),
+        &ui.lab.duration.value(),
+        window.navigator().hardware_concurrency(),
     );
-    model.duration_s = duration_s(&ui.lab.duration.value());
     view::show_link_problems(&ui, &restored.problems, restored.unlisted)?;
     view::controls::show_state(&ui, &model, None);
     dom::set_text(&ui.status, "Starting the model worker…");
-    model.map.pool_size = crate::core::map::pool_size(window.navigator().hardware_concurrency());
-    if let Some(d) = model.state.design {
-        model.map.design = d.into();
-    }
     let map_ui = crate::shell::map::MapUi::build(&doc)?;
     map_ui.show_state(&model);
     let d = Dispatcher::default();
@@ -146,6 +145,7 @@ pub fn start() -> JsResult<()> {
         frames,
         pool: crate::shell::map::pool::Pool::default(),
         map_ui,
+        painted: Painted::default(),
         sender: s.clone(),
     });
     if hook.faults {
@@ -221,8 +221,11 @@ fn install_fault_hooks(d: &Sender, hook: &TestHook) -> JsResult<()> {
 
 impl Page {
     fn handle(&mut self, msg: Msg) {
-        self.model.now_ms = now_ms();
-        let fx = update(&mut self.model, msg);
+        let env = Env {
+            now_ms: now_ms(),
+            dpr: charts::device_pixel_ratio(),
+        };
+        let fx = update_at(&mut self.model, env, msg);
         let s = self.sender.clone();
         self.apply(fx, &s);
     }
@@ -256,13 +259,14 @@ impl Page {
         for r in &fx.render {
             view::render(&self.ui, &self.model, r, d);
         }
-        charts::draw(&self.ui, &mut self.model, fx.draw);
+        let mut drawn = charts::draw(&self.ui, &self.model, fx.draw, &mut self.painted);
         if fx.map_panel {
             self.map_ui.panels(&self.model);
         }
         if fx.draw.map {
-            self.map_ui.draw(&mut self.model);
+            drawn.map = self.map_ui.draw(&self.model);
         }
+        update::drawn::drawn(&mut self.model, drawn);
         if fx.frame {
             self.frames.request();
         }

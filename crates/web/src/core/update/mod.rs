@@ -8,17 +8,36 @@
 //! answer becomes the drawn scene), [`film`] (the pressure map's field requests and
 //! hover), [`map`] (the design map) and [`lessons`].
 
+pub mod drawn;
 pub mod redraw;
 #[cfg(test)]
 pub(crate) mod tests;
 pub mod timer;
 pub mod url;
 
+use crate::core::charts::canvases::Canvas;
+use crate::core::charts::dress::dress_scene;
 use crate::core::effects::{Effects, Export};
 use crate::core::model::Model;
 use crate::core::msg::{ChartMsg, Msg};
 use crate::core::{charts, controls, film, lessons, map, worker};
 use url::{url_due, write_url};
+
+/// What the shell reads from its surroundings for each message.
+#[derive(Debug, Clone, Copy)]
+pub struct Env {
+    /// The time \[ms\] (`performance.now()`).
+    pub now_ms: f64,
+    /// The device's pixel ratio.
+    pub dpr: f64,
+}
+
+/// [`update`] at time and pixel ratio `env`.
+pub fn update_at(m: &mut Model, env: Env, msg: Msg) -> Effects {
+    m.now_ms = env.now_ms;
+    m.dpr = env.dpr;
+    update(m, msg)
+}
 
 /// Handle one message: change `m`, say what the page must do.
 pub fn update(m: &mut Model, msg: Msg) -> Effects {
@@ -59,5 +78,9 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
     map::update::sync(m, &mut fx);
     crate::core::classroom::update::after_answer(m, &mut fx);
     crate::core::charts::near::defer_far(&mut m.near, &mut fx.draw, printing);
+    let d = &fx.draw;
+    if d.steady || d.steady_part.is_some() || matches!(d.revive, Some(Canvas::Steady(_))) {
+        dress_scene(m, m.dpr);
+    }
     fx
 }

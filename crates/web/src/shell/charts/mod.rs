@@ -7,10 +7,10 @@ pub mod root;
 
 use crate::core::charts::canvases::CHARTS;
 use crate::core::charts::canvases::{Canvas, Canvases};
-use crate::core::charts::dress::dress_scene;
 use crate::core::effects::Draw;
 use crate::core::fmt::sig;
 use crate::core::model::Model;
+use crate::core::update::drawn::Drawn;
 use crate::shell::charts::root::canvas_root;
 use crate::shell::dom::{self, log_error, now_ms, set_text};
 use crate::shell::lab;
@@ -19,16 +19,27 @@ use aeropad_charts::{ChartKind, Layout, Scene};
 use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
+/// What the canvases show that the model does not say: kept by the shell between draws.
+#[derive(Debug, Default)]
+pub struct Painted {
+    /// The stale canvases as their `data-stale` attributes show them.
+    stale_marked: Canvases,
+    /// Drawing time of the first part of a steady redraw drawn in parts \[ms\].
+    steady_part_ms: f64,
+}
+
 /// Draw what `what` asks for, but for the canvases it skips (far from the screen:
 /// [`crate::core::charts::near`]); then mark the stale canvases (`data-stale`).
-pub fn draw(ui: &Ui, m: &mut Model, what: Draw) {
+/// Returns the layouts drawn, for [`crate::core::update::drawn::drawn`].
+pub fn draw(ui: &Ui, m: &Model, what: Draw, painted: &mut Painted) -> Drawn {
     let dpr = device_pixel_ratio();
+    let mut drawn = Drawn::default();
     let all = CHARTS.len();
     let skip = what.skip;
     if what.steady {
-        steady(ui, m, dpr, 0..all, skip);
+        steady(ui, m, dpr, 0..all, skip, painted, &mut drawn);
     } else if let Some(i) = what.steady_part {
-        steady(ui, m, dpr, i..i + 1, skip);
+        steady(ui, m, dpr, i..i + 1, skip, painted, &mut drawn);
     }
     if what.dynstiff && !skip.contains(Canvas::Dynstiff) {
         lab::dynstiff(ui, m, dpr);
@@ -43,33 +54,33 @@ pub fn draw(ui: &Ui, m: &mut Model, what: Draw) {
         lab::schematic_now(ui, m, dpr);
     }
     if what.pressure {
-        crate::shell::film::pressure(ui, m, dpr, skip.contains(Canvas::Pressure));
+        drawn.pressure = crate::shell::film::pressure(ui, m, dpr, skip.contains(Canvas::Pressure));
     }
     if let Some(c) = what.revive {
-        revive(ui, m, dpr, c);
+        revive(ui, m, dpr, c, &mut drawn);
     }
-    mark_stale(ui, m);
+    mark_stale(ui, m, painted);
+    drawn
 }
 
 /// Draw stale canvas `c` alone, now that it is near the screen.
-fn revive(ui: &Ui, m: &mut Model, dpr: f64, c: Canvas) {
+fn revive(ui: &Ui, m: &Model, dpr: f64, c: Canvas, drawn: &mut Drawn) {
     match c {
         Canvas::Steady(i) => {
-            dress_scene(m, dpr);
-            if let Some(scene) = m.scene.as_ref() {
-                draw_steady_chart(ui, m.layouts.get_mut(i), scene, i, dpr);
+            if let (Some(scene), Some(slot)) = (m.scene.as_ref(), drawn.steady.get_mut(i)) {
+                *slot = Some(draw_steady_chart(ui, scene, i, dpr));
             }
         }
         Canvas::Step(i) => lab::frame(ui, m, dpr, i..i + 1, Canvases::NONE),
         Canvas::Dynstiff => lab::dynstiff(ui, m, dpr),
         Canvas::Schematic => lab::schematic_now(ui, m, dpr),
-        Canvas::Pressure => crate::shell::film::pressure(ui, m, dpr, false),
+        Canvas::Pressure => drawn.pressure = crate::shell::film::pressure(ui, m, dpr, false),
     }
 }
 
 /// `data-stale` on the canvases a draw left out, written where it changed.
-fn mark_stale(ui: &Ui, m: &mut Model) {
-    let (stale, shown) = (m.near.stale, m.stale_marked);
+fn mark_stale(ui: &Ui, m: &Model, painted: &mut Painted) {
+    let (stale, shown) = (m.near.stale, painted.stale_marked);
     if stale == shown {
         return;
     }
@@ -83,27 +94,34 @@ fn mark_stale(ui: &Ui, m: &mut Model) {
             };
         }
     }
-    m.stale_marked = stale;
+    painted.stale_marked = stale;
 }
 
 /// The steady charts `charts` (indices into [`CHARTS`]) of the current scene at the
 /// canvases' current size; with the last of them the status line and the test hooks
 /// `data-render-seq` and `data-curves-seq` (a redraw in parts completes with its last).
-fn steady(ui: &Ui, m: &mut Model, dpr: f64, charts: std::ops::Range<usize>, skip: Canvases) {
+fn steady(
+    ui: &Ui,
+    m: &Model,
+    dpr: f64,
+    charts: std::ops::Range<usize>,
+    skip: Canvases,
+    painted: &mut Painted,
+    drawn: &mut Drawn,
+) {
     let t0 = now_ms();
-    dress_scene(m, dpr);
-    let Some(scene) = m.scene.as_mut() else {
+    let Some(scene) = m.scene.as_ref() else {
         return;
     };
     for i in charts.clone() {
-        if !skip.contains(Canvas::Steady(i)) {
-            draw_steady_chart(ui, m.layouts.get_mut(i), scene, i, dpr);
+        if let (false, Some(slot)) = (skip.contains(Canvas::Steady(i)), drawn.steady.get_mut(i)) {
+            *slot = Some(draw_steady_chart(ui, scene, i, dpr));
         }
     }
     // The time of the redraw's earlier parts, if it came in parts.
-    let draw_ms = std::mem::take(&mut m.steady_part_ms) + now_ms() - t0;
+    let draw_ms = std::mem::take(&mut painted.steady_part_ms) + now_ms() - t0;
     if charts.end < CHARTS.len() {
-        m.steady_part_ms = draw_ms;
+        painted.steady_part_ms = draw_ms;
         return;
     }
     curve_note(ui, scene);
@@ -131,20 +149,12 @@ fn steady(ui: &Ui, m: &mut Model, dpr: f64, charts: std::ops::Range<usize>, skip
     );
 }
 
-/// Steady chart `i` of `scene`, its layout kept in `layout` (for picking) and its hooks.
-fn draw_steady_chart(
-    ui: &Ui,
-    layout: Option<&mut Option<Layout>>,
-    scene: &Scene,
-    i: usize,
-    dpr: f64,
-) {
+/// Steady chart `i` of `scene` and its hooks; its layout (for picking).
+fn draw_steady_chart(ui: &Ui, scene: &Scene, i: usize, dpr: f64) -> Option<Layout> {
     let (kind, canvas) = (CHARTS[i].0, &ui.charts.canvases[i]);
     let drawn = draw_chart(canvas, kind, scene, dpr);
     clipped_hook(canvas, kind, scene, drawn.as_ref());
-    if let Some(layout) = layout {
-        *layout = drawn;
-    }
+    drawn
 }
 
 /// Test hooks on a chart's canvas: `data-drawn` ("chart", or "message" when it could
@@ -198,7 +208,8 @@ fn draw_chart(
     }
 }
 
-fn device_pixel_ratio() -> f64 {
+/// The device's pixel ratio, within 0.5 … 8.
+pub fn device_pixel_ratio() -> f64 {
     dom::window()
         .map_or(1.0, |w| w.device_pixel_ratio())
         .clamp(0.5, 8.0)

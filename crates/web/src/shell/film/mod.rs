@@ -7,14 +7,15 @@ use crate::core::model::Model;
 use crate::shell::charts::root::{canvas_message, canvas_root};
 use crate::shell::dom::set_text;
 use crate::shell::ui::Ui;
-use aeropad_charts::pressure::{draw_pressure_image, HeatImage};
+use aeropad_charts::pressure::{draw_pressure_image, HeatImage, PressureLayout};
 use wasm_bindgen::{Clamped, JsCast};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
 
 /// Draw the field of `m.field_view` (nothing before the first one); `far`: only its
 /// texts and hooks, not the canvas (far from the screen: [`crate::core::charts::near`]).
-pub fn pressure(ui: &Ui, m: &mut Model, dpr: f64, far: bool) {
-    let Some(view) = &m.field_view else { return };
+/// Returns its layout if it drew the canvas (`Some(None)`: a message).
+pub fn pressure(ui: &Ui, m: &Model, dpr: f64, far: bool) -> Option<Option<PressureLayout>> {
+    let view = m.field_view.as_ref()?;
     let p = &ui.pressure;
     set_text(&p.summary, &pressure::summary(view));
     let _ = p
@@ -32,8 +33,7 @@ pub fn pressure(ui: &Ui, m: &mut Model, dpr: f64, far: bool) {
             if !far {
                 canvas_message(&p.canvas, &text, m.dark, dpr);
             }
-            m.pressure_layout = None;
-            return;
+            return Some(None);
         }
     };
     if !p.note.hidden() {
@@ -41,24 +41,22 @@ pub fn pressure(ui: &Ui, m: &mut Model, dpr: f64, far: bool) {
         p.note.set_hidden(true);
     }
     if far {
-        return;
+        return None;
     }
-    let Some(root) = canvas_root(&p.canvas, dpr) else {
-        return;
-    };
+    let root = canvas_root(&p.canvas, dpr)?;
     let map = map_of(sol, &view.params, m.dark, dpr);
     // The image goes straight to the canvas: what the backend collected is drawn first.
     let put = |img: &HeatImage| {
         root.present().map_err(|e| e.to_string())?;
         put_image(&p.canvas, img)
     };
-    m.pressure_layout = match draw_pressure_image(&root, &map, put) {
+    Some(match draw_pressure_image(&root, &map, put) {
         Ok(layout) => Some(layout),
         Err(e) => {
             canvas_message(&p.canvas, &e.to_string(), m.dark, dpr);
             None
         }
-    };
+    })
 }
 
 /// Write the heat map's pixels on `canvas` at once (one `putImageData`, where

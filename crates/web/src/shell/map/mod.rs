@@ -14,7 +14,7 @@ use crate::shell::charts::root::canvas_root;
 use crate::shell::dom::{self, by_id, listen, log_error, set_text, JsResult};
 use crate::shell::send::Sender;
 use crate::shell::wire::backend_px;
-use aeropad_charts::map::MapScene;
+use aeropad_charts::map::{MapLayout, MapScene};
 use wasm_bindgen::JsValue;
 use web_sys::{Document, HtmlButtonElement, HtmlCanvasElement, HtmlElement, HtmlInputElement};
 use web_sys::{KeyboardEvent, PointerEvent};
@@ -102,17 +102,13 @@ impl MapUi {
         })
     }
 
-    /// Draw the map (crosshair at the current k_m, x_n) and keep its layout.
-    pub fn draw(&self, m: &mut Model) {
-        let Some(spec) = m.map.spec else {
-            return;
-        };
+    /// Draw the map (crosshair at the current k_m, x_n); its layout, if drawn.
+    pub fn draw(&self, m: &Model) -> Option<MapLayout> {
+        let spec = m.map.spec?;
         let dpr = dom::window()
             .map_or(1.0, |w| w.device_pixel_ratio())
             .clamp(0.5, 8.0);
-        let Some(root) = canvas_root(&self.canvas, dpr) else {
-            return;
-        };
+        let root = canvas_root(&self.canvas, dpr)?;
         let scene = MapScene {
             cells: m.map.cells.clone(),
             threshold: m.map.threshold.clone(),
@@ -122,12 +118,13 @@ impl MapUi {
             scale: dpr,
             ..MapScene::new(spec)
         };
-        match aeropad_charts::draw_chart(&root, &scene) {
-            Ok(layout) => m.map.layout = Some(layout),
-            Err(e) => log_error("cannot draw the map", &JsValue::from_str(&e.to_string())),
+        let drawn = aeropad_charts::draw_chart(&root, &scene);
+        if let Err(e) = &drawn {
+            log_error("cannot draw the map", &JsValue::from_str(&e.to_string()));
         }
         let done = m.map.done();
         let _ = self.body.set_attribute("data-map-cells", &done.to_string());
+        drawn.ok()
     }
 
     /// The map's figure (hidden while the map is off), progress, readout, design
