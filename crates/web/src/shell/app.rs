@@ -267,6 +267,7 @@ impl Page {
             drawn.map = self.map_ui.draw(&self.model);
         }
         update::drawn::drawn(&mut self.model, drawn);
+        classroom::after_draw(&self.ui, &self.model, &fx.draw);
         if fx.frame {
             self.frames.request();
         }

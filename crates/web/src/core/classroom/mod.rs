@@ -7,6 +7,7 @@ use crate::core::lab::n_per_um;
 use aeropad_charts::{ChartKind, StepKind};
 use aeropad_model::CurvePoint;
 
+pub mod text;
 pub mod update;
 
 /// The query key of embed mode (`?embed=1`).
@@ -26,6 +27,10 @@ pub enum SvgChart {
     DynStiff,
     /// The schematic at the operating point.
     Schematic,
+    /// The design map.
+    Map,
+    /// The pressure map.
+    Pressure,
 }
 
 impl SvgChart {
@@ -36,6 +41,8 @@ impl SvgChart {
             SvgChart::Step(k) => format!("step-{}", step_name(k)),
             SvgChart::DynStiff => "dynstiff".into(),
             SvgChart::Schematic => "schematic".into(),
+            SvgChart::Map => "map".into(),
+            SvgChart::Pressure => "pressure".into(),
         }
     }
 
@@ -50,7 +57,12 @@ impl SvgChart {
             .into_iter()
             .map(SvgChart::Steady)
             .chain(StepKind::ALL.into_iter().map(SvgChart::Step))
-            .chain([SvgChart::DynStiff, SvgChart::Schematic])
+            .chain([
+                SvgChart::DynStiff,
+                SvgChart::Schematic,
+                SvgChart::Map,
+                SvgChart::Pressure,
+            ])
             .collect()
     }
 }
@@ -64,12 +76,46 @@ fn step_name(k: StepKind) -> &'static str {
     }
 }
 
+/// A chart with a text description (`#desc-<name>`, its canvas's `aria-describedby`)
+/// and a "Show as table" view (`#table-toggle-<name>`, `#table-<name>`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Described {
+    /// A steady chart.
+    Steady(ChartKind),
+    /// The design map.
+    Map,
+    /// The pressure map.
+    Pressure,
+}
+
+impl Described {
+    /// Every such chart: the steady ones in page order, then the pressure map and the
+    /// design map.
+    pub const ALL: [Described; 6] = [
+        Described::Steady(ChartKind::Load),
+        Described::Steady(ChartKind::Flow),
+        Described::Steady(ChartKind::Membrane),
+        Described::Steady(ChartKind::Stiffness),
+        Described::Pressure,
+        Described::Map,
+    ];
+
+    /// The name in its elements' ids: `load`, …, `pressure`, `map`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Described::Steady(k) => k.name(),
+            Described::Map => "map",
+            Described::Pressure => "pressure",
+        }
+    }
+}
+
 /// A classroom message (one `Msg::Classroom` variant carries it).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ClassMsg {
     /// "Copy embed code" was pressed.
     CopyEmbed,
-    /// A chart's "Show as table" toggle (index in [`ChartKind::ALL`]).
+    /// A chart's "Show as table" toggle (index in [`Described::ALL`]).
     ToggleTable(usize),
     /// An SVG download button.
     ExportSvg(SvgChart),
@@ -93,8 +139,8 @@ pub enum ClassEffect {
 /// The classroom part of the page's state.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct ClassState {
-    /// Which steady charts show their table, in [`ChartKind::ALL`] order.
-    pub tables: [bool; 4],
+    /// Which charts show their table, in [`Described::ALL`] order.
+    pub tables: [bool; Described::ALL.len()],
     /// A slider stopped moving while the answer was not in yet: announce when it is.
     pub announce_pending: bool,
 }

@@ -55,10 +55,10 @@ fn model() -> Model {
 fn table_toggle_flips_one_chart() {
     let mut m = model();
     let fx = update(&mut m, Msg::Classroom(ClassMsg::ToggleTable(1)));
-    assert_eq!(m.class.tables, [false, true, false, false]);
+    assert_eq!(m.class.tables, [false, true, false, false, false, false]);
     assert_eq!(fx.classroom, vec![ClassEffect::Tables]);
     update(&mut m, Msg::Classroom(ClassMsg::ToggleTable(1)));
-    assert_eq!(m.class.tables, [false; 4]);
+    assert_eq!(m.class.tables, [false; 6]);
     let fx = update(&mut m, Msg::Classroom(ClassMsg::ToggleTable(9)));
     assert!(fx.classroom.is_empty());
 }
@@ -100,7 +100,7 @@ fn announcement_names_gap_and_stiffness() {
 #[test]
 fn svg_file_names_are_distinct() {
     let names: Vec<String> = SvgChart::all().into_iter().map(|c| c.file_name()).collect();
-    assert_eq!(names.len(), 10);
+    assert_eq!(names.len(), 12);
     let mut d = names.clone();
     d.sort();
     d.dedup();

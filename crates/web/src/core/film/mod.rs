@@ -4,4 +4,5 @@
 
 pub mod choice;
 pub mod pressure;
+pub mod scene;
 pub mod update;

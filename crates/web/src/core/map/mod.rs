@@ -7,6 +7,7 @@
 //! is the parameters with those two fixed, and a change of it cancels the running map
 //! (its job number moves on, answers of older jobs are dropped) and starts again.
 
+pub mod scene;
 pub mod text;
 pub mod update;
 

@@ -4,8 +4,12 @@
 //! table" tables, the polite live region and the SVG downloads. Every element is made
 //! with `createElement` and text nodes: nothing from the URL becomes HTML.
 
+use crate::core::charts::canvases::Canvas;
 use crate::core::charts::canvases::{CHARTS, STEP_CANVASES};
-use crate::core::classroom::{self, ClassEffect, ClassMsg, ClassState, SvgChart};
+use crate::core::classroom::{self, text, ClassEffect, ClassMsg, Described, SvgChart};
+use crate::core::effects::Draw;
+use crate::core::film::scene::pressure_map;
+use crate::core::map::scene::map_scene;
 use crate::core::model::Model;
 use crate::core::msg::Msg;
 use crate::shell::charts::canvas::BatchedCanvas;
@@ -14,23 +18,23 @@ use crate::shell::export;
 use crate::shell::lab;
 use crate::shell::send::Sender;
 use crate::shell::ui::Ui;
-use aeropad_charts::{ChartKind, DynStiffScene, StepScene};
+use aeropad_charts::{DynStiffScene, StepScene};
 use wasm_bindgen::JsValue;
 use web_sys::{Document, Element, HtmlElement, HtmlInputElement};
 
 /// Id of the polite live region announcing the operating point.
 pub const ANNOUNCE_ID: &str = "op-announce";
 
-fn desc_id(kind: ChartKind) -> String {
-    format!("desc-{}", kind.name())
+fn desc_id(d: Described) -> String {
+    format!("desc-{}", d.name())
 }
 
-fn table_id(kind: ChartKind) -> String {
-    format!("table-{}", kind.name())
+fn table_id(d: Described) -> String {
+    format!("table-{}", d.name())
 }
 
-fn toggle_id(kind: ChartKind) -> String {
-    format!("table-toggle-{}", kind.name())
+fn toggle_id(d: Described) -> String {
+    format!("table-toggle-{}", d.name())
 }
 
 /// The page's address without query and hash.
@@ -109,12 +113,12 @@ fn embed_tools(ui: &Ui, d: &Sender, embed: bool) -> JsResult<()> {
     })
 }
 
-/// Per steady chart, listen to its "Show as table" toggle (the description, the toggle
-/// and the hidden table box stand after the plot in its figure in index.html).
+/// Per described chart, listen to its "Show as table" toggle (the description, the
+/// toggle and the hidden table box stand after the plot in its figure in index.html).
 fn chart_extras(ui: &Ui, d: &Sender) -> JsResult<()> {
-    for (i, (kind, _, _)) in CHARTS.iter().enumerate() {
+    for (i, chart) in Described::ALL.into_iter().enumerate() {
         // In index.html (so that nothing moves when the page's code starts).
-        let toggle: HtmlElement = by_id(&ui.doc, &toggle_id(*kind))?;
+        let toggle: HtmlElement = by_id(&ui.doc, &toggle_id(chart))?;
         let d = d.clone();
         listen(&toggle, "click", move |_: web_sys::Event| {
             d.send(Msg::Classroom(ClassMsg::ToggleTable(i)));
@@ -202,31 +206,74 @@ pub fn state_changed(doc: &Document, query: &str) -> String {
 
 /// The steady charts' text descriptions, from the drawn curves.
 pub fn describe(ui: &Ui, m: &Model) {
-    let Some(scene) = m.scene.as_ref() else {
-        return;
-    };
-    for (kind, _, _) in CHARTS {
-        if let Some(el) = ui.doc.get_element_by_id(&desc_id(kind)) {
-            set_text(&el, &aeropad_charts::describe(kind, scene));
+    for chart in STEADY {
+        if let (Some(el), Some(text)) = (
+            ui.doc.get_element_by_id(&desc_id(chart)),
+            text::description(m, chart),
+        ) {
+            set_text(&el, &text);
         }
     }
 }
 
+/// The steady charts among [`Described::ALL`].
+const STEADY: [Described; CHARTS.len()] = [
+    Described::ALL[0],
+    Described::ALL[1],
+    Described::ALL[2],
+    Described::ALL[3],
+];
+
 /// After a steady redraw: the shown tables, when the curves changed.
 pub fn after_steady(ui: &Ui, m: &Model) {
-    if let Err(e) = tables(ui, m, &m.class, false) {
+    if let Err(e) = tables(ui, m, &STEADY, false) {
         log_error("cannot show a chart's table", &e);
     }
 }
 
-/// Show or hide the tables as `class` says; (re)build a shown one whose curves changed
-/// (or every shown one when `force`).
-fn tables(ui: &Ui, m: &Model, class: &ClassState, force: bool) -> JsResult<()> {
-    let seq = m.curves_seq.to_string();
-    for (i, (kind, _, _)) in CHARTS.iter().enumerate() {
-        let shown = class.tables[i];
-        let boxed: HtmlElement = by_id(&ui.doc, &table_id(*kind))?;
-        let toggle: HtmlElement = by_id(&ui.doc, &toggle_id(*kind))?;
+/// After a draw of the pressure map or the design map: its description and its shown
+/// table, when what it shows changed.
+pub fn after_draw(ui: &Ui, m: &Model, draw: &Draw) {
+    let pressure = draw.pressure || draw.revive == Some(Canvas::Pressure);
+    let charts: &[Described] = match (pressure, draw.map) {
+        (true, true) => &[Described::Pressure, Described::Map],
+        (true, false) => &[Described::Pressure],
+        (false, true) => &[Described::Map],
+        (false, false) => return,
+    };
+    let result = charts
+        .iter()
+        .try_for_each(|&chart| describe_one(ui, m, chart))
+        .and_then(|()| tables(ui, m, charts, false));
+    if let Err(e) = result {
+        log_error("cannot describe a chart", &e);
+    }
+}
+
+/// Chart `chart`'s description, written when its data changed.
+fn describe_one(ui: &Ui, m: &Model, chart: Described) -> JsResult<()> {
+    let el: Element = by_id(&ui.doc, &desc_id(chart))?;
+    let version = text::version(m, chart);
+    if el.get_attribute("data-seq").as_deref() == Some(version.as_str()) {
+        return Ok(());
+    }
+    if let Some(t) = text::description(m, chart) {
+        set_text(&el, &t);
+        el.set_attribute("data-seq", &version)?;
+    }
+    Ok(())
+}
+
+/// Show or hide the tables of `charts` as the classroom state says; (re)build a shown
+/// one whose data changed (or every shown one when `force`).
+fn tables(ui: &Ui, m: &Model, charts: &[Described], force: bool) -> JsResult<()> {
+    for &chart in charts {
+        let Some(i) = Described::ALL.iter().position(|c| *c == chart) else {
+            continue;
+        };
+        let shown = m.class.tables[i];
+        let boxed: HtmlElement = by_id(&ui.doc, &table_id(chart))?;
+        let toggle: HtmlElement = by_id(&ui.doc, &toggle_id(chart))?;
         dom::set_attr(
             &toggle,
             "aria-expanded",
@@ -234,13 +281,16 @@ fn tables(ui: &Ui, m: &Model, class: &ClassState, force: bool) -> JsResult<()> {
         );
         set_text(&toggle, if shown { "Hide table" } else { "Show as table" });
         dom::set_hidden(&boxed, !shown);
-        let stale = boxed.get_attribute("data-seq").as_deref() != Some(seq.as_str());
-        if let (true, true, Some(scene)) = (shown, stale || force, m.scene.as_ref()) {
-            let table = aeropad_charts::table(*kind, scene);
+        if !shown {
+            continue;
+        }
+        let version = text::version(m, chart);
+        let stale = boxed.get_attribute("data-seq").as_deref() != Some(version.as_str());
+        if let (true, Some(table)) = (stale || force, text::table(m, chart)) {
             boxed.replace_children_with_node_0();
             let el = table_element(&ui.doc, &table)?;
             boxed.append_child(&el)?;
-            boxed.set_attribute("data-seq", &seq)?;
+            boxed.set_attribute("data-seq", &version)?;
         }
     }
     Ok(())
@@ -281,7 +331,7 @@ pub fn apply(ui: &Ui, m: &Model, effects: &[ClassEffect]) {
     for fx in effects {
         let result = match fx {
             ClassEffect::CopyEmbed => copy_embed(ui, m),
-            ClassEffect::Tables => tables(ui, m, &m.class, true),
+            ClassEffect::Tables => tables(ui, m, &Described::ALL, true),
             ClassEffect::Svg(c) => svg(ui, m, *c),
             ClassEffect::Announce(text) => by_id::<Element>(&ui.doc, ANNOUNCE_ID).map(|el| {
                 set_text(&el, text);
@@ -366,6 +416,23 @@ fn svg_text(ui: &Ui, m: &Model, c: SvgChart) -> Option<Result<String, aeropad_ch
             };
             Some(
                 aeropad_charts::render_chart_svg_beside::<BatchedCanvas, _>(&scene, w, h)
+                    .map(|(svg, _)| svg),
+            )
+        }
+        SvgChart::Map => {
+            let canvas: web_sys::HtmlCanvasElement = by_id(&ui.doc, "chart-map").ok()?;
+            let (w, h) = svg_size(&canvas);
+            let scene = map_scene(m, 1.0)?;
+            Some(
+                aeropad_charts::render_chart_svg_beside::<BatchedCanvas, _>(&scene, w, h)
+                    .map(|(svg, _)| svg),
+            )
+        }
+        SvgChart::Pressure => {
+            let (w, h) = svg_size(&ui.pressure.canvas);
+            let map = pressure_map(m, 1.0)?;
+            Some(
+                aeropad_charts::render_chart_svg_beside::<BatchedCanvas, _>(&map, w, h)
                     .map(|(svg, _)| svg),
             )
         }

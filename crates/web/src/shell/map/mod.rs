@@ -6,15 +6,17 @@
 pub mod pool;
 
 use crate::core::fmt::sig;
+use crate::core::map::scene::map_scene;
 use crate::core::map::text::{design_text, readout};
 use crate::core::map::MapMsg;
 use crate::core::model::Model;
 use crate::core::msg::Msg;
+use crate::shell::charts::device_pixel_ratio;
 use crate::shell::charts::root::canvas_root;
 use crate::shell::dom::{self, by_id, listen, log_error, set_text, JsResult};
 use crate::shell::send::Sender;
 use crate::shell::wire::backend_px;
-use aeropad_charts::map::{MapLayout, MapScene};
+use aeropad_charts::map::MapLayout;
 use wasm_bindgen::JsValue;
 use web_sys::{Document, HtmlButtonElement, HtmlCanvasElement, HtmlElement, HtmlInputElement};
 use web_sys::{KeyboardEvent, PointerEvent};
@@ -104,20 +106,9 @@ impl MapUi {
 
     /// Draw the map (crosshair at the current k_m, x_n); its layout, if drawn.
     pub fn draw(&self, m: &Model) -> Option<MapLayout> {
-        let spec = m.map.spec?;
-        let dpr = dom::window()
-            .map_or(1.0, |w| w.device_pixel_ratio())
-            .clamp(0.5, 8.0);
+        let dpr = device_pixel_ratio();
+        let scene = map_scene(m, dpr)?;
         let root = canvas_root(&self.canvas, dpr)?;
-        let scene = MapScene {
-            cells: m.map.cells.clone(),
-            threshold: m.map.threshold.clone(),
-            current: Some((m.state.params.km, m.state.params.xn)),
-            optimum: m.map.result.as_ref().map(|(d, _, _)| (d.km, d.xn)),
-            dark: m.dark,
-            scale: dpr,
-            ..MapScene::new(spec)
-        };
         let drawn = aeropad_charts::draw_chart(&root, &scene);
         if let Err(e) = &drawn {
             log_error("cannot draw the map", &JsValue::from_str(&e.to_string()));

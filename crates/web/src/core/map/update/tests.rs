@@ -249,3 +249,27 @@ fn design_sets_the_sliders_to_the_optimum() {
         "and the designed k_m, x_n (to the link's 12 digits)"
     );
 }
+
+#[test]
+fn the_map_is_described_and_tabled_from_its_computed_cells() {
+    use crate::core::classroom::text::{description, table, version};
+    use crate::core::classroom::Described;
+    let (mut m, posts) = shown();
+    let empty = description(&m, Described::Map).expect("a grid once shown");
+    assert!(empty.contains("no cell computed yet"), "{empty}");
+    let before = version(&m, Described::Map);
+    run_all(&mut m, posts, 10_000);
+    let done = m.map.done();
+    let said = description(&m, Described::Map).unwrap();
+    assert!(said.contains(&format!("{done} of {done} cells")), "{said}");
+    assert_eq!(
+        table(&m, Described::Map).unwrap().rows.len(),
+        done,
+        "one row a cell"
+    );
+    assert_ne!(
+        version(&m, Described::Map),
+        before,
+        "new cells make it stale"
+    );
+}

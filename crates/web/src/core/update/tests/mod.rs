@@ -433,6 +433,21 @@ fn pressure_field_comes_after_the_curves_and_follows_the_operating_point() {
 }
 
 #[test]
+fn the_pressure_map_is_described_and_tabled_once_its_field_is_drawn() {
+    use crate::core::classroom::text::{description, table, version};
+    use crate::core::classroom::Described;
+    let (mut m, first) = started();
+    let asked = settle_fields(&mut m, &first);
+    assert_eq!(description(&m, Described::Pressure), None, "no field yet");
+    let before = version(&m, Described::Pressure);
+    answer_field(&mut m, &asked[0]);
+    let said = description(&m, Described::Pressure).expect("a drawn field");
+    assert!(said.contains("MPa"), "{said}");
+    assert!(!table(&m, Described::Pressure).unwrap().rows.is_empty());
+    assert_ne!(version(&m, Described::Pressure), before);
+}
+
+#[test]
 fn a_new_curve_answer_leaves_the_pressure_map_as_drawn() {
     let (mut m, first) = started();
     let asked = settle_fields(&mut m, &first);
