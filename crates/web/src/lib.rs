@@ -15,9 +15,11 @@
 //!   worker, timers), with each feature's own messages.
 //! - [`core::model`]: [`core::model::Model`], the page's whole state as plain data.
 //! - [`core::update`]: [`core::update::update`]`(&mut Model, Msg) -> Effects`, the one
-//!   place logic runs; it hands each message to its feature's room. Inside it:
-//!   `redraw` (which canvases are drawn when), `url` (the address bar's pace),
-//!   `timer` (one timer at a time), and the tests of the page's behaviour (`tests/`).
+//!   place logic runs; it hands each message to its feature's room (`update_at`: the
+//!   same at the message's time and pixel ratio). Inside it: `redraw` (which canvases
+//!   are drawn when), `url` (the address bar's pace), `timer` (one timer at a time),
+//!   `drawn` (the layouts a draw hands back, for picking and hover), and the tests of
+//!   the page's behaviour (`tests/`).
 //! - [`core::effects`]: [`core::effects::Effects`], what the shell must do afterwards.
 //! - [`core::controls`]: parameters, presets, the lab's inputs and the pins.
 //! - [`core::charts`]: picking and keyboard navigation on the steady charts, frames and
@@ -31,16 +33,19 @@
 //! - [`core::state`]: the URL state (parameters, preset, load, step, pins, the design
 //!   map's view `map`/`dlo`/`dhi`/`dtol` in `design`, link problems in `problem`).
 //! - [`core::map`]: the design map's state: its pool members and their tasks, the cells
-//!   coarse-to-fine, cursor and design inputs; `update` drives it, `text` words it.
+//!   coarse-to-fine, cursor and design inputs; `update` drives it, `text` words its
+//!   panels, `scene` makes its chart.
 //! - [`core::film`]: the film-model choice (URL `film`), the pressure map (the
 //!   operating point on the drawn curve, the newest-only field request slot, its
-//!   texts) and its messages.
+//!   texts; `scene`: its chart) and its messages.
 //! - [`core::lessons`]: the lesson shown as plain data, its URL
 //!   (`lesson=&step=&presenter=1`), the presenter keys and presenter mode's chart
 //!   zoom; its messages in `update`; its text comes from the worker
 //!   (`ToWorker::Lesson`), never from the page.
-//! - [`core::classroom`]: embed mode, chart tables, the live region, which chart an
-//!   SVG download is for; its messages in `update`.
+//! - [`core::classroom`]: embed mode, the live region, which chart an SVG download
+//!   is for, the charts with a description and a table (`Described`: the steady
+//!   charts, the pressure map, the design map; `text` says what each shows); its
+//!   messages in `update`.
 //! - [`core::lab`] (lab texts, animation clock), [`core::fmt`], [`core::csv`],
 //!   [`core::memo`] (the canvas backend's string cache).
 //!
@@ -63,7 +68,8 @@
 //!   [`shell::film`] (the pressure map), [`shell::map`] (`#chart-map`, the map's
 //!   panels and listeners; `pool`: the map's workers, their events → map messages
 //!   tagged with member and start number).
-//! - [`shell::classroom`]: the classroom features' elements and listeners.
+//! - [`shell::classroom`]: the classroom features' elements and listeners: SVG
+//!   downloads, descriptions and tables of every chart alike.
 //! - [`shell::export`] (address bar, clipboard, CSV, PNG), [`shell::ui`] (the elements,
 //!   looked up by id; the parameter controls are written into `index.html` from `KEYS`
 //!   by the test in `ui/html.rs`), [`shell::dom`], [`shell::test_hook`].

@@ -40,10 +40,10 @@ pub fn draw_steady(m: &mut Model, fx: &mut Effects, new_answer: bool) {
     // Hovering redraws only the steady charts; a new lab, a resize or a theme change
     // redraws the lab and the pressure map too, one canvas group an animation frame
     // after this one ([`draw_after_steady`]): no one task draws every canvas of the
-    // page (issue 13: at 4× CPU the first answers drew them all in 460 ms tasks).
+    // page (at 4× CPU the first answers drew them all in 460 ms tasks).
     let later = &mut m.after_steady;
     // The page's first answer: its load chart at the next frame, each of the other
-    // three at one of the frames after (issue 13: the task of the first answer, which
+    // three at one of the frames after (the task of the first answer, which
     // also decodes it and renders the lab panel and the descriptions, was the page's
     // longest at 4× CPU with the load chart in it; and a canvas's first hand-over to
     // the compositor costs as much as its drawing). The next frame paints what it drew.

@@ -38,7 +38,7 @@ pub fn request(m: &mut Model, fx: &mut Effects) {
     // them; the lab (transient, stability, K(ω): the heavy part) follows in a second
     // request once the worker is idle. When only the lab's inputs changed (load,
     // step, duration), ask for everything at once; and for the page's first curves
-    // (issue 13: a second answer a moment later redrew the four charts, a 140 ms task
+    // (a second answer a moment later redrew the four charts, a 140 ms task
     // at 4× CPU in the page's start, and its lab still had to wait for it).
     let curves_key = (state.params, family.clone());
     let with_lab =

@@ -38,7 +38,7 @@ pub fn canvas_root(canvas: &HtmlCanvasElement, dpr: f64) -> Option<Root> {
 
 thread_local! {
     /// The CSS size of each observed canvas, as its resize observer last reported it
-    /// (issue 13: reading it from layout, `getBoundingClientRect`, forced a layout in
+    /// (reading it from layout, `getBoundingClientRect`, forced a layout in
     /// every redraw of a drag, 0.7 ms a move at 1× in `scripts/profile-drag.mjs`).
     static CSS_SIZES: RefCell<Vec<(HtmlCanvasElement, (f64, f64))>> = const { RefCell::new(Vec::new()) };
 }
