@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// A first visit on a slow line (issue 13), reported, never a pass/fail test: a fresh
+// A first visit on a slow line, reported, never a pass/fail test: a fresh
 // browser context (no cache, service workers allowed, as a real first visit), served
 // compressed (scripts/serve-compressed.py), CDP network emulation of Lighthouse's slow
 // 4G (150 ms round trip, 1.6 Mbit/s down, 750 kbit/s up) and 4× CPU throttling, a

@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Browser benchmark of the design map (issue 10; reported, not a pass/fail test):
+// Browser benchmark of the design map (reported, not a pass/fail test):
 //   - time from "show the map" to its first picture and to all 48 × 48 cells
 //     (the page's own clock: data-map-first-ms, data-map-done-ms), over --loads page loads;
 //   - one design for a load range, click → result (data-design-ms), over five ranges;

@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // What one redraw of the four steady charts costs, without the worker and without the
-// frame timing of a drag (issue 13): hover moves across the load chart, each redrawing
+// frame timing of a drag: hover moves across the load chart, each redrawing
 // the four charts at the next animation frame with the same curves. Per redraw:
 //   - js: the page's own time for the four charts ("charts drawn in … ms" in #status);
 //   - raster: what the canvases then take to turn the drawing calls into pixels, forced

@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // When the first paint comes on an unthrottled phone load, and what was in before it
-// (issue 13; reported, not a pass/fail test). For each of --loads visits at 412 × 823,
+// (reported, not a pass/fail test). For each of --loads visits at 412 × 823,
 // served compressed, it prints when the CSS, the load chart's preview and the wasm were
 // in, the long tasks, and the first paint (PerformanceObserver: resource, longtask,
 // paint), all in ms from navigation start.

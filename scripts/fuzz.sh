@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzing of Aeropad (issue 6, item 1); NOT run by CI (slow): CI replays the kept inputs
+# Fuzzing of Aeropad; NOT run by CI (slow): CI replays the kept inputs
 # in fuzz/regressions/ through the same checks (crates/{model,cli}/tests/fuzz_regressions.rs).
 #
 # Usage: scripts/fuzz.sh [TARGET...]      targets: query params cli (default: all three)

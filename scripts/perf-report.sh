@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 13's one performance report (reported, never a pass/fail test): for a BEFORE
+# The page's one performance report (reported, never a pass/fail test): for a BEFORE
 # build and this build (dist/), in one run of this machine, interleaved so that both see
 # the same load:
 #   - scripts/web-bench-drag.mjs at 1× and 4× CPU throttle (back-to-back drag, a 1 s drag

@@ -56,8 +56,7 @@ try {
   const cold = read('cold-load.json').builds;
   rows.push(['first visit, slow 4G + 4× CPU: first curves drawn', cold[0].first_curves_ms.median, cold[1].first_curves_ms.median, 'ms']);
   rows.push(['first visit, slow 4G + 4× CPU: their lab drawn', cold[0].first_lab_ms.median, cold[1].first_lab_ms.median, 'ms']);
-  // Paint timings: cold-load-bench.mjs has measured them since the ninth session
-  // (an older cold-load.json has none).
+  // Paint timings: a cold-load.json from an older cold-load-bench.mjs has none.
   const paint = (b, k) => b[k]?.median ?? '—';
   for (const [label, key, unit] of [
     ['first visit, slow 4G + 4× CPU: first contentful paint', 'first_contentful_paint_ms', 'ms'],

@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // How long the page's own `postMessage` calls to its workers block the main thread
-// during a 1 s drag of #km at 60 inputs/s (issue 13): every call is timed by wrapping
+// during a 1 s drag of #km at 60 inputs/s: every call is timed by wrapping
 // `Worker.prototype.postMessage` (a test-only init script), in call order. A CPU profile
 // of a drag (`scripts/profile-drag.mjs`) showed ~80 ms of `postMessage` self time.
 // With --no-transfer the calls are made without their transfer list (the worker then

@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Where a drag's main-thread time goes (issue 13): a CDP CPU profile of the page during a
+// Where a drag's main-thread time goes: a CDP CPU profile of the page during a
 // 1 s drag of #km at 60 inputs/s, summed by function (self time and total time), plus the
 // long tasks seen. With `--phase load`: the same for the page load instead (navigation
 // until the first curves are drawn and 2 s more), what Lighthouse's blocking time counts. Wasm functions have names only in a build whose name section survives

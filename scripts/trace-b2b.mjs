@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Where a back-to-back drag move's time goes on the main thread (issue 13; reported, never
+// Where a back-to-back drag move's time goes on the main thread (reported, never
 // a pass/fail test). A Chrome trace of --moves moves of #km, each sent as soon as the
 // previous move's curves are drawn (as `web-bench-drag.mjs` does), with a user-timing
 // mark at each input and at each `data-curves-seq` step. For each move after the first

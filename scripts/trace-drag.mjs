@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Where a drag's main-thread time goes outside JS and wasm (issue 13): a Chrome trace of a
+// Where a drag's main-thread time goes outside JS and wasm: a Chrome trace of a
 // 1 s drag of #km at 60 inputs/s, its renderer main-thread events summed by name (self
 // time: an event's duration less its children's), e.g. style, layout, paint, and the
 // compositor and raster threads' totals. What the CPU profile of profile-drag.mjs shows as

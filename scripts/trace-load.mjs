@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Where the page's start-up goes on the main thread (issue 13): a Chrome trace of one
+// Where the page's start-up goes on the main thread: a Chrome trace of one
 // load at a CPU throttle (served compressed, a phone viewport, until the first answer's
 // lab is drawn and 3 s more), with V8's wasm categories. Prints every renderer main-
 // thread task longer than --min ms: its start and duration, its largest events (self and

@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Drag benchmark of Aeropad's page (issue 13; reported, not a pass/fail test), at 1× and
+// Drag benchmark of Aeropad's page (reported, not a pass/fail test), at 1× and
 // 4× CPU throttle (CDP Emulation.setCPUThrottlingRate):
 //   - back-to-back drag: each move sent as soon as the previous move's curves are drawn
 //     (the lab of the previous move may still be computing, as in a real drag);

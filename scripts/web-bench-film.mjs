@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Browser benchmark of the distributed film on the page (issue 11; reported, not a
+// Browser benchmark of the distributed film on the page (reported, not a
 // pass/fail test). For each configuration, fresh page loads with `film=reynolds` (and
 // one with the lumped film for the field alone) read the worker's own times from the
 // page's hooks once the curves and the pressure map are drawn:

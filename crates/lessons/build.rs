@@ -1,4 +1,4 @@
-//! Compiles the built-in lessons (`lessons/*.json`, issue 13): reads each file of
+//! Compiles the built-in lessons (`lessons/*.json`): reads each file of
 //! `schema::BUILTIN_FILES` with serde_json and writes them all, as `(file name, lesson)`
 //! pairs, in postcard bytes to `$OUT_DIR/builtin-lessons.postcard`, which
 //! `Library::builtin` includes. The site's wasm then decodes bytes instead of parsing

@@ -318,7 +318,7 @@ fn check_output(c: &Command, out: &[u8]) -> Result<(), String> {
     }
 }
 
-/// The first CSV columns, in order (the output contract of issue 2): the first ten of
+/// The first CSV columns, in order (the stable output contract): the first ten of
 /// the one list the CLI writes.
 const CONTRACT_COLUMNS: &[&str] = CURVE_COLUMNS.split_at(10).0;
 

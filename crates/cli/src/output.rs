@@ -11,8 +11,8 @@ use aeropad_model::{CurvePoint, Params, SteadyCurve};
 use serde::{Serialize, Serializer};
 use std::io::Write;
 
-/// The CSV columns, in order: the model's [`CURVE_COLUMNS`] (the first ten are the
-/// contract of issue 2; the JSON of `aeropad point` uses the same names), then `stable`.
+/// The CSV columns, in order: the model's [`CURVE_COLUMNS`] (the first ten are a
+/// stable contract that scripts rely on; the JSON of `aeropad point` uses the same names), then `stable`.
 pub fn csv_header() -> String {
     let mut cols = CURVE_COLUMNS.to_vec();
     cols.push("stable");

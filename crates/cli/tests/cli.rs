@@ -464,7 +464,7 @@ fn keys_prints_every_key_with_unit_default_and_range() {
     assert_eq!(text.lines().count(), KEYS.len() + 2);
 }
 
-/// Issue 12: a degenerate curve still prints its CSV, with the model's sentence on
+/// A degenerate curve still prints its CSV, with the model's sentence on
 /// stderr; an ordinary curve (the default) prints nothing there.
 #[test]
 fn curve_note_goes_to_stderr() {

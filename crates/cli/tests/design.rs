@@ -1,4 +1,4 @@
-//! Issue 10 on the command line: `aeropad design` JSON and `aeropad map` CSV.
+//! The design tools on the command line: `aeropad design` JSON and `aeropad map` CSV.
 
 mod common;
 

@@ -5,7 +5,7 @@ use aeropad_model::film2d::{solve_field, DEFAULT_CELL};
 use aeropad_model::Params;
 use common::{bad, ok, Csv};
 
-/// The flags of the README's point: h = 12 µm, P1 = 0.45 MPa.
+/// The paper's worked example (§2.2.3): h = 12 µm, P1 = 0.45 MPa.
 const AT: [&str; 5] = ["field", "--h-um", "12", "--p1-mpa", "0.45"];
 
 /// `aeropad field` at [`AT`] with `extra` flags: its stdout.

@@ -3,7 +3,7 @@
 //! but serde and std, because the lessons crate's build script includes it too
 //! (`build.rs`): it reads the built-in JSON files at build time and writes them as
 //! postcard bytes, which [`crate::Library::builtin`] decodes, so the site's wasm carries
-//! no JSON parser (issue 13). The checks and methods are in [`crate::format`].
+//! no JSON parser. The checks and methods are in [`crate::format`].
 
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;

@@ -112,7 +112,7 @@ fn the_teachers_readme_documents_every_quantity() {
     }
 }
 
-/// The issue's own example: fig11 at 120 N, "−97 N/µm: the valve's share −103
+/// The teaching example: fig11 at 120 N, "−97 N/µm: the valve's share −103
 /// outweighs the pad's +6" — and the same numbers straight from the model.
 #[test]
 fn fig11_at_120_n_renders_the_models_stiffness() {

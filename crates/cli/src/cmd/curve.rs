@@ -2,7 +2,7 @@
 //! P1 sweep or the paper's procedure, or the passive pad), optionally for every member
 //! of a preset's family. Its last column, `stable`, is each point's linear dynamic
 //! stability at the moving mass `--mass`. A curve that is degenerate or lies outside
-//! the paper's gap window (issue 12) gets its one-sentence note on stderr; the CSV of
+//! the paper's gap window gets its one-sentence note on stderr; the CSV of
 //! ordinary curves is unchanged.
 
 use crate::args::ParamFlags;
