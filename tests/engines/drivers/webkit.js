@@ -1,0 +1,144 @@
+// The driver interface (see ../driver.js) over selenium-webdriver: Debian's WebKitGTK
+// (the engine of Safari) through /usr/bin/WebKitWebDriver, which starts MiniBrowser.
+// Both need a display: the caller runs this process inside `xvfb-run -a`.
+//
+// WebKitWebDriver 2.50 has no log endpoint and no WebDriver BiDi, so the console is
+// not visible from here; a hook installed right after each page load (`ERROR_HOOK`)
+// collects the page's uncaught errors, unhandled rejections and console.error calls
+// from then on. What happens before the load event is seen only through the page's
+// own start-up state (data-boot, #boot-alert): the suite reports that part as a skip.
+import { Builder, By, Key, Origin } from 'selenium-webdriver';
+import { spawn } from 'node:child_process';
+import net from 'node:net';
+
+const DRIVER = '/usr/bin/WebKitWebDriver';
+const MINIBROWSER = '/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser';
+
+/** A free TCP port on 127.0.0.1. */
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const srv = net.createServer();
+    srv.once('error', reject);
+    srv.listen(0, '127.0.0.1', () => {
+      const { port } = srv.address();
+      srv.close(() => resolve(port));
+    });
+  });
+}
+
+/** Resolve once `port` accepts connections (or reject after `ms`). */
+async function waitForPort(port, ms) {
+  const end = Date.now() + ms;
+  while (Date.now() < end) {
+    const ok = await new Promise((resolve) => {
+      const s = net.connect(port, '127.0.0.1', () => { s.end(); resolve(true); });
+      s.once('error', () => resolve(false));
+    });
+    if (ok) return;
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  throw new Error(`WebKitWebDriver did not listen on port ${port} within ${ms} ms`);
+}
+
+/** Installed in the page after each load: collects errors into window.__enginesErrors. */
+function ERROR_HOOK() {
+  if (window.__enginesErrors) return;
+  const errors = [];
+  window.__enginesErrors = errors;
+  window.addEventListener('error', (ev) => {
+    const el = ev.target;
+    if (el && el !== window && el.tagName) {
+      errors.push(`resource: <${el.tagName.toLowerCase()}> ${el.src || el.href || ''} failed`);
+    } else {
+      errors.push(`pageerror: ${ev.message}`);
+    }
+  }, true);
+  window.addEventListener('unhandledrejection', (ev) => {
+    errors.push(`unhandledrejection: ${ev.reason && ev.reason.message ? ev.reason.message : ev.reason}`);
+  });
+  const original = console.error;
+  console.error = function (...args) {
+    errors.push(`console: ${args.map(String).join(' ')}`);
+    return original.apply(this, args);
+  };
+}
+
+/** Start WebKitWebDriver and a MiniBrowser session; `onPid` receives the driver's pid. */
+export async function launchWebKit({ onPid }) {
+  if (!process.env.DISPLAY) {
+    throw new Error('WebKitGTK needs a display: run the driver and this test inside one ' +
+      '`xvfb-run -a` (scripts/engines.sh does)');
+  }
+  const port = await freePort();
+  const driver = spawn(DRIVER, [`--port=${port}`], { stdio: ['ignore', 'ignore', 'pipe'] });
+  let driverLog = '';
+  driver.stderr.on('data', (b) => { driverLog = (driverLog + b).slice(-4000); });
+  if (onPid) onPid(driver.pid);
+  const stopDriver = () => { if (driver.exitCode === null) driver.kill('SIGKILL'); };
+  let d;
+  try {
+    await waitForPort(port, 10_000);
+    d = await new Builder()
+      .usingServer(`http://127.0.0.1:${port}`)
+      .withCapabilities({
+        browserName: 'MiniBrowser',
+        'webkitgtk:browserOptions': { binary: MINIBROWSER, args: ['--automation'] },
+      })
+      .build();
+  } catch (err) {
+    stopDriver();
+    throw new Error(`${err.message}\n${driverLog}`);
+  }
+  const caps = await d.getCapabilities();
+  const version = `${caps.get('browserName')} (WebKitGTK) ${caps.get('browserVersion')}`;
+  await d.manage().setTimeouts({ script: 120_000, pageLoad: 60_000 });
+  // The window's height includes MiniBrowser's toolbar; its width is the viewport's.
+  let chrome = { w: 0, h: 0 };
+
+  const run = (fn, ...args) => d.executeScript(`return (${fn}).apply(null, arguments);`, ...args);
+
+  return {
+    engine: 'webkit',
+    version,
+    async goto(url) {
+      await d.get(url);
+      await run(ERROR_HOOK);
+    },
+    async errors() {
+      return (await run(() => window.__enginesErrors || [])).slice();
+    },
+    eval: run,
+    async resize(width, height) {
+      await d.manage().window().setRect({ width: width + chrome.w, height: height + chrome.h });
+      const inner = await run(() => ({ w: window.innerWidth, h: window.innerHeight }));
+      if (inner.w !== width || inner.h !== height) {
+        chrome = { w: chrome.w + width - inner.w, h: chrome.h + height - inner.h };
+        await d.manage().window().setRect({ width: width + chrome.w, height: height + chrome.h });
+      }
+    },
+    async click(selector) {
+      await d.findElement(By.css(selector)).click();
+    },
+    async typeInto(selector, text) {
+      const el = await d.findElement(By.css(selector));
+      await el.sendKeys(Key.chord(Key.CONTROL, 'a'), Key.BACK_SPACE, String(text), Key.ENTER);
+    },
+    async drag(points, stepMs) {
+      const [first, ...rest] = points;
+      const actions = d.actions({ async: true });
+      actions.move({ x: Math.round(first.x), y: Math.round(first.y), origin: Origin.VIEWPORT }).press();
+      for (const p of rest) {
+        actions.move({ x: Math.round(p.x), y: Math.round(p.y), origin: Origin.VIEWPORT, duration: stepMs });
+      }
+      actions.release();
+      await actions.perform();
+    },
+    async close() {
+      try {
+        await d.quit();
+      } finally {
+        stopDriver();
+      }
+    },
+  };
+}
