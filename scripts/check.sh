@@ -3,7 +3,8 @@
 # Installs what is missing (scripts/setup.sh --browser, idempotent), then:
 # fmt, clippy -D warnings (native and wasm32), native tests, the wasm build of the
 # model, wasm-bindgen tests of the worker in headless Chromium, the Trunk release
-# build, and the Playwright end-to-end tests against dist/.
+# build, the Playwright end-to-end tests against dist/, and the cross-engine checks
+# (Chromium, Firefox ESR, WebKitGTK: scripts/engines.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh --browser
@@ -36,5 +37,8 @@ python3 -m unittest discover -s scripts/tests
 
 step "browser tests: trunk build (when stale), postbuild (offline file, sw.js), worker wasm tests, Playwright e2e"
 bash scripts/e2e.sh
+
+step "cross-engine browser tests: Chromium, Firefox ESR, WebKitGTK (tests/engines)"
+bash scripts/engines.sh
 
 step "all checks passed"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Idempotent set-up: checks what is there and installs only what is missing.
 #   scripts/setup.sh            Rust wasm target, trunk, wasm-bindgen-cli, npm packages
-#   scripts/setup.sh --browser  also Debian's chromium + chromium-driver (browser tests)
+#   scripts/setup.sh --browser  also the browser tests' engines from Debian: chromium +
+#                               chromium-driver, firefox-esr, webkit2gtk-driver, xvfb
 #   scripts/setup.sh --bench    also Python's brotli module, so that the benchmarks'
 #                               compressing server (serve-compressed.py) sends brotli
 # Versions are pinned here, in Trunk.toml [tools] and in Cargo.lock; keep them equal.
@@ -54,11 +55,20 @@ if [ -f package.json ]; then
 fi
 
 if [ "$want_browser" = 1 ]; then
-  if [ ! -x /usr/bin/chromium ] || [ ! -x /usr/bin/chromedriver ]; then
-    log "installing Debian chromium + chromium-driver"
+  # The browser tests' three engines (Chromium, Firefox ESR, WebKitGTK), their drivers,
+  # and the virtual display WebKitGTK needs; one apt-get call (only one apt runs at a time).
+  missing=0
+  for exe in /usr/bin/chromium /usr/bin/chromedriver /usr/bin/firefox-esr \
+    /usr/bin/WebKitWebDriver /usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser \
+    /usr/bin/xvfb-run; do
+    [ -x "$exe" ] || missing=1
+  done
+  if [ "$missing" = 1 ]; then
+    log "installing Debian chromium, chromium-driver, firefox-esr, webkit2gtk-driver, xvfb (about 5 minutes)"
     SUDO=""; [ "$(id -u)" = 0 ] || SUDO=sudo
     $SUDO apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq chromium chromium-driver
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq \
+      chromium chromium-driver firefox-esr webkit2gtk-driver xvfb
   fi
 fi
 if [ "$want_bench" = 1 ] && ! python3 -c 'import brotli' 2>/dev/null; then
