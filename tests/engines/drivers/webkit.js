@@ -7,12 +7,22 @@
 // collects the page's uncaught errors, unhandled rejections and console.error calls
 // from then on. What happens before the load event is seen only through the page's
 // own start-up state (data-boot, #boot-alert): the suite reports that part as a skip.
+//
+// MiniBrowser's window cannot be made narrower than its toolbar (about 450 px), so a
+// page over http is opened in a frame: a same-origin host page (the static server's
+// plain 404 page, which has no script of its own) holds one borderless iframe at the
+// top left, of exactly the requested viewport size, and the session works inside that
+// frame (media queries, vw/vh and position: fixed follow the frame's viewport). A
+// file:// page is opened in the window itself (frames of file:// do not share an
+// origin), at the window's own size.
 import { Builder, By, Key, Origin } from 'selenium-webdriver';
 import { spawn } from 'node:child_process';
 import net from 'node:net';
 
 const DRIVER = '/usr/bin/WebKitWebDriver';
 const MINIBROWSER = '/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser';
+/** The window around a framed page: room for the widest frame of the width sweep. */
+const WINDOW = { w: 1940, h: 900 };
 
 /** A free TCP port on 127.0.0.1. */
 function freePort() {
@@ -70,7 +80,10 @@ export async function launchWebKit({ onPid }) {
       '`xvfb-run -a` (scripts/engines.sh does)');
   }
   const port = await freePort();
-  const driver = spawn(DRIVER, [`--port=${port}`], { stdio: ['ignore', 'ignore', 'pipe'] });
+  // Without compositing, a frame after a resize takes about 40 ms instead of 250-550 ms
+  // under Xvfb (software GL); pages draw the same.
+  const env = { ...process.env, WEBKIT_DISABLE_COMPOSITING_MODE: '1' };
+  const driver = spawn(DRIVER, [`--port=${port}`], { stdio: ['ignore', 'ignore', 'pipe'], env });
   let driverLog = '';
   driver.stderr.on('data', (b) => { driverLog = (driverLog + b).slice(-4000); });
   if (onPid) onPid(driver.pid);
@@ -96,12 +109,53 @@ export async function launchWebKit({ onPid }) {
   let chrome = { w: 0, h: 0 };
 
   const run = (fn, ...args) => d.executeScript(`return (${fn}).apply(null, arguments);`, ...args);
+  const viewport = { w: 1280, h: 900 };
+  let framed = false;
+
+  /** Size the browser window so that its viewport is w × h (MiniBrowser's minimum aside). */
+  async function sizeWindow(w, h) {
+    await d.manage().window().setRect({ width: w + chrome.w, height: h + chrome.h });
+    const inner = await run(() => ({ w: window.innerWidth, h: window.innerHeight }));
+    if (inner.w !== w || inner.h !== h) {
+      chrome = { w: chrome.w + w - inner.w, h: chrome.h + h - inner.h };
+      await d.manage().window().setRect({ width: w + chrome.w, height: h + chrome.h });
+    }
+  }
+
+  /** Open http(s) `url` in a frame of `viewport`'s size on a same-origin host page. */
+  async function gotoFramed(url) {
+    const host = new URL('/engines-frame-host-404', url).href;
+    await d.switchTo().defaultContent();
+    await d.get(host);
+    // Wide enough for every frame size the suite asks for: resizing the window is slow.
+    await sizeWindow(Math.max(viewport.w, WINDOW.w), Math.max(viewport.h, WINDOW.h));
+    await run((src, w, h) => new Promise((resolve, reject) => {
+      document.documentElement.style.overflow = 'hidden';
+      document.body.replaceChildren();
+      const f = document.createElement('iframe');
+      f.id = 'engines-viewport';
+      f.style.cssText = `position: fixed; left: 0; top: 0; border: 0; margin: 0; padding: 0; width: ${w}px; height: ${h}px;`;
+      f.onload = () => resolve(true);
+      f.onerror = () => reject(new Error(`frame ${src} did not load`));
+      f.src = src;
+      document.body.append(f);
+    }), url, viewport.w, viewport.h);
+    await d.switchTo().frame(await d.findElement(By.id('engines-viewport')));
+    framed = true;
+  }
 
   return {
     engine: 'webkit',
     version,
     async goto(url) {
-      await d.get(url);
+      if (/^https?:/.test(url)) {
+        await gotoFramed(url);
+      } else {
+        await d.switchTo().defaultContent();
+        framed = false;
+        await d.get(url);
+        await sizeWindow(viewport.w, viewport.h);
+      }
       await run(ERROR_HOOK);
     },
     async errors() {
@@ -109,19 +163,30 @@ export async function launchWebKit({ onPid }) {
     },
     eval: run,
     async resize(width, height) {
-      await d.manage().window().setRect({ width: width + chrome.w, height: height + chrome.h });
-      const inner = await run(() => ({ w: window.innerWidth, h: window.innerHeight }));
-      if (inner.w !== width || inner.h !== height) {
-        chrome = { w: chrome.w + width - inner.w, h: chrome.h + height - inner.h };
-        await d.manage().window().setRect({ width: width + chrome.w, height: height + chrome.h });
+      viewport.w = width;
+      viewport.h = height;
+      if (!framed) {
+        await sizeWindow(width, height);
+        return;
       }
+      // From inside the frame (its element is same-origin); the window only grows.
+      if (width > WINDOW.w || height > WINDOW.h) {
+        await d.switchTo().defaultContent();
+        await sizeWindow(Math.max(width, WINDOW.w), Math.max(height, WINDOW.h));
+        await d.switchTo().frame(await d.findElement(By.id('engines-viewport')));
+      }
+      await run((w, h) => {
+        window.frameElement.style.width = `${w}px`;
+        window.frameElement.style.height = `${h}px`;
+      }, width, height);
     },
     async click(selector) {
       await d.findElement(By.css(selector)).click();
     },
     async typeInto(selector, text) {
       const el = await d.findElement(By.css(selector));
-      await el.sendKeys(Key.chord(Key.CONTROL, 'a'), Key.BACK_SPACE, String(text), Key.ENTER);
+      await el.clear();
+      await el.sendKeys(String(text), Key.ENTER);
     },
     async drag(points, stepMs) {
       const [first, ...rest] = points;
