@@ -9,6 +9,8 @@ use crate::steady::{
 use crate::{ChartKind, Scene, LEGEND_PASSIVE};
 use aeropad_model::{CurvePoint, SteadyCurve, Zone};
 
+mod load;
+
 /// The plotted numbers of one chart, ready for an HTML table.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Table {
@@ -76,29 +78,6 @@ fn y_max<'a>(pts: &[((f64, f64), &'a CurvePoint)]) -> Option<((f64, f64), &'a Cu
         .copied()
 }
 
-fn zones_text(c: &SteadyCurve, scene: &Scene) -> String {
-    let (b, cc) = (gap_at(c, c.b), gap_at(c, c.c));
-    let spans = negative_spans(scene, c);
-    let negative = if spans.is_empty() {
-        String::new()
-    } else {
-        format!(" with negative stiffness {}", spans_text(&spans))
-    };
-    match (b, cc) {
-        (Some(b), Some(cc)) => format!(
-            "by-pass above {b} µm, regulation from {b} to {cc} µm{negative}, saturation below {cc} µm",
-            b = um(b),
-            cc = um(cc),
-        ),
-        (Some(b), None) => format!("by-pass above {b} µm, regulation below{negative}", b = um(b)),
-        _ => match c.points.first().map(|p| p.zone) {
-            Some(Zone::Passive) => "a passive pad (no valve)".to_string(),
-            Some(z) => format!("the valve stays in {} (no regulation)", zone_name(z)),
-            None => "no points".to_string(),
-        },
-    }
-}
-
 /// A zone in words.
 fn zone_name(z: Zone) -> &'static str {
     match z {
@@ -110,7 +89,7 @@ fn zone_name(z: Zone) -> &'static str {
 }
 
 fn describe_load(scene: &Scene, c: &SteadyCurve, pts: &[((f64, f64), &CurvePoint)]) -> String {
-    let mut s = format!("Load capacity: {}", zones_text(c, scene));
+    let mut s = format!("Load capacity: {}", load::zones_text(c, scene));
     if let Some(((h, f), _)) = y_max(pts) {
         s += &format!("; maximum load {} N at {} µm", num(f, 0), um(h));
     }
@@ -170,10 +149,10 @@ fn describe_stiffness(scene: &Scene, c: &SteadyCurve, pts: &[((f64, f64), &Curve
 
 /// A plain-text description of steady chart `kind` from the scene's primary curve
 /// (gaps in µm with one decimal, loads in N, flows in Nl/min, P1 in MPa, k in N/µm),
-/// e.g. "Load capacity: by-pass above 10.9 µm, regulation from 10.9 to 8.2 µm with
-/// negative stiffness between 10.2 and 9.1 µm, saturation below 8.2 µm; maximum load
-/// 528 N at 0.5 µm". Only points inside the gap window count; a scene without series
-/// says so.
+/// e.g. "Load capacity: by-pass above 17.5 µm, regulation from 17.5 to 13.6 µm,
+/// saturation below 13.6 µm; the gap narrows steadily as the load grows; maximum load
+/// 561 N at 0.4 µm" (the load chart's wording for each shape of curve: `load`). Only
+/// points inside the gap window count; a scene without series says so.
 pub fn describe(kind: ChartKind, scene: &Scene) -> String {
     let Some(series) = scene.series.get(primary_index(scene)) else {
         return format!("{}: nothing to draw", title(kind).1);
@@ -261,10 +240,13 @@ mod tests {
 
     #[test]
     fn load_description_names_the_zones_and_the_maximum() {
+        // The gap narrows at every point as the load grows: the zones are gap ranges
+        // (the load chart reads the shape from h and F; the stiffness chart's
+        // description reports the k < 0 points).
         assert_eq!(
             describe(ChartKind::Load, &scene()),
-            "Load capacity: by-pass above 10.9 µm, regulation from 10.9 to 8.2 µm with \
-             negative stiffness between 10.2 and 9.1 µm, saturation below 8.2 µm; \
+            "Load capacity: by-pass above 10.9 µm, regulation from 10.9 to 8.2 µm, \
+             saturation below 8.2 µm; the gap narrows steadily as the load grows; \
              maximum load 528 N at 5.0 µm"
         );
     }
