@@ -1,7 +1,9 @@
 // The width sweep: at every width from 320 to 1920 CSS px in steps of 10, and from 720
 // to 880 in steps of 2 (tablets in portrait, half a laptop screen), the page must not
 // scroll sideways (document.documentElement.scrollWidth <= clientWidth), in each of
-// the page's states below. The viewport is resized and read, never reloaded.
+// the page's states below. The viewport is resized and read, never reloaded. The page
+// is measured as it is: panels that `content-visibility: auto` leaves unrendered off
+// screen count with their placeholder size (contain-intrinsic-size), as for a reader.
 import { openApp, waitFor, waitIdle } from './driver.js';
 
 /** The widths of the sweep, ascending, without repeats (225 of them). */
@@ -65,16 +67,6 @@ export const SWEEP_STATES = [
 ];
 
 /**
- * In the page: lay out the panels that `content-visibility: auto` leaves unrendered
- * while off screen (as a reader scrolling to them would), so that their width counts.
- */
-function layOutAllPanels() {
-  for (const el of document.querySelectorAll('#pressure-panel, #map-panel, #op-panel, #lab, #dyn')) {
-    el.style.contentVisibility = 'visible';
-  }
-}
-
-/**
  * In the page, two frames after a resize (resize observers have run): the page's
  * scroll and client widths and, when it scrolls sideways, the element whose right edge
  * lies furthest right (the innermost of those that share it, and the outermost), as
@@ -117,7 +109,6 @@ function measureOverflow() {
 
 /** Sweep the current page over `widths`; the widths that scroll sideways, with why. */
 export async function sweep(d, widths) {
-  await d.eval(layOutAllPanels);
   const failures = [];
   for (const w of widths) {
     await d.resize(w, HEIGHT);
