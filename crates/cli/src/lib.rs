@@ -49,6 +49,8 @@ pub enum Command {
     Design(cmd::design::DesignArgs),
     /// The k_m × x_n design map (class and flat band per cell), as CSV
     Map(cmd::map::MapArgs),
+    /// Monte-Carlo tolerance study over a load range: yield, spread quantiles, gap band, sensitivity, as JSON
+    Tolerance(cmd::tolerance::ToleranceArgs),
     /// The parameter table: keys, units, defaults and allowed ranges (Markdown)
     Keys(cmd::keys::KeysArgs),
     /// Response to a step of the external load (adaptive integration), as CSV over time
@@ -74,6 +76,7 @@ impl Command {
             Command::Tune(a) => a.run(&a.params.resolve()?, out),
             Command::Design(a) => a.run(&a.params.resolve()?, out),
             Command::Map(a) => a.run(&a.params.resolve()?, out),
+            Command::Tolerance(a) => a.run(&a.params.resolve()?, out),
             Command::Step(a) => a.run(&a.params.resolve()?, out),
             Command::Stability(a) => a.run(&a.params.resolve()?, out),
             Command::Dynstiff(a) => a.run(&a.params.resolve()?, out),

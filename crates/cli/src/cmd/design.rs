@@ -1,12 +1,16 @@
 //! `aeropad design`: the (k_m, x_n) within the slider ranges that minimises the spread of
 //! all equilibrium gaps over a load range, as JSON. `--km` / `--xn`, if given, are
 //! searched over and do not matter; every other `--KEY` sets the pad and valve.
+//! With `--robust --tol … --spec-um X` it also maximises the yield of built parts
+//! (ties by the 95 % spread quantile) and prints the nominal and robust designs side by side.
 
 use crate::args::{finite_f64, ParamFlags};
+use crate::cmd::tolerance::{study_error, TolFlags};
 use crate::error::{finite, CliError};
 use crate::output::{finite_or_null, write_json};
-use aeropad_model::design::{design, Design, DesignError, DesignRequest};
+use aeropad_model::design::{design, spread_at, Design, DesignError, DesignRequest, DESIGN_CURVE};
 use aeropad_model::params::{Params, AIR_CONSUMPTION};
+use aeropad_tolerance::{robust_design, Candidate};
 use clap::Args;
 use serde::Serialize;
 use std::io::Write;
@@ -23,6 +27,15 @@ pub struct DesignArgs {
     /// Gap tolerance the spread should meet [µm].
     #[arg(long, value_name = "µm", default_value_t = 0.2, allow_negative_numbers = true, value_parser = finite_f64)]
     pub tol_um: f64,
+    /// Also maximise the yield of built parts (needs --tol and --spec-um)
+    #[arg(long)]
+    pub robust: bool,
+    /// Parts each candidate is judged on with --robust (the same parts for every candidate)
+    #[arg(long, value_name = "N", default_value_t = 400)]
+    pub samples: usize,
+    /// Tolerances, distribution, seed and spec of --robust.
+    #[command(flatten)]
+    pub tols: TolFlags,
     /// Model parameters (k_m and x_n are the design's unknowns).
     #[command(flatten)]
     pub params: ParamFlags,
@@ -93,6 +106,31 @@ impl DesignRecord {
     }
 }
 
+/// The JSON record of `aeropad design --robust`: the nominal optimum, and the nominal and
+/// robust designs judged on the same parts.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RobustRecord {
+    /// The nominal optimum (the record without `--robust`).
+    pub design: DesignRecord,
+    /// The nominal optimum on the parts.
+    pub nominal: Candidate,
+    /// The design of the largest yield on the parts.
+    pub robust: Candidate,
+    /// The gap spread of the robust design's own nominal point [µm] (`null` if some load
+    /// of the range has no equilibrium there).
+    pub robust_nominal_spread_um: Option<f64>,
+    /// The spec [µm].
+    pub spec_um: f64,
+    /// Parts per candidate.
+    pub samples: usize,
+    /// Seed of the parts.
+    pub seed: u64,
+    /// Candidates judged.
+    pub candidates: usize,
+    /// Curves traced by the robust search.
+    pub evaluations: usize,
+}
+
 /// The flag of a design input named by [`DesignError::field`].
 fn flag_of(field: &str) -> Option<&'static str> {
     match field {
@@ -116,6 +154,40 @@ impl DesignArgs {
             (Some(flag), e) => CliError::input(flag, e.to_string()),
             (None, e) => CliError::input("--load-max", e.to_string()),
         })?;
-        write_json(out, &DesignRecord::new(params, &d, &req, self.tol_um)?)
+        let record = DesignRecord::new(params, &d, &req, self.tol_um)?;
+        if !self.robust {
+            if !self.tols.tol.is_empty() || self.tols.spec_um.is_some() {
+                return Err(CliError::input(
+                    "--robust",
+                    "--tol and --spec-um design for yield only with --robust",
+                ));
+            }
+            return write_json(out, &record);
+        }
+        let at_optimum = Params {
+            km: d.km,
+            xn: d.xn,
+            ..*params
+        };
+        let study = self
+            .tols
+            .study(&at_optimum, (req.load_min, req.load_max), self.samples)?;
+        let r = robust_design(&study).map_err(study_error)?;
+        let (km, xn) = (r.robust.km_n_per_m, r.robust.xn_um * 1e-6);
+        let s = spread_at(params, km, xn, req.load_min, req.load_max, &DESIGN_CURVE);
+        write_json(
+            out,
+            &RobustRecord {
+                design: record,
+                nominal: r.nominal,
+                robust: r.robust,
+                robust_nominal_spread_um: s.is_finite().then_some(s * 1e6),
+                spec_um: study.spec * 1e6,
+                samples: study.samples,
+                seed: study.seed,
+                candidates: r.candidates,
+                evaluations: r.evaluations,
+            },
+        )
     }
 }

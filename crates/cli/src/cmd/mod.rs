@@ -12,4 +12,5 @@ pub mod partials;
 pub mod point;
 pub mod stability;
 pub mod step;
+pub mod tolerance;
 pub mod tune;

@@ -98,6 +98,52 @@ pub fn gap_range(curve: &SteadyCurve, lo: f64, hi: f64) -> Option<GapRange> {
     r.h_min.is_finite().then_some(r)
 }
 
+/// The gap of the first equilibrium along the curve at load `f` (the largest-gap one on
+/// an S-bend: the state reached by loading from zero), interpolated on the first segment
+/// whose loads bracket `f`; `None` where the curve does not carry `f`.
+pub fn first_gap_at(curve: &SteadyCurve, f: f64) -> Option<f64> {
+    if !f.is_finite() {
+        return None;
+    }
+    segments(curve)
+        .find(|(a, b)| a.0.min(b.0) <= f && f <= a.0.max(b.0))
+        .map(|(a, b)| h_at(a, b, f))
+}
+
+/// The least static stiffness k = −dF/dh over the equilibria at loads in \[`lo`, `hi`\]
+/// \[N/m\]: the nodes inside the range and the ends interpolated on every segment that
+/// crosses them; a fold node (±∞) is skipped, so a middle branch shows as negative.
+/// `None` if no node or segment lies in the range.
+pub fn min_stiffness(curve: &SteadyCurve, lo: f64, hi: f64) -> Option<f64> {
+    let mut least = f64::INFINITY;
+    let mut seen = false;
+    let mut take = |k: f64| {
+        seen = true;
+        if k.is_finite() {
+            least = least.min(k);
+        }
+    };
+    for w in curve.points.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        if (lo..=hi).contains(&a.load) {
+            take(a.stiffness);
+        }
+        for edge in [lo, hi] {
+            let (fl, fh) = (a.load.min(b.load), a.load.max(b.load));
+            if fl < edge && edge < fh && a.stiffness.is_finite() && b.stiffness.is_finite() {
+                let t = (edge - a.load) / (b.load - a.load);
+                take(a.stiffness + t * (b.stiffness - a.stiffness));
+            }
+        }
+    }
+    if let Some(last) = curve.points.last() {
+        if (lo..=hi).contains(&last.load) {
+            take(last.stiffness);
+        }
+    }
+    (seen && least.is_finite()).then_some(least)
+}
+
 /// The t ∈ \[0, 1\] interval of the segment a → b whose gap lies in \[w0, w1\], if any.
 fn in_window(a: (f64, f64), b: (f64, f64), w0: f64, w1: f64) -> Option<(f64, f64)> {
     let dh = b.1 - a.1;

@@ -17,9 +17,13 @@
 pub mod band;
 pub mod class;
 pub mod map;
+pub mod objective;
 pub mod optimise;
 
-pub use band::{flat_band, gap_range, FlatBand, GapRange};
+pub use band::{first_gap_at, flat_band, gap_range, min_stiffness, FlatBand, GapRange};
 pub use class::{classify, classify_traced, Class, Classified, NoneReason};
 pub use map::{cell, coarse_to_fine, threshold_km, MapCell, MapSpec};
-pub use optimise::{design, spread_at, Design, DesignError, DesignRequest};
+pub use objective::{range_curve, range_spread, RangeCurve};
+pub use optimise::{
+    check_request, design, spread_at, Design, DesignError, DesignRequest, DESIGN_CURVE,
+};

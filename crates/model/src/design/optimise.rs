@@ -8,6 +8,7 @@
 
 use super::band::gap_range;
 use super::map::MapSpec;
+use super::objective::range_spread;
 use crate::circuit::Circuit;
 use crate::error::SolveError;
 use crate::params::Params;
@@ -186,12 +187,7 @@ pub fn check_request(params: &Params, req: &DesignRequest) -> Result<(), DesignE
 /// `params` with k_m = `km`, x_n = `xn`, traced at `curve` resolution; +∞ if that curve
 /// cannot be traced or does not carry every load of the range.
 pub fn spread_at(params: &Params, km: f64, xn: f64, lo: f64, hi: f64, curve: &CurveOptions) -> f64 {
-    let p = Params { km, xn, ..*params };
-    Tracer::new(&p)
-        .and_then(|t| t.curve(curve))
-        .ok()
-        .and_then(|c| gap_range(&c, lo, hi))
-        .map_or(f64::INFINITY, |g| g.spread())
+    range_spread(&Params { km, xn, ..*params }, lo, hi, curve)
 }
 
 /// The objective over the unit square (u: ln k_m, v: x_n), with a cache.
