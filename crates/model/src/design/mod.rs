@@ -19,6 +19,7 @@ pub mod class;
 pub mod map;
 pub mod objective;
 pub mod optimise;
+pub mod simplex;
 
 pub use band::{first_gap_at, flat_band, gap_range, min_stiffness, FlatBand, GapRange};
 pub use class::{classify, classify_traced, Class, Classified, NoneReason};
@@ -27,3 +28,6 @@ pub use objective::{range_curve, range_spread, RangeCurve};
 pub use optimise::{
     check_request, design, spread_at, Design, DesignError, DesignRequest, DESIGN_CURVE,
 };
+
+#[cfg(test)]
+mod reference_tests;

@@ -2,13 +2,19 @@
 //! that minimises the spread of all equilibrium gaps (every branch of an S-bend) at
 //! loads in \[F_lo, F_hi\].
 //!
-//! Method: a 9 × 9 grid over (ln k_m, x_n), then a compass (pattern) search from the
-//! three best grid nodes, halving the step down to 1/1024 of each axis. The objective
-//! is [`spread_at`]; about 200–300 curves at [`DESIGN_CURVE`] resolution.
+//! Method: a [`GRID`] × [`GRID`] grid over (ln k_m, x_n), then a Nelder–Mead simplex
+//! ([`super::simplex`]) from the best grid nodes of [`STARTS`] distinct basins, and once
+//! more from the best point found (a restart frees a simplex collapsed on a kink). The
+//! objective is [`spread_at`]; at most [`MAX_CURVES`] curves at [`DESIGN_CURVE`]
+//! resolution. Why not the axis-wise (compass) search used before: the objective's
+//! valley runs diagonally across the (ln k_m, x_n) axes and is narrow, so every step
+//! along one axis leaves it; the compass search then halves its step until it stops,
+//! short of the valley floor. The simplex turns along the valley.
 
 use super::band::gap_range;
 use super::map::MapSpec;
 use super::objective::range_spread;
+use super::simplex::nelder_mead;
 use crate::circuit::Circuit;
 use crate::error::SolveError;
 use crate::params::Params;
@@ -26,12 +32,13 @@ pub const DESIGN_CURVE: CurveOptions = CurveOptions {
 };
 
 /// Grid nodes per axis of the first stage.
-const GRID: usize = 9;
-/// Starts of the local search (best distinct grid nodes).
-const STARTS: usize = 3;
-/// First and last step of the compass search (fraction of each axis).
-const STEP0: f64 = 1.0 / 8.0;
-const STEP_MIN: f64 = 1.0 / 1024.0;
+pub const GRID: usize = 13;
+/// Starts of the local search: the best grid nodes at least two cells apart.
+pub const STARTS: usize = 3;
+/// The most curves one design traces.
+pub const MAX_CURVES: usize = 400;
+/// The simplex stops when each side is below this fraction of its axis.
+const SIMPLEX_TOL: f64 = 2e-4;
 
 /// What to design for. SI units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -218,25 +225,35 @@ impl Objective<'_> {
         f
     }
 
-    /// Compass search from (u, v): move to the best improving neighbour at ±step on
-    /// each axis, else halve the step.
-    fn compass(&mut self, mut u: f64, mut v: f64) -> (f64, f64, f64) {
-        let mut f = self.at(u, v);
-        let mut step = STEP0;
-        while step >= STEP_MIN {
-            let trial = [(u + step, v), (u - step, v), (u, v + step), (u, v - step)];
-            let best = trial
-                .into_iter()
-                .map(|(a, b)| (a.clamp(0.0, 1.0), b.clamp(0.0, 1.0)))
-                .map(|(a, b)| (a, b, self.at(a, b)))
-                .min_by(|x, y| x.2.total_cmp(&y.2));
-            match best {
-                Some((a, b, fb)) if fb < f => (u, v, f) = (a, b, fb),
-                _ => step *= 0.5,
-            }
-        }
-        (u, v, f)
+    /// Nelder–Mead from (u, v) within `budget` further curves.
+    fn simplex(&mut self, u: f64, v: f64, budget: usize) -> (f64, f64, f64) {
+        let size = 1.0 / (GRID - 1) as f64;
+        let ([a, b], f) = nelder_mead(
+            &mut |p| self.at(p[0], p[1]),
+            [u, v],
+            size,
+            SIMPLEX_TOL,
+            budget,
+        );
+        (a, b, f)
     }
+}
+
+/// The best grid nodes at least two cells apart (Chebyshev), best first, finite only.
+fn starts(nodes: &[(usize, usize, f64)]) -> Vec<(usize, usize, f64)> {
+    let mut picked: Vec<(usize, usize, f64)> = Vec::new();
+    for &(i, j, f) in nodes {
+        if picked.len() == STARTS || !f.is_finite() {
+            break;
+        }
+        if picked
+            .iter()
+            .all(|&(a, b, _)| i.abs_diff(a).max(j.abs_diff(b)) >= 2)
+        {
+            picked.push((i, j, f));
+        }
+    }
+    picked
 }
 
 /// The (k_m, x_n) within the slider ranges minimising the spread of all equilibrium
@@ -251,20 +268,24 @@ pub fn design(params: &Params, req: &DesignRequest) -> Result<Design, DesignErro
         cache: HashMap::new(),
     };
     let last = (GRID - 1) as f64;
-    let mut nodes: Vec<(f64, f64, f64)> = Vec::with_capacity(GRID * GRID);
+    let mut nodes: Vec<(usize, usize, f64)> = Vec::with_capacity(GRID * GRID);
     for j in 0..GRID {
         for i in 0..GRID {
-            let (u, v) = (i as f64 / last, j as f64 / last);
-            nodes.push((u, v, obj.at(u, v)));
+            nodes.push((i, j, obj.at(i as f64 / last, j as f64 / last)));
         }
     }
     crate::sort::by_key(&mut nodes, |a| a.2);
+    let starts = starts(&nodes);
+    let share = (MAX_CURVES - GRID * GRID) / (starts.len() + 1).max(1);
     let mut best = (0.0, 0.0, f64::INFINITY);
-    for &(u, v, f) in nodes.iter().take(STARTS) {
-        if !f.is_finite() {
-            break;
+    for &(i, j, _) in &starts {
+        let r = obj.simplex(i as f64 / last, j as f64 / last, share);
+        if r.2 < best.2 {
+            best = r;
         }
-        let r = obj.compass(u, v);
+    }
+    if best.2.is_finite() {
+        let r = obj.simplex(best.0, best.1, share);
         if r.2 < best.2 {
             best = r;
         }
