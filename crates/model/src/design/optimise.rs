@@ -226,8 +226,7 @@ impl Objective<'_> {
     }
 
     /// Nelder–Mead from (u, v) within `budget` further curves.
-    fn simplex(&mut self, u: f64, v: f64, budget: usize) -> (f64, f64, f64) {
-        let size = 1.0 / (GRID - 1) as f64;
+    fn simplex(&mut self, u: f64, v: f64, size: f64, budget: usize) -> (f64, f64, f64) {
         let ([a, b], f) = nelder_mead(
             &mut |p| self.at(p[0], p[1]),
             [u, v],
@@ -279,13 +278,13 @@ pub fn design(params: &Params, req: &DesignRequest) -> Result<Design, DesignErro
     let share = (MAX_CURVES - GRID * GRID) / (starts.len() + 1).max(1);
     let mut best = (0.0, 0.0, f64::INFINITY);
     for &(i, j, _) in &starts {
-        let r = obj.simplex(i as f64 / last, j as f64 / last, share);
+        let r = obj.simplex(i as f64 / last, j as f64 / last, 1.0 / last, share);
         if r.2 < best.2 {
             best = r;
         }
     }
     if best.2.is_finite() {
-        let r = obj.simplex(best.0, best.1, share);
+        let r = obj.simplex(best.0, best.1, 0.25 / last, share);
         if r.2 < best.2 {
             best = r;
         }
