@@ -3,7 +3,10 @@
 //! first-order index by Saltelli et al. (2010, Table 2 (b)),
 //! S_i = (1/N) Σ f(B)_j (f(AB_i)_j − f(A)_j) / V, and the total index by Jansen (1999,
 //! Table 2 (f) there), S_Ti = (1/2N) Σ (f(A)_j − f(AB_i)_j)² / V, V the variance of
-//! f over all A and B rows.
+//! f over all A and B rows. f(B) is centred on the mean of f over A and B first: the
+//! estimator's expectation is unchanged (E[f(AB_i) − f(A)] = 0) but its variance no
+//! longer grows with the square of f's mean (a gap spread of 0.4 ± 0.05 µm would
+//! otherwise be mostly mean).
 //!
 //! Saltelli, Annoni, Azzini, Campolongo, Ratto, Tarantola: "Variance based sensitivity
 //! analysis of model output. Design and estimator for the total sensitivity index",
@@ -36,7 +39,7 @@ pub fn sobol_indices(fa: &[f64], fb: &[f64], fab: &[Vec<f64>]) -> Option<SobolIn
     let nf = n as f64;
     let first = fab
         .iter()
-        .map(|c| (0..n).map(|j| fb[j] * (c[j] - fa[j])).sum::<f64>() / nf / var)
+        .map(|c| (0..n).map(|j| (fb[j] - mean) * (c[j] - fa[j])).sum::<f64>() / nf / var)
         .collect();
     let total = fab
         .iter()
