@@ -3,10 +3,12 @@
 //! the same parts (common random numbers: part g has the same uniforms at every
 //! candidate, so two candidates differ by the design alone, not by the draw).
 //!
-//! Search: the candidate the study starts at (the nominal design), the nodes of a
-//! [`GRID`] × [`GRID`] grid over (ln k_m, x_n), then a compass search from the best
-//! of them, halving the step from 1/16 to 1/256 of each axis. Yield is a step function
-//! of the design; the 95 % quantile orders the candidates within a step.
+//! Search: the candidate the study starts at (the nominal design) and the nodes of a
+//! [`GRID`] × [`GRID`] grid over (ln k_m, x_n); then a Nelder–Mead simplex (the nominal
+//! search's, [`aeropad_model::design::simplex`]) from the best of them, and a restart
+//! from its result. The simplex minimises (parts failing) + q95 / (1 + q95), q95 the 95 %
+//! spread quantile in µm: a step function of the design made to slope within each step,
+//! ordering candidates exactly as "more parts within spec, then a smaller q95".
 
 use crate::draw::{apply, group_uniforms};
 use crate::error::StudyError;
@@ -14,15 +16,15 @@ use crate::evaluate::{band_loads, evaluate_one, SampleResult};
 use crate::stats::{quantile, wilson, Z95};
 use crate::study::{Source, Study};
 use crate::{map_indices, SampleSet};
+use aeropad_model::design::simplex::nelder_mead;
 use aeropad_model::design::MapSpec;
 use aeropad_model::Params;
 use serde::Serialize;
-use std::cmp::Ordering;
 
 /// Grid nodes per axis of the first stage.
-pub const GRID: usize = 5;
-const STEP0: f64 = 1.0 / 16.0;
-const STEP_MIN: f64 = 1.0 / 256.0;
+pub const GRID: usize = 4;
+/// Candidates of the simplex and of its restart.
+const SIMPLEX_BUDGET: [usize; 2] = [30, 15];
 
 /// One design judged on the study's parts, display units.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -49,12 +51,10 @@ pub struct Candidate {
 }
 
 impl Candidate {
-    /// Better: more parts within spec, then a smaller 95 % quantile.
-    fn cmp_better(&self, other: &Candidate) -> Ordering {
-        let q = |c: &Candidate| c.spread_q95_um.unwrap_or(f64::INFINITY);
-        self.passed
-            .cmp(&other.passed)
-            .then_with(|| q(other).total_cmp(&q(self)))
+    /// The search's objective (smaller is better): parts failing + q95 / (1 + q95).
+    fn score(&self) -> f64 {
+        let q = self.spread_q95_um.map_or(1.0, |q| q / (1.0 + q));
+        (self.parts - self.passed) as f64 + q
     }
 }
 
@@ -123,57 +123,51 @@ pub fn robust_design(study: &Study) -> Result<RobustDesign, StudyError> {
     }
     let u = part_uniforms(study);
     let spec = MapSpec::new(1);
-    let mut judged = 0usize;
-    let mut at = |a: f64, b: f64| {
-        judged += 1;
-        let (a, b) = (a.clamp(0.0, 1.0), b.clamp(0.0, 1.0));
-        (a, b, judge(study, &u, spec.km_at(a), spec.xn_at(b)))
+    let mut judged: Vec<([f64; 2], Candidate)> = Vec::new();
+    let mut at = |x: [f64; 2]| -> f64 {
+        let x = [x[0].clamp(0.0, 1.0), x[1].clamp(0.0, 1.0)];
+        if let Some((_, c)) = judged.iter().find(|(y, _)| *y == x) {
+            return c.score();
+        }
+        let c = judge(study, &u, spec.km_at(x[0]), spec.xn_at(x[1]));
+        let f = c.score();
+        judged.push((x, c));
+        f
     };
     let nominal = judge(study, &u, study.nominal.km, study.nominal.xn);
-    let to_unit = |km: f64, xn: f64| {
-        let (k0, k1) = spec.km_range;
-        let (x0, x1) = spec.xn_range;
-        (
-            ((km.ln() - k0.ln()) / (k1.ln() - k0.ln())).clamp(0.0, 1.0),
-            ((xn - x0) / (x1 - x0)).clamp(0.0, 1.0),
-        )
-    };
-    let (u0, v0) = to_unit(study.nominal.km, study.nominal.xn);
-    let mut best = (u0, v0, nominal.clone());
+    let (k0, k1) = spec.km_range;
+    let (x0, x1) = spec.xn_range;
+    let start = [
+        ((study.nominal.km.ln() - k0.ln()) / (k1.ln() - k0.ln())).clamp(0.0, 1.0),
+        ((study.nominal.xn - x0) / (x1 - x0)).clamp(0.0, 1.0),
+    ];
+    let mut best = (start, nominal.score());
     let last = (GRID - 1) as f64;
     for j in 0..GRID {
         for i in 0..GRID {
-            let c = at(i as f64 / last, j as f64 / last);
-            if c.2.cmp_better(&best.2) == Ordering::Greater {
-                best = c;
+            let x = [i as f64 / last, j as f64 / last];
+            let f = at(x);
+            if f < best.1 {
+                best = (x, f);
             }
         }
     }
-    let mut step = STEP0;
-    while step >= STEP_MIN {
-        let (bu, bv) = (best.0, best.1);
-        let trial = [
-            (bu + step, bv),
-            (bu - step, bv),
-            (bu, bv + step),
-            (bu, bv - step),
-        ];
-        let mut moved = false;
-        for (a, b) in trial {
-            let c = at(a, b);
-            if c.2.cmp_better(&best.2) == Ordering::Greater {
-                best = c;
-                moved = true;
-            }
-        }
-        if !moved {
-            step *= 0.5;
+    for (budget, size) in SIMPLEX_BUDGET.into_iter().zip([1.0 / 16.0, 1.0 / 64.0]) {
+        let r = nelder_mead(&mut at, best.0, size, 1.0 / 1024.0, budget);
+        if r.1 < best.1 {
+            best = r;
         }
     }
-    let candidates = judged + 1;
+    let robust = judged
+        .iter()
+        .filter(|(x, _)| *x == best.0)
+        .map(|(_, c)| c.clone())
+        .next()
+        .unwrap_or_else(|| nominal.clone());
+    let candidates = judged.len() + 1;
     Ok(RobustDesign {
         nominal,
-        robust: best.2,
+        robust,
         candidates,
         evaluations: candidates * study.samples,
     })

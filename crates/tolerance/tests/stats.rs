@@ -25,6 +25,9 @@ fn wilson_interval_matches_newcombes_table() {
     // All successes mirror none.
     let (a, b) = wilson(20, 20, Z95);
     assert!((a - (1.0 - 0.1611)).abs() < 5e-5 && b == 1.0);
+    // The ends are exact at none and all.
+    assert_eq!(wilson(0, 2000, Z95).0, 0.0);
+    assert_eq!(wilson(2000, 2000, Z95).1, 1.0);
 }
 
 #[test]

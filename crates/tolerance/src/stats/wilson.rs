@@ -16,8 +16,16 @@ pub fn wilson(successes: usize, n: usize, z: f64) -> (f64, f64) {
     let centre = p + z2 / (2.0 * n);
     let half = z * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt();
     let den = 1.0 + z2 / n;
-    (
-        ((centre - half) / den).max(0.0),
-        ((centre + half) / den).min(1.0),
-    )
+    // At 0 or n successes the end is exactly 0 or 1 (rounding would leave ~1e-19).
+    let lo = if k == 0.0 {
+        0.0
+    } else {
+        ((centre - half) / den).max(0.0)
+    };
+    let hi = if k == n {
+        1.0
+    } else {
+        ((centre + half) / den).min(1.0)
+    };
+    (lo, hi)
 }
