@@ -1,5 +1,8 @@
 //! The standard normal quantile Φ⁻¹(p), Wichura's algorithm AS 241 (PPND16, Applied
 //! Statistics 37(3), 477–484, 1988): rational approximations accurate to about 1e-16.
+//! The coefficients are written as published (more digits than an f64 holds) so they can
+//! be checked against the paper digit for digit.
+#![allow(clippy::excessive_precision)]
 
 /// Horner evaluation of c₀ + c₁ r + … + c₇ r⁷.
 fn poly(c: &[f64; 8], r: f64) -> f64 {
