@@ -112,6 +112,10 @@ fn samples_file_rows_are_the_parts() {
         line.contains("row 2") && line.contains("column 2"),
         "{line}"
     );
+    bad(
+        &with(&["--samples-file", good.to_str().unwrap(), "--tol", "km=5%"]),
+        "--tol",
+    );
     let unknown = dir.join("unknown.csv");
     std::fs::write(&unknown, "km,warp\n1,2\n").unwrap();
     let line = bad(

@@ -168,7 +168,13 @@ fn check_out_dir(path: &Path) -> Result<(), CliError> {
 impl ToleranceArgs {
     /// The study of these flags around `params`.
     fn study(&self, params: &Params) -> Result<Study, CliError> {
-        let mut s = if self.samples_file.is_some() && self.tol.tol.is_empty() {
+        if self.samples_file.is_some() && !self.tol.tol.is_empty() {
+            return Err(CliError::input(
+                "--tol",
+                "not with --samples-file (the file's rows are the parts)",
+            ));
+        }
+        let mut s = if self.samples_file.is_some() {
             let spec = self.tol.spec_um.ok_or_else(|| {
                 CliError::input(
                     "--spec-um",
