@@ -62,7 +62,13 @@ fn column<'py>(
         Kind::Float => {
             let v = values
                 .iter()
-                .map(|t| if t.is_empty() { Ok(f64::NAN) } else { t.parse().map_err(|_| bad(name, t)) })
+                .map(|t| {
+                    if t.is_empty() {
+                        Ok(f64::NAN)
+                    } else {
+                        t.parse().map_err(|_| bad(name, t))
+                    }
+                })
                 .collect::<PyResult<Vec<f64>>>()?;
             PyArray1::from_vec(py, v).into_any()
         }

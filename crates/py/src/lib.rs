@@ -1,16 +1,19 @@
 //! The native module `aeropad._native` of the Python package `aeropad` (PyO3): the
-//! Aeropad model's parameters, curve, point, design and design map, with the CLI's
-//! numbers and messages. The package's pure-Python parts (crates/py/python/aeropad)
+//! Aeropad model's parameters, curve, point, design, design map, tolerance studies and
+//! fits, with the CLI's numbers and messages. The package's pure-Python parts (crates/py/python/aeropad)
 //! re-export it and add the Dask front end.
 
 #![cfg(not(target_arch = "wasm32"))]
 
 pub mod columns;
 pub mod errors;
+pub mod fit;
 pub mod map;
 pub mod params;
 pub mod steady;
+pub mod tolerance;
 pub mod trace;
+pub mod transport;
 
 use pyo3::prelude::*;
 
@@ -31,6 +34,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InputError", py.get_type::<errors::InputError>())?;
     m.add("SolveError", py.get_type::<errors::SolveError>())?;
     m.add_class::<params::PyParams>()?;
+    m.add_class::<tolerance::PyStudy>()?;
     m.add_function(wrap_pyfunction!(params::keys, m)?)?;
     m.add_function(wrap_pyfunction!(steady::curve, m)?)?;
     m.add_function(wrap_pyfunction!(steady::point, m)?)?;
@@ -38,6 +42,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(map::map, m)?)?;
     m.add_function(wrap_pyfunction!(map::_map_rows, m)?)?;
     m.add_function(wrap_pyfunction!(map::_map_table, m)?)?;
+    m.add_function(wrap_pyfunction!(fit::_fit, m)?)?;
     m.add_function(wrap_pyfunction!(_panic, m)?)?;
     Ok(())
 }

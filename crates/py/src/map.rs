@@ -28,7 +28,10 @@ fn map_kind(name: &str) -> Kind {
 /// The map's grid after checking `cells` and `tol_um` as the CLI does.
 fn spec(cells: usize, tol_um: f64) -> PyResult<MapSpec> {
     if !(1..=MAX_CELLS).contains(&cells) {
-        return Err(input_error("--cells", format!("must be 1 … {MAX_CELLS} (got {cells})")));
+        return Err(input_error(
+            "--cells",
+            format!("must be 1 … {MAX_CELLS} (got {cells})"),
+        ));
     }
     positive("--tol-um", tol_um, |v| format!("must be > 0 µm (got {v})")).map_err(cli_error)?;
     Ok(MapSpec {
@@ -74,7 +77,10 @@ pub fn _map_rows(
 ) -> PyResult<Vec<String>> {
     let spec = spec(cells, tol_um)?;
     if let Some(k) = indices.iter().find(|&&k| k >= cells * cells) {
-        return Err(input_error("indices", format!("cell {k} is outside the {cells} × {cells} map")));
+        return Err(input_error(
+            "indices",
+            format!("cell {k} is outside the {cells} × {cells} map"),
+        ));
     }
     let p = params.inner;
     py.detach(|| {

@@ -71,7 +71,12 @@ fn value_text(k: &'static Key, value: &Bound<'_, PyAny>) -> PyResult<String> {
         Some(v) => Ok(format!("{v:e}")),
         None => Err(param_error(ParamError::NotANumber {
             key: k.key,
-            text: value.repr()?.extract::<String>()?.chars().take(40).collect(),
+            text: value
+                .repr()?
+                .extract::<String>()?
+                .chars()
+                .take(40)
+                .collect(),
         })),
     }
 }
@@ -200,7 +205,10 @@ impl PyParams {
     }
 
     /// Pickling (Dask ships parameters to workers): the exact SI values, table order.
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let rebuild = py.import("aeropad")?.getattr("_params_from_si")?;
         let si: Vec<f64> = KEYS.iter().map(|k| (k.get)(&self.inner)).collect();
         Ok((rebuild, PyTuple::new(py, [si])?))
@@ -211,7 +219,9 @@ impl PyParams {
     fn _from_si(si: Vec<f64>) -> PyResult<Self> {
         let mut inner = Params::default();
         if si.len() != KEYS.len() {
-            return Err(pyo3::exceptions::PyValueError::new_err("one SI value per key"));
+            return Err(pyo3::exceptions::PyValueError::new_err(
+                "one SI value per key",
+            ));
         }
         for (k, v) in KEYS.iter().zip(si) {
             (k.set)(&mut inner, v);
@@ -248,7 +258,11 @@ pub fn keys(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
             d.set_item("slider", k.slider)?;
             d.set_item("step", k.step)?;
             d.set_item("integer", k.integer)?;
-            let group = if k.group == Group::Main { "main" } else { "advanced" };
+            let group = if k.group == Group::Main {
+                "main"
+            } else {
+                "advanced"
+            };
             d.set_item("group", group)?;
             Ok(d)
         })

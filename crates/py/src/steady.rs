@@ -6,6 +6,7 @@
 use crate::columns::{csv_columns, json_value, Kind};
 use crate::errors::{cli_error, input_error};
 use crate::params::PyParams;
+use crate::tolerance::{tol_flags, widths};
 use aeropad_cli::args::ParamFlags;
 use aeropad_cli::cmd::curve::{CurveArgs, Method};
 use aeropad_cli::cmd::design::DesignArgs;
@@ -65,7 +66,12 @@ pub fn curve<'py>(
     let method = match method {
         "fast" => Method::Fast,
         "paper" => Method::Paper,
-        m => return Err(input_error("--method", format!("`{m}` is not a method: use fast or paper"))),
+        m => {
+            return Err(input_error(
+                "--method",
+                format!("`{m}` is not a method: use fast or paper"),
+            ))
+        }
     };
     let film = parse_film(film).map_err(|rule| input_error("--film", rule))?;
     let args = CurveArgs {
@@ -110,19 +116,34 @@ pub fn point<'py>(py: Python<'py>, params: &PyParams, load: f64) -> PyResult<Bou
 /// flow_nl_min_at_min, flow_nl_min_at_max, meets_tolerance (spread ≤ `tol_um` [µm]),
 /// load_min_n, load_max_n, tol_um and curves (traced by the search). The k_m and x_n of
 /// `params` do not matter; its other keys set the pad and valve.
+///
+/// `robust=True` (as `--robust`) also maximises the yield of built parts: `tol` (key →
+/// half-width, as in `aeropad.tolerance`), `spec_um`, `samples` parts per candidate,
+/// `seed` and `dist`; the dict then holds the nominal and the robust design side by side.
 #[pyfunction]
-#[pyo3(signature = (params, load_min, load_max, *, tol_um = 0.2))]
+#[pyo3(signature = (params, load_min, load_max, *, tol_um = 0.2, robust = false, tol = None, spec_um = None, samples = 400, seed = 1, dist = "uniform"))]
+#[allow(clippy::too_many_arguments)]
 pub fn design<'py>(
     py: Python<'py>,
     params: &PyParams,
     load_min: f64,
     load_max: f64,
     tol_um: f64,
+    robust: bool,
+    tol: Option<&Bound<'py, PyDict>>,
+    spec_um: Option<f64>,
+    samples: usize,
+    seed: u64,
+    dist: &str,
 ) -> PyResult<Bound<'py, PyAny>> {
+    let tols = tol_flags(&widths(tol)?, dist, seed, spec_um).map_err(cli_error)?;
     let args = DesignArgs {
         load_min,
         load_max,
         tol_um,
+        robust,
+        samples,
+        tols,
         params: ParamFlags::default(),
     };
     let p = params.inner;
