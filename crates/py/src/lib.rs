@@ -33,6 +33,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ParamError", py.get_type::<errors::ParamError>())?;
     m.add("InputError", py.get_type::<errors::InputError>())?;
     m.add("SolveError", py.get_type::<errors::SolveError>())?;
+    m.add("_PAGE_VIEW_KEYS", params::PAGE_VIEW_KEYS.to_vec())?;
     m.add_class::<params::PyParams>()?;
     m.add_class::<tolerance::PyStudy>()?;
     m.add_function(wrap_pyfunction!(params::keys, m)?)?;
