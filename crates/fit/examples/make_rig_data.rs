@@ -63,7 +63,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let sets = [
         Set { file: "rig_gap_flow.csv", truth: rig_truth(), with_flow: true, stable_only: false, seed: 11 },
         Set { file: "rig_gap_only.csv", truth: rig_truth(), with_flow: false, stable_only: false, seed: 12 },
-        Set { file: "rig_folded.csv", truth: folded_truth(), with_flow: true, stable_only: true, seed: 13 },
+        Set { file: "rig_folded.csv", truth: folded_truth(), with_flow: true, stable_only: false, seed: 13 },
     ];
     for set in &sets {
         write(&dir, set)?;

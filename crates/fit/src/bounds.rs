@@ -38,6 +38,13 @@ impl Bound {
         Bound { key, log, lo, hi }
     }
 
+    /// Fraction of the mapped range at the ends of the key's slider range (the
+    /// plausible designs, where the starts are spread).
+    pub fn slider_fractions(&self) -> (f64, f64) {
+        let (a, b) = self.key.slider;
+        (self.fraction(a), self.fraction(b))
+    }
+
     /// Whether the map is in ln θ.
     pub fn is_log(&self) -> bool {
         self.log
@@ -81,7 +88,7 @@ mod tests {
     fn maps_round_trip_and_stay_inside_the_range() {
         for name in ["km", "xn", "xbp", "dm"] {
             let b = Bound::of(key(name).unwrap());
-            for theta in [b.key.min * 1.001 + 1e-3, b.key.default_display()] {
+            for theta in [b.key.min + 1e-3 * (b.key.max - b.key.min), b.key.default_display()] {
                 let back = b.theta(b.z(theta));
                 assert!((back - theta).abs() <= 1e-9 * theta.abs().max(1.0), "{name} {theta} {back}");
             }

@@ -25,7 +25,8 @@ pub struct Fitter {
 impl Fitter {
     /// Check the request and prepare the starts: the first is the given parameters'
     /// values of the fitted keys (clamped into range), the others a seeded Halton
-    /// sequence over the keys' mapped ranges ([`crate::starts`]).
+    /// sequence over the keys' slider ranges, mapped as the bounds are
+    /// ([`crate::starts`]); the search itself is bounded by the allowed ranges.
     pub fn new(params: &Params, data: &Measurements, spec: &FitSpec) -> Result<Fitter, FitError> {
         params.validate()?;
         let p = spec.keys.len();
@@ -51,7 +52,11 @@ impl Fitter {
             .collect();
         let mut starts = vec![given];
         for f in halton_fractions(spec.starts - 1, p, spec.seed) {
-            starts.push(bounds.iter().zip(&f).map(|(b, &t)| b.at_fraction(t)).collect());
+            let at = |(b, &t): (&Bound, &f64)| {
+                let (lo, hi) = b.slider_fractions();
+                b.at_fraction(lo + (hi - lo) * t)
+            };
+            starts.push(bounds.iter().zip(&f).map(at).collect());
         }
         Ok(Fitter {
             problem: Problem::new(*params, bounds, data.clone()),

@@ -18,24 +18,51 @@ pub struct Sampling {
     pub stable_only: bool,
 }
 
-/// `sampling.count` equilibria of `params`, evenly spaced by index along the part of
-/// the traced curve inside the gap range (ordered by P1).
+/// Equilibria of `params` inside the gap range at `sampling.count` evenly spaced target
+/// loads: for each target, on every stretch of eligible curve points (a branch) whose
+/// loads span it, the unused point of nearest load. An unfolded curve gives one point
+/// per target; a folded one also both stable branches where they share loads, as a
+/// rig sweeping the load up and down measures them. Ordered by P1.
 pub fn sample_curve(params: &Params, sampling: &Sampling) -> Result<Vec<CurvePoint>, SolveError> {
     let curve = solve_curve(params, &CurveOptions::default())?;
     let (lo, hi) = sampling.h_range;
-    let eligible: Vec<CurvePoint> = curve
-        .points
-        .into_iter()
-        .filter(|p| p.h >= lo && p.h <= hi && !p.fold)
-        .filter(|p| !sampling.stable_only || p.stiffness > 0.0)
-        .collect();
-    let n = sampling.count.min(eligible.len());
-    if n < 2 {
-        return Ok(eligible);
+    let eligible = |p: &CurvePoint| {
+        p.h >= lo && p.h <= hi && !p.fold && (!sampling.stable_only || p.stiffness > 0.0)
+    };
+    // Branches: maximal runs of consecutive eligible points.
+    let mut runs: Vec<Vec<CurvePoint>> = vec![Vec::new()];
+    for p in &curve.points {
+        if eligible(p) {
+            runs.last_mut().expect("a run").push(*p);
+        } else if !runs.last().expect("a run").is_empty() {
+            runs.push(Vec::new());
+        }
     }
-    Ok((0..n)
-        .map(|i| eligible[i * (eligible.len() - 1) / (n - 1)])
-        .collect())
+    runs.retain(|r| r.len() >= 2);
+    let all = runs.iter().flatten();
+    let (f0, f1) = all.fold((f64::INFINITY, 0f64), |(a, b), p| (a.min(p.load), b.max(p.load)));
+    let n = sampling.count.max(2);
+    let mut picked: Vec<CurvePoint> = Vec::new();
+    for i in 0..n {
+        let target = f0 + (f1 - f0) * i as f64 / (n - 1) as f64;
+        for run in &runs {
+            let (a, b) = run.iter().fold((f64::INFINITY, 0f64), |(a, b), p| {
+                (a.min(p.load), b.max(p.load))
+            });
+            if target < a || target > b {
+                continue;
+            }
+            let near = run
+                .iter()
+                .filter(|p| !picked.contains(p))
+                .min_by(|p, q| (p.load - target).abs().total_cmp(&(q.load - target).abs()));
+            if let Some(p) = near {
+                picked.push(*p);
+            }
+        }
+    }
+    picked.sort_by(|a, b| a.p1.total_cmp(&b.p1));
+    Ok(picked)
 }
 
 /// Measurements of `points` (exact loads): the gap, and the flow if `with_flow`, each
@@ -115,7 +142,8 @@ pub fn rig_truth() -> Params {
 
 /// The parameters behind the folded-curve data set (`tests/data/rig_folded.csv`): the
 /// defaults (k_m = 1.8e5 N/m, x_n = −20 µm, x_bp = 12 µm), whose curve folds into an S:
-/// at some loads two stable gaps.
+/// past point B the gap rises with the load (negative stiffness) up to a fold (infinite
+/// stiffness), where it turns and falls again.
 pub fn folded_truth() -> Params {
     Params::default()
 }

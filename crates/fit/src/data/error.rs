@@ -66,7 +66,7 @@ pub enum DataError {
         /// The field (truncated).
         text: String,
     },
-    /// A gap ≤ 0, or a negative load, flow or pressure, or an uncertainty ≤ 0.
+    /// A gap ≤ 0, a negative load or pressure, or an uncertainty ≤ 0.
     #[error("row {row} (line {line}), column `{column}`: {value} {rule}")]
     OutOfRange {
         /// Data row, 1-based.

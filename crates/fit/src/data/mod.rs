@@ -34,9 +34,11 @@ impl Quantity {
     /// Every predicted quantity, in the order a report lists them.
     pub const ALL: [Quantity; 4] = [Quantity::Gap, Quantity::Flow, Quantity::P1, Quantity::X];
 
-    /// Whether a measured value must be ≥ 0 (a gap must even be > 0).
+    /// Whether a measured value must be ≥ 0: an absolute pressure (the gap must even
+    /// be > 0). A measured flow near zero may read slightly negative (a meter's offset
+    /// or noise) and x is a signed position, so those are not checked.
     pub fn non_negative(self) -> bool {
-        !matches!(self, Quantity::X)
+        matches!(self, Quantity::P1)
     }
 }
 

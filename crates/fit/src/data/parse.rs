@@ -233,7 +233,7 @@ impl Cell {
                 Err(self.out_of_range(def.0, v, "is not positive: a gap must be > 0"))
             }
             Some(q) if q.non_negative() && v < 0.0 => {
-                Err(self.out_of_range(def.0, v, "is negative: this quantity must be ≥ 0"))
+                Err(self.out_of_range(def.0, v, "is negative: an absolute pressure must be ≥ 0"))
             }
             _ => Ok(v),
         }
