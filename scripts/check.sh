@@ -2,7 +2,7 @@
 # The one check script: what CI runs (.ci/run) and what the README's test command is.
 # Installs what is missing (scripts/setup.sh --browser, idempotent), then:
 # fmt, clippy -D warnings (native and wasm32), native tests, the wasm build of the
-# model, wasm-bindgen tests of the worker in headless Chromium, the Trunk release
+# model, the Python package's tests (scripts/python.sh), wasm-bindgen tests of the worker in headless Chromium, the Trunk release
 # build, and the Playwright end-to-end tests against dist/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,6 +33,9 @@ cargo build -p aeropad-model --target wasm32-unknown-unknown
 step "script tests (node --test scripts/offline/; python3 -m unittest: scripts/tests/)"
 node --test scripts/offline/
 python3 -m unittest discover -s scripts/tests
+
+step "python: the aeropad package (maturin build, pytest against the CLI, Dask LocalCluster)"
+bash scripts/python.sh
 
 step "browser tests: trunk build (when stale), postbuild (offline file, sw.js), worker wasm tests, Playwright e2e"
 bash scripts/e2e.sh

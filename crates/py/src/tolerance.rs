@@ -218,9 +218,10 @@ impl PyStudy {
         result_dict(py, study, &done.report, &done.results)
     }
 
+    /// Pickling (Dask ships the study to workers): its constructor's arguments.
     fn __reduce__<'py>(
         slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>, Bound<'py, PyDict>)> {
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let py = slf.py();
         let a = &slf.get().args;
         let kwargs = PyDict::new(py);
@@ -238,10 +239,7 @@ impl PyStudy {
         }
         let rebuild = py.import("aeropad")?.getattr("_study_from_args")?;
         let params = Bound::new(py, a.params.clone())?;
-        Ok((
-            rebuild,
-            PyTuple::new(py, [params.into_any(), tol.into_any()])?,
-            kwargs,
-        ))
+        let args = [params.into_any(), tol.into_any(), kwargs.into_any()];
+        Ok((rebuild, PyTuple::new(py, args)?))
     }
 }

@@ -92,8 +92,9 @@ def test_a_rust_panic_is_a_python_exception_and_the_interpreter_goes_on():
         "    aeropad._native._panic('model invariant broken')\n"
         "except BaseException as e:\n"
         "    print(type(e).__name__, e)\n"
-        "print(aeropad.point(aeropad.Params(), 150)['zone'])\n"
+        "print(aeropad.point(aeropad.Params(), 150)['load_n'])\n"
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    assert r.stdout.splitlines() == ["PanicException model invariant broken", "regulation"]
+    assert r.stdout.splitlines()[0] == "PanicException model invariant broken"
+    assert float(r.stdout.splitlines()[1]) == pytest.approx(150)

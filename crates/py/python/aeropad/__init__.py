@@ -60,7 +60,7 @@ def _params_from_si(si):
     return Params._from_si(si)
 
 
-def _study_from_args(params, tol, **kwargs):
+def _study_from_args(params, tol, kwargs):
     """Rebuild a pickled ``Study`` from its constructor's arguments."""
     return Study(params, tol, **kwargs)
 

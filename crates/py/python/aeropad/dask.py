@@ -42,7 +42,7 @@ def _client(client):
     from distributed import Client, LocalCluster
 
     if client is None:
-        with LocalCluster(processes=False, dashboard_address=None) as cluster:
+        with LocalCluster(processes=False, dashboard_address=":0") as cluster:
             with Client(cluster) as c:
                 yield c
     elif isinstance(client, str):
@@ -99,7 +99,7 @@ def tolerance(
     )
     with _client(client) as c:
         ranges = _ranges(study.total, chunks or 4 * _threads(c))
-        [remote] = c.scatter([study], broadcast=True)
+        [remote] = c.scatter([study], broadcast=True, hash=False)
         futures = [c.submit(_evaluate, remote, a, b, pure=False) for a, b in ranges]
         parts = c.gather(futures)
     return study.summarise(parts)
