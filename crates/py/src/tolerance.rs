@@ -192,15 +192,19 @@ impl PyStudy {
         Ok(PyArray1::from_vec(py, flat))
     }
 
-    /// The result (report and per-part arrays) from the arrays of `evaluate`, any order.
+    /// The result (report and per-part arrays) from the arrays of `evaluate`, any order
+    /// (arrays that crossed a process boundary may arrive unaligned: copied then).
     fn summarise<'py>(
         &self,
         py: Python<'py>,
-        chunks: Vec<PyReadonlyArray1<'py, f64>>,
+        chunks: Vec<Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let require = py.import("numpy")?.getattr("require")?;
         let mut results = Vec::new();
-        for c in &chunks {
-            results.extend(decode(c.as_slice()?).map_err(|e| input_error("chunks", e))?);
+        for c in chunks {
+            let array = require.call1((c, "float64", ["C", "A"]))?;
+            let array: PyReadonlyArray1<'py, f64> = array.extract()?;
+            results.extend(decode(array.as_slice()?).map_err(|e| input_error("chunks", e))?);
         }
         let study = &self.study;
         let report = py

@@ -73,3 +73,19 @@ def test_without_a_client_a_local_cluster_runs_the_study():
     p = aeropad.Params()
     kw = dict(STUDY, samples=8, sobol=False)
     same(aeropad.dask.tolerance(p, {"km": "5%"}, **kw), aeropad.tolerance(p, {"km": "5%"}, **kw))
+
+
+def test_worker_processes_give_the_local_result():
+    """Across processes the study and the results travel pickled (and the result
+    arrays may arrive unaligned): still the local result."""
+    p = aeropad.Params()
+    kw = dict(STUDY, samples=20)
+    tol = {"km": "5%", "xn": 1}
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0"
+    ) as cluster, distributed.Client(cluster) as c:
+        same(aeropad.dask.tolerance(p, tol, client=c, chunks=6, **kw), aeropad.tolerance(p, tol, **kw))
+        local = aeropad.map(p, cells=3)
+        split = aeropad.dask.map(p, cells=3, client=c)
+    for k in local:
+        assert np.array_equal(split[k], local[k], equal_nan=local[k].dtype.kind == "f"), k
