@@ -71,17 +71,11 @@ pub fn param_errors(errors: &[ModelParamError], total: usize) -> PyErr {
 
 /// The Python exception of a CLI error, with the CLI's one-line message.
 pub fn cli_error(e: CliError) -> PyErr {
+    let message = e.one_line();
     match e {
-        CliError::Param(p) => param_error(p),
-        CliError::Solve(ModelSolveError::Param(p)) => param_error(p),
-        e @ CliError::Input { .. } => {
-            let CliError::Input { flag, .. } = &e else {
-                unreachable!("matched above")
-            };
-            let flag = flag.to_string();
-            with_key::<InputError>(e.one_line(), Some(flag))
-        }
-        e => with_key::<SolveError>(e.one_line(), None),
+        CliError::Param(p) | CliError::Solve(ModelSolveError::Param(p)) => param_error(p),
+        CliError::Input { flag, .. } => with_key::<InputError>(message, Some(flag.to_string())),
+        _ => with_key::<SolveError>(message, None),
     }
 }
 
