@@ -2,9 +2,10 @@
 # The one check script: what CI runs (.ci/run) and what the README's test command is.
 # Installs what is missing (scripts/setup.sh --browser, idempotent), then:
 # fmt, clippy -D warnings (native and wasm32), native tests, the wasm build of the
-# model, wasm-bindgen tests of the worker in headless Chromium, the Trunk release
-# build, the Playwright end-to-end tests against dist/, and the cross-engine checks
-# (Chromium, Firefox ESR, WebKitGTK: scripts/engines.sh).
+# model, the Python package's tests (scripts/python.sh), wasm-bindgen tests of the
+# worker in headless Chromium, the Trunk release build, the Playwright end-to-end tests
+# against dist/, and the cross-engine checks (Chromium, Firefox ESR, WebKitGTK:
+# scripts/engines.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh --browser
@@ -37,6 +38,9 @@ cargo build -p aeropad-model --target wasm32-unknown-unknown
 step "script tests (node --test scripts/offline/; python3 -m unittest: scripts/tests/)"
 node --test scripts/offline/
 python3 -m unittest discover -s scripts/tests
+
+step "python: the aeropad package (maturin build, pytest against the CLI, Dask LocalCluster)"
+bash scripts/python.sh
 
 step "browser tests: trunk build (when stale), postbuild (offline file, sw.js), worker wasm tests, Playwright e2e"
 bash scripts/e2e.sh
