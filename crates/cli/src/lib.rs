@@ -59,6 +59,8 @@ pub enum Command {
     Dynstiff(cmd::dynstiff::DynstiffArgs),
     /// The 2-D Reynolds film at one (P1, h): load, flow, orifice pressures, L, as JSON (--grid: the field as CSV)
     Field(cmd::field::FieldArgs),
+    /// Fit model parameters to measured loads and gaps (CSV), as JSON with 95 % intervals
+    Fit(cmd::fit::FitArgs),
 }
 
 impl Command {
@@ -78,6 +80,7 @@ impl Command {
             Command::Stability(a) => a.run(&a.params.resolve()?, out),
             Command::Dynstiff(a) => a.run(&a.params.resolve()?, out),
             Command::Field(a) => a.run(&a.params.resolve()?, out),
+            Command::Fit(a) => a.run(&a.params.resolve()?, out),
         }
     }
 }

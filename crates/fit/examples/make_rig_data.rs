@@ -61,9 +61,27 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data");
     std::fs::create_dir_all(&dir)?;
     let sets = [
-        Set { file: "rig_gap_flow.csv", truth: rig_truth(), with_flow: true, stable_only: false, seed: 11 },
-        Set { file: "rig_gap_only.csv", truth: rig_truth(), with_flow: false, stable_only: false, seed: 12 },
-        Set { file: "rig_folded.csv", truth: folded_truth(), with_flow: true, stable_only: false, seed: 13 },
+        Set {
+            file: "rig_gap_flow.csv",
+            truth: rig_truth(),
+            with_flow: true,
+            stable_only: false,
+            seed: 11,
+        },
+        Set {
+            file: "rig_gap_only.csv",
+            truth: rig_truth(),
+            with_flow: false,
+            stable_only: false,
+            seed: 12,
+        },
+        Set {
+            file: "rig_folded.csv",
+            truth: folded_truth(),
+            with_flow: true,
+            stable_only: false,
+            seed: 13,
+        },
     ];
     for set in &sets {
         write(&dir, set)?;

@@ -62,7 +62,11 @@ impl Bound {
 
     /// Fraction of the mapped range of display value `theta` (clamped into (0, 1)).
     pub fn fraction(&self, theta: f64) -> f64 {
-        let m = if self.log { theta.max(1e-300).ln() } else { theta };
+        let m = if self.log {
+            theta.max(1e-300).ln()
+        } else {
+            theta
+        };
         ((m - self.lo) / (self.hi - self.lo)).clamp(1e-12, 1.0 - 1e-12)
     }
 
@@ -88,9 +92,15 @@ mod tests {
     fn maps_round_trip_and_stay_inside_the_range() {
         for name in ["km", "xn", "xbp", "dm"] {
             let b = Bound::of(key(name).unwrap());
-            for theta in [b.key.min + 1e-3 * (b.key.max - b.key.min), b.key.default_display()] {
+            for theta in [
+                b.key.min + 1e-3 * (b.key.max - b.key.min),
+                b.key.default_display(),
+            ] {
                 let back = b.theta(b.z(theta));
-                assert!((back - theta).abs() <= 1e-9 * theta.abs().max(1.0), "{name} {theta} {back}");
+                assert!(
+                    (back - theta).abs() <= 1e-9 * theta.abs().max(1.0),
+                    "{name} {theta} {back}"
+                );
             }
             for z in [-800.0, -30.0, 0.0, 30.0, 800.0] {
                 let t = b.theta(z);

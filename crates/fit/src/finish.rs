@@ -6,7 +6,7 @@ use crate::fitter::Fitter;
 use crate::lm::{run, RunEnd};
 use crate::predict::value_of;
 use crate::problem::{Problem, PENALTY};
-use crate::report::{FitReport, FittedValue, Fitted, PerColumn, RowFit};
+use crate::report::{FitReport, Fitted, FittedValue, PerColumn, RowFit};
 use crate::spec::FitError;
 use crate::stats::{t95, uncertainty};
 use nalgebra::DMatrix;
@@ -72,7 +72,11 @@ fn estimate_noise(problem: &mut Problem, z: &[f64]) -> Vec<&'static str> {
     let Some(raw) = problem.raw_residuals(&ev) else {
         return Vec::new();
     };
-    let (n, ns, p) = (problem.data.len(), problem.data.series.len(), problem.dims());
+    let (n, ns, p) = (
+        problem.data.len(),
+        problem.data.series.len(),
+        problem.dims(),
+    );
     let dof = n as f64 - p as f64 / ns as f64;
     let mut estimated = Vec::new();
     for s in 0..ns {
@@ -105,7 +109,9 @@ fn assess(problem: &Problem, end: &RunEnd, estimated: Vec<&'static str>) -> FitR
             .enumerate()
             .map(|(k, b)| {
                 let se = unc.covariance.as_ref().map(|c| c[(k, k)].sqrt());
-                let ci95 = se.zip(t).map(|(se, t)| [theta[k] - t * se, theta[k] + t * se]);
+                let ci95 = se
+                    .zip(t)
+                    .map(|(se, t)| [theta[k] - t * se, theta[k] + t * se]);
                 FittedValue {
                     key: b.key.key,
                     value: theta[k],
@@ -120,7 +126,11 @@ fn assess(problem: &Problem, end: &RunEnd, estimated: Vec<&'static str>) -> FitR
     let (rows, residual_rms) = row_fits(problem, &ev);
     FitReport {
         explanation: explanation(&keys, &unc),
-        confounded: unc.confounded.iter().map(|&(a, b)| [keys[a], keys[b]]).collect(),
+        confounded: unc
+            .confounded
+            .iter()
+            .map(|&(a, b)| [keys[a], keys[b]])
+            .collect(),
         identifiable: !unc.singular && unc.confounded.is_empty(),
         correlation: unc.correlation.clone(),
         fitted,

@@ -90,8 +90,8 @@ pub fn run(problem: &Problem, z0: &[f64]) -> RunEnd {
     let (end, report) = LevenbergMarquardt::new()
         .with_patience(PATIENCE)
         .minimize(start);
-    let converged = report.termination.was_successful()
-        && end.r.iter().all(|&r| r != crate::problem::PENALTY);
+    let converged =
+        report.termination.was_successful() && end.r.iter().all(|&r| r != crate::problem::PENALTY);
     RunEnd {
         z: end.z.as_slice().to_vec(),
         ssr: end.r.norm_squared(),

@@ -89,7 +89,11 @@ impl Problem {
 
     /// Display values of unbounded coordinates `z`.
     pub fn theta_of(&self, z: &[f64]) -> Vec<f64> {
-        self.bounds.iter().zip(z).map(|(b, &z)| b.theta(z)).collect()
+        self.bounds
+            .iter()
+            .zip(z)
+            .map(|(b, &z)| b.theta(z))
+            .collect()
     }
 
     /// Trace the curve of `theta` and predict every row.

@@ -66,9 +66,7 @@ pub fn uncertainty(j: &DMatrix<f64>, s2: f64) -> Uncertainty {
         let v = eig.eigenvectors.column(k);
         inv_scaled += (v * v.transpose()) / eig.eigenvalues[k];
     }
-    let cov = DMatrix::from_fn(p, p, |a, b| {
-        s2 * inv_scaled[(a, b)] / (norms[a] * norms[b])
-    });
+    let cov = DMatrix::from_fn(p, p, |a, b| s2 * inv_scaled[(a, b)] / (norms[a] * norms[b]));
     let correlation = correlations(&inv_scaled);
     let mut confounded = Vec::new();
     for a in 0..p {
@@ -144,9 +142,11 @@ mod tests {
     #[test]
     fn proportional_columns_are_singular_and_confounded() {
         // The second parameter acts as −2 × the first (like ln d_m against ln k_m).
-        let j = DMatrix::from_row_slice(4, 3, &[
-            1., -2., 0.5, 2., -4., 0.1, 3., -6., -0.3, 4., -8., 0.9,
-        ]);
+        let j = DMatrix::from_row_slice(
+            4,
+            3,
+            &[1., -2., 0.5, 2., -4., 0.1, 3., -6., -0.3, 4., -8., 0.9],
+        );
         let u = uncertainty(&j, 1.0);
         assert!(u.singular && u.covariance.is_none());
         assert_eq!(u.confounded, vec![(0, 1)]);

@@ -40,7 +40,9 @@ pub fn sample_curve(params: &Params, sampling: &Sampling) -> Result<Vec<CurvePoi
     }
     runs.retain(|r| r.len() >= 2);
     let all = runs.iter().flatten();
-    let (f0, f1) = all.fold((f64::INFINITY, 0f64), |(a, b), p| (a.min(p.load), b.max(p.load)));
+    let (f0, f1) = all.fold((f64::INFINITY, 0f64), |(a, b), p| {
+        (a.min(p.load), b.max(p.load))
+    });
     let n = sampling.count.max(2);
     let mut picked: Vec<CurvePoint> = Vec::new();
     for i in 0..n {

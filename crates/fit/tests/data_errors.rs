@@ -16,7 +16,10 @@ fn comments_blank_lines_and_optional_columns_read() {
     let d = parse_measurements(text).unwrap();
     assert_eq!(d.load, [100.0, 200.0]);
     let q: Vec<Quantity> = d.series.iter().map(|s| s.quantity).collect();
-    assert_eq!(q, [Quantity::Gap, Quantity::Flow, Quantity::P1, Quantity::X]);
+    assert_eq!(
+        q,
+        [Quantity::Gap, Quantity::Flow, Quantity::P1, Quantity::X]
+    );
     let gap = d.series_of(Quantity::Gap).unwrap();
     assert_eq!(gap.values, [12.5, 8.0]);
     assert_eq!(gap.sd.as_deref(), Some(&[0.1, 0.2][..]));
@@ -40,10 +43,17 @@ fn a_value_that_is_not_a_number_names_row_and_column() {
     let e = refused("load_n,h_um\n100,12\n# note\n150,abc\n");
     assert_eq!((e.row(), e.column()), (Some(2), Some("h_um")));
     let msg = e.to_string();
-    assert!(msg.contains("row 2") && msg.contains("`h_um`") && msg.contains("abc"), "{msg}");
+    assert!(
+        msg.contains("row 2") && msg.contains("`h_um`") && msg.contains("abc"),
+        "{msg}"
+    );
     for bad in ["NaN", "inf", "0x10", "1e400", ""] {
         let e = refused(&format!("load_n,h_um\n{bad},12\n"));
-        assert_eq!((e.row(), e.column()), (Some(1), Some("load_n")), "{bad}: {e}");
+        assert_eq!(
+            (e.row(), e.column()),
+            (Some(1), Some("load_n")),
+            "{bad}: {e}"
+        );
     }
 }
 
@@ -72,7 +82,10 @@ fn a_missing_required_column_is_named() {
         DataError::MissingColumn { column: "load_n" }
     );
     let e = refused("load_n,h_um,p1_pa,p1_mpa\n1,2,3,4\n");
-    assert!(e.to_string().contains("p1_mpa") && e.to_string().contains("p1_pa"), "{e}");
+    assert!(
+        e.to_string().contains("p1_mpa") && e.to_string().contains("p1_pa"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -100,10 +113,19 @@ fn empty_binary_and_oversized_files_are_refused() {
 #[test]
 fn unknown_repeated_or_whole_number_keys_are_refused() {
     let e = parse_keys("km,bogus").unwrap_err();
-    assert!(matches!(&e, FitError::UnknownKey { key, .. } if key == "bogus"), "{e}");
+    assert!(
+        matches!(&e, FitError::UnknownKey { key, .. } if key == "bogus"),
+        "{e}"
+    );
     assert!(e.to_string().contains("`bogus`"));
-    assert_eq!(parse_keys("km,km").unwrap_err(), FitError::RepeatedKey { key: "km" });
-    assert_eq!(parse_keys("n").unwrap_err(), FitError::NotContinuous { key: "n" });
+    assert_eq!(
+        parse_keys("km,km").unwrap_err(),
+        FitError::RepeatedKey { key: "km" }
+    );
+    assert_eq!(
+        parse_keys("n").unwrap_err(),
+        FitError::NotContinuous { key: "n" }
+    );
     assert_eq!(parse_keys("km,,xn").unwrap_err(), FitError::EmptyKey);
     assert_eq!(parse_keys(" km , xn ").unwrap().len(), 2);
 }

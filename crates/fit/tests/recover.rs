@@ -53,7 +53,10 @@ fn rig_data_fit_recovers_the_truth_within_its_intervals() {
         r.starts, r.starts_at_best, r.starts_elsewhere, r.starts_failed
     );
     for o in &r.start_outcomes {
-        println!("  start {:?} → {:?} ssr {:.9} converged {} evals {}", o.start, o.end, o.ssr, o.converged, o.evaluations);
+        println!(
+            "  start {:?} → {:?} ssr {:.9} converged {} evals {}",
+            o.start, o.end, o.ssr, o.converged, o.evaluations
+        );
     }
     println!("correlation {:?}", r.correlation);
     assert!(table(&r, &rig_truth()).iter().all(|&inside| inside));
@@ -62,14 +65,29 @@ fn rig_data_fit_recovers_the_truth_within_its_intervals() {
     // so it is uncorrelated with k_m and x_n; those two trade off against each other
     // over the regulation zone (its x(P1) line is extrapolated to P1 = Pa for x_n).
     let corr = |a: usize, b: usize| r.correlation[a][b].unwrap();
-    assert!(corr(0, 2).abs() < 0.1 && corr(1, 2).abs() < 0.1, "{:?}", r.correlation);
+    assert!(
+        corr(0, 2).abs() < 0.1 && corr(1, 2).abs() < 0.1,
+        "{:?}",
+        r.correlation
+    );
     assert!(corr(0, 1) > 0.5, "{:?}", r.correlation);
-    assert_eq!(r.identifiable, corr(0, 1).abs() <= 0.99, "{:?}", r.correlation);
+    assert_eq!(
+        r.identifiable,
+        corr(0, 1).abs() <= 0.99,
+        "{:?}",
+        r.correlation
+    );
     // The noise estimates are near the generator's standard deviations.
     let sd_h = r.noise.get("h_um").unwrap();
-    assert!((0.5 * RIG_SD_H_UM..2.0 * RIG_SD_H_UM).contains(&sd_h), "{sd_h}");
+    assert!(
+        (0.5 * RIG_SD_H_UM..2.0 * RIG_SD_H_UM).contains(&sd_h),
+        "{sd_h}"
+    );
     let sd_q = r.noise.get("flow_nl_min").unwrap();
-    assert!((0.5 * RIG_SD_FLOW..2.0 * RIG_SD_FLOW).contains(&sd_q), "{sd_q}");
+    assert!(
+        (0.5 * RIG_SD_FLOW..2.0 * RIG_SD_FLOW).contains(&sd_q),
+        "{sd_q}"
+    );
 }
 
 #[test]
@@ -81,7 +99,10 @@ fn gap_and_load_only_data_reports_where_its_starts_ended() {
         r.starts, r.starts_at_best, r.starts_elsewhere, r.starts_failed
     );
     for o in &r.start_outcomes {
-        println!("  start {:?} → {:?} ssr {:.6} converged {}", o.start, o.end, o.ssr, o.converged);
+        println!(
+            "  start {:?} → {:?} ssr {:.6} converged {}",
+            o.start, o.end, o.ssr, o.converged
+        );
     }
     table(&r, &rig_truth());
     assert_eq!(r.starts, 8);
@@ -94,7 +115,10 @@ fn folded_curve_data_is_fitted_through_its_fold() {
     let data = rig("rig_folded.csv");
     // The data cross the S-bend: somewhere the gap rises with the load.
     let h = &data.series_of(Quantity::Gap).unwrap().values;
-    assert!(h.windows(2).any(|w| w[1] > w[0] + 3.0 * RIG_SD_H_UM), "{h:?}");
+    assert!(
+        h.windows(2).any(|w| w[1] > w[0] + 3.0 * RIG_SD_H_UM),
+        "{h:?}"
+    );
     let spec = FitSpec::parse("km,xn,xbp").unwrap();
     let start = Params {
         km: 2.2e5,
@@ -151,7 +175,10 @@ fn noisy(seed: u64) -> Measurements {
     let truth = rig_truth();
     let points = sample_curve(&truth, &rig_sampling(false)).unwrap();
     let mut rng = StdRng::seed_from_u64(seed);
-    let (h, q) = (Normal::new(0.0, RIG_SD_H_UM).unwrap(), Normal::new(0.0, RIG_SD_FLOW).unwrap());
+    let (h, q) = (
+        Normal::new(0.0, RIG_SD_H_UM).unwrap(),
+        Normal::new(0.0, RIG_SD_FLOW).unwrap(),
+    );
     measurements(&truth, &points, true, |k| match k {
         Quantity::Gap => h.sample(&mut rng),
         _ => q.sample(&mut rng),

@@ -6,6 +6,7 @@ pub mod curve;
 pub mod design;
 pub mod dynstiff;
 pub mod field;
+pub mod fit;
 pub mod keys;
 pub mod map;
 pub mod partials;

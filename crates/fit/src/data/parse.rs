@@ -179,7 +179,13 @@ fn layout(header: &[String]) -> Result<Layout, DataError> {
         .iter()
         .zip(&used)
         .filter(|(_, &u)| !u)
-        .map(|(h, _)| if h.is_empty() { "(unnamed)".into() } else { h.clone() })
+        .map(|(h, _)| {
+            if h.is_empty() {
+                "(unnamed)".into()
+            } else {
+                h.clone()
+            }
+        })
         .collect();
     Ok(Layout {
         values,
@@ -278,7 +284,10 @@ mod tests {
 
     #[test]
     fn quoted_fields_keep_their_commas() {
-        assert_eq!(split_fields(r#"a, "b,c" ,"say ""x""""#), ["a", "b,c", r#"say "x""#]);
+        assert_eq!(
+            split_fields(r#"a, "b,c" ,"say ""x""""#),
+            ["a", "b,c", r#"say "x""#]
+        );
         assert_eq!(split_fields("1,,2"), ["1", "", "2"]);
     }
 }
