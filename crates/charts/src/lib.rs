@@ -122,6 +122,7 @@ pub mod dynstiff;
 pub mod either;
 mod error;
 pub mod figure;
+pub mod fit;
 pub mod map;
 mod pen;
 pub mod pressure;

@@ -123,6 +123,10 @@ pub struct Scene {
     /// shows their mass flow in Nl/min of that gas (`params::AIR_CONSUMPTION`). Default
     /// the parameters' default (air).
     pub gas_r: f64,
+    /// Measured points from a test rig (display units), drawn as open squares on the
+    /// load and flow charts and, where P1 and x were measured, on the membrane chart.
+    /// Not used for the axis ranges. Default empty.
+    pub measured: Vec<crate::fit::MeasuredPoint>,
 }
 
 /// Legend text of [`Scene::comparison`].
@@ -143,6 +147,7 @@ impl Default for Scene {
             title: true,
             comparison: Vec::new(),
             gas_r: aeropad_model::Params::default().gas_r,
+            measured: Vec::new(),
         }
     }
 }

@@ -62,6 +62,11 @@ pub fn handle(msg: &ToWorker, config: Config, clock: &dyn Fn() -> f64) -> Option
             },
         }),
         ToWorker::Map(job) => Some(FromWorker::Map(crate::mapjob::run(job, clock))),
+        ToWorker::Fit(req) => Some(FromWorker::Fit(crate::fitjob::run(
+            req,
+            clock,
+            &mut crate::fitjob::post_progress,
+        ))),
         ToWorker::Fault(_) if !config.test_faults => Some(FromWorker::Failed {
             id: None,
             error: WorkerError::protocol(format!(

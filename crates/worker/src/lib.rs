@@ -12,6 +12,7 @@
 pub mod compute;
 mod error;
 pub mod film;
+pub mod fitjob;
 pub mod js;
 pub mod lesson;
 pub mod mapjob;

@@ -42,6 +42,11 @@
 //! the model's `kind`-tagged enums, so they cross in the plain enum form
 //! ([`crate::packed::tags`]).
 //!
+//! Version 13 adds the fit to measurements: [`ToWorker::Fit`] (a
+//! [`crate::fitjob::FitRequest`]) is answered by [`FromWorker::Fit`] messages of its
+//! `id`: progress after each start of the multi-start search, then the result or why
+//! it failed (types in [`crate::fitjob`]). The page sends it to a fit worker of its own.
+//!
 //! Failure: a panic in the worker posts [`FromWorker::Panicked`] just before the wasm
 //! traps; the page then restarts the worker. [`ToWorker::Fault`] provokes a panic or a
 //! hang for the end-to-end tests and is honoured only by a worker started under the name
@@ -59,7 +64,7 @@ pub use crate::error::{ErrorKind, WorkerError};
 
 /// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
 /// worker that speaks another one (a stale cached worker after a deploy).
-pub const PROTOCOL_VERSION: u32 = 12;
+pub const PROTOCOL_VERSION: u32 = 13;
 
 /// Most family members one request may carry (a preset family, later pinned configurations).
 pub const MAX_FAMILY: usize = 12;
@@ -95,6 +100,8 @@ pub enum ToWorker {
     /// Version 4: a design-map pool job (cells, threshold rows or a design), answered
     /// by [`FromWorker::Map`] (see [`crate::mapjob`]).
     Map(crate::mapjob::MapJob),
+    /// Version 13: fit parameters to measurements, answered by [`FromWorker::Fit`]s.
+    Fit(crate::fitjob::FitRequest),
 }
 
 /// The 2-D film at one operating point, for the pressure map ([`ToWorker::Field`]).
@@ -272,6 +279,8 @@ pub enum FromWorker {
     },
     /// Version 4: the answer to a [`ToWorker::Map`] job.
     Map(crate::mapjob::MapAnswer),
+    /// Version 13: a fit's progress or its end ([`ToWorker::Fit`]).
+    Fit(crate::fitjob::FitAnswer),
 }
 
 /// Longest panic message carried by [`FromWorker::Panicked`] \[characters\].

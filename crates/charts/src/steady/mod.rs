@@ -9,6 +9,7 @@
 mod build;
 mod comparison;
 mod layers;
+mod measured;
 mod ranges;
 
 pub(crate) use build::*;
@@ -76,6 +77,7 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
     };
     add_legend(&b, &mut fig, highlights);
     comparison::add_comparison_legend(&b, &mut fig);
+    measured::add_measured(&b, &mut fig);
     Ok(fig)
 }
 

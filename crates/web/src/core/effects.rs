@@ -31,6 +31,8 @@ pub struct Effects {
     pub map_panel: bool,
     /// Classroom DOM work (embed code, tables, SVG, announcements).
     pub classroom: Vec<crate::core::classroom::ClassEffect>,
+    /// The Measurements panel's and the fit worker's work, in order.
+    pub fit: Vec<crate::core::fit::FitFx>,
 }
 
 impl Effects {

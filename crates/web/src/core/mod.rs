@@ -12,6 +12,7 @@ pub mod controls;
 pub mod csv;
 pub mod effects;
 pub mod film;
+pub mod fit;
 pub mod fmt;
 #[cfg(test)]
 pub(crate) mod golden;

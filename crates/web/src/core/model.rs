@@ -172,6 +172,8 @@ pub struct Model {
     pub pressure_hover: Option<(f64, f64)>,
     /// Pressure fields drawn so far (`data-field-seq` on `#chart-pressure`).
     pub field_seq: u64,
+    /// The measurements and their fit ([`crate::core::fit`]).
+    pub fit: crate::core::fit::FitState,
 }
 
 impl Model {
@@ -225,6 +227,7 @@ impl Model {
             pressure_layout: None,
             pressure_hover: None,
             field_seq: 0,
+            fit: Default::default(),
         }
     }
 

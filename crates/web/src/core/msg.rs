@@ -41,6 +41,8 @@ pub enum Msg {
     Worker(WorkerMsg),
     /// A lesson control or key.
     Lesson(LessonMsg),
+    /// The Measurements panel and its fit worker ([`crate::core::fit`]).
+    Fit(crate::core::fit::FitMsg),
 }
 
 /// What can happen to the parameters' controls.

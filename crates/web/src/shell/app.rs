@@ -35,6 +35,7 @@ pub struct Page {
     pool: crate::shell::map::pool::Pool,
     map_ui: crate::shell::map::MapUi,
     sender: Sender,
+    fit: crate::shell::fit::FitShell,
 }
 
 impl std::fmt::Debug for Page {
@@ -134,6 +135,7 @@ pub fn start() -> JsResult<()> {
     }
     let map_ui = crate::shell::map::MapUi::build(&doc)?;
     map_ui.show_state(&model);
+    let fit = crate::shell::fit::FitShell::build(&doc)?;
     let d = Dispatcher::default();
     let s = d.sender();
     // The embed mode and the classroom's elements change the layout: in this task.
@@ -147,6 +149,7 @@ pub fn start() -> JsResult<()> {
         pool: crate::shell::map::pool::Pool::default(),
         map_ui,
         sender: s.clone(),
+        fit,
     });
     if hook.faults {
         install_fault_hooks(&s, &hook)?;
@@ -166,6 +169,7 @@ fn listen_all(d: &Dispatcher, s: &Sender) -> JsResult<()> {
     d.with_page(|page| {
         wire::all(&page.ui, s)?;
         page.map_ui.wire(s)?;
+        page.fit.wire(s)?;
         view::lesson::build(&page.ui.doc, s)
     })
 }
@@ -257,6 +261,8 @@ impl Page {
             view::render(&self.ui, &self.model, r, d);
         }
         charts::draw(&self.ui, &mut self.model, fx.draw);
+        self.fit.after_draw(&self.model, fx.draw);
+        self.fit.apply(std::mem::take(&mut fx.fit), &self.model, d);
         if fx.map_panel {
             self.map_ui.panels(&self.model);
         }

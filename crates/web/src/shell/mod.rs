@@ -9,6 +9,7 @@ pub mod classroom;
 pub mod dom;
 pub mod export;
 pub mod film;
+pub mod fit;
 pub mod lab;
 pub mod map;
 pub mod send;

@@ -14,5 +14,8 @@ pub fn dress_scene(m: &mut Model, dpr: f64) {
         scene.dark = dark;
         scene.marker = marker;
         scene.load_range = load_range;
+        if scene.measured != m.fit.points() {
+            scene.measured = m.fit.points().to_vec();
+        }
     }
 }

@@ -172,7 +172,8 @@ fn worker(m: &mut Model, member: usize, gen: u32, msg: FromWorker, fx: &mut Effe
         FromWorker::Done { .. }
         | FromWorker::Failed { .. }
         | FromWorker::Field { .. }
-        | FromWorker::Lesson { .. } => {
+        | FromWorker::Lesson { .. }
+        | FromWorker::Fit(_) => {
             m.map.members[member].task = None;
         }
     }

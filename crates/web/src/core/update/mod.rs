@@ -55,6 +55,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         Msg::Classroom(c) => crate::core::classroom::update::update(m, c, &mut fx),
         Msg::Worker(w) => worker::worker(m, w, &mut fx),
         Msg::Lesson(l) => lessons::update::lesson(m, l, &mut fx),
+        Msg::Fit(f) => crate::core::fit::update::fit(m, f, &mut fx),
     }
     map::update::sync(m, &mut fx);
     crate::core::classroom::update::after_answer(m, &mut fx);

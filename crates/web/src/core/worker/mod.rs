@@ -195,7 +195,8 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
         FromWorker::Lesson { id, answer } => {
             return crate::core::lessons::update::answered(m, fx, id, answer)
         }
-        FromWorker::Map(_) => {} // pool answers go to update::map, never to this worker
+        // Pool answers go to update::map, fit answers to fit::update: never to this worker.
+        FromWorker::Map(_) | FromWorker::Fit(_) => {}
     }
     post_field(m, fx);
     fx.render(Render::Busy);

@@ -36,12 +36,13 @@ type CanvasSide = crate::shell::charts::canvas::BatchedCanvas;
 /// Size of the rehearsal's drawings \[px\] (what is compiled does not depend on it).
 const SIZE: (u32, u32) = (400, 330);
 
-/// Just after worker `name` said it is ready: the model worker (not a map worker)
+/// Just after worker `name` said it is ready: the model worker (not a map or fit worker)
 /// rehearses the page's start ([`rehearse_start`]). It starts with the page, which is
 /// then still building its elements, so the page's own start finds that code compiled;
 /// the page's first request comes after it.
 pub fn after_ready(name: &str) {
-    if !name.starts_with(crate::shell::map::pool::MEMBER_NAME_PREFIX) {
+    let fit = name == crate::core::fit::FIT_WORKER_NAME;
+    if !name.starts_with(crate::shell::map::pool::MEMBER_NAME_PREFIX) && !fit {
         rehearse_start();
     }
 }

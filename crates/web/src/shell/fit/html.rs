@@ -1,0 +1,102 @@
+//! The fit's checklist in `index.html`, generated from the key table ([`KEYS`]) like
+//! the parameter controls (`shell::ui::html`) and checked here: one checkbox a
+//! continuous key (the orifice count is a whole number and is not fitted), checked for
+//! [`DEFAULT_KEYS`]. After a change to the table, `UPDATE_GOLDEN=1 cargo test -p
+//! aeropad-web` writes it.
+
+use crate::core::fit::DEFAULT_KEYS;
+use aeropad_model::params::{Key, KEYS};
+
+/// The id of key `key`'s checkbox.
+pub fn checkbox_id(key: &str) -> String {
+    format!("fit-key-{key}")
+}
+
+/// The keys that can be fitted, in key-table order.
+pub fn fittable() -> impl Iterator<Item = (usize, &'static Key)> {
+    KEYS.iter().enumerate().filter(|(_, k)| !k.integer)
+}
+
+/// `x_bp` → `x<sub>bp</sub>`.
+fn symbol_html(symbol: &str) -> String {
+    match symbol.split_once('_') {
+        Some((base, sub)) => format!("{base}<sub>{sub}</sub>"),
+        None => symbol.to_string(),
+    }
+}
+
+/// One checkbox with its label, on one line.
+fn checkbox_html(key: &Key) -> String {
+    let checked = if DEFAULT_KEYS.contains(&key.key) {
+        " checked"
+    } else {
+        ""
+    };
+    format!(
+        r#"<label class="fit-key" title="{}"><input type="checkbox" id="{}" value="{}"{checked}> {}</label>"#,
+        key.label.replace('&', "&amp;").replace('"', "&quot;").replace('<', "&lt;"),
+        checkbox_id(key.key),
+        key.key,
+        symbol_html(key.symbol)
+    )
+}
+
+const BEGIN: &str = "<!-- fit:keys (from the key table: crates/web/src/shell/fit/html.rs) -->\n";
+const END: &str = "<!-- /fit:keys -->";
+
+/// `html` with the checklist as the key table says; an error names a missing marker.
+#[cfg_attr(not(test), allow(dead_code))]
+fn with_checklist(html: &str) -> Result<String, String> {
+    let b = html
+        .find(BEGIN)
+        .ok_or(format!("index.html: no marker {BEGIN:?}"))?;
+    let indent: String = html[..b]
+        .rsplit('\n')
+        .next()
+        .unwrap_or("")
+        .chars()
+        .take_while(|c| *c == ' ')
+        .collect();
+    let from = b + BEGIN.len();
+    let to = from
+        + html[from..]
+            .find(END)
+            .ok_or(format!("index.html: no marker {END:?}"))?;
+    let mut body = String::new();
+    for (_, key) in fittable() {
+        body.push_str(&indent);
+        body.push_str(&checkbox_html(key));
+        body.push('\n');
+    }
+    body.push_str(&indent);
+    let mut out = html.to_owned();
+    out.replace_range(from..to, &body);
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    #[test]
+    fn index_html_has_the_fit_checklist_of_the_key_table() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../index.html");
+        let html = std::fs::read_to_string(&path).expect("index.html");
+        let want = with_checklist(&html).expect("the markers");
+        assert!(
+            crate::core::golden::matches(&path, &want),
+            "index.html's fit checklist differs from the key table: \
+             run `UPDATE_GOLDEN=1 cargo test -p aeropad-web`"
+        );
+    }
+
+    #[test]
+    fn the_default_keys_are_checked_and_whole_numbers_are_left_out() {
+        let boxes: Vec<String> = fittable().map(|(_, k)| checkbox_html(k)).collect();
+        let checked = boxes.iter().filter(|b| b.contains(" checked")).count();
+        assert_eq!(checked, DEFAULT_KEYS.len());
+        assert!(fittable().all(|(_, k)| k.key != "n"));
+        assert!(boxes.iter().any(|b| b.contains(r#"id="fit-key-km""#)));
+    }
+}
