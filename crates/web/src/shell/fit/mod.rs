@@ -6,7 +6,8 @@
 //! Everything shown is read from [`crate::core::fit::FitState`].
 //!
 //! Test hooks: `data-measured-points` on `#chart-load` (the measured points drawn on
-//! it), `data-fit-state` on `#fit-panel` (`idle`, `running`, `done`, `failed`).
+//! it), `data-fit-state` on `#fit-panel` (`idle`, `running`, `done`, `failed`) and
+//! `data-fit-ms` (the last fit's time in the fit worker).
 
 pub mod html;
 pub mod read;
@@ -217,6 +218,9 @@ impl FitShell {
             (false, None, None) => "idle",
         };
         dom::set_attr(&self.panel, "data-fit-state", state);
+        if let Some(r) = &f.result {
+            dom::set_attr(&self.panel, "data-fit-ms", &format!("{:.1}", r.ms));
+        }
     }
 
     /// The residual chart of the last result (gap residuals against the load).
