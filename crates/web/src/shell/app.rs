@@ -37,6 +37,7 @@ pub struct Page {
     map_ui: crate::shell::map::MapUi,
     painted: Painted,
     sender: Sender,
+    fit: crate::shell::fit::FitShell,
 }
 
 impl std::fmt::Debug for Page {
@@ -133,6 +134,7 @@ pub fn start() -> JsResult<()> {
     dom::set_text(&ui.status, "Starting the model worker…");
     let map_ui = crate::shell::map::MapUi::build(&doc)?;
     map_ui.show_state(&model);
+    let fit = crate::shell::fit::FitShell::build(&doc)?;
     let d = Dispatcher::default();
     let s = d.sender();
     // The embed mode and the classroom's elements change the layout: in this task.
@@ -147,6 +149,7 @@ pub fn start() -> JsResult<()> {
         map_ui,
         painted: Painted::default(),
         sender: s.clone(),
+        fit,
     });
     if hook.faults {
         install_fault_hooks(&s, &hook)?;
@@ -166,6 +169,7 @@ fn listen_all(d: &Dispatcher, s: &Sender) -> JsResult<()> {
     d.with_page(|page| {
         wire::all(&page.ui, s)?;
         page.map_ui.wire(s)?;
+        page.fit.wire(s)?;
         view::lesson::build(&page.ui.doc, s)
     })
 }
@@ -260,6 +264,8 @@ impl Page {
             view::render(&self.ui, &self.model, r, d);
         }
         let mut drawn = charts::draw(&self.ui, &self.model, fx.draw, &mut self.painted);
+        self.fit.after_draw(&self.model, fx.draw);
+        self.fit.apply(std::mem::take(&mut fx.fit), &self.model, d);
         if fx.map_panel {
             self.map_ui.panels(&self.model);
         }
