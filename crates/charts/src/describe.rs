@@ -10,6 +10,9 @@ use crate::{ChartKind, Scene, LEGEND_PASSIVE};
 use aeropad_model::{CurvePoint, SteadyCurve, Zone};
 
 mod load;
+mod words;
+
+use words::{gap_at, um, zone_name};
 
 /// The plotted numbers of one chart, ready for an HTML table.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -45,15 +48,6 @@ impl Table {
             .map(|r| line(r))
             .collect()
     }
-}
-
-/// Gap \[µm\] of point `i` of `c`, one decimal.
-fn gap_at(c: &SteadyCurve, i: Option<usize>) -> Option<f64> {
-    i.and_then(|i| c.points.get(i)).map(|p| p.h * 1e6)
-}
-
-fn um(v: f64) -> String {
-    num(v, 1)
 }
 
 /// The gap spans \[µm\] (larger gap first) of the runs of negative stiffness.
@@ -101,16 +95,6 @@ fn y_max<'a>(pts: &[((f64, f64), &'a CurvePoint)]) -> Option<((f64, f64), &'a Cu
         .filter(|((_, y), _)| y.is_finite())
         .max_by(|a, b| a.0 .1.total_cmp(&b.0 .1))
         .copied()
-}
-
-/// A zone in words.
-fn zone_name(z: Zone) -> &'static str {
-    match z {
-        Zone::Bypass => "by-pass",
-        Zone::Regulation => "regulation",
-        Zone::Saturation => "saturation",
-        Zone::Passive => "passive",
-    }
 }
 
 fn describe_load(scene: &Scene, c: &SteadyCurve, pts: &[((f64, f64), &CurvePoint)]) -> String {

@@ -2,12 +2,11 @@
 //! the covariance at the optimum and the per-row predictions.
 
 use crate::explain::explanation;
-use crate::fitter::Fitter;
 use crate::lm::{run, RunEnd};
 use crate::predict::value_of;
 use crate::problem::{Problem, PENALTY};
-use crate::report::{FitReport, Fitted, FittedValue, PerColumn, RowFit};
-use crate::spec::FitError;
+use crate::report::{FitReport, Fitted, FittedValue, PerColumn, RowFit, StartOutcome};
+use crate::spec::{FitError, FitSpec};
 use crate::stats::{t95, uncertainty};
 use nalgebra::DMatrix;
 
@@ -17,10 +16,15 @@ pub const SAME_MINIMUM: f64 = 1e-6;
 /// the key's range): small against the curvature, large against the model's rounding.
 const COV_STEP: f64 = 1e-5;
 
-/// The report of `f` (see [`Fitter::finish`]).
-pub fn conclude(f: Fitter) -> Result<FitReport, FitError> {
-    let ran: Vec<(usize, &RunEnd)> = f
-        .ends
+/// The report of a fit whose starts ended at `ends` (`None`: not run), with each run
+/// start's outcome (see `Fitter::finish`).
+pub fn conclude(
+    problem: Problem,
+    spec: &FitSpec,
+    ends: &[Option<RunEnd>],
+    start_outcomes: Vec<StartOutcome>,
+) -> Result<FitReport, FitError> {
+    let ran: Vec<(usize, &RunEnd)> = ends
         .iter()
         .enumerate()
         .filter_map(|(i, e)| e.as_ref().map(|e| (i, e)))
@@ -36,15 +40,14 @@ pub fn conclude(f: Fitter) -> Result<FitReport, FitError> {
             FitError::NoStartRun
         } else {
             FitError::NoMinimum {
-                keys: f.spec.key_names().join(","),
+                keys: spec.key_names().join(","),
             }
         });
     };
     let same = |e: &RunEnd| (e.ssr - best.ssr).abs() <= SAME_MINIMUM * best.ssr.max(1e-300);
     let at_best = ran.iter().filter(|(_, e)| e.converged && same(e)).count();
     let failed = ran.iter().filter(|(_, e)| !e.converged).count();
-    let start_outcomes = ran.iter().filter_map(|&(i, _)| f.outcome(i)).collect();
-    let mut problem = f.problem;
+    let mut problem = problem;
     let estimated = estimate_noise(&mut problem, &best.z);
     let end = if estimated.is_empty() {
         best

@@ -108,7 +108,10 @@ impl Fitter {
     /// best start refined once with noise estimated from its residuals, then the
     /// covariance there.
     pub fn finish(self) -> Result<FitReport, FitError> {
-        conclude(self)
+        let outcomes = (0..self.ends.len())
+            .filter_map(|i| self.outcome(i))
+            .collect();
+        conclude(self.problem, &self.spec, &self.ends, outcomes)
     }
 }
 

@@ -20,6 +20,7 @@ pub mod draw;
 pub mod error;
 pub mod evaluate;
 pub mod normal;
+mod parallel;
 pub mod records;
 pub mod report;
 pub mod robust;
@@ -31,6 +32,7 @@ pub mod summarise;
 pub use draw::{draw, sample_at, Role, SampleSet};
 pub use error::{FileError, StudyError};
 pub use evaluate::{band_loads, evaluate, evaluate_one, SampleResult, BAND_LOADS};
+use parallel::map_indices;
 pub use records::{part_records, parts_csv_header, write_parts_csv, PartRecord};
 pub use report::{GapBand, NoEquilibrium, Report, Sensitivity, SpreadQuantiles};
 pub use robust::{robust_design, Candidate, RobustDesign};
@@ -45,20 +47,6 @@ pub struct Run {
     pub report: Report,
     /// Each sample's result, index order.
     pub results: Vec<SampleResult>,
-}
-
-/// `f(0) … f(n − 1)` in order: over rayon's threads with `parallel`, serial without.
-/// The results do not depend on the number of threads.
-pub(crate) fn map_indices<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync + Send) -> Vec<T> {
-    #[cfg(feature = "parallel")]
-    {
-        use rayon::prelude::*;
-        (0..n).into_par_iter().map(f).collect()
-    }
-    #[cfg(not(feature = "parallel"))]
-    {
-        (0..n).map(f).collect()
-    }
 }
 
 /// Draw, evaluate and summarise the whole study (samples drawn one by one inside the

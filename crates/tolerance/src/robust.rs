@@ -13,9 +13,10 @@
 use crate::draw::{apply, group_uniforms};
 use crate::error::StudyError;
 use crate::evaluate::{band_loads, evaluate_one, SampleResult};
+use crate::parallel::map_indices;
 use crate::stats::{quantile, wilson, Z95};
 use crate::study::{Source, Study};
-use crate::{map_indices, SampleSet};
+use crate::SampleSet;
 use aeropad_model::design::simplex::nelder_mead;
 use aeropad_model::design::MapSpec;
 use aeropad_model::Params;

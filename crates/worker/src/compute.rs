@@ -65,7 +65,7 @@ pub fn handle(msg: &ToWorker, config: Config, clock: &dyn Fn() -> f64) -> Option
         ToWorker::Fit(req) => Some(FromWorker::Fit(crate::fitjob::run(
             req,
             clock,
-            &mut crate::fitjob::post_progress,
+            &mut crate::progress::post_progress,
         ))),
         ToWorker::Fault(_) if !config.test_faults => Some(FromWorker::Failed {
             id: None,

@@ -140,7 +140,12 @@ impl FitSummary {
                 .map(|[a, b]| (a.to_string(), b.to_string()))
                 .collect(),
             explanation: report.explanation.clone(),
-            columns: report.residual_rms.0.iter().map(|(c, _)| c.to_string()).collect(),
+            columns: report
+                .residual_rms
+                .0
+                .iter()
+                .map(|(c, _)| c.to_string())
+                .collect(),
             residual_rms: report.residual_rms.0.iter().map(|&(_, v)| v).collect(),
             points: report.points,
             starts: report.starts,
@@ -166,7 +171,11 @@ impl FitSummary {
 /// Run the fit of `req`, calling `progress` with a [`FitEvent::Progress`] answer after
 /// every start but the last; returns the final answer. `clock` in ms as in
 /// [`crate::compute::handle`].
-pub fn run(req: &FitRequest, clock: &dyn Fn() -> f64, progress: &mut dyn FnMut(FitAnswer)) -> FitAnswer {
+pub fn run(
+    req: &FitRequest,
+    clock: &dyn Fn() -> f64,
+    progress: &mut dyn FnMut(FitAnswer),
+) -> FitAnswer {
     let t0 = clock();
     let event = match fit(req, clock, t0, progress) {
         Ok(summary) => FitEvent::Done(summary),
@@ -205,23 +214,6 @@ fn fit(
     }
     let report = fitter.finish().map_err(|e| e.to_string())?;
     Ok(FitSummary::of(&report, clock() - t0))
-}
-
-/// Post a progress answer to the page from inside the worker (wasm32); elsewhere
-/// (native tests of [`crate::compute::handle`]) progress is dropped.
-pub fn post_progress(answer: FitAnswer) {
-    #[cfg(target_arch = "wasm32")]
-    {
-        use wasm_bindgen::JsCast;
-        let scope: web_sys::DedicatedWorkerGlobalScope = js_sys::global().unchecked_into();
-        let encoded = crate::js::encode_answer(&crate::protocol::FromWorker::Fit(answer));
-        let transfer = crate::js::transferables(&encoded);
-        if let Err(e) = scope.post_message_with_transfer(&encoded, &transfer) {
-            web_sys::console::error_2(&"aeropad-worker: cannot post the fit's progress".into(), &e);
-        }
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    let _ = answer;
 }
 
 #[cfg(test)]
@@ -284,7 +276,9 @@ mod tests {
             a.event
         );
         let unknown = request(rig("rig_gap_only.csv"), &["nope"], 2);
-        let a = run(&unknown, &clock, &mut |_| panic!("no progress for a refused fit"));
+        let a = run(&unknown, &clock, &mut |_| {
+            panic!("no progress for a refused fit")
+        });
         assert!(matches!(&a.event, FitEvent::Failed(m) if m.contains("nope")));
     }
 

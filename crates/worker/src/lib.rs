@@ -1,6 +1,7 @@
 //! Aeropad's model worker. [`protocol`] is the one message type each way between the
 //! page and the worker (plain serde types, shared with the page crate); [`compute`]
-//! answers a request with the model; [`js`] moves messages across the JS boundary.
+//! answers a request with the model; [`codec`] turns messages into bytes and back, and [`js`]
+//! is the entry that decodes, answers and encodes.
 //!
 //! The worker has no binary of its own: the site's one wasm module is the page's
 //! (`crates/web`), whose start function calls [`serve::run`] inside a worker. That only
@@ -9,6 +10,7 @@
 
 #![warn(missing_docs)]
 
+pub mod codec;
 pub mod compute;
 mod error;
 pub mod film;
@@ -17,6 +19,7 @@ pub mod js;
 pub mod lesson;
 pub mod mapjob;
 pub mod packed;
+mod progress;
 pub mod protocol;
 #[cfg(target_arch = "wasm32")]
 pub mod serve;

@@ -14,7 +14,7 @@
 //!   minimum): loaded past that maximum the pad would jump to a wider gap on the branch
 //!   that carries the same load, and back when unloaded below the minimum.
 
-use super::{gap_at, um};
+use super::words::{gap_at, um, zone_name};
 use crate::axis::num;
 use crate::steady::{fold_indices, in_window};
 use crate::Scene;
@@ -223,7 +223,7 @@ pub(super) fn zones_text(c: &SteadyCurve, scene: &Scene) -> String {
         ),
         _ => match c.points.first().map(|p| p.zone) {
             Some(Zone::Passive) => "a passive pad (no valve)".to_string(),
-            Some(z) => format!("the valve stays in {} (no regulation)", super::zone_name(z)),
+            Some(z) => format!("the valve stays in {} (no regulation)", zone_name(z)),
             None => "no points".to_string(),
         },
     }

@@ -57,12 +57,18 @@ pub fn residual_figure(scene: &ResidualScene) -> Result<Figure, ChartError> {
     let theme = Theme::new(scene.dark);
     let (f0, f1) = rows
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &(f, _)| (a.min(f), b.max(f)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &(f, _)| {
+            (a.min(f), b.max(f))
+        });
     let pad = 0.05 * (f1 - f0).max(1.0);
     let (f0, f1) = widen_degenerate(f0 - pad, f1 + pad);
     let big = rows.iter().fold(0.0_f64, |a, &(_, r)| a.max(r.abs()));
     let half = if big > 0.0 { 1.15 * big } else { 1.0 };
-    let x = Axis::new(AxisRange::new("x", f0, f1, AxisScale::Linear)?, "load F [N]", Some("F [N]"));
+    let x = Axis::new(
+        AxisRange::new("x", f0, f1, AxisScale::Linear)?,
+        "load F [N]",
+        Some("F [N]"),
+    );
     let y = Axis::new(
         AxisRange::new("y", -half, half, AxisScale::Linear)?,
         "gap residual [µm]",

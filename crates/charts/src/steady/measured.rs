@@ -79,19 +79,29 @@ mod tests {
     }
 
     fn squares(fig: &Figure) -> usize {
-        fig.markers.iter().filter(|m| m.shape == Shape::Square).count()
+        fig.markers
+            .iter()
+            .filter(|m| m.shape == Shape::Square)
+            .count()
     }
 
     #[test]
     fn each_chart_draws_the_points_it_has_both_coordinates_of() {
-        let s = scene(vec![point(10.0, 200.0, Some(1.0)), point(20.0, 100.0, None)]);
+        let s = scene(vec![
+            point(10.0, 200.0, Some(1.0)),
+            point(20.0, 100.0, None),
+        ]);
         let count = |k| squares(&super::super::figure(k, &s).unwrap());
         assert_eq!(count(ChartKind::Load), 2);
         assert_eq!(count(ChartKind::Flow), 1);
         assert_eq!(count(ChartKind::Membrane), 0);
         assert_eq!(count(ChartKind::Stiffness), 0);
         let load = super::super::figure(ChartKind::Load, &s).unwrap();
-        let square = load.markers.iter().find(|m| m.shape == Shape::Square).unwrap();
+        let square = load
+            .markers
+            .iter()
+            .find(|m| m.shape == Shape::Square)
+            .unwrap();
         assert_eq!(square.at, (10.0, 200.0));
         assert!(load.legend.iter().any(|e| e.label == LEGEND_MEASURED));
     }

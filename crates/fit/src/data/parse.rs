@@ -1,6 +1,7 @@
 //! The measurement CSV parser: size and text checks, header, rows.
 
-use super::{DataError, Measurements, Quantity, Series};
+use super::error::DataError;
+use super::measurements::{Measurements, Quantity, Series};
 
 /// Largest measurement file read: 10 MB (10 000 000 bytes). A rig file of a few
 /// hundred points is a few tens of kB; anything bigger is refused before it is parsed.

@@ -86,7 +86,9 @@ fn a_parsed_file_becomes_the_points_the_charts_draw() {
     assert!(fx.fit.contains(&FitFx::Panel));
     let points = m.fit.points();
     assert_eq!(points.len(), 16, "one point a data row of the file");
-    assert!(points.iter().all(|p| p.flow_nl_min.is_some() && p.p1_mpa.is_none()));
+    assert!(points
+        .iter()
+        .all(|p| p.flow_nl_min.is_some() && p.p1_mpa.is_none()));
     // The first data row of tests/data/rig_gap_flow.csv.
     assert_eq!(points[0].load_n, 8.63138921702666);
     assert_eq!(points[0].h_um, 29.800496830823988);
@@ -100,9 +102,15 @@ fn a_bad_file_names_its_row_and_column_and_the_data_in_use_stay() {
     load(&mut m, "good.csv", rig("rig_gap_only.csv"));
     let fx = load(&mut m, "bad.csv", b"load_n,h_um\n10,20\n20,abc\n".to_vec());
     assert!(fx.fit.contains(&FitFx::Panel));
-    assert!(!fx.draw.steady, "nothing to redraw: the points are unchanged");
+    assert!(
+        !fx.draw.steady,
+        "nothing to redraw: the points are unchanged"
+    );
     let alert = m.fit.alert.clone().expect("an alert");
-    assert!(alert.contains("row 2") && alert.contains("`h_um`"), "{alert}");
+    assert!(
+        alert.contains("row 2") && alert.contains("`h_um`"),
+        "{alert}"
+    );
     assert!(alert.starts_with("bad.csv: "), "{alert}");
     assert_eq!(m.fit.loaded.as_ref().unwrap().name, "good.csv");
     assert_eq!(m.fit.points().len(), 16);
@@ -122,7 +130,10 @@ fn a_file_too_large_is_refused_unread() {
         }),
     );
     let alert = m.fit.alert.clone().unwrap();
-    assert!(alert.contains("100000000 bytes") && alert.contains("10 MB"), "{alert}");
+    assert!(
+        alert.contains("100000000 bytes") && alert.contains("10 MB"),
+        "{alert}"
+    );
     assert!(m.fit.loaded.is_none());
 }
 
@@ -159,7 +170,10 @@ fn progress_shows_only_once_the_fit_has_run_a_while() {
     assert!(fx.fit.contains(&FitFx::Panel));
     let running = m.fit.running.unwrap();
     assert!(running.slow);
-    assert_eq!(super::text::progress_line(&running), "Fitting… 2 of 8 starts done");
+    assert_eq!(
+        super::text::progress_line(&running),
+        "Fitting… 2 of 8 starts done"
+    );
 }
 
 #[test]
@@ -179,7 +193,11 @@ fn the_result_applied_moves_the_parameters_and_asks_for_their_curves() {
         let k = &KEYS[key_index(&v.key)];
         let applied = k.display(&m.state.params);
         assert_eq!(applied, super::text::rounded(v.value, v.ci95), "{}", v.key);
-        assert!((applied - v.value).abs() <= 0.01 * v.value.abs(), "{}", v.key);
+        assert!(
+            (applied - v.value).abs() <= 0.01 * v.value.abs(),
+            "{}",
+            v.key
+        );
         assert_eq!(k.display(&sent.params), applied, "the curves follow");
     }
 }
@@ -197,7 +215,13 @@ fn cancel_terminates_the_fit_worker_and_the_next_fit_starts_another() {
         event: FitEvent::Failed("late".into()),
     });
     let old_gen = m.fit.worker.gen;
-    let fx = update(&mut m, Msg::Fit(FitMsg::Worker { gen: old_gen, msg: Box::new(late) }));
+    let fx = update(
+        &mut m,
+        Msg::Fit(FitMsg::Worker {
+            gen: old_gen,
+            msg: Box::new(late),
+        }),
+    );
     assert!(m.fit.result.is_none() && fx.render.is_empty());
     let fx = update(&mut m, Msg::Fit(FitMsg::Run));
     assert!(fx.fit.contains(&FitFx::Spawn { gen: 2 }), "{:?}", fx.fit);
@@ -208,17 +232,44 @@ fn a_fit_needs_data_and_at_least_one_checked_key() {
     let mut m = idle_page();
     let fx = update(&mut m, Msg::Fit(FitMsg::Run));
     assert!(!fx.fit.iter().any(|e| matches!(e, FitFx::Spawn { .. })));
-    assert!(m.fit.failure.as_deref().unwrap().contains("measurement file"));
+    assert!(m
+        .fit
+        .failure
+        .as_deref()
+        .unwrap()
+        .contains("measurement file"));
     load(&mut m, "rig.csv", rig("rig_gap_only.csv"));
     for k in DEFAULT_KEYS {
-        update(&mut m, Msg::Fit(FitMsg::Key { key: key_index(k), on: false }));
+        update(
+            &mut m,
+            Msg::Fit(FitMsg::Key {
+                key: key_index(k),
+                on: false,
+            }),
+        );
     }
     assert!(m.fit.keys.is_empty());
     let fx = update(&mut m, Msg::Fit(FitMsg::Run));
     assert!(!fx.fit.iter().any(|e| matches!(e, FitFx::Spawn { .. })));
-    update(&mut m, Msg::Fit(FitMsg::Key { key: key_index("xn"), on: true }));
-    update(&mut m, Msg::Fit(FitMsg::Key { key: key_index("km"), on: true }));
-    assert_eq!(m.fit.keys, vec![key_index("km"), key_index("xn")], "kept in key-table order");
+    update(
+        &mut m,
+        Msg::Fit(FitMsg::Key {
+            key: key_index("xn"),
+            on: true,
+        }),
+    );
+    update(
+        &mut m,
+        Msg::Fit(FitMsg::Key {
+            key: key_index("km"),
+            on: true,
+        }),
+    );
+    assert_eq!(
+        m.fit.keys,
+        vec![key_index("km"), key_index("xn")],
+        "kept in key-table order"
+    );
 }
 
 #[test]
@@ -226,7 +277,13 @@ fn a_lost_fit_worker_ends_the_fit_with_the_reason() {
     let mut m = idle_page();
     fit_requested(&mut m);
     let gen = m.fit.worker.gen;
-    update(&mut m, Msg::Fit(FitMsg::Lost { gen, why: "an error".into() }));
+    update(
+        &mut m,
+        Msg::Fit(FitMsg::Lost {
+            gen,
+            why: "an error".into(),
+        }),
+    );
     assert!(m.fit.running.is_none());
     assert!(m.fit.failure.as_deref().unwrap().contains("an error"));
     let fx = update(&mut m, Msg::Fit(FitMsg::Run));

@@ -127,9 +127,18 @@ mod tests {
 
     #[test]
     fn a_tight_value_keeps_four_digits_a_loose_one_three() {
-        assert_eq!(value_line(&value("km", 261_234.5, 1_234.0)), "k_m = 261200 ± 1200 N/m");
-        assert_eq!(value_line(&value("xn", -18.0349, 0.11)), "x_n = −18.03 ± 0.11 µm");
-        assert_eq!(value_line(&value("xbp", 11.2345, 1.9)), "x_bp = 11.2 ± 1.9 µm");
+        assert_eq!(
+            value_line(&value("km", 261_234.5, 1_234.0)),
+            "k_m = 261200 ± 1200 N/m"
+        );
+        assert_eq!(
+            value_line(&value("xn", -18.0349, 0.11)),
+            "x_n = −18.03 ± 0.11 µm"
+        );
+        assert_eq!(
+            value_line(&value("xbp", 11.2345, 1.9)),
+            "x_bp = 11.2 ± 1.9 µm"
+        );
     }
 
     #[test]

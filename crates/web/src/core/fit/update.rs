@@ -110,7 +110,12 @@ fn run(m: &mut Model, fx: &mut Effects) {
         id,
         params: m.state.params,
         data: loaded.bytes.clone(),
-        keys: m.fit.keys.iter().map(|&k| KEYS[k].key.to_string()).collect(),
+        keys: m
+            .fit
+            .keys
+            .iter()
+            .map(|&k| KEYS[k].key.to_string())
+            .collect(),
         starts: STARTS,
     };
     if m.fit.running.is_some() {
@@ -156,7 +161,9 @@ fn worker(m: &mut Model, msg: FromWorker, fx: &mut Effects) {
         }
         FromWorker::Ready { protocol } => lost(
             m,
-            &format!("it speaks protocol {protocol}, this page {PROTOCOL_VERSION}: reload the page"),
+            &format!(
+                "it speaks protocol {protocol}, this page {PROTOCOL_VERSION}: reload the page"
+            ),
             fx,
         ),
         FromWorker::Fit(answer) => answered(m, answer, fx),

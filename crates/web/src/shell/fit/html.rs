@@ -34,7 +34,10 @@ fn checkbox_html(key: &Key) -> String {
     };
     format!(
         r#"<label class="fit-key" title="{}"><input type="checkbox" id="{}" value="{}"{checked}> {}</label>"#,
-        key.label.replace('&', "&amp;").replace('"', "&quot;").replace('<', "&lt;"),
+        key.label
+            .replace('&', "&amp;")
+            .replace('"', "&quot;")
+            .replace('<', "&lt;"),
         checkbox_id(key.key),
         key.key,
         symbol_html(key.symbol)

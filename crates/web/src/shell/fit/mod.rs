@@ -96,7 +96,10 @@ impl FitShell {
         let d2 = d.clone();
         listen(&self.load_chart, "drop", move |ev: DragEvent| {
             ev.prevent_default();
-            let file = ev.data_transfer().and_then(|t| t.files()).and_then(|l| l.get(0));
+            let file = ev
+                .data_transfer()
+                .and_then(|t| t.files())
+                .and_then(|l| l.get(0));
             if let Some(f) = file {
                 read::read(&f, &d2);
             }
@@ -247,7 +250,10 @@ impl FitShell {
             scale: dpr,
         };
         if let Err(e) = draw_residuals(&root, &scene) {
-            log_error("cannot draw the residuals", &JsValue::from_str(&e.to_string()));
+            log_error(
+                "cannot draw the residuals",
+                &JsValue::from_str(&e.to_string()),
+            );
         }
     }
 }
