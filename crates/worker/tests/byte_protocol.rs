@@ -132,6 +132,7 @@ fn kind(a: &FromWorker) -> &'static str {
         FromWorker::Failed { .. } => "Failed",
         FromWorker::Lesson { .. } => "Lesson",
         FromWorker::Map(_) => "Map",
+        FromWorker::Fit(_) => "Fit",
         FromWorker::Panicked { .. } => "Panicked",
     }
 }
