@@ -97,15 +97,15 @@ pub fn tune_done(target: TuneTarget, value: f64, threshold: f64, p: &Params) -> 
     match target {
         TuneTarget::Km => format!(
             "k_m set to {} N/m: the S-bend just vanishes at {} N/m for x_n = {} µm (quasi-static infinite stiffness).",
-            sig(value, 6),
-            sig(threshold, 6),
+            sig(value, 4),
+            sig(threshold, 4),
             sig(p.xn * 1e6, 4)
         ),
         TuneTarget::Xn => format!(
             "x_n set to {} µm: the S-bend just vanishes at {} µm for k_m = {} N/m (quasi-static infinite stiffness).",
-            sig(value * 1e6, 5),
-            sig(threshold * 1e6, 5),
-            sig(p.km, 6)
+            sig(value * 1e6, 4),
+            sig(threshold * 1e6, 4),
+            sig(p.km, 4)
         ),
     }
 }
@@ -317,7 +317,7 @@ mod tests {
         assert_eq!(value_at(&[], 5.0, |s| s.h), None);
         let text = tune_done(TuneTarget::Km, 259_184.0, 258_925.0, &Params::default());
         assert!(
-            text.starts_with("k_m set to 259184 N/m: the S-bend just vanishes at 258925 N/m"),
+            text.starts_with("k_m set to 259200 N/m: the S-bend just vanishes at 258900 N/m"),
             "{text}"
         );
     }

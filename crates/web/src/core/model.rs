@@ -12,7 +12,7 @@ use aeropad_charts::pressure::PressureLayout;
 use aeropad_charts::{Layout, Scene};
 use aeropad_model::film2d::Film;
 use aeropad_model::params::Params;
-use aeropad_model::query::format_number;
+use crate::core::fmt::{sig, MAX_DIGITS};
 use aeropad_model::steady::CurvePoint;
 use aeropad_worker::protocol::{FamilyMember, LabResult, TuneTarget, MAX_STEP_DURATION_S};
 
@@ -283,8 +283,8 @@ pub fn duration_s(text: &str) -> f64 {
 pub fn primary_label(p: &Params) -> String {
     format!(
         "k_m = {} N/m, x_n = {} µm",
-        format_number(p.km),
-        format_number(p.xn * 1e6)
+        sig(p.km, MAX_DIGITS),
+        sig(p.xn * 1e6, MAX_DIGITS)
     )
 }
 

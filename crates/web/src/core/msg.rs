@@ -3,7 +3,7 @@
 //! the shell's `Sender`. Plain data (no DOM handles): [`crate::core::update`]
 //! is tested natively with these.
 
-use aeropad_model::query::format_number;
+use crate::core::fmt::sig;
 use aeropad_worker::protocol::{Fault, FromWorker, TuneTarget};
 
 /// One event for [`crate::core::update::update`], by feature.
@@ -245,7 +245,7 @@ pub enum Loss {
 impl Loss {
     /// What happened, in one sentence for the user.
     pub fn describe(&self) -> String {
-        let secs = |ms: f64| format_number(ms / 1000.0);
+        let secs = |ms: f64| sig(ms / 1000.0, 3);
         match self {
             Loss::Panicked(m) => format!("The model worker crashed (it panicked: {m})."),
             Loss::Error(m) => format!("The model worker stopped with an error: {m}."),

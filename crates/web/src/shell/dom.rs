@@ -1,6 +1,7 @@
 //! Small DOM helpers for the page: element lookup and creation, text-only content
 //! (nothing is ever inserted as HTML), long-lived event listeners and downloads.
 
+use crate::core::fmt::field_text;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{Document, Element, EventTarget, HtmlElement, HtmlInputElement, Window};
@@ -84,6 +85,20 @@ where
 pub fn set_value(el: &HtmlInputElement, value: &str) {
     if el.value() != value {
         el.set_value(value);
+    }
+}
+
+/// Show the number `v` (display units) in a number field, rounded as the page shows
+/// numbers ([`field_text`]), unless the field's text already is `v` (within float
+/// rounding): a value the user typed stays as typed, while typing and after.
+pub fn set_number(el: &HtmlInputElement, v: f64) {
+    let typed = el
+        .value()
+        .trim()
+        .parse::<f64>()
+        .is_ok_and(|t| (t - v).abs() <= 1e-12 * v.abs());
+    if !typed {
+        set_value(el, &field_text(v));
     }
 }
 

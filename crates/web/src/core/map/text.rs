@@ -3,7 +3,6 @@
 use crate::core::fmt::sig;
 use crate::core::map::MapModel;
 use aeropad_model::params::AIR_CONSUMPTION;
-use aeropad_model::query::format_number;
 
 /// The hovered (or cursor) cell as one line.
 pub fn readout(map: &MapModel) -> String {
@@ -44,8 +43,8 @@ pub fn design_text(map: &MapModel) -> String {
     let params = map.for_params.unwrap_or_default();
     format!(
         "For {} – {} N: k_m {} N/m, x_n {} µm · gap spread {} µm ({}) · h {} µm at F_lo, {} µm at F_hi · mean stiffness {} N/µm · flow {} / {} Nl/min",
-        format_number(*lo),
-        format_number(*hi),
+        sig(*lo, 4),
+        sig(*hi, 4),
         sig(d.km, 4),
         sig(d.xn * 1e6, 4),
         sig(d.spread * 1e6, 3),

@@ -12,6 +12,7 @@
 //! [`check_field`] is the rule of the number fields: exactly the key table's
 //! `min..=max` (the same [`Key::check`] the URL codec and the CLI use).
 
+use crate::core::fmt::{sig, MAX_DIGITS};
 use aeropad_model::film2d::Film;
 use aeropad_model::params::{self, Key, ParamError, Params};
 use aeropad_model::presets::{self, Preset};
@@ -60,7 +61,7 @@ impl Pin {
             .params
             .non_defaults()
             .into_iter()
-            .map(|(k, v)| format!("{} {}", k.symbol, format_number(v).replace('-', "−")))
+            .map(|(k, v)| format!("{} {}", k.symbol, sig(v, MAX_DIGITS)))
             .collect();
         if diffs.is_empty() {
             "defaults".into()

@@ -14,7 +14,7 @@ use crate::core::update::redraw::{describe, draw_steady};
 use crate::core::update::timer::arm_settle;
 use crate::core::worker::schedule::{Awaited, Recovery, Verdict, MAX_LOSSES_IN_A_ROW};
 use accept::accept;
-use aeropad_model::query::format_number;
+use crate::core::fmt::{sig, MAX_DIGITS};
 use aeropad_worker::protocol::{
     Curves, Fault, FromWorker, ToWorker, WorkerError, PROTOCOL_VERSION,
 };
@@ -247,7 +247,7 @@ fn show_failure(fx: &mut Effects, error: &WorkerError) {
         text.push_str(&format!(
             " (parameter {}, default {}{}).",
             k.key,
-            format_number(k.default_display()),
+            sig(k.default_display(), MAX_DIGITS),
             unit_suffix(k.unit)
         ));
     }

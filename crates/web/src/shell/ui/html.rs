@@ -16,6 +16,7 @@
 use crate::core::state::unit_suffix;
 use crate::shell::ui::slider_bounds;
 use aeropad_model::params::{Group, Key, KEYS};
+use crate::core::fmt::{field_text, sig, MAX_DIGITS};
 use aeropad_model::query::format_number;
 
 /// The three boxes of controls in `index.html`, by their marker name.
@@ -76,7 +77,7 @@ fn range_html(key: &Key) -> String {
         format_number(lo),
         format_number(hi),
         format_number(key.step),
-        esc(&format!("{text}{}", unit_suffix(key.unit)))
+        esc(&format!("{}{}", sig(value, MAX_DIGITS), unit_suffix(key.unit)))
     )
 }
 
@@ -97,7 +98,7 @@ fn number_html(key: &Key) -> String {
         r#"<input class="param-number" type="number" id="{id}-num" min="{}" max="{}" step="{step}" value="{}" inputmode="{mode}" aria-label="{}" aria-describedby="{id}-err {id}-range">"#,
         format_number(key.min),
         format_number(key.max),
-        format_number(key.default_display()),
+        field_text(key.default_display()),
         esc(&spoken)
     )
 }

@@ -10,6 +10,7 @@ use crate::core::charts::canvases::{CHARTS, STEP_CANVASES};
 use crate::core::state::unit_suffix;
 use crate::shell::dom::{self, by_id, JsResult};
 use aeropad_model::params::{Key, Params, KEYS};
+use crate::core::fmt::{sig, MAX_DIGITS};
 use aeropad_model::query::format_number;
 use std::cell::RefCell;
 use web_sys::{
@@ -336,6 +337,8 @@ fn find_control(doc: &Document, key: &'static Key) -> JsResult<Control> {
 impl Control {
     /// Show `params`' value of this key in both fields (the slider's range is widened to
     /// hold a value outside its usual span; `keep_number` leaves the field being typed in alone).
+    /// The slider holds the value in full; the number field shows it rounded, unless
+    /// its text already is this value ([`dom::set_number`]).
     pub fn show(&self, params: &Params, keep_number: bool) {
         // Each write only when it changes something: a drag move shows every control
         // again, and ~10 DOM writes × 15 controls per move cost more than its curves.
@@ -343,26 +346,26 @@ impl Control {
         // left as it is, and so are its bounds, text and reset button.
         let v = self.key.display(params);
         let mut shown = self.shown.borrow_mut();
-        let text = match shown.as_ref() {
-            Some((was, text)) if was.to_bits() == v.to_bits() && self.range.value() == *text => {
-                text
+        match shown.as_ref() {
+            Some((was, text)) if was.to_bits() == v.to_bits() && self.range.value() == *text => {}
+            _ => {
+                *shown = Some((v, self.show_slider(v)));
             }
-            _ => &shown.insert((v, self.show_slider(v))).1,
-        };
+        }
         if !keep_number {
-            dom::set_value(&self.number, text);
+            dom::set_number(&self.number, v);
         }
     }
 
-    /// Write `v` to the slider (bounds, value, spoken text) and the reset button's
-    /// at-default flag; the value's text.
+    /// Write `v` to the slider (bounds, value in full, spoken text rounded) and the
+    /// reset button's at-default flag; the slider's value text.
     fn show_slider(&self, v: f64) -> String {
         let (lo, hi) = slider_bounds(self.key, v);
         dom::set_attr(&self.range, "min", &format_number(lo));
         dom::set_attr(&self.range, "max", &format_number(hi));
         let text = format_number(v);
         dom::set_value(&self.range, &text);
-        let valuetext = format!("{text}{}", unit_suffix(self.key.unit));
+        let valuetext = format!("{}{}", sig(v, MAX_DIGITS), unit_suffix(self.key.unit));
         dom::set_attr(&self.range, "aria-valuetext", &valuetext);
         // Dimmed, not disabled: a disabled button would drop the keyboard focus just used to press it.
         let at_default = format_number(self.key.default_display()) == text;

@@ -29,26 +29,24 @@ pub fn show_state(ui: &Ui, m: &Model, typing: Option<usize>) {
         ui.film.set_value(state.film.as_str());
     }
     let lab = &ui.lab;
-    let step = format_number(state.step());
-    dom::set_value(&lab.step, &step);
+    dom::set_value(&lab.step, &format_number(state.step()));
     if !focused(&lab.step_num) {
-        lab.step_num.set_value(&step);
+        dom::set_number(&lab.step_num, state.step());
     }
 }
 
 /// The load number field shows `load_n` \[N\].
 pub fn show_load(ui: &Ui, load_n: f64) {
-    ui.lab.load_num.set_value(&format_number(load_n));
+    dom::set_number(&ui.lab.load_num, load_n);
 }
 
 /// The step slider (`to_range`) or number field shows `step_n` \[N\].
 pub fn show_step(ui: &Ui, step_n: f64, to_range: bool) {
-    let field = if to_range {
-        &ui.lab.step
+    if to_range {
+        ui.lab.step.set_value(&format_number(step_n));
     } else {
-        &ui.lab.step_num
-    };
-    field.set_value(&format_number(step_n));
+        dom::set_number(&ui.lab.step_num, step_n);
+    }
 }
 
 /// Whether the user is typing in `field` (it has the focus): it is then left alone.

@@ -20,8 +20,7 @@ pub fn show(ui: &Ui, m: &Model) {
     }
     ui.load.set_value(&format_number(l.load_n));
     if !focused(&ui.load_num) {
-        ui.load_num
-            .set_value(&format_number((l.load_n * 1e3).round() / 1e3));
+        crate::shell::dom::set_number(&ui.load_num, l.load_n);
     }
     let _ = ui
         .load
