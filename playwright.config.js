@@ -2,6 +2,7 @@
 // against dist/ served by a plain static server, exactly as a user would open it.
 // Build first: `trunk build --release` (scripts/e2e.sh does both).
 import { defineConfig } from '@playwright/test';
+import { CHROMIUM_ARGS } from './tests/engines/local.js';
 
 const PORT = Number(process.env.AEROPAD_E2E_PORT || 8080);
 
@@ -27,14 +28,7 @@ export default defineConfig({
     viewport: { width: 1280, height: 900 },
     launchOptions: {
       executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-      args: [
-        '--disable-gpu',
-        '--disable-quic',
-        '--no-first-run',
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-      ],
+      args: CHROMIUM_ARGS,
     },
     trace: 'off',
   },

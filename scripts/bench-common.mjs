@@ -16,6 +16,17 @@ export function arg(name, dflt) {
   return i > 0 && process.argv[i + 1] !== undefined ? process.argv[i + 1] : dflt;
 }
 
+/** The options every page script takes: `--dist` (the build to serve), `--port` (where
+ * to serve it; each script has its own default, so two can run at once) and `--throttle`
+ * (Chrome's CPU slow-down, as `rate`). */
+export function pageOptions(port, throttle = 1) {
+  return {
+    dist: arg('dist', join(root, 'dist')),
+    port: Number(arg('port', port)),
+    rate: Number(arg('throttle', throttle)),
+  };
+}
+
 /** Linear-interpolated quantile `q` of `xs` (null when empty). */
 export function quantile(xs, q) {
   if (xs.length === 0) return null;

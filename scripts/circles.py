@@ -35,6 +35,9 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rust_source import strip  # noqa: E402
+
 IDENT = r"[A-Za-z_][A-Za-z0-9_]*"
 ITEM_DEF = re.compile(
     r"(?<!')\b(?:struct|enum|fn|const|static|type|trait|union|mod)\s+(?!fn\b|unsafe\b|extern\b)("
@@ -49,55 +52,6 @@ USE_ITEM = re.compile(r"(?<![\w$])use\s+")
 CODE_PATH = re.compile(r"(?<![\w:])\$?(" + IDENT + r"(?:\s*::\s*" + IDENT + r")+)")
 VIS_IN = re.compile(r"\bpub\s*\(\s*in\s+[^)]*\)")
 WORD = re.compile(r"(?<![\w.:])(" + IDENT + r")")
-
-
-def strip(text):
-    """Returns `text` with comments, strings and char literals blanked, newlines kept."""
-    out, i, n = [], 0, len(text)
-    while i < n:
-        c = text[i]
-        if text.startswith("//", i):
-            j = text.find("\n", i)
-            j = n if j < 0 else j
-            out.append(" " * (j - i))
-            i = j
-        elif text.startswith("/*", i):
-            j, depth = i + 2, 1
-            while j < n and depth:
-                if text.startswith("/*", j):
-                    depth, j = depth + 1, j + 2
-                elif text.startswith("*/", j):
-                    depth, j = depth - 1, j + 2
-                else:
-                    j += 1
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        elif c in "rb" and re.match(r'b?r#*"', text[i:i + 12]) and (i == 0 or not (text[i - 1].isalnum() or text[i - 1] == "_")):
-            m = re.match(r'b?r(#*)"', text[i:])
-            end = '"' + m.group(1)
-            j = text.find(end, i + len(m.group(0)))
-            j = n if j < 0 else j + len(end)
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        elif c == '"':
-            j = i + 1
-            while j < n and text[j] != '"':
-                j += 2 if text[j] == "\\" else 1
-            j = min(n, j + 1)
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        elif c == "'":
-            m = re.match(r"'(\\.[^']*|[^\\'])'", text[i:])
-            if m:
-                out.append(" " * len(m.group(0)))
-                i += len(m.group(0))
-            else:  # a lifetime
-                out.append(c)
-                i += 1
-        else:
-            out.append(c)
-            i += 1
-    return "".join(out)
 
 
 def item_end(text, i):
@@ -334,6 +288,19 @@ class Resolver:
             return "alias", (module, segs)
         return None
 
+    def follow(self, module, segs, through_alias, from_module):
+        """Where a path starts: through an imported name (`through_alias(module, path)`
+        with the import's target in front), or at a module (`from_module(module, rest)`);
+        None for a path from outside the crate."""
+        start = self.absolute(module, segs)
+        if start is None:
+            return None
+        if start[0] == "alias":
+            mod, segs = start[1]
+            src_mod, target = mod.imports[segs[0]]
+            return through_alias(src_mod, list(target) + list(segs[1:]))
+        return from_module(*start)
+
     def resolve(self, module, segs, seen=None):
         """(file, is_module) that a path names, or None if it points outside the crate."""
         seen = set() if seen is None else seen
@@ -341,15 +308,8 @@ class Resolver:
         if key in seen:
             return None
         seen.add(key)
-        start = self.absolute(module, segs)
-        if start is None:
-            return None
-        if start[0] == "alias":
-            mod, segs = start[1]
-            src_mod, target = mod.imports[segs[0]]
-            return self.resolve(src_mod, list(target) + list(segs[1:]), seen)
-        m, rest = start
-        return self.walk(m, rest, seen)
+        return self.follow(module, segs, lambda m, s: self.resolve(m, s, seen),
+                           lambda m, rest: self.walk(m, rest, seen))
 
     def walk(self, m, rest, seen):
         """Down the child modules of m that `rest` names, then the item it names."""
@@ -377,14 +337,11 @@ class Resolver:
 
     def module_of_file_path(self, module, segs, seen):
         """The Module a path that names a module leads to."""
-        start = self.absolute(module, segs)
-        if start is None:
-            return None
-        if start[0] == "alias":
-            mod, segs = start[1]
-            src_mod, target = mod.imports[segs[0]]
-            return self.module_of_file_path(src_mod, list(target) + list(segs[1:]), seen)
-        m, rest = start
+        return self.follow(module, segs, lambda m, s: self.module_of_file_path(m, s, seen),
+                           lambda m, rest: self.module_down(m, rest, seen))
+
+    def module_down(self, m, rest, seen):
+        """The Module reached from m down the child modules `rest` names."""
         while rest and rest[0] in m.children:
             m, rest = m.children[rest[0]], rest[1:]
         if rest and rest[0] in m.imports:

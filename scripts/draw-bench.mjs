@@ -11,14 +11,12 @@
 //   node scripts/draw-bench.mjs [--dist dist] [--port 8111] [--redraws 40] [--throttle 1]
 //        [--query '?preset=fig10'] [--json bench-results/draw-bench.json]
 import { join } from 'node:path';
-import { arg, chartsSettled, launchChromium, requireBuild, root, serve, stats, writeJson } from './bench-common.mjs';
+import { arg, pageOptions, chartsSettled, launchChromium, requireBuild, root, serve, stats, writeJson } from './bench-common.mjs';
 
 // The command line's options, with their defaults.
 const opt = {
-  dist: arg('dist', join(root, 'dist')),
-  port: Number(arg('port', 8111)),
+  ...pageOptions(8111),
   redraws: Number(arg('redraws', 40)),
-  rate: Number(arg('throttle', 1)),
   query: arg('query', ''),
   json: arg('json', join(root, 'bench-results', 'draw-bench.json')),
 };

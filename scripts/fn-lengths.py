@@ -20,55 +20,15 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rust_source import strip  # noqa: E402
+
 FN = re.compile(
     r"^\s*(?:pub(?:\s*\([^)]*\))?\s+)?"
     r"(?:(?:const|async|unsafe|default|safe)\s+|extern\s+(?:\"[^\"]*\"\s+)?)*"
     r"fn\s+(\w+)"
 )
 CLOSURE = re.compile(r"^\s*let\s+(?:mut\s+)?(\w+)\s*(?::[^=]*)?=\s*(?:async\s+)?(?:move\s+)?\|")
-
-
-def strip(text):
-    """Returns `text` with comments, strings and char literals blanked, newlines kept."""
-    out, i, n = [], 0, len(text)
-    while i < n:
-        c = text[i]
-        if text.startswith("//", i):
-            j = text.find("\n", i)
-            j = n if j < 0 else j
-            out.append(" " * (j - i))
-            i = j
-        elif text.startswith("/*", i):
-            j = text.find("*/", i + 2)
-            j = n if j < 0 else j + 2
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        elif c == "r" and re.match(r'r#*"', text[i:i + 10]) and (i == 0 or not text[i - 1].isalnum()):
-            hashes = re.match(r"r(#*)\"", text[i:]).group(1)
-            end = '"' + hashes
-            j = text.find(end, i + len(hashes) + 2)
-            j = n if j < 0 else j + len(end)
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        elif c == '"':
-            j = i + 1
-            while j < n and text[j] != '"':
-                j += 2 if text[j] == "\\" else 1
-            j = min(n, j + 1)
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        elif c == "'":
-            m = re.match(r"'(\\.[^']*|[^\\'])'", text[i:])
-            if m:
-                out.append(" " * len(m.group(0)))
-                i += len(m.group(0))
-            else:  # a lifetime
-                out.append(c)
-                i += 1
-        else:
-            out.append(c)
-            i += 1
-    return "".join(out)
 
 
 def body_end(lines, start, closure):

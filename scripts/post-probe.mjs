@@ -9,13 +9,11 @@
 //   node scripts/post-probe.mjs [--dist dist] [--port 8134] [--drags 3] [--throttle 1]
 //        [--no-transfer] [--json bench-results/post-probe.json]
 import { join } from 'node:path';
-import { arg, chartsSettled, drag60Km, launchChromium, requireBuild, root, serve, stats, writeJson } from './bench-common.mjs';
+import { arg, pageOptions, chartsSettled, drag60Km, launchChromium, requireBuild, root, serve, stats, writeJson } from './bench-common.mjs';
 
 const opt = {
-  dist: arg('dist', join(root, 'dist')),
-  port: Number(arg('port', 8134)),
+  ...pageOptions(8134),
   drags: Number(arg('drags', 3)),
-  rate: Number(arg('throttle', 1)),
   noTransfer: process.argv.includes('--no-transfer'),
   json: arg('json', join(root, 'bench-results', 'post-probe.json')),
 };

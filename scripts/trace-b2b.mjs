@@ -11,12 +11,10 @@
 import { readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { arg, chartsSettled, launchChromium, rendererMain, requireBuild, root, serve } from './bench-common.mjs';
+import { arg, pageOptions, chartsSettled, launchChromium, rendererMain, requireBuild, root, serve } from './bench-common.mjs';
 
 const opt = {
-  dist: arg('dist', join(root, 'dist')),
-  port: Number(arg('port', 8127)),
-  rate: Number(arg('throttle', 1)),
+  ...pageOptions(8127),
   moves: Number(arg('moves', 30)),
   viewport: arg('viewport', '1280x900').split('x').map(Number),
 };

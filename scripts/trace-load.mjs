@@ -12,12 +12,10 @@
 import { readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { arg, chartsSettled, launchChromium, rendererMain, requireBuild, root, serve } from './bench-common.mjs';
+import { arg, pageOptions, chartsSettled, launchChromium, rendererMain, requireBuild, root, serve } from './bench-common.mjs';
 
 const opt = {
-  dist: arg('dist', join(root, 'dist')),
-  port: Number(arg('port', 8126)),
-  rate: Number(arg('throttle', 4)),
+  ...pageOptions(8126, 4),
   minMs: Number(arg('min', 60)),
   top: Number(arg('top', 8)),
   // A script run before the page's own (e.g. to try a change without a build).

@@ -13,6 +13,13 @@ async function mapComplete(page) {
   await expect(page.locator('body')).toHaveAttribute('data-map-cells', String(MAP_CELLS));
 }
 
+/** Significant digits of a number as written ("236300" → 4, "0.01235" → 4, "1.25e-5" → 3). */
+function significantDigits(text) {
+  const mantissa = text.split('e')[0];
+  const digits = mantissa.replace('.', '').replace(/^0+/, '');
+  return (mantissa.includes('.') ? digits : digits.replace(/0+$/, '')).length;
+}
+
 const km = (page) => page.locator('#km-num').inputValue();
 const xn = (page) => page.locator('#xn-num').inputValue();
 
@@ -36,7 +43,9 @@ test('the_map_draws_refines_to_100_percent_and_a_click_sets_km_xn_and_the_url', 
   await waitForRender(page, seq);
   expect(await km(page)).not.toBe(km0);
   expect(await xn(page)).not.toBe(xn0);
-  await expect(page).toHaveURL(new RegExp(`km=${await km(page)}`));
+  // The link keeps the value in full; the box shows it rounded to four digits.
+  const linked = Number(new URL(page.url()).searchParams.get('km'));
+  expect(Math.abs(linked - Number(await km(page))) / linked).toBeLessThan(5e-4);
   // The map's own axes never recompute it: still complete.
   await expect(page.locator('#map-progress')).toHaveAttribute('aria-valuenow', '100');
   expect(errors).toEqual([]);
@@ -71,6 +80,17 @@ test('the_design_button_sets_the_sliders_and_fills_the_result', async ({ page })
   await expect.poll(() => km(page)).not.toBe(km0);
   await expect(page).toHaveURL(/dlo=150&dhi=250&dtol=0\.2/);
   await expect(page.locator('#design-alert')).toBeHidden();
+  // What people read after a design: no value box, slider text or result number with
+  // more than four significant digits (the link keeps full precision).
+  const shown = await page.evaluate(() => [
+    ...[...document.querySelectorAll('input.param-number')].map((e) => e.value),
+    ...[...document.querySelectorAll('input[type=range]')].map((e) => e.getAttribute('aria-valuetext') ?? ''),
+    document.querySelector('#design-result').textContent,
+    document.querySelector('#readout')?.textContent ?? '',
+  ]);
+  const tooLong = shown.flatMap((t) => t.match(/\d[\d.]*(e[-+]?\d+)?/g) ?? [])
+    .filter((n) => significantDigits(n) > 4);
+  expect(tooLong, 'numbers with more than 4 significant digits').toEqual([]);
   expect(errors).toEqual([]);
 });
 

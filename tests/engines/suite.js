@@ -12,7 +12,7 @@ import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { mkdir, writeFile } from 'node:fs/promises';
-import net from 'node:net';
+import { freePort } from './local.js';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { CORE_CHECKS } from './checks.js';
@@ -21,18 +21,6 @@ import { SWEEP_STATES, describeFailures, sweep, sweepWidths } from './sweep.js';
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const DIST = path.join(ROOT, 'dist');
 const RESULTS = path.join(ROOT, 'test-results', 'engines');
-
-/** A free TCP port on 127.0.0.1. */
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const srv = net.createServer();
-    srv.once('error', reject);
-    srv.listen(0, '127.0.0.1', () => {
-      const { port } = srv.address();
-      srv.close(() => resolve(port));
-    });
-  });
-}
 
 /** Serve dist/ with python3's http.server; { base, stop }. */
 async function serveDist() {

@@ -146,22 +146,10 @@ fn tolerance_bad_inputs_are_one_line_naming_the_flag() {
 
 #[test]
 fn robust_design_prints_nominal_and_robust_side_by_side() {
-    let out = ok(&[
-        "design",
-        "--load-min",
-        "150",
-        "--load-max",
-        "250",
-        "--robust",
-        "--tol",
-        "km=5%",
-        "--tol",
-        "xn=1",
-        "--spec-um",
-        "0.6",
-        "--samples",
-        "24",
-    ]);
+    let design = |extra: &str| format!("design --load-min 150 --load-max 250 {extra}");
+    let out = ok(&words(&design(
+        "--robust --tol km=5% --tol xn=1 --spec-um 0.6 --samples 24",
+    )));
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let (n, r) = (&v["nominal"], &v["robust"]);
     assert!(
@@ -170,29 +158,11 @@ fn robust_design_prints_nominal_and_robust_side_by_side() {
     );
     assert_eq!(n["km_n_per_m"], v["design"]["km_n_per_m"]);
     assert!(r["spread_q95_um"].as_f64().is_some());
-    bad(
-        &[
-            "design",
-            "--load-min",
-            "150",
-            "--load-max",
-            "250",
-            "--tol",
-            "km=5%",
-        ],
-        "--robust",
-    );
-    bad(
-        &[
-            "design",
-            "--load-min",
-            "150",
-            "--load-max",
-            "250",
-            "--robust",
-            "--tol",
-            "km=5%",
-        ],
-        "--spec-um",
-    );
+    bad(&words(&design("--tol km=5%")), "--robust");
+    bad(&words(&design("--robust --tol km=5%")), "--spec-um");
+}
+
+/// A command line written as one string, split at spaces (no argument here has one).
+fn words(line: &str) -> Vec<&str> {
+    line.split_whitespace().collect()
 }

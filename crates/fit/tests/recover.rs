@@ -48,16 +48,7 @@ fn table(report: &FitReport, truth: &Params) -> Vec<bool> {
 fn rig_data_fit_recovers_the_truth_within_its_intervals() {
     let spec = FitSpec::parse("km,xn,xbp").unwrap();
     let r = fit(&Params::default(), &rig("rig_gap_flow.csv"), &spec).unwrap();
-    println!(
-        "gap+flow: starts {} at best {} elsewhere {} failed {}",
-        r.starts, r.starts_at_best, r.starts_elsewhere, r.starts_failed
-    );
-    for o in &r.start_outcomes {
-        println!(
-            "  start {:?} → {:?} ssr {:.9} converged {} evals {}",
-            o.start, o.end, o.ssr, o.converged, o.evaluations
-        );
-    }
+    print_starts("gap+flow", &r);
     println!("correlation {:?}", r.correlation);
     assert!(table(&r, &rig_truth()).iter().all(|&inside| inside));
     assert!(r.converged);
@@ -94,16 +85,7 @@ fn rig_data_fit_recovers_the_truth_within_its_intervals() {
 fn gap_and_load_only_data_reports_where_its_starts_ended() {
     let spec = FitSpec::parse("km,xn,xbp").unwrap();
     let r = fit(&Params::default(), &rig("rig_gap_only.csv"), &spec).unwrap();
-    println!(
-        "gap only: starts {} at best {} elsewhere {} failed {}",
-        r.starts, r.starts_at_best, r.starts_elsewhere, r.starts_failed
-    );
-    for o in &r.start_outcomes {
-        println!(
-            "  start {:?} → {:?} ssr {:.6} converged {}",
-            o.start, o.end, o.ssr, o.converged
-        );
-    }
+    print_starts("gap only", &r);
     table(&r, &rig_truth());
     assert_eq!(r.starts, 8);
     assert_eq!(r.starts_at_best + r.starts_elsewhere + r.starts_failed, 8);
@@ -204,5 +186,19 @@ fn intervals_cover_the_truth_in_at_least_90_percent_of_repetitions() {
     println!("coverage of 95 % intervals over {reps} repetitions (km, xn, xbp): {covered:?}");
     for c in covered {
         assert!(c * 10 >= reps as usize * 9, "{covered:?}");
+    }
+}
+
+/// Where each start of a fit ended (seen with `cargo test -- --nocapture`).
+fn print_starts(data: &str, r: &FitReport) {
+    println!(
+        "{data}: starts {} at best {} elsewhere {} failed {}",
+        r.starts, r.starts_at_best, r.starts_elsewhere, r.starts_failed
+    );
+    for o in &r.start_outcomes {
+        println!(
+            "  start {:?} → {:?} ssr {:.9} converged {} evals {}",
+            o.start, o.end, o.ssr, o.converged, o.evaluations
+        );
     }
 }

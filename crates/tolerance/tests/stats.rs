@@ -1,7 +1,7 @@
 //! The statistics against cases with known answers.
 
 use aeropad_tolerance::normal::std_normal_quantile;
-use aeropad_tolerance::stats::{quantile, sobol_indices, spearman, wilson, Z95};
+use aeropad_tolerance::stats::{quantile, sobol_indices, spearman, wilson, SobolIndices, Z95};
 use rand_chacha::ChaCha8Rng;
 use rand_core::{RngCore, SeedableRng};
 use std::f64::consts::PI;
@@ -80,20 +80,7 @@ fn sobol_indices_of_the_ishigami_function() {
     };
     let a: Vec<Vec<f64>> = (0..n).map(|_| to_x(uniforms(&mut rng, 3))).collect();
     let b: Vec<Vec<f64>> = (0..n).map(|_| to_x(uniforms(&mut rng, 3))).collect();
-    let fa: Vec<f64> = a.iter().map(|x| f(x)).collect();
-    let fb: Vec<f64> = b.iter().map(|x| f(x)).collect();
-    let fab: Vec<Vec<f64>> = (0..3)
-        .map(|i| {
-            (0..n)
-                .map(|j| {
-                    let mut x = a[j].clone();
-                    x[i] = b[j][i];
-                    f(&x)
-                })
-                .collect()
-        })
-        .collect();
-    let s = sobol_indices(&fa, &fb, &fab).unwrap();
+    let s = saltelli(&a, &b, f);
     let (first, total) = ([0.3139, 0.4424, 0.0], [0.5576, 0.4424, 0.2437]);
     for i in 0..3 {
         assert!((s.first[i] - first[i]).abs() < 0.03, "S{i} {:?}", s.first);
@@ -109,20 +96,7 @@ fn sobol_indices_of_a_linear_model_are_its_variance_shares() {
     let f = |x: &[f64]| x[0] + 2.0 * x[1] + 3.0 * x[2];
     let a: Vec<Vec<f64>> = (0..n).map(|_| uniforms(&mut rng, 3)).collect();
     let b: Vec<Vec<f64>> = (0..n).map(|_| uniforms(&mut rng, 3)).collect();
-    let fa: Vec<f64> = a.iter().map(|x| f(x)).collect();
-    let fb: Vec<f64> = b.iter().map(|x| f(x)).collect();
-    let fab: Vec<Vec<f64>> = (0..3)
-        .map(|i| {
-            (0..n)
-                .map(|j| {
-                    let mut x = a[j].clone();
-                    x[i] = b[j][i];
-                    f(&x)
-                })
-                .collect()
-        })
-        .collect();
-    let s = sobol_indices(&fa, &fb, &fab).unwrap();
+    let s = saltelli(&a, &b, f);
     for (i, c2) in [1.0, 4.0, 9.0].iter().enumerate() {
         assert!((s.first[i] - c2 / 14.0).abs() < 0.02, "{:?}", s.first);
         assert!((s.total[i] - c2 / 14.0).abs() < 0.02, "{:?}", s.total);
@@ -152,4 +126,24 @@ fn normal_quantile_matches_known_points() {
     for p in [0.01, 0.2, 0.4] {
         assert!((std_normal_quantile(p) + std_normal_quantile(1.0 - p)).abs() < 1e-12);
     }
+}
+
+/// Saltelli's design on the sample matrices `a`, `b`: f on A, on B, and on each A_B^(i)
+/// (A with column i taken from B), then the indices.
+fn saltelli(a: &[Vec<f64>], b: &[Vec<f64>], f: impl Fn(&[f64]) -> f64) -> SobolIndices {
+    let fa: Vec<f64> = a.iter().map(|x| f(x)).collect();
+    let fb: Vec<f64> = b.iter().map(|x| f(x)).collect();
+    let fab: Vec<Vec<f64>> = (0..a[0].len())
+        .map(|i| {
+            a.iter()
+                .zip(b)
+                .map(|(aj, bj)| {
+                    let mut x = aj.clone();
+                    x[i] = bj[i];
+                    f(&x)
+                })
+                .collect()
+        })
+        .collect();
+    sobol_indices(&fa, &fb, &fab).expect("the outputs vary")
 }

@@ -1,16 +1,8 @@
 // The driver interface (see ../driver.js) over puppeteer-core: Debian's Chromium over
 // the Chrome DevTools Protocol, Debian's Firefox ESR over WebDriver BiDi.
 import puppeteer from 'puppeteer-core';
+import { CHROMIUM_ARGS } from '../local.js';
 
-const CHROMIUM_ARGS = [
-  '--disable-gpu',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-sandbox',
-];
 
 /** Collect console errors and uncaught errors of `page` (and of its workers) in `errors`. */
 function watchErrors(page, errors) {
@@ -38,7 +30,7 @@ export async function launchPuppeteer({ engine, browser, executablePath, onPid }
     executablePath,
     headless: true,
     protocol: browser === 'firefox' ? 'webDriverBiDi' : 'cdp',
-    args: browser === 'chrome' ? CHROMIUM_ARGS : [],
+    args: browser === 'chrome' ? [...CHROMIUM_ARGS, '--no-sandbox'] : [],
     defaultViewport: { width: 1280, height: 900 },
   });
   const proc = b.process();

@@ -18,23 +18,12 @@
 import { Builder, By, Key, Origin } from 'selenium-webdriver';
 import { spawn } from 'node:child_process';
 import net from 'node:net';
+import { freePort } from '../local.js';
 
 const DRIVER = '/usr/bin/WebKitWebDriver';
 const MINIBROWSER = '/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser';
 /** The window around a framed page: room for the widest frame of the width sweep. */
 const WINDOW = { w: 1940, h: 900 };
-
-/** A free TCP port on 127.0.0.1. */
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const srv = net.createServer();
-    srv.once('error', reject);
-    srv.listen(0, '127.0.0.1', () => {
-      const { port } = srv.address();
-      srv.close(() => resolve(port));
-    });
-  });
-}
 
 /** Resolve once `port` accepts connections (or reject after `ms`). */
 async function waitForPort(port, ms) {

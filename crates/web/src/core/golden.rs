@@ -15,3 +15,17 @@ pub fn matches(path: &Path, want: &str) -> bool {
     }
     std::fs::read_to_string(path).ok().as_deref() == Some(want)
 }
+
+/// Checks that `index.html` holds what `generate` makes of it (a section the code writes
+/// from a table: the controls, the fit's checklist), or writes it with `UPDATE_GOLDEN`.
+/// Panics naming `what` and the command that brings the file up to date.
+#[cfg(test)]
+pub fn assert_index_html(generate: impl Fn(&str) -> Result<String, String>, what: &str) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../index.html");
+    let html = std::fs::read_to_string(&path).expect("index.html");
+    let want = generate(&html).expect("the markers");
+    assert!(
+        matches(&path, &want),
+        "index.html's {what} differs from the key table: run `UPDATE_GOLDEN=1 cargo test -p aeropad-web`"
+    );
+}

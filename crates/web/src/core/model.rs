@@ -5,6 +5,7 @@
 
 use crate::core::charts::canvases::CHARTS;
 use crate::core::film::pressure::{FieldSlot, FieldView};
+use crate::core::fmt::{sig, MAX_DIGITS};
 use crate::core::lab::{Clock, Play};
 use crate::core::state::PageState;
 use crate::core::worker::schedule::{Scheduler, Settle, Watchdog};
@@ -12,7 +13,6 @@ use aeropad_charts::pressure::PressureLayout;
 use aeropad_charts::{Layout, Scene};
 use aeropad_model::film2d::Film;
 use aeropad_model::params::Params;
-use crate::core::fmt::{sig, MAX_DIGITS};
 use aeropad_model::steady::CurvePoint;
 use aeropad_worker::protocol::{FamilyMember, LabResult, TuneTarget, MAX_STEP_DURATION_S};
 

@@ -1,4 +1,4 @@
-//! The model's three `kind`-tagged enums on the wire (protocol version 12). In JSON
+//! The model's three `kind`-tagged enums on the wire. In JSON
 //! (the CLI, the lessons, the model's exports) [`CurveNote`], [`Outcome`] and
 //! [`CriticalMass`] are internally tagged, `{"kind": "touchdown", "t": …}`. Reading
 //! that form needs a self-describing format (serde's `deserialize_any`), which postcard

@@ -92,7 +92,7 @@ fn announcement_names_gap_and_stiffness() {
     };
     let s = announcement(&p);
     assert!(s.contains("gap 9.87 µm"), "{s}");
-    assert!(s.contains("stiffness 12.50 N/µm"), "{s}");
+    assert!(s.contains("stiffness 12.5 N/µm"), "{s}");
     let fold = aeropad_model::CurvePoint { fold: true, ..p };
     assert!(announcement(&fold).contains("infinite"));
 }

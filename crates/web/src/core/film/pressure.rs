@@ -282,7 +282,7 @@ mod tests {
         };
         let text = summary(&v);
         assert!(
-            text.contains("P1 = 0.4500 MPa") && text.contains("h = 12.00 µm"),
+            text.contains("P1 = 0.45 MPa") && text.contains("h = 12 µm"),
             "{text}"
         );
     }

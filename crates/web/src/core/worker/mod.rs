@@ -7,6 +7,7 @@ pub mod schedule;
 
 use crate::core::effects::{Effects, Render};
 use crate::core::film::update::{on_field, post_field};
+use crate::core::fmt::{sig, MAX_DIGITS};
 use crate::core::model::Model;
 use crate::core::msg::{Loss, WorkerMsg};
 use crate::core::state::unit_suffix;
@@ -14,7 +15,6 @@ use crate::core::update::redraw::{describe, draw_steady};
 use crate::core::update::timer::arm_settle;
 use crate::core::worker::schedule::{Awaited, Recovery, Verdict, MAX_LOSSES_IN_A_ROW};
 use accept::accept;
-use crate::core::fmt::{sig, MAX_DIGITS};
 use aeropad_worker::protocol::{
     Curves, Fault, FromWorker, ToWorker, WorkerError, PROTOCOL_VERSION,
 };

@@ -147,13 +147,19 @@ impl BatchedCanvas {
         true
     }
 
-    /// Set `color` as the fill (`fill`) or as the stroke, `width` px wide.
-    fn set_paint(&mut self, color: BackendColor, width: u32, fill: bool) {
+    /// [`Self::begin_shape`] for a filled (`fill`) or outlined shape in `style`, with
+    /// its colour set as the fill or as the stroke.
+    fn begin_painted_shape<S: BackendStyle>(&mut self, style: &S, fill: bool) -> bool {
+        let color = style.color();
+        if !self.begin_shape(color) {
+            return false;
+        }
         if fill {
             self.set_fill(color);
         } else {
-            self.set_stroke(Stroke(color, width));
+            self.set_stroke(Stroke(color, style.stroke_width()));
         }
+        true
     }
 
     /// Stroke the collected path, if any.
@@ -332,10 +338,9 @@ impl DrawingBackend for BatchedCanvas {
         fill: bool,
     ) -> Drawn {
         // As `CanvasBackend::draw_rect`, with the colour kept.
-        if !self.begin_shape(style.color()) {
+        if !self.begin_painted_shape(style, fill) {
             return Ok(());
         }
-        self.set_paint(style.color(), style.stroke_width(), fill);
         let (x0, y0) = (f64::from(upper_left.0), f64::from(upper_left.1));
         let (x1, y1) = (f64::from(bottom_right.0), f64::from(bottom_right.1));
         if fill {
@@ -384,10 +389,9 @@ impl DrawingBackend for BatchedCanvas {
         fill: bool,
     ) -> Drawn {
         // As `CanvasBackend::draw_circle`, with the colour kept.
-        if !self.begin_shape(style.color()) {
+        if !self.begin_painted_shape(style, fill) {
             return Ok(());
         }
-        self.set_paint(style.color(), style.stroke_width(), fill);
         self.ctx.begin_path();
         let (x, y) = (f64::from(center.0), f64::from(center.1));
         self.ctx

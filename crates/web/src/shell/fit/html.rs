@@ -80,18 +80,10 @@ fn with_checklist(html: &str) -> Result<String, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::path::Path;
 
     #[test]
     fn index_html_has_the_fit_checklist_of_the_key_table() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../index.html");
-        let html = std::fs::read_to_string(&path).expect("index.html");
-        let want = with_checklist(&html).expect("the markers");
-        assert!(
-            crate::core::golden::matches(&path, &want),
-            "index.html's fit checklist differs from the key table: \
-             run `UPDATE_GOLDEN=1 cargo test -p aeropad-web`"
-        );
+        crate::core::golden::assert_index_html(with_checklist, "fit checklist");
     }
 
     #[test]

@@ -13,10 +13,10 @@
 //! `#key-reset`, the spoken range `#key-range` and the error line `#key-err`. The slider
 //! and the field show the default, as `Control::show` writes it.
 
+use crate::core::fmt::{field_text, sig, MAX_DIGITS};
 use crate::core::state::unit_suffix;
 use crate::shell::ui::slider_bounds;
 use aeropad_model::params::{Group, Key, KEYS};
-use crate::core::fmt::{field_text, sig, MAX_DIGITS};
 use aeropad_model::query::format_number;
 
 /// The three boxes of controls in `index.html`, by their marker name.
@@ -77,7 +77,11 @@ fn range_html(key: &Key) -> String {
         format_number(lo),
         format_number(hi),
         format_number(key.step),
-        esc(&format!("{}{}", sig(value, MAX_DIGITS), unit_suffix(key.unit)))
+        esc(&format!(
+            "{}{}",
+            sig(value, MAX_DIGITS),
+            unit_suffix(key.unit)
+        ))
     )
 }
 
@@ -190,18 +194,10 @@ fn with_controls(html: &str) -> Result<String, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::path::Path;
 
     #[test]
     fn index_html_has_the_controls_of_the_key_table() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../index.html");
-        let html = std::fs::read_to_string(&path).expect("index.html");
-        let want = with_controls(&html).expect("the markers");
-        assert!(
-            crate::core::golden::matches(&path, &want),
-            "index.html's controls differ from the key table: \
-             run `UPDATE_GOLDEN=1 cargo test -p aeropad-web`"
-        );
+        crate::core::golden::assert_index_html(with_controls, "controls");
     }
 
     #[test]

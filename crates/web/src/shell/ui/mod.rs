@@ -7,10 +7,10 @@
 mod html;
 
 use crate::core::charts::canvases::{CHARTS, STEP_CANVASES};
+use crate::core::fmt::{sig, MAX_DIGITS};
 use crate::core::state::unit_suffix;
 use crate::shell::dom::{self, by_id, JsResult};
 use aeropad_model::params::{Key, Params, KEYS};
-use crate::core::fmt::{sig, MAX_DIGITS};
 use aeropad_model::query::format_number;
 use std::cell::RefCell;
 use web_sys::{
