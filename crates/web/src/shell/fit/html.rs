@@ -4,6 +4,7 @@
 //! [`DEFAULT_KEYS`]. After a change to the table, `UPDATE_GOLDEN=1 cargo test -p
 //! aeropad-web` writes it.
 
+#[cfg(test)]
 use crate::core::fit::DEFAULT_KEYS;
 use aeropad_model::params::{Key, KEYS};
 
@@ -18,6 +19,7 @@ pub fn fittable() -> impl Iterator<Item = (usize, &'static Key)> {
 }
 
 /// `x_bp` → `x<sub>bp</sub>`.
+#[cfg(test)]
 fn symbol_html(symbol: &str) -> String {
     match symbol.split_once('_') {
         Some((base, sub)) => format!("{base}<sub>{sub}</sub>"),
@@ -26,6 +28,7 @@ fn symbol_html(symbol: &str) -> String {
 }
 
 /// One checkbox with its label, on one line.
+#[cfg(test)]
 fn checkbox_html(key: &Key) -> String {
     let checked = if DEFAULT_KEYS.contains(&key.key) {
         " checked"
@@ -44,37 +47,24 @@ fn checkbox_html(key: &Key) -> String {
     )
 }
 
+#[cfg(test)]
 const BEGIN: &str = "<!-- fit:keys (from the key table: crates/web/src/shell/fit/html.rs) -->\n";
+#[cfg(test)]
 const END: &str = "<!-- /fit:keys -->";
 
 /// `html` with the checklist as the key table says; an error names a missing marker.
-#[cfg_attr(not(test), allow(dead_code))]
+#[cfg(test)]
 fn with_checklist(html: &str) -> Result<String, String> {
-    let b = html
-        .find(BEGIN)
-        .ok_or(format!("index.html: no marker {BEGIN:?}"))?;
-    let indent: String = html[..b]
-        .rsplit('\n')
-        .next()
-        .unwrap_or("")
-        .chars()
-        .take_while(|c| *c == ' ')
-        .collect();
-    let from = b + BEGIN.len();
-    let to = from
-        + html[from..]
-            .find(END)
-            .ok_or(format!("index.html: no marker {END:?}"))?;
-    let mut body = String::new();
-    for (_, key) in fittable() {
-        body.push_str(&indent);
-        body.push_str(&checkbox_html(key));
-        body.push('\n');
-    }
-    body.push_str(&indent);
-    let mut out = html.to_owned();
-    out.replace_range(from..to, &body);
-    Ok(out)
+    crate::shell::ui::html::splice(html, BEGIN, END, |indent| {
+        let mut body = String::new();
+        for (_, key) in fittable() {
+            body.push_str(indent);
+            body.push_str(&checkbox_html(key));
+            body.push('\n');
+        }
+        body.push_str(indent);
+        body
+    })
 }
 
 #[cfg(test)]
