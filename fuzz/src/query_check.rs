@@ -4,7 +4,9 @@
 //! Used by the `query` fuzz target and by `crates/model/tests/fuzz_regressions.rs`.
 
 use aeropad_model::params::{self, ParamError, Params, KEYS};
-use aeropad_model::query::{encode_query, parse_query, percent_decode, percent_encode, MAX_ERRORS};
+use aeropad_model::query::{
+    encode_query, parse_query, percent_decode, percent_encode, Query, MAX_ERRORS,
+};
 
 /// Non-parameter keys the page understands (passed through as extras).
 pub const EXTRA_KEYS: &[&str] = &["preset", "load"];
@@ -27,6 +29,13 @@ fn check_query_text(text: &str) -> Result<(), String> {
         .validate()
         .map_err(|e| format!("parse_query returned invalid parameters: {e}"))?;
 
+    check_keys(text, &q)?;
+    check_round_trip(&q)
+}
+
+/// Every key of the table: untouched keys keep their defaults, a value the key accepts
+/// is stored unless an error names the key, a repeated key is reset to its default.
+fn check_keys(text: &str, q: &Query) -> Result<(), String> {
     // The entries as the codec reads them: (decoded key, decoded value).
     let body = text.strip_prefix('?').unwrap_or(text);
     let pairs: Vec<(String, String)> = body
@@ -92,8 +101,12 @@ fn check_query_text(text: &str) -> Result<(), String> {
             _ => {}
         }
     }
+    Ok(())
+}
 
-    // Round trip: encode what was accepted, parse it again.
+/// `parse_query(encode_query(p)) == p` to 12 significant digits, extras included, and
+/// encoding again gives the same text.
+fn check_round_trip(q: &Query) -> Result<(), String> {
     let extras: Vec<(&str, String)> = q
         .extras
         .iter()
