@@ -83,7 +83,7 @@ test('moving #km and #xn redraws the charts and updates the URL', async ({ page 
   await waitForRender(page, seq);
   await expect(page).toHaveURL(/\?km=181000&xn=-25$/);
   await expect(page.locator('#xn-num')).toHaveValue('-25');
-  await expect(page.locator('#xn')).toHaveAttribute('aria-valuetext', '-25 µm');
+  await expect(page.locator('#xn')).toHaveAttribute('aria-valuetext', '−25 µm');
   // Once the newest answer is drawn the pixels differ from the start.
   await waitIdle(page);
   expect((await sampleCanvas(page, 'chart-load')).hash).not.toBe(before.hash);

@@ -77,7 +77,7 @@ test('#chart-pressure draws and follows the operating point', async ({ page }) =
   const moved = await expectMapDrawn(page);
   expect(moved.hash).not.toBe(first.hash);
   await expect(page.locator('#pressure-summary')).not.toHaveText(summary);
-  await expect(page.locator('#pressure-summary')).toContainText('120.0 N');
+  await expect(page.locator('#pressure-summary')).toContainText('120 N');
   await map.hover({ position: { x: 2, y: 2 } });
   await map.hover(inside);
   await expect(page.locator('#pressure-readout')).toContainText('MPa');

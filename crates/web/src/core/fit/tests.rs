@@ -81,8 +81,11 @@ fn fit_requested(m: &mut Model) -> FitRequest {
 #[test]
 fn a_parsed_file_becomes_the_points_the_charts_draw() {
     let mut m = idle_page();
+    let seq = m.render_seq;
     let fx = load(&mut m, "rig.csv", rig("rig_gap_flow.csv"));
     assert!(fx.draw.steady, "the charts are redrawn with the points");
+    // A redraw the page counts (`data-render-seq`), so a test can wait for it.
+    assert_eq!(m.render_seq, seq + 1);
     assert!(fx.fit.contains(&FitFx::Panel));
     let points = m.fit.points();
     assert_eq!(points.len(), 16, "one point a data row of the file");

@@ -9,6 +9,7 @@ use crate::core::fit::text::rounded;
 use crate::core::fit::{measured_points, FitFx, FitMsg, Loaded, Running, SLOW_MS, STARTS};
 use crate::core::model::Model;
 use crate::core::msg::Msg;
+use crate::core::update::redraw::draw_steady;
 use crate::core::worker::request::state_changed;
 use aeropad_fit::{parse_measurement_bytes, DataError, MAX_BYTES};
 use aeropad_model::params::{self, KEYS};
@@ -76,7 +77,8 @@ fn file(m: &mut Model, name: String, bytes: Vec<u8>, fx: &mut Effects) {
             m.fit.failure = None;
             fx.fit.push(FitFx::Panel);
             fx.fit.push(FitFx::Residuals);
-            fx.draw.steady = true;
+            // The points join the load chart: a redraw like any other (`data-render-seq`).
+            draw_steady(m, fx, false);
         }
         Err(e) => refuse(m, &name, &e.to_string(), fx),
     }
