@@ -139,7 +139,11 @@ fn describe_membrane(scene: &Scene, c: &SteadyCurve, pts: &[((f64, f64), &CurveP
 fn describe_stiffness(scene: &Scene, c: &SteadyCurve, pts: &[((f64, f64), &CurvePoint)]) -> String {
     let mut s = "Static stiffness:".to_string();
     if let Some(((h, k), _)) = y_max(pts) {
-        s += &format!(" largest finite {} N/µm at {} µm", num(k, 1), um(h));
+        s += &format!(
+            " largest finite {} N/µm at {} µm",
+            crate::number::sig(k, 3),
+            um(h)
+        );
     }
     let spans = negative_spans(scene, c);
     if !spans.is_empty() {
@@ -277,7 +281,7 @@ mod tests {
         );
         assert_eq!(
             describe(ChartKind::Stiffness, &sc),
-            "Static stiffness: largest finite 100.0 N/µm at 5.0 µm; negative between 10.2 \
+            "Static stiffness: largest finite 100 N/µm at 5.0 µm; negative between 10.2 \
              and 9.1 µm"
         );
     }

@@ -124,6 +124,7 @@ mod error;
 pub mod figure;
 pub mod fit;
 pub mod map;
+pub mod number;
 mod pen;
 pub mod pressure;
 pub mod render;
