@@ -49,16 +49,17 @@ test('rig_data_load_fit_and_apply_move_the_sliders_the_url_and_the_curve', async
   await expect(page.locator('#fit-panel')).toHaveAttribute('data-fit-state', 'running');
   // The page stays responsive while the fit runs in its own worker: a slider still redraws.
   const during = await renderSeq(page);
-  await page.locator('#ps').focus();
+  // (A main slider, on screen; one step: a step there and back can coalesce into no
+  // change at all, and no redraw.)
+  await page.locator('#xn').focus();
   await page.keyboard.press('ArrowRight');
-  await page.keyboard.press('ArrowLeft');
   await waitForRender(page, during);
   await fitDone(page);
   const result = page.locator('#fit-result');
   for (const symbol of ['k_m', 'x_n', 'x_bp']) await expect(result).toContainText(`${symbol} = `);
   await expect(result).toContainText('±');
   await expect(page.locator('#fit-residuals')).toBeVisible();
-  expect((await sampleCanvas(page, 'chart-residuals')).differing).toBeGreaterThan(100);
+  expect((await sampleCanvas(page, 'chart-residuals')).differingFraction, 'the residuals are drawn').toBeGreaterThan(0.005);
 
   const applied = await renderSeq(page);
   await page.locator('#fit-apply').click();
