@@ -13,7 +13,7 @@ use pyo3::types::{PyBool, PyDict, PyString, PyTuple};
 
 /// Query entries of the page's links that describe its view (the lab's load, pins, the
 /// map, the film), not the pad: [`PyParams::from_url`] accepts and ignores them. The
-/// page's list is `EXTRA_KEYS` in crates/web/src/state.rs (a test compares the two).
+/// page's list is `EXTRA_KEYS` in crates/web/src/core/state/mod.rs (a test compares the two).
 pub const PAGE_VIEW_KEYS: &[&str] = &[
     "load", "step", "pin", "embed", "map", "dlo", "dhi", "dtol", "film",
 ];

@@ -13,13 +13,11 @@ from conftest import assert_columns_equal_csv, read_csv
 
 
 def readme_block(root, command):
-    """The lines printed under `$ COMMAND` in README.md's "Real output of this build"."""
+    """The lines printed under `$ COMMAND` in one of README.md's example blocks."""
     text = (root / "README.md").read_text(encoding="utf-8")
-    start = text.index("Real output of this build")
-    block = text[start:]
-    at = block.index(f"$ {command}\n") + len(command) + 3
+    at = text.index(f"\n$ {command}\n") + len(command) + 4
     lines = []
-    for line in block[at:].split("\n"):
+    for line in text[at:].split("\n"):
         if line.startswith("$ ") or line.startswith("```"):
             break
         lines.append(line)

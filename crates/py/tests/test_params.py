@@ -44,9 +44,9 @@ def test_a_preset_link_starts_from_the_preset_and_given_keys_override_it():
 
 
 def test_the_page_view_entries_ignored_are_the_pages_own(root):
-    """The page's list of non-parameter link entries (crates/web/src/state.rs) is the
-    list from_url accepts besides the keys and `preset`."""
-    src = (root / "crates/web/src/state.rs").read_text(encoding="utf-8")
+    """The page's list of non-parameter link entries (crates/web/src/core/state/mod.rs)
+    is the list from_url accepts besides the keys and `preset`."""
+    src = (root / "crates/web/src/core/state/mod.rs").read_text(encoding="utf-8")
     block = re.search(r"pub const EXTRA_KEYS: &\[&str\] = &\[(.*?)\];", src, re.S).group(1)
     page = re.findall(r'"(\w+)"', block)
     assert ["preset", *aeropad._native._PAGE_VIEW_KEYS] == page
