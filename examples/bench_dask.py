@@ -17,6 +17,8 @@ import statistics
 import subprocess
 import time
 
+import numpy as np
+
 import aeropad
 import aeropad.dask
 
@@ -35,6 +37,17 @@ def median_time(f, repeats):
     return statistics.median(times), out
 
 
+def same_result(a, b):
+    """The same JSON fields and bit-equal per-sample arrays (NaN equal to NaN)."""
+    a, b = dict(a), dict(b)
+    pa, pb = a.pop("per_sample"), b.pop("per_sample")
+    return a == b and list(pa) == list(pb) and all(
+        pa[k].dtype == pb[k].dtype
+        and np.array_equal(pa[k], pb[k], equal_nan=pa[k].dtype.kind == "f")
+        for k in pa
+    )
+
+
 def bench_tolerance(samples, repeats):
     from distributed import Client, LocalCluster
 
@@ -51,24 +64,29 @@ def bench_tolerance(samples, repeats):
                 lambda: aeropad.dask.tolerance(p, TOL, samples=samples, client=c, **STUDY),
                 repeats,
             )
-        same = {k: v for k, v in remote.items() if k != "per_sample"} == {
-            k: v for k, v in local.items() if k != "per_sample"
-        }
+        same = same_result(remote, local)
         kind = "2 processes × 1 thread" if processes else "2 in-process workers"
         print(f"tolerance, {samples} curves, LocalCluster {kind}: median {t_dask:.2f} s "
-              f"({t_dask / t_local:.2f} × local; cluster start {start:.1f} s; same report: {same})")
+              f"({t_dask / t_local:.2f} × local; cluster start {start:.1f} s; same result as local: {same})")
 
 
 def bench_curve(calls):
+    """One Python call and one CLI process in turn, `calls` pairs: the medians and the
+    median of the pairs' ratios (pairing keeps the ratio when the machine's speed drifts)."""
     cli = os.environ.get("AEROPAD_CLI") or str(ROOT / "target" / "release" / "aeropad")
     p = aeropad.Params.preset("fig11")
     aeropad.curve(p)
-    t_py, _ = median_time(lambda: aeropad.curve(p), calls)
     run = lambda: subprocess.run([cli, "curve", "--preset", "fig11"], check=True,
                                  stdout=subprocess.DEVNULL)
-    t_cli, _ = median_time(run, calls)
-    print(f"one curve (fig11): aeropad.curve median {t_py * 1e3:.2f} ms, "
-          f"`aeropad curve` process median {t_cli * 1e3:.2f} ms ({cli})")
+    run()
+    t_py, t_cli = [], []
+    for _ in range(calls):
+        t_py.append(median_time(lambda: aeropad.curve(p), 1)[0])
+        t_cli.append(median_time(run, 1)[0])
+    ratio = statistics.median(a / b for a, b in zip(t_py, t_cli))
+    print(f"one curve (fig11), {calls} pairs: aeropad.curve median "
+          f"{statistics.median(t_py) * 1e3:.2f} ms, `aeropad curve` process median "
+          f"{statistics.median(t_cli) * 1e3:.2f} ms, Python / CLI {ratio:.2f} ({cli})")
 
 
 def main():
