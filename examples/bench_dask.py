@@ -2,8 +2,8 @@
 
 1. A tolerance study of 10⁴ parts (no Sobol design: 10⁴ curves) locally (all cores,
    rayon) and on a 2-worker LocalCluster (2 processes × 1 thread, and 2 in-process
-   workers), the cluster started once beforehand (its start-up time is printed apart):
-   the difference is Dask's overhead.
+   workers), the clusters started once beforehand (their start-up times are printed
+   apart), the three runs in turn in each repeat: the ratio is Dask's overhead.
 2. One `aeropad.curve` call from Python against one `aeropad curve` process (the CLI
    binary; AEROPAD_CLI or target/release/aeropad).
 
@@ -11,6 +11,7 @@
 """
 
 import argparse
+import contextlib
 import os
 import pathlib
 import statistics
@@ -49,25 +50,38 @@ def same_result(a, b):
 
 
 def bench_tolerance(samples, repeats):
+    """Each repeat runs the study locally, then on each cluster, in turn: the medians and
+    the median of each repeat's cluster / local ratio."""
     from distributed import Client, LocalCluster
 
     p = aeropad.Params(km=2.2e5, xn=-13.7)
     run = lambda **kw: aeropad.tolerance(p, TOL, samples=samples, **STUDY, **kw)
-    t_local, local = median_time(run, repeats)
+    kinds = {True: "2 processes × 1 thread", False: "2 in-process workers"}
+    with contextlib.ExitStack() as stack:
+        clients, starts = {}, {}
+        for processes in kinds:
+            t = time.perf_counter()
+            cluster = stack.enter_context(LocalCluster(
+                n_workers=2, threads_per_worker=1, processes=processes, dashboard_address=":0"))
+            clients[processes] = stack.enter_context(Client(cluster))
+            starts[processes] = time.perf_counter() - t
+        local = run()
+        times = {"local": [], True: [], False: []}
+        same = {}
+        for _ in range(repeats):
+            times["local"].append(median_time(run, 1)[0])
+            for processes, c in clients.items():
+                t, remote = median_time(
+                    lambda: aeropad.dask.tolerance(p, TOL, samples=samples, client=c, **STUDY), 1)
+                times[processes].append(t)
+                same[processes] = same.get(processes, True) and same_result(remote, local)
+    t_local = statistics.median(times["local"])
     print(f"tolerance, {samples} curves, local (all {os.cpu_count()} cores): median {t_local:.2f} s")
-    for processes in (True, False):
-        t = time.perf_counter()
-        with LocalCluster(n_workers=2, threads_per_worker=1, processes=processes,
-                          dashboard_address=":0") as cluster, Client(cluster) as c:
-            start = time.perf_counter() - t
-            t_dask, remote = median_time(
-                lambda: aeropad.dask.tolerance(p, TOL, samples=samples, client=c, **STUDY),
-                repeats,
-            )
-        same = same_result(remote, local)
-        kind = "2 processes × 1 thread" if processes else "2 in-process workers"
-        print(f"tolerance, {samples} curves, LocalCluster {kind}: median {t_dask:.2f} s "
-              f"({t_dask / t_local:.2f} × local; cluster start {start:.1f} s; same result as local: {same})")
+    for processes, kind in kinds.items():
+        ratio = statistics.median(d / l for d, l in zip(times[processes], times["local"]))
+        print(f"tolerance, {samples} curves, LocalCluster {kind}: median "
+              f"{statistics.median(times[processes]):.2f} s ({ratio:.2f} × local; cluster start "
+              f"{starts[processes]:.1f} s; same result as local: {same[processes]})")
 
 
 def bench_curve(calls):
