@@ -8,6 +8,7 @@ use numpy::PyArray1;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use std::borrow::Cow;
 
 /// How a column's text is read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -23,7 +24,11 @@ pub enum Kind {
 }
 
 /// Split one CSV line into fields (RFC 4180 quotes, as `export::csv_field` writes them).
-fn fields(line: &str) -> Vec<String> {
+/// A line without quotes (every line of the curve and map tables) is split in place.
+fn fields(line: &str) -> Vec<Cow<'_, str>> {
+    if !line.contains('"') {
+        return line.split(',').map(Cow::Borrowed).collect();
+    }
     let mut out = vec![String::new()];
     let mut quoted = false;
     let mut chars = line.chars().peekable();
@@ -38,7 +43,7 @@ fn fields(line: &str) -> Vec<String> {
             (c, _) => push(&mut out, c),
         }
     }
-    out
+    out.into_iter().map(Cow::Owned).collect()
 }
 
 fn push(fields: &mut [String], c: char) {
@@ -105,12 +110,12 @@ pub fn csv_columns<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let mut lines = text.lines();
     let header = fields(lines.next().unwrap_or(""));
-    let rows: Vec<Vec<String>> = lines.map(fields).collect();
+    let rows: Vec<Vec<Cow<str>>> = lines.map(fields).collect();
     let out = PyDict::new(py);
     for (c, name) in header.iter().enumerate() {
         let values: Vec<&str> = rows
             .iter()
-            .map(|r| r.get(c).map_or("", String::as_str))
+            .map(|r| r.get(c).map_or("", |f| f.as_ref()))
             .collect();
         out.set_item(name, column(py, name, values, kind_of(name))?)?;
     }
