@@ -5,7 +5,7 @@
 
 use aeropad_model::params::{self, ParamError, Params, KEYS};
 use aeropad_model::query::{
-    encode_query, parse_query, percent_decode, percent_encode, Query, MAX_ERRORS,
+    decoded_pairs, encode_query, parse_query, percent_decode, percent_encode, Query, MAX_ERRORS,
 };
 
 /// Non-parameter keys the page understands (passed through as extras).
@@ -37,15 +37,7 @@ fn check_query_text(text: &str) -> Result<(), String> {
 /// is stored unless an error names the key, a repeated key is reset to its default.
 fn check_keys(text: &str, q: &Query) -> Result<(), String> {
     // The entries as the codec reads them: (decoded key, decoded value).
-    let body = text.strip_prefix('?').unwrap_or(text);
-    let pairs: Vec<(String, String)> = body
-        .split('&')
-        .filter(|s| !s.is_empty())
-        .map(|pair| {
-            let (k, v) = pair.split_once('=').unwrap_or((pair, ""));
-            (percent_decode(k), percent_decode(v))
-        })
-        .collect();
+    let pairs = decoded_pairs(text);
     let count = |key: &str| pairs.iter().filter(|(k, _)| k == key).count();
 
     for (i, e) in q.errors.iter().enumerate() {

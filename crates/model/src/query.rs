@@ -51,6 +51,21 @@ pub fn parse_query(query: &str, extra_keys: &[&str]) -> Query {
     }
 }
 
+/// A query string's entries as the codec reads them (with or without the leading `?`):
+/// `(key, value)`, each percent-decoded, in order, empty entries skipped, a missing `=`
+/// read as an empty value.
+pub fn decoded_pairs(query: &str) -> Vec<(String, String)> {
+    let query = query.strip_prefix('?').unwrap_or(query);
+    query
+        .split('&')
+        .filter(|s| !s.is_empty())
+        .map(|pair| {
+            let (k, v) = pair.split_once('=').unwrap_or((pair, ""));
+            (percent_decode(k), percent_decode(v))
+        })
+        .collect()
+}
+
 /// A query string being decoded: what it gave so far and what went wrong.
 #[derive(Default)]
 struct Decoding {

@@ -6,7 +6,7 @@
 use crate::errors::{cli_error, param_error, param_errors};
 use aeropad_cli::args::ParamFlags;
 use aeropad_model::params::{self, Group, Key, ParamError, Params, KEYS};
-use aeropad_model::query::{encode_query, parse_query, percent_decode};
+use aeropad_model::query::{decoded_pairs, encode_query, parse_query};
 use pyo3::exceptions::PyAttributeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyString, PyTuple};
@@ -92,14 +92,7 @@ fn resolve(flags: &ParamFlags, base: Option<Params>) -> PyResult<PyParams> {
 
 /// The table's keys a query gives, with their decoded text, in the table's order.
 fn given_keys(query: &str) -> Vec<(&'static Key, String)> {
-    let pairs: Vec<(String, String)> = query
-        .split('&')
-        .filter(|s| !s.is_empty())
-        .map(|pair| {
-            let (k, v) = pair.split_once('=').unwrap_or((pair, ""));
-            (percent_decode(k), percent_decode(v))
-        })
-        .collect();
+    let pairs = decoded_pairs(query);
     KEYS.iter()
         .filter_map(|k| {
             let (_, v) = pairs.iter().find(|(name, _)| name == k.key)?;
