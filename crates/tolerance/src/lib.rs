@@ -37,7 +37,7 @@ pub use records::{part_records, parts_csv_header, write_parts_csv, PartRecord};
 pub use report::{GapBand, NoEquilibrium, Report, Sensitivity, SpreadQuantiles};
 pub use robust::{robust_design, Candidate, RobustDesign};
 pub use samples_file::parse_samples_csv;
-pub use study::{Dist, Source, Study, Tolerance, Width, MAX_SAMPLES};
+pub use study::{check_tolerance, Dist, Source, Study, Tolerance, Width, MAX_SAMPLES};
 pub use summarise::{summarise, SENSITIVITY_METHOD};
 
 /// A whole study: the report and every sample's result (in index order).

@@ -20,7 +20,7 @@ use crate::SampleSet;
 use aeropad_model::design::simplex::nelder_mead;
 use aeropad_model::design::MapSpec;
 use aeropad_model::Params;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Grid nodes per axis of the first stage.
 pub const GRID: usize = 4;
@@ -28,7 +28,7 @@ pub const GRID: usize = 4;
 const SIMPLEX_BUDGET: [usize; 2] = [30, 15];
 
 /// One design judged on the study's parts, display units.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Candidate {
     /// Membrane stiffness \[N/m\].
     pub km_n_per_m: f64,
@@ -60,7 +60,7 @@ impl Candidate {
 }
 
 /// The nominal and the robust design side by side.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RobustDesign {
     /// The study's starting design (the nominal optimum) on the parts.
     pub nominal: Candidate,

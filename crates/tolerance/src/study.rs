@@ -4,13 +4,13 @@
 use crate::error::StudyError;
 use aeropad_model::design::{check_request, DesignRequest};
 use aeropad_model::params::{self, Key, Params, KEYS};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The most samples a study takes (parts drawn or rows of a samples file).
 pub const MAX_SAMPLES: usize = 1_000_000;
 
 /// A tolerance half-width: absolute in the key's display unit, or a share of the nominal.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Width {
     /// Half-width in the key's SI unit (given in display units, converted once).
@@ -95,7 +95,7 @@ impl Tolerance {
 }
 
 /// How a toleranced value is spread over nominal ± half-width.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Dist {
     /// Uniform over nominal ± half-width.
@@ -246,6 +246,12 @@ impl Study {
         }
         Ok(())
     }
+}
+
+/// nominal ± half-width must be a positive width inside the key's allowed range (the
+/// check [`Study::check`] makes of each tolerance, for a form that checks one box).
+pub fn check_tolerance(nominal: &Params, t: &Tolerance) -> Result<(), StudyError> {
+    check_width(nominal, t)
 }
 
 /// nominal ± half-width must be a positive width inside the key's allowed range.

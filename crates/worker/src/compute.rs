@@ -65,7 +65,12 @@ pub fn handle(msg: &ToWorker, config: Config, clock: &dyn Fn() -> f64) -> Option
         ToWorker::Fit(req) => Some(FromWorker::Fit(crate::fitjob::run(
             req,
             clock,
-            &mut crate::progress::post_progress,
+            &mut |a| crate::progress::post_progress(FromWorker::Fit(a)),
+        ))),
+        ToWorker::Tolerance(req) => Some(FromWorker::Tolerance(crate::toljob::run(
+            req,
+            clock,
+            &mut |a| crate::progress::post_progress(FromWorker::Tolerance(a)),
         ))),
         ToWorker::Fault(_) if !config.test_faults => Some(FromWorker::Failed {
             id: None,

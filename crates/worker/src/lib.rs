@@ -23,6 +23,7 @@ mod progress;
 pub mod protocol;
 #[cfg(target_arch = "wasm32")]
 pub mod serve;
+pub mod toljob;
 
 pub use compute::{handle, Config};
 pub use protocol::{

@@ -47,6 +47,12 @@
 //! `id`: progress after each start of the multi-start search, then the result or why
 //! it failed (types in [`crate::fitjob`]). The page sends it to a fit worker of its own.
 //!
+//! Version 14 adds the tolerance study: [`ToWorker::Tolerance`] (a
+//! [`crate::toljob::TolRequest`]: the study at the page's nominal point, optionally
+//! with the design for yield) is answered by [`FromWorker::Tolerance`] messages of its
+//! `id`: progress after each chunk of samples, then the summary or the input at fault
+//! (types in [`crate::toljob`]). The page sends it to a tolerance worker of its own.
+//!
 //! Failure: a panic in the worker posts [`FromWorker::Panicked`] just before the wasm
 //! traps; the page then restarts the worker. [`ToWorker::Fault`] provokes a panic or a
 //! hang for the end-to-end tests and is honoured only by a worker started under the name
@@ -63,7 +69,7 @@ pub use crate::error::{ErrorKind, WorkerError};
 
 /// Version of this protocol, announced in [`FromWorker::Ready`]; the page refuses a
 /// worker that speaks another one (a stale cached worker after a deploy).
-pub const PROTOCOL_VERSION: u32 = 13;
+pub const PROTOCOL_VERSION: u32 = 14;
 
 /// Most family members one request may carry (a preset family, later pinned configurations).
 pub const MAX_FAMILY: usize = 12;
@@ -101,6 +107,8 @@ pub enum ToWorker {
     Map(crate::mapjob::MapJob),
     /// Version 13: fit parameters to measurements, answered by [`FromWorker::Fit`]s.
     Fit(crate::fitjob::FitRequest),
+    /// Version 14: a tolerance study, answered by [`FromWorker::Tolerance`]s.
+    Tolerance(crate::toljob::TolRequest),
 }
 
 /// The 2-D film at one operating point, for the pressure map ([`ToWorker::Field`]).
@@ -280,6 +288,8 @@ pub enum FromWorker {
     Map(crate::mapjob::MapAnswer),
     /// Version 13: a fit's progress or its end ([`ToWorker::Fit`]).
     Fit(crate::fitjob::FitAnswer),
+    /// Version 14: a tolerance study's progress or its end ([`ToWorker::Tolerance`]).
+    Tolerance(crate::toljob::TolAnswer),
 }
 
 /// Longest panic message carried by [`FromWorker::Panicked`] \[characters\].

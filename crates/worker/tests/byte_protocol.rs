@@ -10,6 +10,7 @@ use aeropad_model::dynamics::{CriticalMass, Outcome};
 use aeropad_model::params::Params;
 use aeropad_model::presets::preset;
 use aeropad_model::steady::{CurveNote, GapWindow};
+use aeropad_worker::fitjob::FitRequest;
 use aeropad_worker::js::{from_bytes, to_bytes, CodecError};
 use aeropad_worker::lesson::LessonRequest;
 use aeropad_worker::mapjob::{MapJob, MapTask};
@@ -17,6 +18,7 @@ use aeropad_worker::protocol::{
     FamilyMember, FieldRequest, FromWorker, LabRequest, SolveRequest, ToWorker, TuneTarget,
     PROTOCOL_VERSION,
 };
+use aeropad_worker::toljob::{TolAnswer, TolEvent, TolRequest, WireStudy};
 use aeropad_worker::{handle, Config};
 
 fn answer(msg: &ToWorker) -> FromWorker {
@@ -87,6 +89,15 @@ fn conversation() -> Vec<(ToWorker, FromWorker)> {
             load_max: 150.0,
             tol: 0.2e-6,
         })),
+        ToWorker::Fit(FitRequest {
+            id: 10,
+            params: Params::default(),
+            data: b"load_n,h_um\n150,12.5\n200,12.0\n250,11.0\n".to_vec(),
+            keys: vec!["km".into()],
+            starts: 1,
+        }),
+        ToWorker::Tolerance(tolerance_request(11, 0.5e-6)),
+        ToWorker::Tolerance(tolerance_request(12, -1.0)),
     ];
     requests
         .into_iter()
@@ -95,6 +106,23 @@ fn conversation() -> Vec<(ToWorker, FromWorker)> {
             (r, a)
         })
         .collect()
+}
+
+/// A small tolerance study (8 parts, no Sobol design) with spec `spec` \[m\].
+fn tolerance_request(id: u64, spec: f64) -> TolRequest {
+    let tolerances = ["km=5%", "xn=1"]
+        .iter()
+        .map(|t| aeropad_tolerance::Tolerance::parse(t).expect("a tolerance"))
+        .collect();
+    let mut study =
+        aeropad_tolerance::Study::new(Params::default(), tolerances, (150.0, 250.0), spec);
+    study.samples = 8;
+    study.sobol = false;
+    TolRequest {
+        id,
+        study: WireStudy::from_study(&study),
+        robust: false,
+    }
 }
 
 fn map(task: MapTask) -> ToWorker {
@@ -109,7 +137,15 @@ fn map(task: MapTask) -> ToWorker {
 fn every_request_and_answer_round_trips_through_its_bytes() {
     let talk = conversation();
     let kinds: Vec<&str> = talk.iter().map(|(_, a)| kind(a)).collect();
-    for want in ["Done", "Failed", "Field", "Lesson", "Map"] {
+    for want in [
+        "Done",
+        "Failed",
+        "Field",
+        "Lesson",
+        "Map",
+        "Fit",
+        "Tolerance",
+    ] {
         assert!(kinds.contains(&want), "no {want} answer among {kinds:?}");
     }
     for (request, reply) in &talk {
@@ -122,6 +158,31 @@ fn every_request_and_answer_round_trips_through_its_bytes() {
     assert_eq!(through_bytes(&ready), ready);
     let panicked = FromWorker::panicked("panicked at src/x.rs:1:1:\n\"quoted\" ✗");
     assert_eq!(through_bytes(&panicked), panicked);
+    let progress = FromWorker::Tolerance(TolAnswer {
+        id: 11,
+        event: TolEvent::Progress { done: 1, total: 8 },
+    });
+    assert_eq!(through_bytes(&progress), progress);
+}
+
+#[test]
+fn a_tolerance_study_is_answered_with_its_summary_and_a_bad_one_names_the_field() {
+    let talk = conversation();
+    let answer = |id: u64| {
+        talk.iter()
+            .find_map(|(_, a)| match a {
+                FromWorker::Tolerance(t) if t.id == id => Some(t.event.clone()),
+                _ => None,
+            })
+            .expect("an answer")
+    };
+    let TolEvent::Done(s) = answer(11) else {
+        panic!("expected the summary");
+    };
+    assert_eq!(s.parts, 8);
+    assert!((0.0..=1.0).contains(&s.yield_share));
+    assert!(s.yield_ci95[0] <= s.yield_share && s.yield_share <= s.yield_ci95[1]);
+    assert!(matches!(answer(12), TolEvent::Failed { field, .. } if field == "spec"));
 }
 
 fn kind(a: &FromWorker) -> &'static str {
@@ -133,6 +194,8 @@ fn kind(a: &FromWorker) -> &'static str {
         FromWorker::Lesson { .. } => "Lesson",
         FromWorker::Map(_) => "Map",
         FromWorker::Panicked { .. } => "Panicked",
+        FromWorker::Fit(_) => "Fit",
+        FromWorker::Tolerance(_) => "Tolerance",
     }
 }
 

@@ -185,6 +185,42 @@ fn every_message_round_trips() {
 }
 
 #[wasm_bindgen_test]
+fn the_fit_and_tolerance_messages_round_trip() {
+    let fit = ToWorker::Fit(aeropad_worker::fitjob::FitRequest {
+        id: 6,
+        params: Params::default(),
+        data: b"load_n,h_um\n150,12.5\n".to_vec(),
+        keys: vec!["km".into()],
+        starts: 2,
+    });
+    assert_eq!(round_trip(&fit), fit);
+    let fitted = FromWorker::Fit(aeropad_worker::fitjob::FitAnswer {
+        id: 6,
+        event: aeropad_worker::fitjob::FitEvent::Progress { done: 1, total: 2 },
+    });
+    assert_eq!(round_trip(&fitted), fitted);
+    let tolerances = ["km=5%", "xn=1"]
+        .iter()
+        .map(|t| aeropad_tolerance::Tolerance::parse(t).unwrap())
+        .collect();
+    let study = aeropad_tolerance::Study::new(Params::default(), tolerances, (150.0, 250.0), 5e-7);
+    let tol = ToWorker::Tolerance(aeropad_worker::toljob::TolRequest {
+        id: 7,
+        study: aeropad_worker::toljob::WireStudy::from_study(&study),
+        robust: true,
+    });
+    assert_eq!(round_trip(&tol), tol);
+    let failed = FromWorker::Tolerance(aeropad_worker::toljob::TolAnswer {
+        id: 7,
+        event: aeropad_worker::toljob::TolEvent::Failed {
+            field: "spec".into(),
+            message: "`spec` must be a positive gap spread (got -1 µm)".into(),
+        },
+    });
+    assert_eq!(round_trip(&failed), failed);
+}
+
+#[wasm_bindgen_test]
 fn solve_request_yields_done_with_curves() {
     let req = ToWorker::Solve(SolveRequest::new(11, Params::default()));
     let answer: FromWorker = from_js(handle_js(to_js(&req).unwrap(), &clock)).expect("an answer");
