@@ -7,7 +7,7 @@ use crate::steady::{
     chart_xy, curves, fold_indices, in_window, labels, primary_index, shown, title,
 };
 use crate::{ChartKind, Scene, LEGEND_PASSIVE};
-use aeropad_model::{CurvePoint, SteadyCurve, Zone};
+use aeropad_model::{CurvePoint, SteadyCurve};
 
 mod load;
 mod words;
@@ -227,7 +227,7 @@ mod tests {
     use super::*;
     use crate::test_util::{curve, point};
     use crate::Series;
-    use Zone::*;
+    use aeropad_model::Zone::*;
 
     /// By-pass down to B = 10.9 µm, regulation to C = 8.2 µm with k < 0 at 10.2 and
     /// 9.1 µm, saturation below; 528 N at 5 µm.

@@ -136,6 +136,7 @@ mod svg;
 #[cfg(test)]
 mod test_util;
 pub mod theme;
+pub mod tolerance;
 mod view;
 pub mod window;
 

@@ -127,6 +127,10 @@ pub struct Scene {
     /// load and flow charts and, where P1 and x were measured, on the membrane chart.
     /// Not used for the axis ranges. Default empty.
     pub measured: Vec<crate::fit::MeasuredPoint>,
+    /// A tolerance study's 5–95 % gap band over its load range, drawn on the load chart
+    /// as a dashed outline with one legend entry. Not used for the axis ranges.
+    /// Default none.
+    pub gap_band: Option<crate::tolerance::GapBand>,
 }
 
 /// Legend text of [`Scene::comparison`].
@@ -148,6 +152,7 @@ impl Default for Scene {
             comparison: Vec::new(),
             gas_r: aeropad_model::Params::default().gas_r,
             measured: Vec::new(),
+            gap_band: None,
         }
     }
 }

@@ -6,6 +6,7 @@
 //! the scene checks and what the layers share; `ranges` the axis ranges, `layers` each
 //! layer, `comparison` the dashed comparison curves.
 
+mod band;
 mod build;
 mod comparison;
 mod layers;
@@ -78,6 +79,7 @@ pub fn figure(kind: ChartKind, scene: &Scene) -> Result<Figure, ChartError> {
     add_legend(&b, &mut fig, highlights);
     comparison::add_comparison_legend(&b, &mut fig);
     measured::add_measured(&b, &mut fig);
+    band::add_gap_band(kind, scene.gap_band.as_ref(), &b.theme, &mut fig);
     Ok(fig)
 }
 

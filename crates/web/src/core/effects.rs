@@ -33,6 +33,8 @@ pub struct Effects {
     pub classroom: Vec<crate::core::classroom::ClassEffect>,
     /// The Measurements panel's and the fit worker's work, in order.
     pub fit: Vec<crate::core::fit::FitFx>,
+    /// The Tolerances panel's and the tolerance worker's work, in order.
+    pub tol: Vec<crate::core::tolerance::TolFx>,
 }
 
 impl Effects {

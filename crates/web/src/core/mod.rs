@@ -23,5 +23,6 @@ pub mod memo;
 pub mod model;
 pub mod msg;
 pub mod state;
+pub mod tolerance;
 pub mod update;
 pub mod worker;

@@ -173,6 +173,8 @@ pub struct Model {
     pub field_seq: u64,
     /// The measurements and their fit ([`crate::core::fit`]).
     pub fit: crate::core::fit::FitState,
+    /// The Tolerances panel's study ([`crate::core::tolerance`]).
+    pub tol: crate::core::tolerance::TolState,
 }
 
 impl Model {
@@ -246,6 +248,7 @@ impl Model {
             pressure_hover: None,
             field_seq: 0,
             fit: Default::default(),
+            tol: Default::default(),
         }
     }
 

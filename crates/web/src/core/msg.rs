@@ -43,6 +43,8 @@ pub enum Msg {
     Lesson(LessonMsg),
     /// The Measurements panel and its fit worker ([`crate::core::fit`]).
     Fit(crate::core::fit::FitMsg),
+    /// The Tolerances panel and its tolerance worker ([`crate::core::tolerance`]).
+    Tolerance(crate::core::tolerance::TolMsg),
 }
 
 /// What can happen to the parameters' controls.

@@ -38,6 +38,7 @@ pub struct Page {
     painted: Painted,
     sender: Sender,
     fit: crate::shell::fit::FitShell,
+    tol: crate::shell::tolerance::TolShell,
 }
 
 impl std::fmt::Debug for Page {
@@ -135,6 +136,8 @@ pub fn start() -> JsResult<()> {
     let map_ui = crate::shell::map::MapUi::build(&doc)?;
     map_ui.show_state(&model);
     let fit = crate::shell::fit::FitShell::build(&doc)?;
+    let tol = crate::shell::tolerance::TolShell::build(&doc)?;
+    tol.show_state(&model);
     let d = Dispatcher::default();
     let s = d.sender();
     // The embed mode and the classroom's elements change the layout: in this task.
@@ -150,6 +153,7 @@ pub fn start() -> JsResult<()> {
         painted: Painted::default(),
         sender: s.clone(),
         fit,
+        tol,
     });
     if hook.faults {
         install_fault_hooks(&s, &hook)?;
@@ -170,6 +174,7 @@ fn listen_all(d: &Dispatcher, s: &Sender) -> JsResult<()> {
         wire::all(&page.ui, s)?;
         page.map_ui.wire(s)?;
         page.fit.wire(s)?;
+        page.tol.wire(s)?;
         view::lesson::build(&page.ui.doc, s)
     })
 }
@@ -266,6 +271,7 @@ impl Page {
         let mut drawn = charts::draw(&self.ui, &self.model, fx.draw, &mut self.painted);
         self.fit.after_draw(&self.model, fx.draw);
         self.fit.apply(std::mem::take(&mut fx.fit), &self.model, d);
+        self.tol.apply(std::mem::take(&mut fx.tol), &self.model, d);
         if fx.map_panel {
             self.map_ui.panels(&self.model);
         }

@@ -15,6 +15,7 @@ pub mod map;
 pub mod send;
 pub mod test_hook;
 pub mod timing;
+pub mod tolerance;
 pub mod ui;
 pub mod view;
 pub mod wire;

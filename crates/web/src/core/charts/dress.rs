@@ -4,7 +4,7 @@ use crate::core::model::Model;
 
 /// Make the model's scene (if there is one yet) the one the steady charts draw at
 /// `dpr`: the picked point's marker, the theme, the lesson's zoom, the design's load
-/// range. The default charts' previews in `web/preview/` are this scene's SVG.
+/// range, the measured points and a tolerance study's gap band. The default charts' previews in `web/preview/` are this scene's SVG.
 pub fn dress_scene(m: &mut Model, dpr: f64) {
     let marker = m.picked_point();
     let zoom = m.lesson.chart_zoom();
@@ -17,5 +17,6 @@ pub fn dress_scene(m: &mut Model, dpr: f64) {
         if scene.measured != m.fit.points() {
             scene.measured = m.fit.points().to_vec();
         }
+        scene.gap_band = m.tol.gap_band();
     }
 }

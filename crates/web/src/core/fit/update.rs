@@ -22,7 +22,7 @@ pub(crate) fn fit(m: &mut Model, msg: FitMsg, fx: &mut Effects) {
         FitMsg::FileTooLarge { name, size } => {
             let e = DataError::TooLarge {
                 bytes: size,
-                limit: MAX_BYTES as u64,
+                limit: MAX_BYTES,
             };
             refuse(m, &name, &e.to_string(), fx);
         }
@@ -178,7 +178,8 @@ fn worker(m: &mut Model, msg: FromWorker, fx: &mut Effects) {
         FromWorker::Done { .. }
         | FromWorker::Field { .. }
         | FromWorker::Lesson { .. }
-        | FromWorker::Map(_) => {}
+        | FromWorker::Map(_)
+        | FromWorker::Tolerance(_) => {}
     }
 }
 

@@ -173,7 +173,8 @@ fn worker(m: &mut Model, member: usize, gen: u32, msg: FromWorker, fx: &mut Effe
         | FromWorker::Failed { .. }
         | FromWorker::Field { .. }
         | FromWorker::Lesson { .. }
-        | FromWorker::Fit(_) => {
+        | FromWorker::Fit(_)
+        | FromWorker::Tolerance(_) => {
             m.map.members[member].task = None;
         }
     }

@@ -3,7 +3,8 @@
 //! [`aeropad_model::query`]) plus the active preset (`?preset=fig7`), the lab's
 //! operating load and step (`load=120&step=-20`, N) and the pinned configurations
 //! (`pin=<percent-encoded query of the pin>`, repeated, at most [`MAX_PINS`]), and the
-//! design map's view (`map=1`, `dlo`, `dhi`, `dtol`: [`DesignLink`]).
+//! design map's view (`map=1`, `dlo`, `dhi`, `dtol`: [`DesignLink`]) and the
+//! Tolerances panel's half-widths and spec (`tol`, `tspec`: [`ToleranceLink`]).
 //!
 //! A preset in a link is the starting point and the listed parameters override it, so
 //! the hand-written `?preset=fig11` is the figure and a link the page wrote restores exactly.
@@ -22,12 +23,14 @@ use aeropad_worker::protocol::{same_configuration, FamilyMember};
 
 mod design;
 pub mod problem;
+pub mod tolerance;
 pub use design::{DesignLink, DESIGN_KEYS};
 pub use problem::{LinkProblem, MAX_FORCE_N};
+pub use tolerance::{ToleranceLink, TOLERANCE_KEYS};
 
 /// Non-parameter query keys this page understands.
 pub const EXTRA_KEYS: &[&str] = &[
-    "preset", "load", "step", "pin", "embed", "map", "dlo", "dhi", "dtol", "film",
+    "preset", "load", "step", "pin", "embed", "map", "dlo", "dhi", "dtol", "film", "tol", "tspec",
 ];
 
 /// Most link problems listed one by one (the rest are counted in [`Restored::unlisted`]).
@@ -90,6 +93,8 @@ pub struct PageState {
     pub design: Option<DesignLink>,
     /// The film model of the steady curves (URL `film`).
     pub film: Film,
+    /// The Tolerances panel's half-widths and spec (`tol`, `tspec`).
+    pub tolerance: ToleranceLink,
 }
 
 /// The state a query string restores, and what was wrong with it.
@@ -179,6 +184,7 @@ impl PageState {
         if let Some(d) = &self.design {
             extras.extend(d.query_pairs());
         }
+        extras.extend(self.tolerance.query_pairs());
         encode_query(&self.params, &extras)
     }
 
@@ -230,6 +236,8 @@ impl PageState {
         let (map, design, design_problems) = design::restore_design(&q.extras);
         problems.extend(design_problems);
         let film = crate::core::film::choice::restore_film(&q.extras, &mut problems);
+        let (tolerance, tolerance_problems) = tolerance::restore_tolerance(&q.extras);
+        problems.extend(tolerance_problems);
         let (params, preset) = match preset {
             Some(preset) => (
                 preset_params(query, &q, &preset, &mut problems),
@@ -246,6 +254,7 @@ impl PageState {
             map,
             design,
             film,
+            tolerance,
         };
         (state, problems, codec_listed, codec_total)
     }

@@ -75,6 +75,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         Msg::Worker(w) => worker::worker(m, w, &mut fx),
         Msg::Lesson(l) => lessons::update::lesson(m, l, &mut fx),
         Msg::Fit(f) => crate::core::fit::update::fit(m, f, &mut fx),
+        Msg::Tolerance(t) => crate::core::tolerance::update::tolerance(m, t, &mut fx),
     }
     map::update::sync(m, &mut fx);
     crate::core::classroom::update::after_answer(m, &mut fx);

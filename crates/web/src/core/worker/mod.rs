@@ -195,8 +195,9 @@ fn on_message(m: &mut Model, fx: &mut Effects, msg: FromWorker) {
         FromWorker::Lesson { id, answer } => {
             return crate::core::lessons::update::answered(m, fx, id, answer)
         }
-        // Pool answers go to update::map, fit answers to fit::update: never to this worker.
-        FromWorker::Map(_) | FromWorker::Fit(_) => {}
+        // Pool answers go to update::map, fit and tolerance answers to their own rooms:
+        // never to this worker.
+        FromWorker::Map(_) | FromWorker::Fit(_) | FromWorker::Tolerance(_) => {}
     }
     post_field(m, fx);
     fx.render(Render::Busy);
