@@ -81,7 +81,7 @@ test('a_bad_tolerance_shows_an_alert_and_keeps_the_old_result', async ({ page })
   await expect(alert).toContainText('`km`');
   await expect(page.locator('#tol-km')).toHaveAttribute('aria-invalid', 'true');
   // The URL keeps the value in force, the result stays, Run is refused while it lasts.
-  await expect(page).toHaveURL(/tol=km%3A5%25/);
+  await expect(page).toHaveURL(/tol=km(:|%3A)5%25/);
   await page.locator('#tol-run').click();
   await expect(panel(page)).toHaveAttribute('data-tol-state', 'done');
   await expect(page.locator('#tol-yield')).toHaveText(yieldText);
@@ -93,6 +93,6 @@ test('a_bad_tolerance_shows_an_alert_and_keeps_the_old_result', async ({ page })
   await page.locator('#tol-km').fill('2%');
   await page.locator('#tol-spec').fill('0.4');
   await expect(alert).toBeHidden();
-  await expect(page).toHaveURL(/tol=km%3A2%25/);
+  await expect(page).toHaveURL(/tol=km(:|%3A)2%25/);
   await expect(page).toHaveURL(/tspec=0\.4/);
 });
