@@ -4,6 +4,7 @@
 // result. Hooks: data-tol-state (idle, running, done, failed, cancelled) and
 // data-tol-done (samples evaluated) on #tolerance-panel, data-render-seq on <body>.
 import { test, expect } from '@playwright/test';
+import { readFile } from 'node:fs/promises';
 import { openApp, renderSeq, sampleCanvas, waitForRender, waitIdle, watchErrors } from './helpers.js';
 
 const panel = (page) => page.locator('#tolerance-panel');
@@ -39,6 +40,15 @@ test('the_default_tolerances_give_a_band_a_histogram_a_yield_and_sensitivity_bar
   await waitForRender(page, seq);
   const after = await sampleCanvas(page, 'chart-load');
   expect(after.hash, 'the gap band changes the load chart').not.toBe(before.hash);
+  // The result travels as CSV (the band) and SVG (each chart).
+  const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#tol-csv')]);
+  const csvText = await readFile(await csv.path(), 'utf8');
+  expect(csvText.split('\n')[0]).toBe('load_n,h05_um,h50_um,h95_um');
+  expect(csvText.trim().split('\n').length).toBe(22);
+  for (const id of ['tol-svg-hist', 'tol-svg-sens']) {
+    const [svg] = await Promise.all([page.waitForEvent('download'), page.click(`#${id}`)]);
+    expect(await readFile(await svg.path(), 'utf8')).toContain('<svg');
+  }
   expect(errors).toEqual([]);
 });
 

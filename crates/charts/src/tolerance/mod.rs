@@ -9,6 +9,7 @@ use crate::axis::{widen_degenerate, AxisRange, AxisScale, Layout};
 use crate::figure::{
     draw_figure, Axis, Dash, Figure, LegendEntry, Line, Marker, Note, RefLine, Shape, Swatch,
 };
+use crate::svg::{svg_with, SVG_FONT_FACTOR};
 use crate::theme::Theme;
 use crate::view::View;
 use crate::ChartError;
@@ -174,6 +175,39 @@ pub fn draw_histogram<DB: DrawingBackend>(
     draw_figure(root, &histogram_figure(scene)?, &view.style(1.0))
 }
 
+/// The histogram as an SVG document of `width` × `height` px, drawn on
+/// [`crate::SvgBeside`]`<L>` (the page's backend: one copy of the painter).
+pub fn histogram_svg<L: DrawingBackend>(
+    scene: &HistogramScene,
+    width: u32,
+    height: u32,
+) -> Result<String, ChartError> {
+    let view = View {
+        dark: scene.dark,
+        scale: 1.0,
+        title: false,
+    };
+    let fig = histogram_figure(scene)?;
+    let style = view.style(SVG_FONT_FACTOR);
+    svg_with::<L, _, _>(width, height, |root| draw_figure(root, &fig, &style)).map(|(s, _)| s)
+}
+
+/// The sensitivity bars as an SVG document, as [`histogram_svg`].
+pub fn sensitivity_svg<L: DrawingBackend>(
+    scene: &SensitivityScene,
+    width: u32,
+    height: u32,
+) -> Result<String, ChartError> {
+    let view = View {
+        dark: scene.dark,
+        scale: 1.0,
+        title: false,
+    };
+    let fig = sensitivity_figure(scene)?;
+    let style = view.style(SVG_FONT_FACTOR);
+    svg_with::<L, _, _>(width, height, |root| draw_figure(root, &fig, &style)).map(|(s, _)| s)
+}
+
 /// The sensitivity bars: one bar a toleranced key, most influential on top.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SensitivityScene {
@@ -205,11 +239,13 @@ pub fn sensitivity_figure(scene: &SensitivityScene) -> Result<Figure, ChartError
         scene.measure.clone(),
         Some("sensitivity"),
     );
-    let y = Axis::new(
+    let mut y = Axis::new(
         AxisRange::new("y", 0.4, n + 0.6, AxisScale::Linear)?,
         "",
         None,
     );
+    // The rows are categories, labelled at their bars: no numbers on this axis.
+    y.step = Some(1e9);
     let mut fig = Figure::new(x, y);
     fig.ref_lines
         .push(RefLine::vertical(0.0, theme.axis, 0.8, 1.0, Dash::Solid));
@@ -319,13 +355,23 @@ mod tests {
 
     #[test]
     fn both_small_charts_draw_as_svg() {
-        let (svg, _) = crate::render::render_figure_svg(
-            &histogram_figure(&histogram(vec![0.2, 0.4])).unwrap(),
-            &crate::Style::default(),
-            400,
-            200,
-        )
-        .unwrap();
-        assert!(svg.contains("<svg"));
+        let svg =
+            histogram_svg::<crate::svg::SvgAlone>(&histogram(vec![0.2, 0.4]), 640, 300).unwrap();
+        assert!(
+            svg.contains("<svg") && svg.contains("spec 0.50 µm"),
+            "{svg}"
+        );
+        let bars = SensitivityScene {
+            rows: vec![("k_m".into(), 0.66), ("x_n".into(), 0.07)],
+            measure: "first-order Sobol index of the spread".into(),
+            dark: false,
+            scale: 1.0,
+        };
+        let svg = sensitivity_svg::<crate::svg::SvgAlone>(&bars, 640, 300).unwrap();
+        assert!(svg.contains("k_m 0.66"), "{svg}");
+        assert!(
+            !svg.contains(">1.0<") && !svg.contains(">2.0<"),
+            "no row numbers"
+        );
     }
 }

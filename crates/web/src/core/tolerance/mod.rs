@@ -10,6 +10,7 @@
 //! run starts a new one. Its nominal point is the page's parameters, its load range
 //! the design panel's (`dlo`, `dhi`; 150–250 N until one is chosen).
 
+pub mod scene;
 pub mod text;
 pub mod update;
 
@@ -58,6 +59,10 @@ pub enum TolMsg {
     Design,
     /// "Cancel" (`#tol-cancel`): the tolerance worker is terminated.
     Cancel,
+    /// "CSV" (`#tol-csv`): the result's gap band.
+    ExportCsv,
+    /// An SVG button (`#tol-svg-hist`, `#tol-svg-sens`): that chart of the result.
+    ExportSvg(scene::TolChart),
     /// Tolerance worker number `gen` posted `msg`.
     Worker {
         /// Its start number.
@@ -90,6 +95,10 @@ pub enum TolFx {
     Panel,
     /// Draw the histogram and the sensitivity bars of the result.
     Charts,
+    /// Download the result's gap band as CSV.
+    Csv,
+    /// Download this chart of the result as SVG.
+    Svg(scene::TolChart),
 }
 
 /// Why a box's text is refused: the field at fault and why.

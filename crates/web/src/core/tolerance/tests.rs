@@ -255,3 +255,24 @@ fn a_worker_of_another_protocol_ends_the_run_with_the_reason() {
     };
     assert!(why.contains("protocol 1"), "{why}");
 }
+
+#[test]
+fn exports_wait_for_a_result_and_the_band_csv_has_a_row_a_band_load() {
+    use crate::core::tolerance::scene::{band_csv, sensitivity_scene, TolChart};
+    let mut m = idle_page();
+    assert!(send(&mut m, TolMsg::ExportCsv).tol.is_empty(), "no result yet");
+    let req = requested(&mut m);
+    tol_worker(&mut m, FromWorker::Tolerance(small_answer(&req)));
+    assert_eq!(send(&mut m, TolMsg::ExportCsv).tol, vec![TolFx::Csv]);
+    let svg = TolMsg::ExportSvg(TolChart::Histogram);
+    assert_eq!(send(&mut m, svg).tol, vec![TolFx::Svg(TolChart::Histogram)]);
+    let s = m.tol.result.as_ref().unwrap();
+    let csv = band_csv(s);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], "load_n,h05_um,h50_um,h95_um");
+    assert_eq!(lines.len(), 1 + aeropad_tolerance::BAND_LOADS);
+    assert!(lines[1].starts_with("150,"), "{}", lines[1]);
+    let bars = sensitivity_scene(s, false, 1.0);
+    assert_eq!(bars.rows.len(), 3);
+    assert!(bars.rows.iter().any(|(k, _)| k == "k_m"));
+}

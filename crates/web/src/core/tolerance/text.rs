@@ -71,7 +71,8 @@ pub fn result_lines(s: &TolSummary) -> Vec<String> {
     }
     if let Some(r) = &s.robust {
         lines.push(format!(
-            "Design for yield: k_m {} N/m, x_n {} µm → yield {} (nominal design k_m {} N/m, x_n {} µm: {}).",
+            "Design for yield (judged on {} parts): k_m {} N/m, x_n {} µm → yield {} (nominal design k_m {} N/m, x_n {} µm: {}).",
+            r.robust.parts,
             format_number(r.robust.km_n_per_m.round()),
             format_number((r.robust.xn_um * 1000.0).round() / 1000.0),
             percent(r.robust.yield_share),

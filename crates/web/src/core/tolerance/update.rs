@@ -40,6 +40,16 @@ pub(crate) fn tolerance(m: &mut Model, msg: TolMsg, fx: &mut Effects) {
                 fx.tol.push(TolFx::Panel);
             }
         }
+        TolMsg::ExportCsv => {
+            if m.tol.result.is_some() {
+                fx.tol.push(TolFx::Csv);
+            }
+        }
+        TolMsg::ExportSvg(c) => {
+            if m.tol.result.is_some() {
+                fx.tol.push(TolFx::Svg(c));
+            }
+        }
         TolMsg::Worker { gen, msg } if gen == m.tol.worker.gen => worker(m, *msg, fx),
         TolMsg::Lost { gen, why } if gen == m.tol.worker.gen => lost(m, &why, fx),
         // An older tolerance worker's last words: it has been replaced.

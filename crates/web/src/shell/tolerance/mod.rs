@@ -16,17 +16,18 @@ pub mod worker;
 use crate::core::model::Model;
 use crate::core::msg::Msg;
 use crate::core::state::tolerance::width_text;
+use crate::core::tolerance::scene::{band_csv, histogram_scene, sensitivity_scene, TolChart};
 use crate::core::tolerance::text::{
-    bar_measure, bar_value, describe_band, describe_histogram, describe_sensitivity, progress_line,
-    result_lines, symbol, yield_line,
+    describe_band, describe_histogram, describe_sensitivity, progress_line, result_lines,
+    yield_line,
 };
 use crate::core::tolerance::{tolerable, TolFx, TolMsg, TolRun};
+use crate::shell::charts::canvas::BatchedCanvas;
 use crate::shell::charts::root::canvas_root;
 use crate::shell::dom::{self, by_id, listen, log_error, set_text, JsResult};
+use crate::shell::export::download_text;
 use crate::shell::send::Sender;
-use aeropad_charts::tolerance::{
-    draw_histogram, draw_sensitivity, HistogramScene, SensitivityScene,
-};
+use aeropad_charts::tolerance::{draw_histogram, draw_sensitivity, histogram_svg, sensitivity_svg};
 use aeropad_model::query::format_number;
 use wasm_bindgen::JsValue;
 use web_sys::HtmlProgressElement;
@@ -43,6 +44,7 @@ pub struct TolShell {
     run: HtmlButtonElement,
     design: HtmlButtonElement,
     cancel: HtmlButtonElement,
+    exports: Vec<(HtmlButtonElement, TolMsg)>,
     progress: HtmlElement,
     bar: HtmlProgressElement,
     progress_text: HtmlElement,
@@ -75,6 +77,17 @@ impl TolShell {
             run: by_id(doc, "tol-run")?,
             design: by_id(doc, "tol-design")?,
             cancel: by_id(doc, "tol-cancel")?,
+            exports: vec![
+                (by_id(doc, "tol-csv")?, TolMsg::ExportCsv),
+                (
+                    by_id(doc, "tol-svg-hist")?,
+                    TolMsg::ExportSvg(TolChart::Histogram),
+                ),
+                (
+                    by_id(doc, "tol-svg-sens")?,
+                    TolMsg::ExportSvg(TolChart::Sensitivity),
+                ),
+            ],
             progress: by_id(doc, "tol-progress")?,
             bar: by_id(doc, "tol-progress-bar")?,
             progress_text: by_id(doc, "tol-progress-text")?,
@@ -118,11 +131,13 @@ impl TolShell {
         listen(&self.spec, "input", move |_: web_sys::Event| {
             d2.send(Msg::Tolerance(TolMsg::Spec(spec.value())));
         })?;
-        for (button, msg) in [
+        let buttons = [
             (&self.run, TolMsg::Run),
             (&self.design, TolMsg::Design),
             (&self.cancel, TolMsg::Cancel),
-        ] {
+        ];
+        let exports = self.exports.iter().map(|(b, msg)| (b, msg.clone()));
+        for (button, msg) in buttons.into_iter().chain(exports) {
             let d3 = d.clone();
             listen(button, "click", move |_: web_sys::Event| {
                 d3.send(Msg::Tolerance(msg.clone()));
@@ -152,6 +167,8 @@ impl TolShell {
                 TolFx::Terminate => self.link.terminate(),
                 TolFx::Panel => self.panel(m),
                 TolFx::Charts => self.draw_charts(m),
+                TolFx::Csv => self.export(m, None),
+                TolFx::Svg(c) => self.export(m, Some(c)),
             }
         }
     }
@@ -207,6 +224,9 @@ impl TolShell {
         let s = m.tol.result.as_ref();
         show(&self.yield_line, s.map(yield_line).as_deref());
         dom::set_hidden(&self.charts, s.is_none());
+        for (b, _) in &self.exports {
+            b.set_disabled(s.is_none());
+        }
         self.result.set_text_content(None);
         let Some(s) = s else {
             show(&self.band_desc, None);
@@ -233,17 +253,7 @@ impl TolShell {
             .map_or(1.0, |w| w.device_pixel_ratio())
             .clamp(0.5, 8.0);
         if let Some(root) = canvas_root(&self.hist, dpr) {
-            let scene = HistogramScene {
-                spreads_um: s.spreads_um.clone(),
-                spec_um: s.spec_um,
-                note: format!(
-                    "yield {}",
-                    crate::core::tolerance::text::percent(s.yield_share)
-                ),
-                dark: m.dark,
-                scale: dpr,
-            };
-            if let Err(e) = draw_histogram(&root, &scene) {
+            if let Err(e) = draw_histogram(&root, &histogram_scene(s, m.dark, dpr)) {
                 log_error(
                     "cannot draw the histogram",
                     &JsValue::from_str(&e.to_string()),
@@ -251,22 +261,54 @@ impl TolShell {
             }
         }
         if let Some(root) = canvas_root(&self.sens, dpr) {
-            let scene = SensitivityScene {
-                rows: s
-                    .sensitivity
-                    .iter()
-                    .filter_map(|r| Some((symbol(&r.key).to_string(), bar_value(r)?)))
-                    .collect(),
-                measure: bar_measure(s).to_string(),
-                dark: m.dark,
-                scale: dpr,
-            };
-            if let Err(e) = draw_sensitivity(&root, &scene) {
+            if let Err(e) = draw_sensitivity(&root, &sensitivity_scene(s, m.dark, dpr)) {
                 log_error(
                     "cannot draw the sensitivity bars",
                     &JsValue::from_str(&e.to_string()),
                 );
             }
+        }
+    }
+
+    /// Download the result's gap band (CSV) or one of its charts (SVG, at the canvas's
+    /// CSS size, light theme).
+    fn export(&self, m: &Model, what: Option<TolChart>) {
+        let Some(s) = m.tol.result.as_ref() else {
+            return;
+        };
+        let done = match what {
+            None => download_text(
+                &self.doc,
+                &band_csv(s),
+                "text/csv;charset=utf-8",
+                "aeropad-tolerance-band.csv",
+            ),
+            Some(c) => {
+                let canvas = match c {
+                    TolChart::Histogram => &self.hist,
+                    TolChart::Sensitivity => &self.sens,
+                };
+                let r = canvas.get_bounding_client_rect();
+                let (w, h) = (
+                    (r.width().round() as u32).max(400),
+                    (r.height().round() as u32).max(240),
+                );
+                let svg = match c {
+                    TolChart::Histogram => {
+                        histogram_svg::<BatchedCanvas>(&histogram_scene(s, false, 1.0), w, h)
+                    }
+                    TolChart::Sensitivity => {
+                        sensitivity_svg::<BatchedCanvas>(&sensitivity_scene(s, false, 1.0), w, h)
+                    }
+                };
+                match svg {
+                    Ok(text) => download_text(&self.doc, &text, "image/svg+xml", c.file_name()),
+                    Err(e) => Err(JsValue::from_str(&e.to_string())),
+                }
+            }
+        };
+        if let Err(e) = done {
+            log_error("the tolerance export failed", &e);
         }
     }
 }
