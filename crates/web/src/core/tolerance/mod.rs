@@ -62,7 +62,7 @@ pub enum TolMsg {
     /// "CSV" (`#tol-csv`): the result's gap band.
     ExportCsv,
     /// An SVG button (`#tol-svg-hist`, `#tol-svg-sens`): that chart of the result.
-    ExportSvg(scene::TolChart),
+    ExportSvg(TolChart),
     /// Tolerance worker number `gen` posted `msg`.
     Worker {
         /// Its start number.
@@ -77,6 +77,25 @@ pub enum TolMsg {
         /// What happened.
         why: String,
     },
+}
+
+/// One of the result's charts (its SVG download).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TolChart {
+    /// The spread histogram (`#chart-tol-hist`).
+    Histogram,
+    /// The sensitivity bars (`#chart-tol-sens`).
+    Sensitivity,
+}
+
+impl TolChart {
+    /// Its download's file name.
+    pub fn file_name(self) -> &'static str {
+        match self {
+            TolChart::Histogram => "aeropad-tolerance-histogram.svg",
+            TolChart::Sensitivity => "aeropad-tolerance-sensitivity.svg",
+        }
+    }
 }
 
 /// What the shell's tolerance room must do, in order.
@@ -98,7 +117,7 @@ pub enum TolFx {
     /// Download the result's gap band as CSV.
     Csv,
     /// Download this chart of the result as SVG.
-    Svg(scene::TolChart),
+    Svg(TolChart),
 }
 
 /// Why a box's text is refused: the field at fault and why.

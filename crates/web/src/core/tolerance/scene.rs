@@ -5,24 +5,7 @@ use crate::core::tolerance::text::{bar_measure, bar_value, percent, symbol};
 use aeropad_charts::tolerance::{HistogramScene, SensitivityScene};
 use aeropad_worker::toljob::TolSummary;
 
-/// One of the result's charts (its SVG download).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum TolChart {
-    /// The spread histogram (`#chart-tol-hist`).
-    Histogram,
-    /// The sensitivity bars (`#chart-tol-sens`).
-    Sensitivity,
-}
-
-impl TolChart {
-    /// Its download's file name.
-    pub fn file_name(self) -> &'static str {
-        match self {
-            TolChart::Histogram => "aeropad-tolerance-histogram.svg",
-            TolChart::Sensitivity => "aeropad-tolerance-sensitivity.svg",
-        }
-    }
-}
+pub use crate::core::tolerance::TolChart;
 
 /// The histogram of `s`.
 pub fn histogram_scene(s: &TolSummary, dark: bool, scale: f64) -> HistogramScene {

@@ -260,7 +260,10 @@ fn a_worker_of_another_protocol_ends_the_run_with_the_reason() {
 fn exports_wait_for_a_result_and_the_band_csv_has_a_row_a_band_load() {
     use crate::core::tolerance::scene::{band_csv, sensitivity_scene, TolChart};
     let mut m = idle_page();
-    assert!(send(&mut m, TolMsg::ExportCsv).tol.is_empty(), "no result yet");
+    assert!(
+        send(&mut m, TolMsg::ExportCsv).tol.is_empty(),
+        "no result yet"
+    );
     let req = requested(&mut m);
     tol_worker(&mut m, FromWorker::Tolerance(small_answer(&req)));
     assert_eq!(send(&mut m, TolMsg::ExportCsv).tol, vec![TolFx::Csv]);
