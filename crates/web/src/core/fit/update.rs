@@ -76,7 +76,7 @@ fn file(m: &mut Model, name: String, bytes: Vec<u8>, fx: &mut Effects) {
             m.fit.failure = None;
             fx.fit.push(FitFx::Panel);
             fx.fit.push(FitFx::Residuals);
-            fx.draw.steady = true;
+            crate::core::update::redraw::draw_steady(m, fx, false);
         }
         Err(e) => refuse(m, &name, &e.to_string(), fx),
     }

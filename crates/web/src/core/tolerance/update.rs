@@ -7,6 +7,7 @@ use crate::core::effects::Effects;
 use crate::core::model::Model;
 use crate::core::state::tolerance::parse_spec;
 use crate::core::tolerance::{InputError, TolFx, TolMsg, TolRun, SAMPLES, SEED};
+use crate::core::update::redraw::draw_steady;
 use crate::core::update::url::url_changed;
 use aeropad_model::params::KEYS;
 use aeropad_tolerance::{check_tolerance, Study, Tolerance};
@@ -199,7 +200,7 @@ fn answered(m: &mut Model, a: TolAnswer, fx: &mut Effects) {
             m.tol.result = Some(summary);
             fx.tol.push(TolFx::Panel);
             fx.tol.push(TolFx::Charts);
-            fx.draw.steady = true; // the gap band on the load chart
+            draw_steady(m, fx, false); // the gap band on the load chart
         }
         TolEvent::Failed { field, message } => {
             m.tol.run = TolRun::Failed(format!("The study cannot run ({field}): {message}"));
