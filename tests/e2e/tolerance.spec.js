@@ -106,3 +106,18 @@ test('a_bad_tolerance_shows_an_alert_and_keeps_the_old_result', async ({ page })
   await expect(page).toHaveURL(/tol=km(:|%3A)2%25/);
   await expect(page).toHaveURL(/tspec=0\.4/);
 });
+
+test('design_for_yield_shows_the_robust_design_beside_the_nominal_one', async ({ page }) => {
+  test.setTimeout(300_000);
+  const errors = watchErrors(page);
+  await openApp(page, '/?tol=km:5%25&tol=xn:1');
+  await waitIdle(page);
+  await panel(page).scrollIntoViewIfNeeded();
+  await page.locator('#tol-design').click();
+  await expect(page.locator('#tol-progress-text')).toContainText('design for yield');
+  await studyDone(page);
+  const result = page.locator('#tol-result');
+  await expect(result).toContainText('Design for yield (judged on 200 parts): k_m ');
+  await expect(result).toContainText('nominal design k_m 180000 N/m, x_n -20 µm');
+  expect(errors).toEqual([]);
+});
