@@ -107,8 +107,10 @@ pub(crate) fn answered(m: &mut Model, fx: &mut Effects, id: u64, answer: LessonA
     m.lesson.pending = None;
     let restored = PageState::from_query(&answer.app_query);
     let pins = std::mem::take(&mut m.state.pins);
+    let tolerance = std::mem::take(&mut m.state.tolerance);
     m.state = PageState {
         pins,
+        tolerance,
         ..restored.state
     };
     m.lesson.answer = Some(answer);

@@ -279,3 +279,18 @@ fn exports_wait_for_a_result_and_the_band_csv_has_a_row_a_band_load() {
     assert_eq!(bars.rows.len(), 3);
     assert!(bars.rows.iter().any(|(k, _)| k == "k_m"));
 }
+
+#[test]
+fn a_theme_change_redraws_the_result_charts() {
+    use crate::core::msg::ChartMsg;
+    let mut m = idle_page();
+    let fx = update(&mut m, Msg::Chart(ChartMsg::Theme(true)));
+    assert!(
+        !fx.tol.contains(&TolFx::Charts),
+        "no result, nothing to redraw"
+    );
+    let req = requested(&mut m);
+    tol_worker(&mut m, FromWorker::Tolerance(small_answer(&req)));
+    let fx = update(&mut m, Msg::Chart(ChartMsg::Theme(false)));
+    assert!(fx.tol.contains(&TolFx::Charts));
+}

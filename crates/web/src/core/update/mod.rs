@@ -46,6 +46,9 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
     let printing = matches!(msg, Msg::Print);
     if matches!(msg, Msg::Chart(ChartMsg::Resized | ChartMsg::Theme(_))) {
         m.map.dirty = true;
+        if m.tol.result.is_some() {
+            fx.tol.push(crate::core::tolerance::TolFx::Charts);
+        }
     }
     match msg {
         Msg::Map(msg) => map::update::map(m, msg, &mut fx),
