@@ -180,7 +180,8 @@ fn worker(m: &mut Model, msg: FromWorker, fx: &mut Effects) {
         FromWorker::Done { .. }
         | FromWorker::Field { .. }
         | FromWorker::Lesson { .. }
-        | FromWorker::Map(_) => {}
+        | FromWorker::Map(_)
+        | FromWorker::Tolerance(_) => {}
     }
 }
 

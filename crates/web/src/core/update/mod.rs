@@ -46,6 +46,9 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
     let printing = matches!(msg, Msg::Print);
     if matches!(msg, Msg::Chart(ChartMsg::Resized | ChartMsg::Theme(_))) {
         m.map.dirty = true;
+        if m.tol.result.is_some() {
+            fx.tol.push(crate::core::tolerance::TolFx::Charts);
+        }
     }
     match msg {
         Msg::Map(msg) => map::update::map(m, msg, &mut fx),
@@ -75,6 +78,7 @@ pub fn update(m: &mut Model, msg: Msg) -> Effects {
         Msg::Worker(w) => worker::worker(m, w, &mut fx),
         Msg::Lesson(l) => lessons::update::lesson(m, l, &mut fx),
         Msg::Fit(f) => crate::core::fit::update::fit(m, f, &mut fx),
+        Msg::Tolerance(t) => crate::core::tolerance::update::tolerance(m, t, &mut fx),
     }
     map::update::sync(m, &mut fx);
     crate::core::classroom::update::after_answer(m, &mut fx);
