@@ -88,7 +88,12 @@ async function linkRestoresConfiguration(d, { base, assert }) {
   await d.typeInto('#km-num', '250000');
   seq = await waitForRender(d, seq);
   await d.typeInto('#xn-num', '-25');
-  await waitFor(d, () => /km=250000&xn=-25$/.test(location.search), null, { what: 'km and xn in the URL' });
+  try {
+    await waitFor(d, () => /km=250000&xn=-25$/.test(location.search), null, { what: 'km and xn in the URL' });
+  } catch (e) {
+    const seen = await d.eval(() => [location.search, document.getElementById('km-num').value, document.getElementById('xn-num').value]);
+    throw new Error(`${e.message}; the URL's query, #km-num and #xn-num: ${JSON.stringify(seen)}`);
+  }
   await waitForRender(d, seq);
   await waitIdle(d);
   const link = await d.eval(() => location.href);

@@ -195,7 +195,6 @@ fn kind(a: &FromWorker) -> &'static str {
         FromWorker::Map(_) => "Map",
         FromWorker::Fit(_) => "Fit",
         FromWorker::Panicked { .. } => "Panicked",
-        FromWorker::Fit(_) => "Fit",
         FromWorker::Tolerance(_) => "Tolerance",
     }
 }

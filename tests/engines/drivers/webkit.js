@@ -173,8 +173,11 @@ export async function launchWebKit({ onPid }) {
       await d.findElement(By.css(selector)).click();
     },
     async typeInto(selector, text) {
+      // As a user replaces a field's text: the old text gone at once (as when it is all
+      // selected), then typed over, then Enter. WebDriver's clear() would blur the emptied
+      // field, and the page puts the value in force back into an empty field it leaves.
       const el = await d.findElement(By.css(selector));
-      await el.clear();
+      await d.executeScript("arguments[0].focus(); arguments[0].value = '';", el);
       await el.sendKeys(String(text), Key.ENTER);
     },
     async drag(points, stepMs) {
