@@ -52,3 +52,21 @@ pub trait Render {
     /// Theme, scale and title of this scene.
     fn view(&self) -> View;
 }
+
+/// Draw a small untitled chart's `figure` (the fit's residuals, the tolerance
+/// histogram and bars) on `root` in the `dark` or light theme at `scale`; the whole
+/// area is used and cleared.
+pub(crate) fn draw_small<DB: plotters::prelude::DrawingBackend>(
+    root: &plotters::drawing::DrawingArea<DB, plotters::coord::Shift>,
+    dark: bool,
+    scale: f64,
+    figure: impl FnOnce() -> Result<crate::figure::Figure, ChartError>,
+) -> Result<crate::axis::Layout, ChartError> {
+    let view = View {
+        dark,
+        scale,
+        title: false,
+    };
+    view.check_scale()?;
+    crate::figure::draw_figure(root, &figure()?, &view.style(1.0))
+}

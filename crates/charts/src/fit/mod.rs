@@ -4,9 +4,8 @@
 //! ([`ResidualScene`]: measured − predicted gap against the measured load).
 
 use crate::axis::{widen_degenerate, AxisRange, AxisScale, Layout};
-use crate::figure::{draw_figure, Axis, Dash, Figure, Marker, RefLine, Shape};
+use crate::figure::{Axis, Dash, Figure, Marker, RefLine, Shape};
 use crate::theme::Theme;
-use crate::view::View;
 use crate::ChartError;
 use plotters::coord::Shift;
 use plotters::drawing::DrawingArea;
@@ -99,13 +98,7 @@ pub fn draw_residuals<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     scene: &ResidualScene,
 ) -> Result<Layout, ChartError> {
-    let view = View {
-        dark: scene.dark,
-        scale: scene.scale,
-        title: false,
-    };
-    view.check_scale()?;
-    draw_figure(root, &residual_figure(scene)?, &view.style(1.0))
+    crate::view::draw_small(root, scene.dark, scene.scale, || residual_figure(scene))
 }
 
 #[cfg(test)]

@@ -166,13 +166,7 @@ pub fn draw_histogram<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     scene: &HistogramScene,
 ) -> Result<Layout, ChartError> {
-    let view = View {
-        dark: scene.dark,
-        scale: scene.scale,
-        title: false,
-    };
-    view.check_scale()?;
-    draw_figure(root, &histogram_figure(scene)?, &view.style(1.0))
+    crate::view::draw_small(root, scene.dark, scene.scale, || histogram_figure(scene))
 }
 
 /// The histogram as an SVG document of `width` × `height` px, drawn on
@@ -278,13 +272,7 @@ pub fn draw_sensitivity<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     scene: &SensitivityScene,
 ) -> Result<Layout, ChartError> {
-    let view = View {
-        dark: scene.dark,
-        scale: scene.scale,
-        title: false,
-    };
-    view.check_scale()?;
-    draw_figure(root, &sensitivity_figure(scene)?, &view.style(1.0))
+    crate::view::draw_small(root, scene.dark, scene.scale, || sensitivity_figure(scene))
 }
 
 #[cfg(test)]

@@ -55,7 +55,7 @@ const END: &str = "<!-- /fit:keys -->";
 /// `html` with the checklist as the key table says; an error names a missing marker.
 #[cfg(test)]
 fn with_checklist(html: &str) -> Result<String, String> {
-    crate::shell::ui::html::splice(html, BEGIN, END, |indent| {
+    crate::core::golden::splice(html, BEGIN, END, |indent| {
         let mut body = String::new();
         for (_, key) in fittable() {
             body.push_str(indent);

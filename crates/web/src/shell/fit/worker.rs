@@ -1,74 +1,38 @@
-//! The fit worker's DOM side: the same wasm as the page, started from the same loader
-//! as the model and map workers ([`crate::shell::worker::link::worker_url`]) under the
-//! name [`FIT_WORKER_NAME`]; its events → [`FitMsg`]s tagged with its start number.
-//! Cancelling a fit terminates it.
+//! The fit worker: a [`JobLink`] under the name [`FIT_WORKER_NAME`], whose events are
+//! [`FitMsg`]s tagged with its start number. Cancelling a fit terminates it.
 
 use crate::core::fit::{FitMsg, FIT_WORKER_NAME};
 use crate::core::msg::Msg;
-use crate::shell::dom::{listen, JsResult};
+use crate::shell::dom::JsResult;
 use crate::shell::send::Sender;
+use crate::shell::worker::job::{Heard, JobLink};
 use aeropad_worker::fitjob::FitRequest;
-use aeropad_worker::js::{from_js, to_js, transferables};
-use aeropad_worker::protocol::{FromWorker, ToWorker};
-use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
-use web_sys::{ErrorEvent, MessageEvent, Worker, WorkerOptions, WorkerType};
+use aeropad_worker::protocol::ToWorker;
 
 /// The fit worker, if one runs.
 #[derive(Debug, Default)]
-pub struct FitLink {
-    worker: Option<Worker>,
-}
+pub struct FitLink(JobLink);
 
 impl FitLink {
     /// Terminate the running worker, if any, and start one as number `gen`.
     pub fn spawn(&mut self, gen: u32, d: &Sender) -> JsResult<()> {
-        self.terminate();
-        let opts = WorkerOptions::new();
-        opts.set_type(WorkerType::Module);
-        opts.set_name(FIT_WORKER_NAME);
-        let worker = Worker::new_with_options(&crate::shell::worker::link::worker_url(), &opts)?;
-        let d1 = d.clone();
-        listen(&worker, "message", move |ev: MessageEvent| {
-            d1.send(Msg::Fit(match from_js::<FromWorker>(ev.data()) {
-                Ok(msg) => FitMsg::Worker {
-                    gen,
-                    msg: Box::new(msg),
-                },
-                Err(e) => FitMsg::Lost {
-                    gen,
-                    why: e.to_string(),
-                },
-            }));
-        })?;
-        let d2 = d.clone();
-        listen(&worker, "error", move |ev: web_sys::Event| {
-            ev.prevent_default();
-            let why = ev
-                .dyn_ref::<ErrorEvent>()
-                .map(|e| e.message())
-                .filter(|m| !m.is_empty())
-                .unwrap_or_else(|| "it could not be loaded or started".into());
-            d2.send(Msg::Fit(FitMsg::Lost { gen, why }));
-        })?;
-        self.worker = Some(worker);
-        Ok(())
+        self.0.spawn(FIT_WORKER_NAME, gen, d, fit_msg)
     }
 
     /// Terminate the worker (its pending events are ignored by their number).
     pub fn terminate(&mut self) {
-        if let Some(w) = self.worker.take() {
-            w.terminate();
-        }
+        self.0.terminate();
     }
 
     /// Post a fit request.
     pub fn post(&self, req: FitRequest) -> JsResult<()> {
-        let w = self
-            .worker
-            .as_ref()
-            .ok_or_else(|| JsValue::from_str("no fit worker is running"))?;
-        let value = to_js(&ToWorker::Fit(req)).map_err(|e| JsValue::from_str(&e.to_string()))?;
-        w.post_message_with_transfer(&value, &transferables(&value))
+        self.0.post(&ToWorker::Fit(req))
     }
+}
+
+fn fit_msg(gen: u32, heard: Heard) -> Msg {
+    Msg::Fit(match heard {
+        Ok(msg) => FitMsg::Worker { gen, msg },
+        Err(why) => FitMsg::Lost { gen, why },
+    })
 }

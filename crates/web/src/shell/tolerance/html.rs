@@ -4,9 +4,13 @@
 //! `<details>`, each showing the panel's default half-width. After a change to the
 //! table, `UPDATE_GOLDEN=1 cargo test -p aeropad-web` writes them.
 
+#[cfg(test)]
 use crate::core::state::tolerance::width_text;
+#[cfg(test)]
 use crate::core::state::ToleranceLink;
+#[cfg(test)]
 use crate::core::tolerance::{is_main, tolerable};
+#[cfg(test)]
 use aeropad_model::params::Key;
 
 /// The id of key `key`'s tolerance box.
@@ -15,6 +19,7 @@ pub fn box_id(key: &str) -> String {
 }
 
 /// `x_bp` → `x<sub>bp</sub>`.
+#[cfg(test)]
 fn symbol_html(symbol: &str) -> String {
     match symbol.split_once('_') {
         Some((base, sub)) => format!("{base}<sub>{sub}</sub>"),
@@ -22,6 +27,7 @@ fn symbol_html(symbol: &str) -> String {
     }
 }
 
+#[cfg(test)]
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('"', "&quot;")
@@ -29,6 +35,7 @@ fn escape(s: &str) -> String {
 }
 
 /// One box with its label, on one line.
+#[cfg(test)]
 fn box_html(key: &Key, defaults: &ToleranceLink) -> String {
     let value = defaults.of(key.key).map(width_text).unwrap_or_default();
     let unit = if key.unit.is_empty() {
@@ -48,44 +55,34 @@ fn box_html(key: &Key, defaults: &ToleranceLink) -> String {
 
 /// `html` with the block between `begin` and `end` replaced by the boxes of the keys
 /// `main` selects; an error names a missing marker.
+#[cfg(test)]
 fn with_block(html: &str, begin: &str, end: &str, main: bool) -> Result<String, String> {
-    let b = html
-        .find(begin)
-        .ok_or(format!("index.html: no marker {begin:?}"))?;
-    let indent: String = html[..b]
-        .rsplit('\n')
-        .next()
-        .unwrap_or("")
-        .chars()
-        .take_while(|c| *c == ' ')
-        .collect();
-    let from = b + begin.len();
-    let to = from
-        + html[from..]
-            .find(end)
-            .ok_or(format!("index.html: no marker {end:?}"))?;
     let defaults = ToleranceLink::default();
-    let mut body = String::new();
-    for (_, key) in tolerable().filter(|(_, k)| is_main(k) == main) {
-        body.push_str(&indent);
-        body.push_str(&box_html(key, &defaults));
-        body.push('\n');
-    }
-    body.push_str(&indent);
-    let mut out = html.to_owned();
-    out.replace_range(from..to, &body);
-    Ok(out)
+    crate::core::golden::splice(html, begin, end, |indent| {
+        let mut body = String::new();
+        for (_, key) in tolerable().filter(|(_, k)| is_main(k) == main) {
+            body.push_str(indent);
+            body.push_str(&box_html(key, &defaults));
+            body.push('\n');
+        }
+        body.push_str(indent);
+        body
+    })
 }
 
+#[cfg(test)]
 const MAIN_BEGIN: &str =
     "<!-- tol:main (from the key table: crates/web/src/shell/tolerance/html.rs) -->\n";
+#[cfg(test)]
 const MAIN_END: &str = "<!-- /tol:main -->";
+#[cfg(test)]
 const MORE_BEGIN: &str =
     "<!-- tol:advanced (from the key table: crates/web/src/shell/tolerance/html.rs) -->\n";
+#[cfg(test)]
 const MORE_END: &str = "<!-- /tol:advanced -->";
 
 /// `html` with both blocks of boxes as the key table says.
-#[cfg_attr(not(test), allow(dead_code))]
+#[cfg(test)]
 fn with_boxes(html: &str) -> Result<String, String> {
     let html = with_block(html, MAIN_BEGIN, MAIN_END, true)?;
     with_block(&html, MORE_BEGIN, MORE_END, false)

@@ -171,38 +171,8 @@ fn with_controls(html: &str) -> Result<String, String> {
     let mut out = html.to_owned();
     for name in BOXES {
         let (begin, end) = markers(name);
-        out = splice(&out, &begin, &end, |indent| box_html(name, indent))?;
+        out = crate::core::golden::splice(&out, &begin, &end, |indent| box_html(name, indent))?;
     }
-    Ok(out)
-}
-
-/// `html` with what stands between the markers `begin` and `end` replaced by
-/// `body(indent)`, where `indent` is the spaces in front of `begin`; an error names a
-/// missing marker. How the sections of `index.html` written from the key table (the
-/// controls, the fit's checklist) are kept equal to it.
-pub(crate) fn splice(
-    html: &str,
-    begin: &str,
-    end: &str,
-    body: impl Fn(&str) -> String,
-) -> Result<String, String> {
-    let b = html
-        .find(begin)
-        .ok_or(format!("index.html: no marker {begin:?}"))?;
-    let indent: String = html[..b]
-        .rsplit('\n')
-        .next()
-        .unwrap_or("")
-        .chars()
-        .take_while(|c| *c == ' ')
-        .collect();
-    let from = b + begin.len();
-    let to = from
-        + html[from..]
-            .find(end)
-            .ok_or(format!("index.html: no marker {end:?}"))?;
-    let mut out = html.to_owned();
-    out.replace_range(from..to, &body(&indent));
     Ok(out)
 }
 

@@ -4,7 +4,7 @@
 //! from the table and kept equal to it by a test (`ui/html.rs`).
 
 #[cfg(test)]
-pub(crate) mod html;
+mod html;
 
 use crate::core::charts::canvases::{CHARTS, STEP_CANVASES};
 use crate::core::fmt::{sig, MAX_DIGITS};
