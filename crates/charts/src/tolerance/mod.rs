@@ -176,14 +176,7 @@ pub fn histogram_svg<L: DrawingBackend>(
     width: u32,
     height: u32,
 ) -> Result<String, ChartError> {
-    let view = View {
-        dark: scene.dark,
-        scale: 1.0,
-        title: false,
-    };
-    let fig = histogram_figure(scene)?;
-    let style = view.style(SVG_FONT_FACTOR);
-    svg_with::<L, _, _>(width, height, |root| draw_figure(root, &fig, &style)).map(|(s, _)| s)
+    small_svg::<L>(scene.dark, histogram_figure(scene)?, width, height)
 }
 
 /// The sensitivity bars as an SVG document, as [`histogram_svg`].
@@ -192,14 +185,23 @@ pub fn sensitivity_svg<L: DrawingBackend>(
     width: u32,
     height: u32,
 ) -> Result<String, ChartError> {
+    small_svg::<L>(scene.dark, sensitivity_figure(scene)?, width, height)
+}
+
+/// `figure` as an SVG document of `width` × `height` px in the `dark` or light theme.
+fn small_svg<L: DrawingBackend>(
+    dark: bool,
+    figure: Figure,
+    width: u32,
+    height: u32,
+) -> Result<String, ChartError> {
     let view = View {
-        dark: scene.dark,
+        dark,
         scale: 1.0,
         title: false,
     };
-    let fig = sensitivity_figure(scene)?;
     let style = view.style(SVG_FONT_FACTOR);
-    svg_with::<L, _, _>(width, height, |root| draw_figure(root, &fig, &style)).map(|(s, _)| s)
+    svg_with::<L, _, _>(width, height, |root| draw_figure(root, &figure, &style)).map(|(s, _)| s)
 }
 
 /// The sensitivity bars: one bar a toleranced key, most influential on top.

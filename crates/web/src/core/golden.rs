@@ -58,3 +58,12 @@ pub fn assert_index_html(generate: impl Fn(&str) -> Result<String, String>, what
         "index.html's {what} differs from the key table: run `UPDATE_GOLDEN=1 cargo test -p aeropad-web`"
     );
 }
+
+/// A key's symbol as HTML, `x_bp` → `x<sub>bp</sub>` (the fit's checklist and the
+/// tolerance boxes write it so).
+pub fn symbol_html(symbol: &str) -> String {
+    match symbol.split_once('_') {
+        Some((base, sub)) => format!("{base}<sub>{sub}</sub>"),
+        None => symbol.to_string(),
+    }
+}

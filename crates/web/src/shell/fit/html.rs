@@ -18,14 +18,8 @@ pub fn fittable() -> impl Iterator<Item = (usize, &'static Key)> {
     KEYS.iter().enumerate().filter(|(_, k)| !k.integer)
 }
 
-/// `x_bp` → `x<sub>bp</sub>`.
 #[cfg(test)]
-fn symbol_html(symbol: &str) -> String {
-    match symbol.split_once('_') {
-        Some((base, sub)) => format!("{base}<sub>{sub}</sub>"),
-        None => symbol.to_string(),
-    }
-}
+use crate::core::golden::symbol_html;
 
 /// One checkbox with its label, on one line.
 #[cfg(test)]

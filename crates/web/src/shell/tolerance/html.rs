@@ -18,14 +18,8 @@ pub fn box_id(key: &str) -> String {
     format!("tol-{key}")
 }
 
-/// `x_bp` → `x<sub>bp</sub>`.
 #[cfg(test)]
-fn symbol_html(symbol: &str) -> String {
-    match symbol.split_once('_') {
-        Some((base, sub)) => format!("{base}<sub>{sub}</sub>"),
-        None => symbol.to_string(),
-    }
-}
+use crate::core::golden::symbol_html;
 
 #[cfg(test)]
 fn escape(s: &str) -> String {
