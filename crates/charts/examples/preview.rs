@@ -163,7 +163,7 @@ fn prediction_at(p: &Params, load: f64) -> Prediction {
     }
 }
 
-/// The issue-5 drawings on fig11: operating point 120 N, step −20 N.
+/// The dynamics drawings on fig11: operating point 120 N, step −20 N.
 fn teaching(out: &Path) -> Result<(), Box<dyn Error>> {
     let preset = presets::preset("fig11").ok_or("no fig11")?;
     let p = preset.params;

@@ -51,7 +51,7 @@ fn fig11_at_120_n_stiffness_marker_is_at_the_edge_with_an_arrow_and_minus_97() {
     assert_eq!(
         k.round(),
         -97.0,
-        "the issue's operating point: k = {k} N/µm"
+        "the fig11 operating point: k = {k} N/µm"
     );
     let sc = scene(curve, Some(op));
     let (svg, layout) = render_svg_layout(ChartKind::Stiffness, &sc, W, H).expect("render");

@@ -1,4 +1,4 @@
-//! The design space of the valve: the k_m × x_n plane (issue 10).
+//! The design space of the valve: the k_m × x_n plane.
 //!
 //! - [`class`]: what a traced curve does — no regulation (`none`), regulation with
 //!   positive stiffness throughout (`compensated`), or an S-bend (`overcompensated`).
