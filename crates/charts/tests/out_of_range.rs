@@ -48,11 +48,7 @@ fn scene(curve: SteadyCurve, operating: Option<CurvePoint>) -> Scene {
 fn fig11_at_120_n_stiffness_marker_is_at_the_edge_with_an_arrow_and_minus_97() {
     let (curve, op) = fig11_at_120_n();
     let k = op.stiffness * 1e-6;
-    assert_eq!(
-        k.round(),
-        -97.0,
-        "the fig11 operating point: k = {k} N/µm"
-    );
+    assert_eq!(k.round(), -97.0, "the fig11 operating point: k = {k} N/µm");
     let sc = scene(curve, Some(op));
     let (svg, layout) = render_svg_layout(ChartKind::Stiffness, &sc, W, H).expect("render");
     assert!(layout.y.min > k, "the axis stops above k: {:?}", layout.y);
