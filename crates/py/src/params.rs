@@ -12,10 +12,10 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyString, PyTuple};
 
 /// Query entries of the page's links that describe its view (the lab's load, pins, the
-/// map, the film), not the pad: [`PyParams::from_url`] accepts and ignores them. The
+/// map, the film, the Tolerances panel), not the pad: [`PyParams::from_url`] accepts and ignores them. The
 /// page's list is `EXTRA_KEYS` in crates/web/src/core/state/mod.rs (a test compares the two).
 pub const PAGE_VIEW_KEYS: &[&str] = &[
-    "load", "step", "pin", "embed", "map", "dlo", "dhi", "dtol", "film",
+    "load", "step", "pin", "embed", "map", "dlo", "dhi", "dtol", "film", "tol", "tspec",
 ];
 
 /// A parameter set of the valve-fed pad (immutable). Keys and display units are those
