@@ -156,7 +156,9 @@ test('the infinite-stiffness button removes the S-bend', async ({ page }) => {
   await expect(page.locator('#tune-status')).toContainText('k_m set to');
   const km = Number(await page.locator('#km-num').inputValue());
   expect(km).toBeGreaterThan(150000);
-  await expect(page).toHaveURL(new RegExp(`km=${km}`));
+  // The link keeps the value in full; the box shows it to four digits.
+  const linked = Number(new URL(page.url()).searchParams.get('km'));
+  expect(Math.abs(linked - km) / km).toBeLessThan(5e-4);
   // By x_n, from the same start.
   await openApp(page, '/?preset=fig10&km=150000');
   await waitIdle(page);
