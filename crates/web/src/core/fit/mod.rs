@@ -134,15 +134,7 @@ pub struct Running {
 }
 
 /// The fit worker as the page knows it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct FitWorker {
-    /// Start number of the running worker (events of older ones are ignored).
-    pub gen: u32,
-    /// A worker was started and has not been lost or terminated.
-    pub alive: bool,
-    /// It said `Ready` in this page's protocol.
-    pub ready: bool,
-}
+pub type FitWorker = crate::core::worker::job::JobWorker;
 
 /// The Measurements panel's state.
 #[derive(Debug, Clone, PartialEq)]

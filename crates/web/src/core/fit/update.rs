@@ -10,6 +10,7 @@ use crate::core::fit::{measured_points, FitFx, FitMsg, Loaded, Running, SLOW_MS,
 use crate::core::model::Model;
 use crate::core::msg::Msg;
 use crate::core::update::redraw::draw_steady;
+use crate::core::worker::job::Dispatch;
 use crate::core::worker::request::state_changed;
 use aeropad_fit::{parse_measurement_bytes, DataError, MAX_BYTES};
 use aeropad_model::params::{self, KEYS};
@@ -132,24 +133,19 @@ fn run(m: &mut Model, fx: &mut Effects) {
     });
     m.fit.failure = None;
     fx.timers.push((SLOW_MS, Msg::Fit(FitMsg::SlowDue { id })));
-    let w = &mut m.fit.worker;
-    if w.alive && w.ready {
-        fx.fit.push(FitFx::Post(Box::new(req)));
-    } else {
-        if !w.alive {
-            w.gen += 1;
-            w.alive = true;
-            w.ready = false;
-            fx.fit.push(FitFx::Spawn { gen: w.gen });
+    match m.fit.worker.dispatch() {
+        Dispatch::Post => fx.fit.push(FitFx::Post(Box::new(req))),
+        Dispatch::Spawn { gen } => {
+            fx.fit.push(FitFx::Spawn { gen });
+            m.fit.waiting = Some(req);
         }
-        m.fit.waiting = Some(req);
+        Dispatch::Wait => m.fit.waiting = Some(req),
     }
     fx.fit.push(FitFx::Panel);
 }
 
 fn stop_worker(m: &mut Model, fx: &mut Effects) {
-    m.fit.worker.alive = false;
-    m.fit.worker.ready = false;
+    m.fit.worker.stop();
     fx.fit.push(FitFx::Terminate);
 }
 

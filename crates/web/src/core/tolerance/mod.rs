@@ -203,15 +203,7 @@ impl TolRun {
 }
 
 /// The tolerance worker as the page knows it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct TolWorker {
-    /// Start number of the running worker (events of older ones are ignored).
-    pub gen: u32,
-    /// A worker was started and has not been lost or terminated.
-    pub alive: bool,
-    /// It said `Ready` in this page's protocol.
-    pub ready: bool,
-}
+pub type TolWorker = crate::core::worker::job::JobWorker;
 
 /// The Tolerances panel's state (the half-widths and spec are in the page state).
 #[derive(Debug, Clone, PartialEq)]

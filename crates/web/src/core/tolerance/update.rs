@@ -9,6 +9,7 @@ use crate::core::state::tolerance::parse_spec;
 use crate::core::tolerance::{InputError, TolFx, TolMsg, TolRun, SAMPLES, SEED};
 use crate::core::update::redraw::draw_steady;
 use crate::core::update::url::url_changed;
+use crate::core::worker::job::Dispatch;
 use aeropad_model::params::KEYS;
 use aeropad_tolerance::{check_tolerance, Study, Tolerance};
 use aeropad_worker::protocol::{FromWorker, PROTOCOL_VERSION};
@@ -127,23 +128,18 @@ fn run(m: &mut Model, robust: bool, fx: &mut Effects) {
         total: s.total_samples(),
         robust,
     };
-    let w = &mut m.tol.worker;
-    if w.alive && w.ready {
-        fx.tol.push(TolFx::Post(Box::new(req)));
-    } else {
-        if !w.alive {
-            w.gen += 1;
-            w.alive = true;
-            w.ready = false;
-            fx.tol.push(TolFx::Spawn { gen: w.gen });
+    match m.tol.worker.dispatch() {
+        Dispatch::Post => fx.tol.push(TolFx::Post(Box::new(req))),
+        Dispatch::Spawn { gen } => {
+            fx.tol.push(TolFx::Spawn { gen });
+            m.tol.waiting = Some(req);
         }
-        m.tol.waiting = Some(req);
+        Dispatch::Wait => m.tol.waiting = Some(req),
     }
 }
 
 fn stop_worker(m: &mut Model, fx: &mut Effects) {
-    m.tol.worker.alive = false;
-    m.tol.worker.ready = false;
+    m.tol.worker.stop();
     fx.tol.push(TolFx::Terminate);
 }
 

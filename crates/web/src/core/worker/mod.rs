@@ -2,6 +2,7 @@
 //! work, the watchdog and the restart after a loss.
 
 pub mod accept;
+pub mod job;
 pub mod request;
 pub mod schedule;
 
